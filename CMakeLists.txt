@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.16)
+project(uavnav VERSION 0.1.0 LANGUAGES CXX)
+
+option(UAVNAV_NATIVE "Compile with -march=native (about 4x faster MLP kernels, see NOTES)" ON)
+option(UAVNAV_BUILD_TESTS "Build the Catch2 tests" ON)
+option(UAVNAV_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(UAVNAV_BUILD_EXAMPLES "Build the examples" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(cmake/uavnav_helpers.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(policy)
+add_subdirectory(geometry)
+add_subdirectory(planning)
+add_subdirectory(hybrid)
+add_subdirectory(apps)
+
+if(UAVNAV_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(UAVNAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(UAVNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Package config so that another project can find_package(uavnav).
+include(CMakePackageConfigHelpers)
+install(EXPORT uavnavTargets NAMESPACE uavnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
+configure_package_config_file(cmake/uavnavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/uavnavConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)

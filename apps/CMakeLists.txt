@@ -1,0 +1,8 @@
+if(NOT TARGET uavnav::hybrid)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(uavnav ${APP_SOURCES})
+target_link_libraries(uavnav PRIVATE uavnav::hybrid CLI11::CLI11 uavnav_warnings)
+install(TARGETS uavnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

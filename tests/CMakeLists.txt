@@ -1,0 +1,35 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(uavnav_catch_main OBJECT catch_main.cpp)
+target_link_libraries(uavnav_catch_main PUBLIC Catch2::Catch2)
+
+# One test binary per module folder: tests/<module>/*_test.cpp -> uavnav_<module>_tests.
+set(TEST_LINK_geometry uavnav::geometry)
+set(TEST_LINK_planning uavnav::planning)
+set(TEST_LINK_policy uavnav::policy)  # policy tests link no UAV code at all
+set(TEST_LINK_hybrid uavnav::hybrid)
+set(TEST_LINK_apps uavnav::hybrid)
+foreach(module geometry planning policy hybrid apps)
+  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(TEST_SOURCES AND TARGET ${TEST_LINK_${module}})
+    add_executable(uavnav_${module}_tests ${TEST_SOURCES} $<TARGET_OBJECTS:uavnav_catch_main>)
+    target_link_libraries(uavnav_${module}_tests PRIVATE ${TEST_LINK_${module}} Catch2::Catch2 uavnav_warnings)
+    target_include_directories(uavnav_${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(uavnav_${module}_tests PRIVATE
+      UAVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      UAVNAV_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      UAVNAV_CLI="${PROJECT_BINARY_DIR}/apps/uavnav")
+    if(TARGET uavnav)
+      add_dependencies(uavnav_${module}_tests uavnav)
+    endif()
+    catch_discover_tests(uavnav_${module}_tests TEST_PREFIX "${module}/")
+  endif()
+endforeach()
+
+# A separate CMake project that finds the installed package and links every module.
+add_test(NAME install/consumer_project
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DNATIVE=${UAVNAV_NATIVE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
