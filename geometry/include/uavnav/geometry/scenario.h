@@ -1,0 +1,84 @@
+#pragma once
+/** @file The immutable scenario: bounds, start, goal, obstacles, per-episode randomisation. */
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/shape.h"
+#include "uavnav/geometry/trajectory.h"
+
+namespace uavnav::geometry {
+
+/** One obstacle: a shape with a fixed orientation, moving along a trajectory. */
+struct Obstacle {
+  std::string name;
+  Shape shape;
+  /** Fixed orientation, local to world. */
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Trajectory trajectory;
+  /** True for entries of `dynamic_obstacles` (even with a static trajectory). */
+  bool dynamic = false;
+};
+
+/** Per-episode randomisation (the `episode:` block). */
+struct EpisodeConfig {
+  /** How many of the dynamic pool are active in an episode; -1 means all of them. */
+  int dynamic_count = -1;
+  /** Phase offsets drawn uniformly over each trajectory's period (else the file's phases). */
+  bool random_phase = false;
+};
+
+/**
+ * A validated scenario (DESIGN §2). Immutable: the time-dependent state lives in World.
+ * Obstacles are stored static first, then dynamic, each in file order.
+ */
+class Scenario {
+ public:
+  /**
+   * Loads and validates a YAML scenario file.
+   * @throws ConfigError naming the file, key path and value for any bad input (unreadable file,
+   * unknown key, wrong type, missing field, non-positive size, NaN/Inf, unknown shape or
+   * trajectory type, start/goal out of bounds or inside an obstacle).
+   */
+  static Scenario LoadFile(const std::string& path);
+  /** Same as LoadFile for YAML text; `source` names it in error messages. */
+  static Scenario FromYaml(const std::string& yaml_text, const std::string& source);
+
+  const std::string& name() const { return name_; }
+  const Eigen::Vector3d& bounds_min() const { return bounds_min_; }
+  const Eigen::Vector3d& bounds_max() const { return bounds_max_; }
+  /** Lowest altitude the UAV may fly at, metres. */
+  double min_altitude() const { return min_altitude_; }
+  const Eigen::Vector3d& start() const { return start_; }
+  const Eigen::Vector3d& goal() const { return goal_; }
+  /** All obstacles: static first, then dynamic. */
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  int num_static() const { return num_static_; }
+  int num_dynamic() const { return static_cast<int>(obstacles_.size()) - num_static_; }
+  /** Index in obstacles() of the j-th dynamic obstacle. */
+  int dynamic_index(int j) const { return num_static_ + j; }
+  const EpisodeConfig& episode() const { return episode_; }
+  /** Active dynamic obstacles per episode (resolves dynamic_count = -1). */
+  int active_dynamic_count() const;
+  /** The file it was loaded from (or the source name). */
+  const std::string& source() const { return source_; }
+
+ private:
+  Scenario() = default;
+  friend class ScenarioParser;
+
+  std::string name_;
+  std::string source_;
+  Eigen::Vector3d bounds_min_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bounds_max_ = Eigen::Vector3d(60, 60, 30);
+  double min_altitude_ = 0.5;
+  Eigen::Vector3d start_ = Eigen::Vector3d(10, 10, 5);
+  Eigen::Vector3d goal_ = Eigen::Vector3d(50, 50, 10);
+  std::vector<Obstacle> obstacles_;
+  int num_static_ = 0;
+  EpisodeConfig episode_;
+};
+
+}  // namespace uavnav::geometry

@@ -1,0 +1,38 @@
+#pragma once
+/** @file Obstacle shapes. */
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace uavnav::geometry {
+
+/** The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md). */
+enum class ShapeType { kSphere, kBox, kCylinder };
+
+/** "sphere", "box" or "cylinder". */
+std::string ToString(ShapeType type);
+
+/**
+ * An obstacle's geometry in its local frame, centred at the origin. A cylinder's axis is the
+ * local z axis. Only the fields of the given type are used.
+ */
+struct Shape {
+  ShapeType type = ShapeType::kSphere;
+  /** Sphere or cylinder radius, metres. */
+  double radius_m = 1.0;
+  /** Box full edge lengths along local x, y, z, metres. */
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Ones();
+  /** Cylinder full height along local z, metres. */
+  double height_m = 1.0;
+
+  /** Radius of the smallest sphere about the centre that contains the shape, metres. */
+  double BoundingRadius() const;
+};
+
+/**
+ * Rotation R = Rz(yaw)·Ry(pitch)·Rx(roll) (the ROS convention); angles in radians.
+ */
+Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw);
+
+}  // namespace uavnav::geometry

@@ -1,0 +1,109 @@
+#pragma once
+/** @file The obstacles at a time t, and exact clearance queries for the UAV sphere. */
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/episode_sample.h"
+#include "uavnav/geometry/scenario.h"
+
+namespace uavnav::geometry {
+
+/** Clearance from the UAV sphere to one obstacle. */
+struct ObstacleClearance {
+  /** Index into Scenario::obstacles(). */
+  int obstacle = -1;
+  /**
+   * Surface-to-surface distance, metres; negative penetration depth when they overlap.
+   */
+  double distance_m = 0.0;
+  /** Nearest point on the obstacle's surface, world frame. */
+  Eigen::Vector3d nearest_point = Eigen::Vector3d::Zero();
+};
+
+/**
+ * The time-dependent state of a scenario: which obstacles are active, their phases, the current
+ * time, and FCL geometry for exact clearance queries against a UAV sphere of fixed radius.
+ *
+ * Separated pairs are answered by `fcl::distance` (closed forms for sphere–sphere/box/cylinder,
+ * NOTES.md). FCL reports every overlap (and exact touching) as -1 without a depth, so overlaps
+ * are answered by the shapes' analytic signed distance. Const methods are thread-safe.
+ */
+class World {
+ public:
+  /**
+   * @param scenario the obstacles; shared, never modified.
+   * @param uav_radius_m radius of the UAV sphere (0 for a point query), metres.
+   * @throws ConfigError if uav_radius_m is negative or not finite.
+   * Starts with every obstacle active at the file's phases, t = 0.
+   */
+  World(std::shared_ptr<const Scenario> scenario, double uav_radius_m);
+  ~World();
+  World(const World&);
+  World& operator=(const World&);
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /** Activates the sample's dynamic subset with its phases and sets t = 0. */
+  void SetEpisode(const EpisodeSample& sample);
+  /** Moves every active obstacle to time t (seconds). */
+  void SetTime(double t);
+
+  double time() const { return time_; }
+  double uav_radius() const { return uav_radius_; }
+  const Scenario& scenario() const { return *scenario_; }
+  const std::shared_ptr<const Scenario>& scenario_ptr() const { return scenario_; }
+  /** Indices (into Scenario::obstacles()) of the active obstacles: static first. */
+  const std::vector<int>& active() const { return active_; }
+  /** The trajectory of obstacle i with this episode's phase. */
+  const Trajectory& trajectory(int i) const { return trajectories_[i]; }
+
+  /** Centre of obstacle i at the current time. */
+  Eigen::Vector3d ObstaclePosition(int i) const;
+  /** Centre velocity of obstacle i at the current time, m/s. */
+  Eigen::Vector3d ObstacleVelocity(int i) const;
+
+  /** Clearance from the UAV sphere at p to obstacle i at the current time. */
+  ObstacleClearance ClearanceTo(int i, const Eigen::Vector3d& p) const;
+  /** The same with obstacle i at time t (its trajectory), e.g. for prediction. */
+  ObstacleClearance ClearanceToAt(int i, const Eigen::Vector3d& p, double t) const;
+  /** The same with obstacle i's centre placed at `center` (its orientation kept). */
+  ObstacleClearance ClearanceToAtCenter(int i, const Eigen::Vector3d& p,
+                                        const Eigen::Vector3d& center) const;
+
+  /** Clearances to all active obstacles at the current time, in active() order. */
+  void Clearances(const Eigen::Vector3d& p, std::vector<ObstacleClearance>* out) const;
+  /** Smallest clearance to an active obstacle at the current time (+inf if none). */
+  double MinClearance(const Eigen::Vector3d& p) const;
+  /** Smallest clearance to an active obstacle at time t. */
+  double MinClearanceAt(const Eigen::Vector3d& p, double t) const;
+  /**
+   * The k active obstacles of smallest clearance, ascending, written to out[0..n); returns n =
+   * min(k, active count).
+   */
+  int NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) const;
+
+ private:
+  struct Impl;
+  ObstacleClearance Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
+
+  std::shared_ptr<const Scenario> scenario_;
+  double uav_radius_ = 0.0;
+  double time_ = 0.0;
+  std::vector<int> active_;
+  std::vector<Trajectory> trajectories_;     // per obstacle, with this episode's phase
+  std::vector<Eigen::Vector3d> centers_;     // per obstacle at time_
+  std::unique_ptr<Impl> impl_;               // FCL geometry
+};
+
+/**
+ * Analytic signed distance from point p (world frame) to the surface of obstacle `obstacle`
+ * centred at `center`: negative inside. Writes the nearest surface point. Used where FCL has
+ * no depth; also a reference for tests.
+ */
+double SignedDistanceToShape(const Obstacle& obstacle, const Eigen::Vector3d& center,
+                             const Eigen::Vector3d& p, Eigen::Vector3d* nearest_surface_point);
+
+}  // namespace uavnav::geometry
