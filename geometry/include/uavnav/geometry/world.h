@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/scenario.h"
@@ -87,7 +88,9 @@ class World {
 
  private:
   struct Impl;
-  ObstacleClearance Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
+  // One FCL query against obstacle i centred at `center` with that pose (fcl::Transform3d).
+  ObstacleClearance Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center,
+                          const Eigen::Isometry3d& pose) const;
 
   std::shared_ptr<const Scenario> scenario_;
   double uav_radius_ = 0.0;

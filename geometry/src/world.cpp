@@ -1,0 +1,243 @@
+#include "uavnav/geometry/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "uavnav/geometry/config_error.h"
+
+namespace uavnav::geometry {
+
+// FCL objects: one geometry per obstacle (shared by copies of the World), the UAV sphere, and
+// the cached pose of every obstacle at the current time.
+struct World::Impl {
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometries;
+  std::shared_ptr<fcl::Sphered> uav;
+  std::vector<fcl::Transform3d> poses;
+  fcl::DistanceRequestd request;
+};
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) {
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.radius_m);
+    case ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(shape.box_size_m);
+    case ShapeType::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.radius_m, shape.height_m);
+  }
+  return nullptr;
+}
+
+fcl::Transform3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& center) {
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.linear() = rotation;
+  pose.translation() = center;
+  return pose;
+}
+
+}  // namespace
+
+double SignedDistanceToShape(const Obstacle& obstacle, const Eigen::Vector3d& center,
+                             const Eigen::Vector3d& p, Eigen::Vector3d* nearest_surface_point) {
+  const Shape& shape = obstacle.shape;
+  const Eigen::Vector3d q = obstacle.rotation.transpose() * (p - center);  // local frame
+  Eigen::Vector3d nearest;
+  double distance;
+  switch (shape.type) {
+    case ShapeType::kSphere: {
+      const double r = q.norm();
+      const Eigen::Vector3d dir = r > 0 ? Eigen::Vector3d(q / r) : Eigen::Vector3d::UnitZ();
+      nearest = shape.radius_m * dir;
+      distance = r - shape.radius_m;
+      break;
+    }
+    case ShapeType::kBox: {
+      const Eigen::Vector3d h = 0.5 * shape.box_size_m;
+      const Eigen::Vector3d excess = q.cwiseAbs() - h;
+      if ((excess.array() > 0).any()) {
+        nearest = q.cwiseMax(-h).cwiseMin(h);
+        distance = (q - nearest).norm();
+      } else {
+        // Inside: the nearest face is the one of largest (least negative) excess.
+        int k;
+        distance = excess.maxCoeff(&k);
+        nearest = q;
+        nearest[k] = std::copysign(h[k], q[k]);
+      }
+      break;
+    }
+    case ShapeType::kCylinder: {
+      const double half = 0.5 * shape.height_m;
+      const double rho = std::hypot(q.x(), q.y());
+      const double radial = rho - shape.radius_m;
+      const double axial = std::abs(q.z()) - half;
+      const Eigen::Vector2d dir_xy =
+          rho > 0 ? Eigen::Vector2d(q.x() / rho, q.y() / rho) : Eigen::Vector2d::UnitX();
+      if (radial <= 0 && axial <= 0) {
+        distance = std::max(radial, axial);
+        nearest = q;
+        if (radial > axial) {
+          nearest.head<2>() = shape.radius_m * dir_xy;
+        } else {
+          nearest.z() = std::copysign(half, q.z());
+        }
+      } else {
+        nearest.head<2>() = std::min(rho, shape.radius_m) * dir_xy;
+        nearest.z() = std::clamp(q.z(), -half, half);
+        distance = (q - nearest).norm();
+      }
+      break;
+    }
+    default:
+      distance = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (nearest_surface_point) *nearest_surface_point = center + obstacle.rotation * nearest;
+  return distance;
+}
+
+World::World(std::shared_ptr<const Scenario> scenario, double uav_radius_m)
+    : scenario_(std::move(scenario)), uav_radius_(uav_radius_m), impl_(std::make_unique<Impl>()) {
+  if (!scenario_) throw ConfigError("World", "scenario", "must not be null");
+  if (!std::isfinite(uav_radius_m) || uav_radius_m < 0) {
+    throw ConfigError(scenario_->source(), "uav_radius",
+                      "must be finite and >= 0, got " + std::to_string(uav_radius_m));
+  }
+  const auto& obstacles = scenario_->obstacles();
+  for (const Obstacle& obstacle : obstacles) {
+    impl_->geometries.push_back(MakeGeometry(obstacle.shape));
+    trajectories_.push_back(obstacle.trajectory);
+  }
+  impl_->uav = std::make_shared<fcl::Sphered>(uav_radius_);
+  impl_->request.enable_nearest_points = true;
+  impl_->poses.resize(obstacles.size());
+  centers_.resize(obstacles.size());
+  SetEpisode(AllObstaclesSample(*scenario_));
+}
+
+World::~World() = default;
+World::World(const World& other)
+    : scenario_(other.scenario_),
+      uav_radius_(other.uav_radius_),
+      time_(other.time_),
+      active_(other.active_),
+      trajectories_(other.trajectories_),
+      centers_(other.centers_),
+      impl_(std::make_unique<Impl>(*other.impl_)) {}
+World& World::operator=(const World& other) {
+  if (this != &other) *this = World(other);
+  return *this;
+}
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::SetEpisode(const EpisodeSample& sample) {
+  const Scenario& s = *scenario_;
+  if (static_cast<int>(sample.phase_s.size()) != s.num_dynamic()) {
+    throw ConfigError(s.source(), "episode sample",
+                      "has " + std::to_string(sample.phase_s.size()) + " phases for " +
+                          std::to_string(s.num_dynamic()) + " dynamic obstacles");
+  }
+  active_.clear();
+  for (int i = 0; i < s.num_static(); ++i) active_.push_back(i);
+  for (int j : sample.active_dynamic) {
+    if (j < 0 || j >= s.num_dynamic()) {
+      throw ConfigError(s.source(), "episode sample", "dynamic index out of range: " + std::to_string(j));
+    }
+    active_.push_back(s.dynamic_index(j));
+  }
+  for (int j = 0; j < s.num_dynamic(); ++j) {
+    const int i = s.dynamic_index(j);
+    trajectories_[i] = s.obstacles()[i].trajectory.WithPhase(sample.phase_s[j]);
+  }
+  for (int i = 0; i < s.num_static(); ++i) trajectories_[i] = s.obstacles()[i].trajectory;
+  SetTime(0.0);
+}
+
+void World::SetTime(double t) {
+  time_ = t;
+  const auto& obstacles = scenario_->obstacles();
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    centers_[i] = trajectories_[i].Position(t);
+    impl_->poses[i] = Pose(obstacles[i].rotation, centers_[i]);
+  }
+}
+
+Eigen::Vector3d World::ObstaclePosition(int i) const { return centers_.at(i); }
+
+Eigen::Vector3d World::ObstacleVelocity(int i) const { return trajectories_.at(i).Velocity(time_); }
+
+ObstacleClearance World::ClearanceToAtCenter(int i, const Eigen::Vector3d& p,
+                                             const Eigen::Vector3d& center) const {
+  return Query(i, p, center, Pose(scenario_->obstacles().at(i).rotation, center));
+}
+
+ObstacleClearance World::ClearanceTo(int i, const Eigen::Vector3d& p) const {
+  return Query(i, p, centers_.at(i), impl_->poses[i]);
+}
+
+ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center,
+                               const Eigen::Isometry3d& pose) const {
+  ObstacleClearance out;
+  out.obstacle = i;
+  fcl::Transform3d uav_pose = fcl::Transform3d::Identity();
+  uav_pose.translation() = p;
+  fcl::DistanceResultd result;
+  fcl::distance(impl_->geometries[i].get(), pose,
+                impl_->uav.get(), uav_pose, impl_->request, result);
+  if (result.min_distance > 0) {
+    out.distance_m = result.min_distance;
+    out.nearest_point = result.nearest_points[0];
+  } else {
+    // Overlap or exact touching: FCL gives -1 and no points; use the analytic depth.
+    const Obstacle& obstacle = scenario_->obstacles()[i];
+    out.distance_m = SignedDistanceToShape(obstacle, center, p, &out.nearest_point) - uav_radius_;
+  }
+  return out;
+}
+
+ObstacleClearance World::ClearanceToAt(int i, const Eigen::Vector3d& p, double t) const {
+  return ClearanceToAtCenter(i, p, trajectories_.at(i).Position(t));
+}
+
+void World::Clearances(const Eigen::Vector3d& p, std::vector<ObstacleClearance>* out) const {
+  out->resize(active_.size());
+  for (size_t k = 0; k < active_.size(); ++k) (*out)[k] = ClearanceTo(active_[k], p);
+}
+
+double World::MinClearance(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i : active_) best = std::min(best, ClearanceTo(i, p).distance_m);
+  return best;
+}
+
+double World::MinClearanceAt(const Eigen::Vector3d& p, double t) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i : active_) best = std::min(best, ClearanceToAt(i, p, t).distance_m);
+  return best;
+}
+
+int World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) const {
+  // Insertion into a sorted prefix of length n <= k: k is tiny (3) and so is active_ (≈12).
+  int n = 0;
+  for (int i : active_) {
+    const ObstacleClearance c = ClearanceTo(i, p);
+    int pos = n;
+    while (pos > 0 && out[pos - 1].distance_m > c.distance_m) {
+      if (pos < k) out[pos] = out[pos - 1];
+      --pos;
+    }
+    if (pos < k) out[pos] = c;
+    if (n < k) ++n;
+  }
+  return n;
+}
+
+}  // namespace uavnav::geometry
