@@ -1,0 +1,15 @@
+#pragma once
+/** @file The subcommands of the uavnav CLI; each registers itself on the root app. */
+
+#include <CLI/CLI.hpp>
+
+namespace uavnav::apps {
+
+/** `uavnav scene`: validate and summarise a scenario. */
+void AddSceneCommand(CLI::App& app);
+/** `uavnav clearance`: per-obstacle clearance and nearest point at a time and point. */
+void AddClearanceCommand(CLI::App& app);
+/** `uavnav plan`: an OMPL reference path. */
+void AddPlanCommand(CLI::App& app);
+
+}  // namespace uavnav::apps

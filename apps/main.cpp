@@ -1,0 +1,39 @@
+// uavnav: the command-line front end. Parsing only; every subcommand calls the library.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"uavnav: learning-based UAV navigation among moving obstacles (SAC, TD3, DDPG, "
+               "a safety supervisor, OMPL RRT* baselines)."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show the help of every subcommand");
+  uavnav::apps::AddSceneCommand(app);
+  uavnav::apps::AddClearanceCommand(app);
+#ifdef UAVNAV_HAVE_PLANNING
+  uavnav::apps::AddPlanCommand(app);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Bad flags are bad input: one line, exit code 2 (DESIGN §7).
+    std::cerr << "uavnav: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    // Bad input in a file, flag or value (geometry::ConfigError and friends).
+    std::cerr << "uavnav: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "uavnav: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
