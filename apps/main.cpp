@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   uavnav::apps::AddSceneCommand(app);
   uavnav::apps::AddClearanceCommand(app);
-#ifdef UAVNAV_HAVE_PLANNING
+#ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif
   try {
