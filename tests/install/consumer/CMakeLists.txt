@@ -1,0 +1,11 @@
+# A user's project: finds the installed uavnav package and links its exported targets.
+cmake_minimum_required(VERSION 3.16)
+project(uavnav_consumer LANGUAGES CXX)
+find_package(uavnav REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE uavnav::geometry uavnav::policy)
+foreach(module planning hybrid)
+  if(TARGET uavnav::${module})
+    target_link_libraries(consumer PRIVATE uavnav::${module})
+  endif()
+endforeach()
