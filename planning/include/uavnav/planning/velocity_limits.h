@@ -1,0 +1,42 @@
+#pragma once
+/** @file The UAV's velocity command limits and the projection onto them. */
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace uavnav::planning {
+
+/**
+ * Velocity command limits, m/s. Defaults are the policy's action limits (DESIGN §3):
+ * |vx|, |vy| <= 1.5 and vz in [0, 1.5] (the UAV cannot descend).
+ */
+struct VelocityLimits {
+  /** Largest |vx| and |vy|, m/s (> 0). */
+  double max_horizontal_mps = 1.5;
+  /** Largest upward speed, m/s (> 0). */
+  double max_climb_mps = 1.5;
+  /** Largest downward speed, m/s (>= 0; 0 = no descent). */
+  double max_descent_mps = 0.0;
+
+  /**
+   * @throws geometry::ConfigError(source, "<key_prefix>.<field>", ...) for a bad field.
+   */
+  void Validate(const std::string& source = "VelocityLimits",
+                const std::string& key_prefix = "limits") const;
+
+  /**
+   * The command closest in direction to `v` that satisfies the limits: a forbidden vertical
+   * component is dropped first, then the whole vector is scaled down uniformly until every
+   * component fits (direction kept, speed reduced). NaN components become 0.
+   */
+  Eigen::Vector3d Apply(const Eigen::Vector3d& v) const;
+
+  /**
+   * The fastest command along `direction` (need not be unit) inside the limits, after dropping
+   * a forbidden vertical component; zero for a zero or NaN direction.
+   */
+  Eigen::Vector3d FullSpeedAlong(const Eigen::Vector3d& direction) const;
+};
+
+}  // namespace uavnav::planning

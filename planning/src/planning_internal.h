@@ -1,0 +1,45 @@
+#pragma once
+/** @file Internals shared by the planning sources (not installed). */
+
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/world.h"
+#include "uavnav/planning/reference_planner.h"
+
+/** Always-on invariant check (STYLE tier 3): prints the message and aborts. */
+#define UAVNAV_PLANNING_DEMAND(condition, message)                                        \
+  do {                                                                                    \
+    if (!(condition)) {                                                                   \
+      std::fprintf(stderr, "%s:%d: uavnav planning invariant failed: %s (%s)\n", __FILE__, \
+                   __LINE__, #condition, message);                                       \
+      std::abort();                                                                       \
+    }                                                                                     \
+  } while (0)
+
+namespace uavnav::planning {
+
+/** Extra clearance a planned state must have beyond the safety distance, metres. */
+inline constexpr double kValidityMarginM = 0.002;
+
+/**
+ * Clearance of the UAV sphere to a World's static obstacles plus some spheres. Holds pointers:
+ * the world and lists must outlive it. Thread-safe (const World queries only).
+ */
+class ClearanceField {
+ public:
+  ClearanceField(const geometry::World* world, double uav_radius_m,
+                 const std::vector<SphereObstacle>* frozen, const std::vector<SphereObstacle>* extra);
+  /** Smallest surface-to-surface clearance at p, metres (+inf with no obstacles). */
+  double Clearance(const Eigen::Vector3d& p) const;
+
+ private:
+  const geometry::World* world_;
+  double uav_radius_m_;
+  std::vector<SphereObstacle> spheres_;
+};
+
+}  // namespace uavnav::planning

@@ -1,0 +1,424 @@
+#include "uavnav/planning/reference_planner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <mutex>
+#include <utility>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "planning_internal.h"
+#include "uavnav/geometry/config_error.h"
+
+namespace uavnav::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Eigen::Vector3d ToVector(const ob::State* state) {
+  const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+  return {s->values[0], s->values[1], s->values[2]};
+}
+
+/** A uniform sampler whose generator is seeded locally (not from OMPL's global sequence). */
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/** Any planner whose own `rng_` member (RRT*'s goal bias, PRM*'s roadmap) we reseed. */
+template <class Base>
+class Seeded : public Base {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : Base(si) {
+    this->rng_.setLocalSeed(seed);
+  }
+};
+
+/** PathSimplifier with its shortcut generator seeded locally. */
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/** Valid = clearance >= required; clearance() reports the real clearance (for benchmarks). */
+class ClearanceValidityChecker : public ob::StateValidityChecker {
+ public:
+  ClearanceValidityChecker(const ob::SpaceInformationPtr& si, const ClearanceField* field,
+                           double required_m)
+      : ob::StateValidityChecker(si), field_(field), required_m_(required_m) {
+    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+  }
+  bool isValid(const ob::State* state) const override {
+    return field_->Clearance(ToVector(state)) >= required_m_;
+  }
+  bool isValid(const ob::State* state, double& dist) const override {
+    dist = field_->Clearance(ToVector(state));
+    return dist >= required_m_;
+  }
+  double clearance(const ob::State* state) const override {
+    return field_->Clearance(ToVector(state));
+  }
+
+ private:
+  const ClearanceField* field_;
+  double required_m_;
+};
+
+/** The discrete motion check, plus: z may not decrease from s1 to s2. */
+class MonotoneAltitudeMotionValidator : public ob::DiscreteMotionValidator {
+ public:
+  explicit MonotoneAltitudeMotionValidator(const ob::SpaceInformationPtr& si)
+      : ob::DiscreteMotionValidator(si) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    if (Descends(s1, s2)) {
+      invalid_++;
+      return false;
+    }
+    return ob::DiscreteMotionValidator::checkMotion(s1, s2);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (Descends(s1, s2)) {
+      // Only the first state of a descending motion is known to be reachable.
+      if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
+      last_valid.second = 0.0;
+      invalid_++;
+      return false;
+    }
+    return ob::DiscreteMotionValidator::checkMotion(s1, s2, last_valid);
+  }
+
+ private:
+  static bool Descends(const ob::State* s1, const ob::State* s2) {
+    return ToVector(s2).z() < ToVector(s1).z() - 1e-9;
+  }
+};
+
+/** Mixes a seed and a stream number into a non-zero 32-bit seed (splitmix64). */
+uint32_t MixSeed(uint32_t seed, uint32_t stream) {
+  uint64_t z = (static_cast<uint64_t>(seed) << 32 | stream) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  const auto out = static_cast<uint32_t>(z);
+  return out == 0 ? 1u : out;
+}
+
+ob::PlannerPtr MakePlanner(const PlannerConfig& config, const ob::SpaceInformationPtr& si,
+                           uint32_t seed) {
+  switch (config.planner) {
+    case PlannerType::kRrtStar: {
+      auto planner = std::make_shared<Seeded<og::RRTstar>>(si, seed);
+      if (config.range_m > 0) planner->setRange(config.range_m);
+      planner->setGoalBias(config.goal_bias);
+      return planner;
+    }
+    case PlannerType::kInformedRrtStar: {
+      auto planner = std::make_shared<Seeded<og::InformedRRTstar>>(si, seed);
+      if (config.range_m > 0) planner->setRange(config.range_m);
+      planner->setGoalBias(config.goal_bias);
+      return planner;
+    }
+    case PlannerType::kPrmStar:
+      return std::make_shared<Seeded<og::PRMstar>>(si, seed);
+    case PlannerType::kBitStar:
+      // BIT*'s default is the k-nearest variant, which OMPL wants named "kBITstar".
+      return std::make_shared<og::BITstar>(si, "kBITstar");
+  }
+  UAVNAV_PLANNING_DEMAND(false, "unknown PlannerType");
+  return nullptr;
+}
+
+void QuietOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// ClearanceField
+
+ClearanceField::ClearanceField(const geometry::World* world, double uav_radius_m,
+                               const std::vector<SphereObstacle>* frozen,
+                               const std::vector<SphereObstacle>* extra)
+    : world_(world), uav_radius_m_(uav_radius_m) {
+  for (const auto* list : {frozen, extra}) {
+    if (list != nullptr) spheres_.insert(spheres_.end(), list->begin(), list->end());
+  }
+}
+
+double ClearanceField::Clearance(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  const int num_static = world_->scenario().num_static();
+  for (int i = 0; i < num_static; ++i) best = std::min(best, world_->ClearanceTo(i, p).distance_m);
+  for (const SphereObstacle& s : spheres_) {
+    best = std::min(best, (p - s.center).norm() - s.radius_m - uav_radius_m_);
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------------
+// ReferencePlanner
+
+struct ReferencePlanner::Impl {
+  std::shared_ptr<const geometry::Scenario> scenario;
+  PlannerConfig config;
+  geometry::World world;  // static obstacles (queried by index < num_static)
+  std::vector<SphereObstacle> frozen_dynamic;
+  Eigen::Vector3d low, high;  // planning bounds
+
+  Impl(std::shared_ptr<const geometry::Scenario> s, PlannerConfig c)
+      : scenario(std::move(s)), config(std::move(c)), world(scenario, config.uav_radius_m) {
+    low = scenario->bounds_min();
+    high = scenario->bounds_max();
+    low.z() = std::max(low.z(), scenario->min_altitude());
+    if (config.include_dynamic_obstacles) {
+      geometry::World moving(scenario, config.uav_radius_m);
+      moving.SetTime(config.dynamic_time_s);
+      frozen_dynamic = DynamicObstaclesAsSpheres(moving, config.dynamic_margin_m);
+    }
+  }
+
+  bool InBounds(const Eigen::Vector3d& p) const {
+    return (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
+  }
+};
+
+ReferencePlanner::ReferencePlanner(std::shared_ptr<const geometry::Scenario> scenario,
+                                   PlannerConfig config) {
+  if (!scenario) throw geometry::ConfigError("ReferencePlanner", "scenario", "must not be null");
+  config.Validate();
+  QuietOmplOnce();
+  impl_ = std::make_unique<Impl>(std::move(scenario), std::move(config));
+}
+
+ReferencePlanner::~ReferencePlanner() = default;
+ReferencePlanner::ReferencePlanner(ReferencePlanner&&) noexcept = default;
+ReferencePlanner& ReferencePlanner::operator=(ReferencePlanner&&) noexcept = default;
+
+const PlannerConfig& ReferencePlanner::config() const { return impl_->config; }
+const geometry::Scenario& ReferencePlanner::scenario() const { return *impl_->scenario; }
+
+double ReferencePlanner::Clearance(const Eigen::Vector3d& p,
+                                   const std::vector<SphereObstacle>& extra) const {
+  return ClearanceField(&impl_->world, impl_->config.uav_radius_m, &impl_->frozen_dynamic, &extra)
+      .Clearance(p);
+}
+
+bool ReferencePlanner::IsValid(const Eigen::Vector3d& p,
+                               const std::vector<SphereObstacle>& extra) const {
+  return impl_->InBounds(p) && Clearance(p, extra) >= impl_->config.safety_distance_m;
+}
+
+double ReferencePlanner::PathClearance(const Path& path, const std::vector<SphereObstacle>& extra,
+                                       double step_m) const {
+  if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const ClearanceField field(&impl_->world, impl_->config.uav_radius_m, &impl_->frozen_dynamic,
+                             &extra);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : SamplePath(path, step_m)) best = std::min(best, field.Clearance(p));
+  return best;
+}
+
+PlanResult ReferencePlanner::Plan() const {
+  PlanQuery query;
+  query.start = impl_->scenario->start();
+  query.goal = impl_->scenario->goal();
+  return Plan(query);
+}
+
+PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
+  const Clock::time_point t0 = Clock::now();
+  const PlannerConfig& config = impl_->config;
+  PlanResult result;
+  result.planner = config.planner;
+  result.first_solution_time_s = std::numeric_limits<double>::quiet_NaN();
+  result.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+
+  const ClearanceField field(&impl_->world, config.uav_radius_m, &impl_->frozen_dynamic,
+                             &query.extra_obstacles);
+  // 2 mm above the safety distance: the clearance between checks 0.1 m apart dips < 1 mm.
+  const double required = config.safety_distance_m + kValidityMarginM;
+
+  Eigen::Vector3d low = impl_->low;
+  Eigen::Vector3d high = impl_->high;
+  if (config.monotone_altitude) {
+    // A climbing-only path stays between the start's and the goal's altitude.
+    low.z() = std::max(low.z(), query.start.z());
+    high.z() = std::min(high.z(), std::max(query.start.z(), query.goal.z()));
+    high.z() = std::max(high.z(), low.z() + 1e-6);
+  }
+  auto inside = [&](const Eigen::Vector3d& p) {
+    return p.allFinite() && (p.array() >= low.array()).all() && (p.array() <= high.array()).all();
+  };
+  auto finish = [&](PlanStatus status) {
+    result.status = status;
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  };
+  if (!inside(query.start) || field.Clearance(query.start) < required) {
+    return finish(PlanStatus::kInvalidStart);
+  }
+  if (!inside(query.goal) || field.Clearance(query.goal) < required ||
+      (config.monotone_altitude && query.goal.z() < query.start.z() - 1e-9)) {
+    return finish(PlanStatus::kInvalidGoal);
+  }
+
+  const uint32_t seed = config.seed + query.seed_offset;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, low[i]);
+    bounds.setHigh(i, high[i]);
+  }
+  space->setBounds(bounds);
+  // Every sampler OMPL allocates gets its own stream of this query's seed, in allocation order.
+  auto sampler_count = std::make_shared<uint32_t>(0);
+  space->setStateSamplerAllocator([seed, sampler_count](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, MixSeed(seed, 100 + (*sampler_count)++));
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<ClearanceValidityChecker>(si, &field, required));
+  if (config.monotone_altitude) {
+    si->setMotionValidator(std::make_shared<MonotoneAltitudeMotionValidator>(si));
+  }
+  si->setStateValidityCheckingResolution(config.validity_resolution_m /
+                                         space->getMaximumExtent());
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (int i = 0; i < 3; ++i) {
+    start[i] = query.start[i];
+    goal[i] = query.goal[i];
+  }
+  pdef->setStartAndGoalStates(start, goal);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  // RRT* and BIT* report each improved solution; the first one gives the first-solution time.
+  std::atomic<bool> have_solution{false};
+  std::atomic<double> first_solution_s{std::numeric_limits<double>::quiet_NaN()};
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
+        if (!have_solution.exchange(true)) first_solution_s = SecondsSince(t0);
+      });
+
+  std::atomic<int64_t> iterations{0};
+  std::atomic<int64_t> after_solution{0};
+  const Clock::time_point deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(
+               std::chrono::duration<double>(config.time_limit_s));
+  const ob::PlannerTerminationCondition ptc([&] {
+    const int64_t n = ++iterations;
+    if (config.max_iterations > 0 && n > config.max_iterations) return true;
+    if (config.iterations_after_first_solution >= 0 && have_solution &&
+        ++after_solution > config.iterations_after_first_solution) {
+      return true;
+    }
+    return Clock::now() >= deadline;
+  });
+
+  ob::PlannerPtr planner = MakePlanner(config, si, MixSeed(seed, 1));
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(ptc);
+  result.iterations = iterations;
+  result.first_solution_time_s = first_solution_s;
+
+  PlanStatus plan_status = PlanStatus::kNoPath;
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    plan_status = PlanStatus::kSolved;
+  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    plan_status = PlanStatus::kApproximate;
+  }
+  if (plan_status == PlanStatus::kNoPath || !pdef->hasSolution()) return finish(PlanStatus::kNoPath);
+
+  auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
+  og::PathGeometric path(*solution);
+  if (config.simplify && path.getStateCount() > 2) {
+    // Bounded passes of the randomized simplifications (no B-spline smoothing: it turns a few
+    // waypoints into hundreds, and the tracker's pure pursuit rounds corners anyway).
+    SeededSimplifier simplifier(si, MixSeed(seed, 2));
+    for (int pass = 0; pass < 5 && simplifier.reduceVertices(path); ++pass) {
+    }
+    simplifier.collapseCloseVertices(path);
+    for (int pass = 0; pass < 5 && simplifier.shortcutPath(path); ++pass) {
+    }
+    simplifier.reduceVertices(path);
+  }
+  result.waypoints.reserve(path.getStateCount());
+  for (size_t i = 0; i < path.getStateCount(); ++i) {
+    result.waypoints.push_back(ToVector(path.getState(i)));
+  }
+  result.length_m = PathLength(result.waypoints);
+  double min_clearance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : SamplePath(result.waypoints, 0.05)) {
+    min_clearance = std::min(min_clearance, field.Clearance(p));
+  }
+  result.min_clearance_m = min_clearance;
+  return finish(plan_status);
+}
+
+std::vector<SphereObstacle> DynamicObstaclesAsSpheres(const geometry::World& world,
+                                                      double margin_m) {
+  std::vector<SphereObstacle> spheres;
+  const auto& obstacles = world.scenario().obstacles();
+  for (int i : world.active()) {
+    if (!obstacles[i].dynamic) continue;
+    spheres.push_back({world.ObstaclePosition(i), obstacles[i].shape.BoundingRadius() + margin_m});
+  }
+  return spheres;
+}
+
+std::string ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kApproximate:
+      return "approximate";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
+  }
+  return "unknown";
+}
+
+void SeedOmplGlobalRng(uint32_t seed) { ompl::RNG::setSeed(seed); }
+
+}  // namespace uavnav::planning

@@ -1,0 +1,62 @@
+#include "uavnav/planning/velocity_limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "uavnav/geometry/config_error.h"
+
+namespace uavnav::planning {
+namespace {
+
+void Require(bool ok, const std::string& source, const std::string& key, const std::string& rule,
+             double value) {
+  if (ok) return;
+  std::ostringstream what;
+  what << rule << ", got " << value;
+  throw geometry::ConfigError(source, key, what.str());
+}
+
+}  // namespace
+
+void VelocityLimits::Validate(const std::string& source, const std::string& key_prefix) const {
+  const std::string prefix = key_prefix.empty() ? "" : key_prefix + ".";
+  Require(std::isfinite(max_horizontal_mps) && max_horizontal_mps > 0, source,
+          prefix + "max_horizontal_mps", "must be > 0", max_horizontal_mps);
+  Require(std::isfinite(max_climb_mps) && max_climb_mps > 0, source, prefix + "max_climb_mps",
+          "must be > 0", max_climb_mps);
+  Require(std::isfinite(max_descent_mps) && max_descent_mps >= 0, source,
+          prefix + "max_descent_mps", "must be >= 0", max_descent_mps);
+}
+
+Eigen::Vector3d VelocityLimits::Apply(const Eigen::Vector3d& v) const {
+  Eigen::Vector3d out = v;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(out[i])) out[i] = 0.0;
+  }
+  if (out.z() < -max_descent_mps) {
+    // Keep what descent is allowed; the rest of the vertical wish is dropped, not scaled.
+    out.z() = -max_descent_mps;
+  }
+  double scale = 1.0;
+  if (std::abs(out.x()) > max_horizontal_mps) scale = std::min(scale, max_horizontal_mps / std::abs(out.x()));
+  if (std::abs(out.y()) > max_horizontal_mps) scale = std::min(scale, max_horizontal_mps / std::abs(out.y()));
+  if (out.z() > max_climb_mps) scale = std::min(scale, max_climb_mps / out.z());
+  return scale * out;
+}
+
+Eigen::Vector3d VelocityLimits::FullSpeedAlong(const Eigen::Vector3d& direction) const {
+  Eigen::Vector3d d = direction;
+  if (!d.allFinite()) return Eigen::Vector3d::Zero();
+  if (max_descent_mps == 0.0 && d.z() < 0.0) d.z() = 0.0;
+  double scale = std::numeric_limits<double>::infinity();
+  if (d.x() != 0.0) scale = std::min(scale, max_horizontal_mps / std::abs(d.x()));
+  if (d.y() != 0.0) scale = std::min(scale, max_horizontal_mps / std::abs(d.y()));
+  if (d.z() > 0.0) scale = std::min(scale, max_climb_mps / d.z());
+  if (d.z() < 0.0) scale = std::min(scale, max_descent_mps / -d.z());
+  if (!std::isfinite(scale)) return Eigen::Vector3d::Zero();
+  return scale * d;
+}
+
+}  // namespace uavnav::planning
