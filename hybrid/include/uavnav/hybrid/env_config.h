@@ -1,0 +1,102 @@
+#pragma once
+/** @file Settings of the navigation MDP (DESIGN §3), from configs/env/{paper,hybrid}.yaml. */
+
+#include <string>
+
+namespace uavnav::hybrid {
+
+/** Which MDP variant: the only place where the two differ is below the safety distance. */
+enum class Profile {
+  /** The paper's MDP: clearance < safety distance is a collision (−20, episode ends). */
+  kPaper,
+  /** Safety distance is a soft boundary (−20 per step, a violation); contact ends the episode. */
+  kHybrid,
+};
+
+/** Observation layout (DESIGN §3). */
+enum class ObservationType {
+  /** 15 dims: position, velocity, vectors to the 3 nearest obstacles (paper §3.3). */
+  kPaper15,
+  /** 27 dims: paper15 + goal vector + the 3 obstacles' velocities relative to the UAV. */
+  kExtended27,
+};
+
+/** "paper" or "hybrid". */
+std::string ToString(Profile profile);
+/** "paper15" or "extended27". */
+std::string ToString(ObservationType type);
+/** Parses "paper" / "hybrid". @throws std::invalid_argument for anything else. */
+Profile ParseProfile(const std::string& text);
+/** Parses "paper15" / "extended27". @throws std::invalid_argument for anything else. */
+ObservationType ParseObservationType(const std::string& text);
+
+/**
+ * Every setting of UavNavEnv, with the DESIGN §3 values as defaults. The YAML keys of
+ * configs/env/ files are exactly the field names. SI units: metres, seconds, m/s, m/s².
+ * Rewards are in the paper's reward units (Eq. (8)–(12) of paper §3.5).
+ */
+struct EnvConfig {
+  /** MDP variant: `paper` or `hybrid` (default). */
+  Profile profile = Profile::kHybrid;
+  /** Control period, seconds. */
+  double dt = 0.1;
+  /** Steps per episode before truncation (a timeout). */
+  int max_steps = 500;
+  /** Radius of the UAV sphere used for clearances, metres. */
+  double uav_radius = 0.3;
+  /** Safety distance: clearance below it is a collision (paper) or a violation (hybrid), metres. */
+  double safety_distance = 2.0;
+  /** Upper end of the caution band [safety_distance, caution_distance) where R3 = −2/c, metres. */
+  double caution_distance = 3.5;
+  /** R3 below the safety distance: per step (hybrid) or once, ending the episode (paper). */
+  double safety_penalty = -20.0;
+  /** R3 at contact, clearance ≤ 0, ending the episode (hybrid profile only). */
+  double contact_penalty = -200.0;
+  /** Goal distance (UAV centre to goal) below which the episode is a success, metres. */
+  double success_radius = 1.0;
+  /** Reward added on success. */
+  double success_bonus = 200.0;
+  /** Hover window: number of previous positions compared with the current one (R4). */
+  int hover_window = 20;
+  /** R4 applies when the UAV moved less than this from each of the window's positions, metres. */
+  double hover_displacement = 0.1;
+  /** R4, the hovering penalty per step. */
+  double hover_penalty = -10.0;
+  /** Observation layout: `paper15` (default) or `extended27`. */
+  ObservationType observation = ObservationType::kPaper15;
+  /** Obstacle vectors in the observation are divided by this, metres. */
+  double sensing_range = 10.0;
+  /** Policy's per-axis horizontal speed limit: vx, vy = max_horizontal_speed · a, m/s. */
+  double max_horizontal_speed = 1.5;
+  /** Policy's vertical speed at a_z = −1 (0: the paper allows no descent), m/s. */
+  double min_vertical_speed = 0.0;
+  /** Policy's vertical speed at a_z = +1, m/s. */
+  double max_vertical_speed = 1.5;
+  /** Policy's per-axis acceleration limit, m/s². */
+  double max_accel = 4.0;
+  /** Per-axis speed limit of emergency maneuvers ("thrust reinforcement"), m/s. */
+  double emergency_speed = 2.5;
+  /** Per-axis acceleration limit of emergency maneuvers, m/s². */
+  double emergency_accel = 8.0;
+
+  /**
+   * Checks every field (finite, in range, min < max, safety ≤ caution, penalties ≤ 0).
+   * @param source names the origin (file) in the error message.
+   * @throws geometry::ConfigError "<source>: <field>: <what>, got <value>" for the first bad field.
+   */
+  void Validate(const std::string& source = "EnvConfig") const;
+};
+
+/**
+ * Loads an EnvConfig from a YAML file: a map whose keys are EnvConfig field names; absent keys
+ * keep their defaults. The result is validated.
+ * @throws geometry::ConfigError naming the file, the key and the bad value for an unreadable
+ * file, invalid YAML, a non-map document, an unknown key, a value of the wrong type, or a value
+ * out of range.
+ */
+EnvConfig LoadEnvConfig(const std::string& path);
+
+/** Same as LoadEnvConfig for YAML text; `source` names it in error messages. */
+EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source);
+
+}  // namespace uavnav::hybrid

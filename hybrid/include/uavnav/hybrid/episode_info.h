@@ -1,0 +1,47 @@
+#pragma once
+/** @file How an episode went (DESIGN §3): outcome and per-episode statistics. */
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace uavnav::hybrid {
+
+/** The result of an episode; every finished episode has exactly one of the last three. */
+enum class Outcome {
+  kRunning,    ///< not finished yet
+  kSuccess,    ///< goal distance < success_radius (terminated)
+  kCollision,  ///< paper: clearance < safety distance; hybrid: clearance ≤ 0 (terminated)
+  kTimeout,    ///< max_steps reached without success or collision (truncated)
+};
+
+/** "running", "success", "collision", "timeout". */
+std::string ToString(Outcome outcome);
+
+/** Per-episode statistics, updated by every step. */
+struct EpisodeInfo {
+  /** The seed given to Reset. */
+  uint64_t seed = 0;
+  /** kRunning until the episode ends. */
+  Outcome outcome = Outcome::kRunning;
+  /** Steps taken. */
+  int steps = 0;
+  /** Sum of the step rewards (undiscounted). */
+  double episode_return = 0.0;
+  /** Length of the flown polyline, metres. */
+  double path_length_m = 0.0;
+  /** Simulated time, seconds (steps · dt). */
+  double time_s = 0.0;
+  /** Smallest clearance seen, including the start state, metres (+inf with no obstacles). */
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  /** Whether clearance was ever below the safety distance after a step. */
+  bool safety_violated = false;
+  /** Steps that ended below the safety distance. */
+  int safety_violation_steps = 0;
+  /** Times the safety supervisor took over (counted by UavNavEnv::RecordSupervisedStep). */
+  int supervisor_interventions = 0;
+  /** Steps flown under the supervisor's control. */
+  int supervised_steps = 0;
+};
+
+}  // namespace uavnav::hybrid

@@ -1,0 +1,205 @@
+#pragma once
+/** @file The paper's navigation MDP (paper §3.3–3.5, DESIGN §3) as a policy::Environment. */
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/world.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/episode_info.h"
+#include "uavnav/hybrid/kinematics.h"
+#include "uavnav/policy/environment.h"
+
+namespace uavnav::hybrid {
+
+/** The four reward terms of the last step (paper Eq. (8)–(12)); reward = their sum. */
+struct RewardTerms {
+  /** R1 = d_prev − d, progress toward the goal, Eq. (8). */
+  double progress = 0.0;
+  /** R2 = 10·max(0, 3 − d) + 20·max(0, 2 − d) (+ success_bonus on success), Eq. (9). */
+  double goal = 0.0;
+  /** R3, the obstacle term, Eq. (10) with the profile's rule below the safety distance. */
+  double obstacle = 0.0;
+  /** R4, the hover penalty, Eq. (11). */
+  double hover = 0.0;
+
+  /** R_total = R1 + R2 + R3 + R4, Eq. (12). */
+  double Total() const { return progress + goal + obstacle + hover; }
+};
+
+/**
+ * UAV navigation among static and moving obstacles (DESIGN §3).
+ *
+ * Action a ∈ [-1, 1]³ (entries outside are clipped) → velocity command (ActionToVelocity),
+ * acceleration-limited response and clamps (PredictKinematics), then the obstacles move to the
+ * new time and one clearance pass (World::NearestK with k = 3) feeds both the reward and the
+ * observation.
+ *
+ * Observation (every component clipped to [-1, 1]; L = bounds_max − bounds_min):
+ *  - [0, 3)   (p − bounds_min) / L          (= p / (60, 60, 30) for the default bounds)
+ *  - [3, 6)   v / 1.5 m/s
+ *  - [6, 15)  for the 3 obstacles of smallest clearance, ascending: (q_k − p) / sensing_range,
+ *             q_k the obstacle's nearest surface point; a missing obstacle (fewer than 3
+ *             active) reads (1, 1, 1), "beyond sensing range"
+ *  - extended27 only: [15, 18) (goal − p) / max_i L_i (= /60 m by default);
+ *             [18, 27) the same 3 obstacles' centre velocities minus v, / 1.5 m/s (0 if missing)
+ *
+ * Reward per step, d = |goal − p| after the step, c = min clearance after the step:
+ *  - R1 = d_prev − d                                                        Eq. (8)
+ *  - R2 = 10·max(0, 3 − d) + 20·max(0, 2 − d); d < success_radius: + success_bonus, success
+ *    (the paper lists the bands as cases; summing keeps R2 continuous at d = 2)   Eq. (9)
+ *  - R3 = −2/c for safety_distance ≤ c < caution_distance, else 0 above;        Eq. (10)
+ *    below safety_distance: paper: safety_penalty and collision;
+ *    hybrid: safety_penalty per step and a safety violation, or contact_penalty (replacing it)
+ *    and collision when c ≤ 0
+ *  - R4 = hover_penalty when the UAV is hovering: at least hover_window steps were taken and
+ *    max_{k=1..W} |p_t − p_{t−k}| < hover_displacement (W = hover_window; p_0 is the reset
+ *    position), i.e. the current position is within 0.1 m of every one of the previous 20
+ *    positions. From rest, the 20th still step is the first one penalised.       Eq. (11)
+ * A collision on the same step as d < success_radius counts as a collision (no bonus). A
+ * terminal step at max_steps is terminated, not truncated; otherwise step max_steps is
+ * truncated (timeout).
+ *
+ * Not thread-safe (one env per thread); const accessors can be read between steps.
+ */
+class UavNavEnv : public policy::Environment {
+ public:
+  /** The observation's velocity normaliser, m/s (the policy's per-axis horizontal limit). */
+  static constexpr double kObservationSpeedScale = 1.5;
+  /** Obstacles in the observation. */
+  static constexpr int kNearestObstacles = 3;
+
+  /**
+   * @param scenario the obstacles, bounds, start and goal (shared, never modified).
+   * @param config validated here.
+   * @throws geometry::ConfigError when config is invalid or scenario is null.
+   * The env must be Reset before the first Step.
+   */
+  UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config);
+
+  /** 15 (paper15) or 27 (extended27). */
+  int observation_dim() const override;
+  /** 3: (a_x, a_y, a_z). */
+  int action_dim() const override { return 3; }
+
+  /**
+   * Starts the episode `seed`: the active dynamic subset and phases from
+   * geometry::SampleEpisode(scenario, seed), UAV at the scenario start at rest, t = 0.
+   */
+  policy::Observation Reset(uint64_t seed) override;
+
+  /**
+   * One policy step: the action (clipped to [-1, 1]) mapped to a velocity command with the
+   * policy's limits (KinematicLimits::Policy).
+   * @throws std::invalid_argument for a wrong size or a non-finite entry; the state is untouched.
+   * @throws std::logic_error before Reset or after the episode ended.
+   */
+  policy::StepResult Step(const Eigen::Ref<const policy::Action>& action) override;
+
+  /**
+   * One step with a raw velocity command and the given limits (e.g. KinematicLimits::Emergency
+   * for the supervisor's maneuvers); rewards, termination and statistics exactly as Step.
+   * @throws std::invalid_argument for a non-finite command or invalid limits (min > max,
+   * max_accel ≤ 0 or non-finite); the state is untouched.
+   * @throws std::logic_error before Reset or after the episode ended.
+   */
+  policy::StepResult StepVelocityCommand(const Eigen::Vector3d& velocity_command,
+                                         const KinematicLimits& limits);
+
+  /**
+   * Counts the step just taken as flown by the safety supervisor; `intervention_started` marks
+   * the first step of a takeover (counted in supervisor_interventions).
+   */
+  void RecordSupervisedStep(bool intervention_started);
+
+  /** The current observation (what Reset/Step last returned). */
+  policy::Observation CurrentObservation() const;
+
+  /** ActionToVelocity with this env's config. */
+  Eigen::Vector3d ActionToVelocityCommand(const Eigen::Vector3f& action) const {
+    return ActionToVelocity(config_, action);
+  }
+  /** VelocityToAction with this env's config. */
+  Eigen::Vector3f VelocityCommandToAction(const Eigen::Vector3d& velocity) const {
+    return VelocityToAction(config_, velocity);
+  }
+
+  /** Simulated time, seconds. */
+  double time() const { return world_.time(); }
+  /** UAV centre, metres. */
+  const Eigen::Vector3d& position() const { return state_.position; }
+  /** UAV velocity, m/s. */
+  const Eigen::Vector3d& velocity() const { return state_.velocity; }
+  /** Position and velocity. */
+  const UavState& state() const { return state_; }
+  /** Goal position, metres. */
+  const Eigen::Vector3d& goal() const { return scenario_->goal(); }
+  /** Distance from the UAV centre to the goal, metres. */
+  double goal_distance() const { return goal_distance_; }
+  /** The obstacles at the current time (positions, velocities, clearance queries). */
+  const geometry::World& world() const { return world_; }
+  /** The scenario. */
+  const geometry::Scenario& scenario() const { return *scenario_; }
+  /** The settings. */
+  const EnvConfig& config() const { return config_; }
+  /** Where the UAV centre may be (bounds, floor at min_altitude). */
+  const FlightVolume& flight_volume() const { return volume_; }
+  /** The policy's command limits. */
+  const KinematicLimits& policy_limits() const { return policy_limits_; }
+  /** Emergency maneuvers' command limits. */
+  const KinematicLimits& emergency_limits() const { return emergency_limits_; }
+  /** Minimum clearance at the current state (+inf with no active obstacle), metres. */
+  double min_clearance() const { return min_clearance_; }
+  /** Number of valid entries of nearest_clearances() (≤ kNearestObstacles). */
+  int num_nearest() const { return num_nearest_; }
+  /** The nearest obstacles at the current state, ascending clearance; first num_nearest(). */
+  const std::array<geometry::ObstacleClearance, kNearestObstacles>& nearest_clearances() const {
+    return nearest_;
+  }
+  /** Reward terms of the last step (zero after Reset). */
+  const RewardTerms& last_reward_terms() const { return last_terms_; }
+  /** Statistics of the current (or just finished) episode. */
+  const EpisodeInfo& episode_info() const { return info_; }
+  /** Steps taken in this episode. */
+  int steps() const { return info_.steps; }
+  /** True after Reset and before the episode ended. */
+  bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
+
+ private:
+  void CheckCanStep() const;
+  policy::StepResult Advance(const Eigen::Vector3d& velocity_command, const KinematicLimits& limits);
+  void UpdateClearances();
+  bool Hovering(const Eigen::Vector3d& p) const;
+  void RememberPosition(const Eigen::Vector3d& p);
+  void WriteObservation(policy::Observation* out) const;
+
+  std::shared_ptr<const geometry::Scenario> scenario_;
+  EnvConfig config_;
+  geometry::World world_;
+  FlightVolume volume_;
+  KinematicLimits policy_limits_;
+  KinematicLimits emergency_limits_;
+  Eigen::Vector3d position_scale_ = Eigen::Vector3d::Ones();  // 1 / bounds size
+  double goal_scale_ = 1.0;                                    // 1 / largest bounds edge
+
+  UavState state_;
+  double goal_distance_ = 0.0;
+  double min_clearance_ = 0.0;
+  int num_nearest_ = 0;
+  std::array<geometry::ObstacleClearance, kNearestObstacles> nearest_{};
+  RewardTerms last_terms_;
+  EpisodeInfo info_;
+  bool reset_done_ = false;
+
+  // Hover window: the last hover_window positions (p_0 included), a ring buffer sized once.
+  std::vector<Eigen::Vector3d> recent_positions_;
+  int recent_next_ = 0;   // slot of the oldest entry (next to overwrite)
+  int recent_count_ = 0;  // valid entries
+};
+
+}  // namespace uavnav::hybrid

@@ -1,0 +1,250 @@
+#include "uavnav/hybrid/uav_nav_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/episode_sample.h"
+
+namespace uavnav::hybrid {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+float Clip1(double x) { return static_cast<float>(std::clamp(x, -1.0, 1.0)); }
+
+std::shared_ptr<const geometry::Scenario> RequireScenario(
+    std::shared_ptr<const geometry::Scenario> scenario) {
+  if (!scenario) throw geometry::ConfigError("UavNavEnv", "scenario", "must not be null");
+  return scenario;
+}
+
+const EnvConfig& Validated(const EnvConfig& config) {
+  config.Validate("UavNavEnv config");
+  return config;
+}
+
+}  // namespace
+
+std::string ToString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kRunning:
+      return "running";
+    case Outcome::kSuccess:
+      return "success";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kTimeout:
+      return "timeout";
+  }
+  return "unknown";
+}
+
+UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config)
+    : scenario_(RequireScenario(std::move(scenario))),
+      config_(Validated(config)),
+      world_(scenario_, config_.uav_radius),
+      policy_limits_(KinematicLimits::Policy(config_)),
+      emergency_limits_(KinematicLimits::Emergency(config_)) {
+  volume_.min = scenario_->bounds_min();
+  volume_.max = scenario_->bounds_max();
+  volume_.min.z() = std::max(volume_.min.z(), scenario_->min_altitude());
+  const Eigen::Vector3d size = scenario_->bounds_max() - scenario_->bounds_min();
+  position_scale_ = size.cwiseInverse();
+  goal_scale_ = 1.0 / size.maxCoeff();
+  recent_positions_.assign(config_.hover_window, Eigen::Vector3d::Zero());
+}
+
+int UavNavEnv::observation_dim() const {
+  return config_.observation == ObservationType::kPaper15 ? 15 : 27;
+}
+
+policy::Observation UavNavEnv::Reset(uint64_t seed) {
+  world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
+  world_.SetTime(0.0);
+  state_.position = scenario_->start();
+  state_.velocity.setZero();
+  goal_distance_ = (scenario_->goal() - state_.position).norm();
+  last_terms_ = RewardTerms{};
+  info_ = EpisodeInfo{};
+  info_.seed = seed;
+  recent_next_ = 0;
+  recent_count_ = 0;
+  RememberPosition(state_.position);
+  UpdateClearances();
+  info_.min_clearance_m = min_clearance_;
+  reset_done_ = true;
+  policy::Observation observation(observation_dim());
+  WriteObservation(&observation);
+  return observation;
+}
+
+void UavNavEnv::CheckCanStep() const {
+  if (!reset_done_) throw std::logic_error("UavNavEnv::Step: call Reset before the first step");
+  if (info_.outcome != Outcome::kRunning) {
+    throw std::logic_error("UavNavEnv::Step: the episode ended (" + ToString(info_.outcome) +
+                           "), call Reset");
+  }
+}
+
+policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& action) {
+  if (action.size() != 3) {
+    throw std::invalid_argument("UavNavEnv::Step: action must have 3 entries, got " +
+                                std::to_string(action.size()));
+  }
+  if (!action.allFinite()) {
+    throw std::invalid_argument("UavNavEnv::Step: action has a non-finite entry");
+  }
+  CheckCanStep();
+  return Advance(ActionToVelocity(config_, Eigen::Vector3f(action)), policy_limits_);
+}
+
+policy::StepResult UavNavEnv::StepVelocityCommand(const Eigen::Vector3d& velocity_command,
+                                                  const KinematicLimits& limits) {
+  if (!velocity_command.allFinite()) {
+    throw std::invalid_argument("UavNavEnv::StepVelocityCommand: non-finite velocity command");
+  }
+  if (!limits.min_velocity.allFinite() || !limits.max_velocity.allFinite() ||
+      (limits.min_velocity.array() > limits.max_velocity.array()).any() ||
+      !std::isfinite(limits.max_accel) || !(limits.max_accel > 0.0)) {
+    throw std::invalid_argument(
+        "UavNavEnv::StepVelocityCommand: limits need finite min <= max and max_accel > 0");
+  }
+  CheckCanStep();
+  return Advance(velocity_command, limits);
+}
+
+void UavNavEnv::RecordSupervisedStep(bool intervention_started) {
+  ++info_.supervised_steps;
+  if (intervention_started) ++info_.supervisor_interventions;
+}
+
+policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
+                                      const KinematicLimits& limits) {
+  const Eigen::Vector3d previous_position = state_.position;
+  const double previous_goal_distance = goal_distance_;
+
+  state_ = PredictKinematics(state_, velocity_command, limits, volume_, config_.dt);
+  ++info_.steps;
+  // Time from the step count, not a running sum, so that it does not drift.
+  info_.time_s = info_.steps * config_.dt;
+  world_.SetTime(info_.time_s);
+  UpdateClearances();
+  goal_distance_ = (scenario_->goal() - state_.position).norm();
+
+  const double d = goal_distance_;
+  const double c = min_clearance_;
+  RewardTerms terms;
+  terms.progress = previous_goal_distance - d;                                  // Eq. (8)
+  terms.goal = 10.0 * std::max(0.0, 3.0 - d) + 20.0 * std::max(0.0, 2.0 - d);  // Eq. (9)
+
+  // Eq. (10), with the profile's rule below the safety distance.
+  bool collision = false;
+  if (c < config_.safety_distance) {
+    info_.safety_violated = true;
+    ++info_.safety_violation_steps;
+    if (config_.profile == Profile::kPaper) {
+      terms.obstacle = config_.safety_penalty;
+      collision = true;
+    } else if (c <= 0.0) {
+      terms.obstacle = config_.contact_penalty;
+      collision = true;
+    } else {
+      terms.obstacle = config_.safety_penalty;
+    }
+  } else if (c < config_.caution_distance) {
+    terms.obstacle = -2.0 / c;
+  }
+
+  // Eq. (11): compare with the previous hover_window positions, then remember this one.
+  if (Hovering(state_.position)) terms.hover = config_.hover_penalty;
+  RememberPosition(state_.position);
+
+  const bool success = !collision && d < config_.success_radius;
+  if (success) terms.goal += config_.success_bonus;
+
+  policy::StepResult result;
+  result.reward = terms.Total();  // Eq. (12)
+  last_terms_ = terms;
+  if (collision) {
+    info_.outcome = Outcome::kCollision;
+    result.terminated = true;
+  } else if (success) {
+    info_.outcome = Outcome::kSuccess;
+    result.terminated = true;
+  } else if (info_.steps >= config_.max_steps) {
+    info_.outcome = Outcome::kTimeout;
+    result.truncated = true;
+  }
+
+  info_.episode_return += result.reward;
+  info_.path_length_m += (state_.position - previous_position).norm();
+  info_.min_clearance_m = std::min(info_.min_clearance_m, c);
+
+  result.observation.resize(observation_dim());
+  WriteObservation(&result.observation);
+  return result;
+}
+
+bool UavNavEnv::Hovering(const Eigen::Vector3d& p) const {
+  // At step t the ring holds p_{t-W} .. p_{t-1} once t >= W (p_0 is pushed by Reset).
+  if (recent_count_ < config_.hover_window) return false;
+  const double limit_sq = config_.hover_displacement * config_.hover_displacement;
+  for (const Eigen::Vector3d& q : recent_positions_) {
+    if ((p - q).squaredNorm() >= limit_sq) return false;
+  }
+  return true;
+}
+
+void UavNavEnv::RememberPosition(const Eigen::Vector3d& p) {
+  recent_positions_[recent_next_] = p;
+  recent_next_ = (recent_next_ + 1) % config_.hover_window;
+  recent_count_ = std::min(recent_count_ + 1, config_.hover_window);
+}
+
+void UavNavEnv::UpdateClearances() {
+  num_nearest_ = world_.NearestK(state_.position, kNearestObstacles, nearest_.data());
+  min_clearance_ = num_nearest_ > 0 ? nearest_[0].distance_m : kInf;
+}
+
+policy::Observation UavNavEnv::CurrentObservation() const {
+  policy::Observation observation(observation_dim());
+  WriteObservation(&observation);
+  return observation;
+}
+
+void UavNavEnv::WriteObservation(policy::Observation* out) const {
+  policy::Observation& o = *out;
+  const Eigen::Vector3d& p = state_.position;
+  const Eigen::Vector3d& v = state_.velocity;
+  const Eigen::Vector3d scaled_position =
+      (p - scenario_->bounds_min()).cwiseProduct(position_scale_);
+  for (int i = 0; i < 3; ++i) {
+    o[i] = Clip1(scaled_position[i]);
+    o[3 + i] = Clip1(v[i] / kObservationSpeedScale);
+  }
+  const double inv_range = 1.0 / config_.sensing_range;
+  for (int k = 0; k < kNearestObstacles; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      o[6 + 3 * k + i] =
+          k < num_nearest_ ? Clip1((nearest_[k].nearest_point[i] - p[i]) * inv_range) : 1.0f;
+    }
+  }
+  if (config_.observation == ObservationType::kPaper15) return;
+
+  const Eigen::Vector3d to_goal = (scenario_->goal() - p) * goal_scale_;
+  for (int i = 0; i < 3; ++i) o[15 + i] = Clip1(to_goal[i]);
+  for (int k = 0; k < kNearestObstacles; ++k) {
+    Eigen::Vector3d relative = Eigen::Vector3d::Zero();
+    if (k < num_nearest_) relative = world_.ObstacleVelocity(nearest_[k].obstacle) - v;
+    for (int i = 0; i < 3; ++i) {
+      o[18 + 3 * k + i] = k < num_nearest_ ? Clip1(relative[i] / kObservationSpeedScale) : 0.0f;
+    }
+  }
+}
+
+}  // namespace uavnav::hybrid
