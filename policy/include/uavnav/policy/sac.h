@@ -1,0 +1,37 @@
+#pragma once
+/** @file Soft Actor-Critic agent (paper §2.2, Eqs. 1-7; Table 2 defaults). */
+
+#include "uavnav/policy/agent.h"
+#include "uavnav/policy/sac_learner.h"
+
+namespace uavnav::policy {
+
+/**
+ * SAC with twin critics and target critics, a tanh-squashed Gaussian actor and automatic
+ * temperature, in float32. See SacLearner for the mathematics.
+ */
+class SacAgent : public Agent {
+ public:
+  /**
+   * An agent with weights initialised from `rng`.
+   * @throws std::invalid_argument on an invalid config or dims < 1.
+   */
+  SacAgent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng);
+
+  double alpha() const override { return static_cast<double>(learner_.alpha()); }
+  void ActInto(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng,
+               Eigen::Ref<Action> action) override;
+  UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
+
+  /** The underlying networks and optimisers (read-only). */
+  const SacLearner<float>& learner() const { return learner_; }
+
+ protected:
+  void WriteState(BinaryWriter* out) const override;
+  void ReadState(BinaryReader* in) override;
+
+ private:
+  SacLearner<float> learner_;
+};
+
+}  // namespace uavnav::policy

@@ -1,0 +1,103 @@
+#include "uavnav/policy/replay_buffer.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "uavnav/policy/checkpoint.h"
+
+namespace uavnav::policy {
+
+ReplayBuffer::ReplayBuffer(int capacity, int observation_dim, int action_dim)
+    : capacity_(capacity) {
+  if (capacity < 1 || observation_dim < 1 || action_dim < 1) {
+    throw std::invalid_argument("ReplayBuffer: capacity and dimensions must be >= 1");
+  }
+  observation_ = Eigen::MatrixXf::Zero(observation_dim, capacity);
+  action_ = Eigen::MatrixXf::Zero(action_dim, capacity);
+  reward_ = Eigen::RowVectorXf::Zero(capacity);
+  next_observation_ = Eigen::MatrixXf::Zero(observation_dim, capacity);
+  terminated_ = Eigen::RowVectorXf::Zero(capacity);
+}
+
+void ReplayBuffer::Add(const Eigen::Ref<const Eigen::VectorXf>& observation,
+                       const Eigen::Ref<const Eigen::VectorXf>& action, double reward,
+                       const Eigen::Ref<const Eigen::VectorXf>& next_observation,
+                       bool terminated) {
+  if (observation.size() != observation_.rows() || next_observation.size() != observation_.rows() ||
+      action.size() != action_.rows()) {
+    throw std::invalid_argument("ReplayBuffer::Add: expected observation size " +
+                                std::to_string(observation_.rows()) + " and action size " +
+                                std::to_string(action_.rows()));
+  }
+  observation_.col(next_) = observation;
+  action_.col(next_) = action;
+  reward_(next_) = static_cast<float>(reward);
+  next_observation_.col(next_) = next_observation;
+  terminated_(next_) = terminated ? 1.0f : 0.0f;
+  next_ = (next_ + 1) % capacity_;
+  if (size_ < capacity_) ++size_;
+  ++total_added_;
+}
+
+void ReplayBuffer::Sample(Rng& rng, TransitionBatch<float>* batch) const {
+  if (size_ == 0) throw std::logic_error("ReplayBuffer::Sample: the buffer is empty");
+  const int n = batch->size();
+  if (batch->observation.rows() != observation_.rows() || batch->action.rows() != action_.rows()) {
+    *batch = TransitionBatch<float>(observation_dim(), action_dim(), n);
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto i = static_cast<Eigen::Index>(rng.UniformInt(static_cast<uint64_t>(size_)));
+    batch->observation.col(j) = observation_.col(i);
+    batch->action.col(j) = action_.col(i);
+    batch->reward(j) = reward_(i);
+    batch->next_observation.col(j) = next_observation_.col(i);
+    batch->terminated(j) = terminated_(i);
+  }
+}
+
+void ReplayBuffer::Write(BinaryWriter* out) const {
+  out->PutString("replay");
+  out->PutI32(capacity_);
+  out->PutI32(observation_dim());
+  out->PutI32(action_dim());
+  out->PutI32(size_);
+  out->PutI32(next_);
+  out->PutI64(total_added_);
+  // Only the filled slots are stored (slots [0, size) are the filled ones at every time).
+  const int64_t n = size_;
+  out->PutFloats(observation_.data(), n * observation_dim());
+  out->PutFloats(action_.data(), n * action_dim());
+  out->PutFloats(reward_.data(), n);
+  out->PutFloats(next_observation_.data(), n * observation_dim());
+  out->PutFloats(terminated_.data(), n);
+}
+
+void ReplayBuffer::Read(BinaryReader* in) {
+  if (in->GetString() != "replay") in->Fail("corrupt checkpoint: replay section expected");
+  const int capacity = in->GetI32();
+  const int obs = in->GetI32();
+  const int act = in->GetI32();
+  if (capacity != capacity_ || obs != observation_dim() || act != action_dim()) {
+    in->Fail("replay buffer shape mismatch: file has capacity " + std::to_string(capacity) +
+             ", observation_dim " + std::to_string(obs) + ", action_dim " + std::to_string(act) +
+             "; this buffer has " + std::to_string(capacity_) + ", " +
+             std::to_string(observation_dim()) + ", " + std::to_string(action_dim()));
+  }
+  const int size = in->GetI32();
+  const int next = in->GetI32();
+  const int64_t total = in->GetI64();
+  if (size < 0 || size > capacity_ || next < 0 || next >= capacity_ || total < size) {
+    in->Fail("corrupt checkpoint: replay counters out of range");
+  }
+  const int64_t n = size;
+  in->GetFloatsInto(observation_.data(), n * obs, "replay observations");
+  in->GetFloatsInto(action_.data(), n * act, "replay actions");
+  in->GetFloatsInto(reward_.data(), n, "replay rewards");
+  in->GetFloatsInto(next_observation_.data(), n * obs, "replay next observations");
+  in->GetFloatsInto(terminated_.data(), n, "replay terminated flags");
+  size_ = size;
+  next_ = next;
+  total_added_ = total;
+}
+
+}  // namespace uavnav::policy

@@ -1,0 +1,70 @@
+#include "uavnav/policy/sac.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "state_io.h"
+
+namespace uavnav::policy {
+
+SacAgent::SacAgent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng)
+    : Agent(config, "sac", observation_dim, action_dim), learner_(config, observation_dim, action_dim) {
+  learner_.Initialize(rng);
+}
+
+void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool deterministic,
+                       Rng& rng, Eigen::Ref<Action> action) {
+  CheckActSizes(observation, action, observation_dim_, action_dim_);
+  learner_.Act(observation, deterministic, rng, action);
+}
+
+UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
+  if (batch.size() != config_.batch_size) {
+    throw std::invalid_argument("SacAgent::UpdateOnBatch: batch of " + std::to_string(batch.size()) +
+                                ", config.batch_size is " + std::to_string(config_.batch_size));
+  }
+  learner_.DrawNoise(rng);
+  const SacLosses losses = learner_.ComputeGradients(batch);
+  // Check before any parameter changes, so a divergence leaves the last good state intact.
+  if (!std::isfinite(losses.critic)) ThrowDiverged("critic loss", losses.critic);
+  if (!std::isfinite(losses.actor)) ThrowDiverged("actor loss", losses.actor);
+  if (!std::isfinite(losses.alpha)) ThrowDiverged("alpha loss", losses.alpha);
+  learner_.ApplyGradients(learning_rate_scale_);
+  ++update_steps_;
+  UpdateInfo info;
+  info.critic_loss = losses.critic;
+  info.actor_loss = losses.actor;
+  info.alpha_loss = losses.alpha;
+  info.alpha = alpha();
+  info.actor_updated = true;
+  return info;
+}
+
+void SacAgent::WriteState(BinaryWriter* out) const {
+  const auto& l = learner_;
+  WriteNetwork(l.actor, "actor", out);
+  for (int j = 0; j < 2; ++j) {
+    WriteNetwork(l.critic[j], "critic" + std::to_string(j + 1), out);
+    WriteNetwork(l.target[j], "target_critic" + std::to_string(j + 1), out);
+  }
+  WriteAdam(l.actor_opt, out);
+  for (int j = 0; j < 2; ++j) WriteAdam(l.critic_opt[j], out);
+  out->PutVector(l.log_alpha);
+  WriteAdam(l.alpha_opt, out);
+}
+
+void SacAgent::ReadState(BinaryReader* in) {
+  auto& l = learner_;
+  ReadNetwork(&l.actor, "actor", in);
+  for (int j = 0; j < 2; ++j) {
+    ReadNetwork(&l.critic[j], "critic" + std::to_string(j + 1), in);
+    ReadNetwork(&l.target[j], "target_critic" + std::to_string(j + 1), in);
+  }
+  ReadAdam(&l.actor_opt, "actor optimiser", in);
+  for (int j = 0; j < 2; ++j) ReadAdam(&l.critic_opt[j], "critic optimiser", in);
+  in->GetVectorInto(&l.log_alpha, "log_alpha");
+  ReadAdam(&l.alpha_opt, "alpha optimiser", in);
+}
+
+}  // namespace uavnav::policy
