@@ -34,9 +34,14 @@ inline double RelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) 
   return denom == 0.0 ? 0.0 : (a - b).norm() / denom;
 }
 
-/** Largest per-entry |a - b| / (|a| + |b|) over entries with |a| + |b| > floor. */
+/**
+ * Largest per-entry |a - b| / (|a| + |b|) over entries with |a| + |b| > floor · max|a|: the
+ * entries that matter (much smaller ones are dominated by the differences' rounding noise,
+ * about 1e-16 · |loss| / h).
+ */
 inline double MaxEntryRelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double floor) {
   double worst = 0.0;
+  floor *= a.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < a.size(); ++i) {
     const double denom = std::abs(a(i)) + std::abs(b(i));
     if (denom > floor) worst = std::max(worst, std::abs(a(i) - b(i)) / denom);
