@@ -2,12 +2,12 @@
 // one core). Random actions from a fixed-seed generator, drawn before timing; the env is reset
 // (next seed) whenever an episode ends.
 
+#include <benchmark/benchmark.h>
+
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/env_config.h"
@@ -19,9 +19,9 @@ using uavnav::hybrid::EnvConfig;
 using uavnav::hybrid::UavNavEnv;
 
 void BM_EnvStep(benchmark::State& state) {
-  auto scenario = std::make_shared<const uavnav::geometry::Scenario>(
-      uavnav::geometry::Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) +
-                                           "/configs/scenarios/paper_test.yaml"));
+  auto scenario =
+      std::make_shared<const uavnav::geometry::Scenario>(uavnav::geometry::Scenario::LoadFile(
+          std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
   EnvConfig config;  // hybrid profile, paper15
   if (state.range(0) == 1) config.observation = uavnav::hybrid::ObservationType::kExtended27;
   UavNavEnv env(scenario, config);

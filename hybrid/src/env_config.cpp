@@ -1,13 +1,13 @@
 #include "uavnav/hybrid/env_config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "uavnav/geometry/config_error.h"
 
@@ -71,8 +71,7 @@ int ReadInt(const std::string& source, const std::string& key, const YAML::Node&
   throw ConfigError(source, key, "expected an integer, got " + NodeText(node));
 }
 
-std::string ReadString(const std::string& source, const std::string& key,
-                       const YAML::Node& node) {
+std::string ReadString(const std::string& source, const std::string& key, const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
   throw ConfigError(source, key, "expected a string, got " + NodeText(node));
 }
@@ -156,9 +155,7 @@ EnvConfig FromNode(const YAML::Node& root, const std::string& source) {
 
 }  // namespace
 
-std::string ToString(Profile profile) {
-  return profile == Profile::kPaper ? "paper" : "hybrid";
-}
+std::string ToString(Profile profile) { return profile == Profile::kPaper ? "paper" : "hybrid"; }
 
 std::string ToString(ObservationType type) {
   return type == ObservationType::kPaper15 ? "paper15" : "extended27";
@@ -226,8 +223,8 @@ EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& sou
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, "", "invalid YAML: " + e.msg + " (line " +
-                                      std::to_string(e.mark.line + 1) + ")");
+    throw ConfigError(source, "",
+                      "invalid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
   return FromNode(root, source);
 }

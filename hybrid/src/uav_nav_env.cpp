@@ -139,7 +139,7 @@ policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
   const double d = goal_distance_;
   const double c = min_clearance_;
   RewardTerms terms;
-  terms.progress = previous_goal_distance - d;                                  // Eq. (8)
+  terms.progress = previous_goal_distance - d;                                 // Eq. (8)
   terms.goal = 10.0 * std::max(0.0, 3.0 - d) + 20.0 * std::max(0.0, 2.0 - d);  // Eq. (9)
 
   // Eq. (10), with the profile's rule below the safety distance.
@@ -194,8 +194,9 @@ bool UavNavEnv::Hovering(const Eigen::Vector3d& p) const {
   // At step t the ring holds p_{t-W} .. p_{t-1} once t >= W (p_0 is pushed by Reset).
   if (recent_count_ < config_.hover_window) return false;
   const double limit_sq = config_.hover_displacement * config_.hover_displacement;
-  for (const Eigen::Vector3d& q : recent_positions_) {
-    if ((p - q).squaredNorm() >= limit_sq) return false;
+  // Slots [0, recent_count_) are this episode's (filled in order after Reset).
+  for (int k = 0; k < recent_count_; ++k) {
+    if ((p - recent_positions_[k]).squaredNorm() >= limit_sq) return false;
   }
   return true;
 }

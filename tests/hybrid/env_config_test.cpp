@@ -1,12 +1,12 @@
 // Tests of hybrid::EnvConfig: DESIGN §3 defaults, the shipped files, and every error path.
 
+#include "uavnav/hybrid/env_config.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/env_config.h"
 
 namespace uavnav::hybrid {
 namespace {

@@ -2,6 +2,7 @@
 // Every expected value below is worked out in the comment next to it, not read back from the
 // implementation.
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -11,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/kinematics.h"
@@ -21,9 +20,9 @@
 namespace uavnav::hybrid {
 namespace {
 
-using geometry::Scenario;
 using Eigen::Vector3d;
 using Eigen::Vector3f;
+using geometry::Scenario;
 
 std::string Vec(const Vector3d& p) {
   std::ostringstream out;
@@ -159,7 +158,7 @@ TEST_CASE("the floor and the bounds clamp the position and zero the outward velo
     env.StepVelocityCommand(Vector3d(1, 0, -2.5), emergency);
     CHECK(env.position().z() == 0.5);
     CHECK(env.velocity().z() == 0.0);
-    CHECK(env.velocity().x() == Approx(1.0));   // 0.8, then 1.0 (commanded)
+    CHECK(env.velocity().x() == Approx(1.0));    // 0.8, then 1.0 (commanded)
     CHECK(env.position().x() == Approx(10.18));  // 10 + 0.08 + 0.1
     // Climbing again is not blocked: the inward component survives.
     env.StepVelocityCommand(Vector3d(0, 0, 1), emergency);
@@ -226,9 +225,9 @@ TEST_CASE("R2 = 10 max(0, 3 - d) + 20 max(0, 2 - d), continuous at 2 and 3", "[e
     CHECK(r.reward == env.last_reward_terms().goal);
     return r.reward;
   };
-  CHECK(reward_at(2.5) == Approx(5.0));               // 10 · 0.5
-  CHECK(reward_at(2.0) == Approx(10.0));              // 10 · 1 + 0
-  CHECK(reward_at(1.5) == Approx(25.0));              // 10 · 1.5 + 20 · 0.5
+  CHECK(reward_at(2.5) == Approx(5.0));   // 10 · 0.5
+  CHECK(reward_at(2.0) == Approx(10.0));  // 10 · 1 + 0
+  CHECK(reward_at(1.5) == Approx(25.0));  // 10 · 1.5 + 20 · 0.5
   CHECK(reward_at(3.5) == Approx(0.0).margin(1e-12));
   CHECK(reward_at(2.0 - 1e-7) == Approx(10.0).margin(1e-5));
   CHECK(reward_at(2.0 + 1e-7) == Approx(10.0).margin(1e-5));
@@ -268,9 +267,9 @@ TEST_CASE("R3 = -2/c in the caution band", "[env][reward]") {
   // Sphere radius 1 at (30, 30, 10), UAV radius 0.3: c = centre distance − 1.3.
   const Vector3d center(30, 30, 10);
   auto reward_at_clearance = [&](double c, Profile profile) {
-    UavNavEnv env(Scene(center - Vector3d(c + 1.3, 0, 0), Vector3d(50, 50, 10),
-                        Sphere("ball", 1.0, center)),
-                  Config(profile));
+    UavNavEnv env(
+        Scene(center - Vector3d(c + 1.3, 0, 0), Vector3d(50, 50, 10), Sphere("ball", 1.0, center)),
+        Config(profile));
     env.Reset(1);
     CHECK(env.min_clearance() == Approx(c).margin(1e-9));
     const policy::StepResult r = env.Step(kStill);
@@ -371,6 +370,14 @@ TEST_CASE("hover penalty exactly on the 20th still step, not before", "[env][rew
     CHECK(env->last_reward_terms().hover == -10.0);
     env->Step(A(1, 0, -1));
     CHECK(env->last_reward_terms().hover == 0.0);
+    // Reset empties the window: a new episode again waits 20 still steps.
+    env->Reset(1);
+    for (int step = 1; step <= 19; ++step) {
+      env->Step(kStill);
+      CHECK(env->last_reward_terms().hover == 0.0);
+    }
+    env->Step(kStill);
+    CHECK(env->last_reward_terms().hover == -10.0);
   }
   SECTION("after moving: counted from the last position more than 0.1 m away") {
     auto env = make();
@@ -420,10 +427,9 @@ TEST_CASE("paper15: normalisation, the 3 nearest sorted by clearance, clipping",
   //   c: (30, 30, 25) r 2 → q − p = (0, 0, 13), c = 12.7 (beyond the 10 m range: clipped)
   //   d: (10, 30, 10) r 1 → c = 18.7, not among the 3 nearest
   // Listed out of order so that sorting matters.
-  const std::string obstacles = Sphere("d", 1, Vector3d(10, 30, 10)) +
-                                Sphere("c", 2, Vector3d(30, 30, 25)) +
-                                Sphere("a", 1, Vector3d(34, 30, 10)) +
-                                Sphere("b", 1, Vector3d(30, 24, 10));
+  const std::string obstacles =
+      Sphere("d", 1, Vector3d(10, 30, 10)) + Sphere("c", 2, Vector3d(30, 30, 25)) +
+      Sphere("a", 1, Vector3d(34, 30, 10)) + Sphere("b", 1, Vector3d(30, 24, 10));
   UavNavEnv env(Scene(Vector3d(30, 30, 10), Vector3d(50, 50, 10), obstacles), Config());
   CHECK(env.observation_dim() == 15);
   CHECK(env.action_dim() == 3);
@@ -448,8 +454,8 @@ TEST_CASE("paper15: normalisation, the 3 nearest sorted by clearance, clipping",
   CHECK(o1 == env.CurrentObservation());
 
   // Velocity beyond 1.5 m/s is clipped: emergency −x at 8 m/s²: −0.8, −1.6, −2.4, −2.5.
-  policy::Observation o2 = env.StepVelocityCommand(Vector3d(-2.5, 0, 0), env.emergency_limits())
-                               .observation;
+  policy::Observation o2 =
+      env.StepVelocityCommand(Vector3d(-2.5, 0, 0), env.emergency_limits()).observation;
   CHECK(o2[3] == Approx(-0.4 / 1.5).margin(1e-6));  // 0.4 − 0.8 = −0.4
   for (int k = 0; k < 3; ++k) {
     o2 = env.StepVelocityCommand(Vector3d(-2.5, 0, 0), env.emergency_limits()).observation;
@@ -462,8 +468,8 @@ TEST_CASE("paper15: normalisation, the 3 nearest sorted by clearance, clipping",
 TEST_CASE("extended27: goal vector and relative obstacle velocities", "[env][obs]") {
   // b moves on a circle in the yz plane: centre (30, 22, 10), radius 2, ω = 0.5 rad/s, so at
   // t = 0 it is at (30, 24, 10) with velocity r ω (0, −sin 0, cos 0) = (0, 0, 1).
-  const std::string statics = Sphere("c", 2, Vector3d(30, 30, 25)) +
-                              Sphere("a", 1, Vector3d(34, 30, 10));
+  const std::string statics =
+      Sphere("c", 2, Vector3d(30, 30, 25)) + Sphere("a", 1, Vector3d(34, 30, 10));
   const std::string dynamic =
       "dynamic_obstacles:\n"
       "  - name: b\n    shape: sphere\n    radius: 1\n"
@@ -498,13 +504,12 @@ TEST_CASE("extended27: goal vector and relative obstacle velocities", "[env][obs
   CHECK(o1[24] == Approx(-0.4 / 1.5).margin(1e-6));
 }
 
-TEST_CASE("fewer than 3 obstacles: missing slots read beyond range, zero velocity",
-          "[env][obs]") {
+TEST_CASE("fewer than 3 obstacles: missing slots read beyond range, zero velocity", "[env][obs]") {
   EnvConfig config;
   config.observation = ObservationType::kExtended27;
-  UavNavEnv env(Scene(Vector3d(30, 30, 10), Vector3d(50, 50, 10),
-                      Sphere("a", 1, Vector3d(34, 30, 10))),
-                config);
+  UavNavEnv env(
+      Scene(Vector3d(30, 30, 10), Vector3d(50, 50, 10), Sphere("a", 1, Vector3d(34, 30, 10))),
+      config);
   const policy::Observation o = env.Reset(1);
   CHECK(env.num_nearest() == 1);
   CHECK(o[6] == Approx(0.3f).margin(1e-6));
@@ -521,9 +526,11 @@ namespace {
 std::shared_ptr<const Scenario> DynamicScene() {
   const std::string dynamic =
       "dynamic_obstacles:\n"
-      "  - {name: d0, shape: sphere, radius: 1.5, trajectory: {type: circular, center: [16, 16, 6], "
+      "  - {name: d0, shape: sphere, radius: 1.5, trajectory: {type: circular, center: [16, 16, "
+      "6], "
       "radius: 4, angular_speed: 0.4}}\n"
-      "  - {name: d1, shape: box, size: [2, 2, 2], trajectory: {type: vertical, center: [20, 14, 6], "
+      "  - {name: d1, shape: box, size: [2, 2, 2], trajectory: {type: vertical, center: [20, 14, "
+      "6], "
       "amplitude: 3, angular_speed: 0.6}}\n"
       "  - {name: d2, shape: cylinder, radius: 1, height: 4, trajectory: {type: line_wave, "
       "start: [12, 22, 6], end: [24, 22, 6], angular_speed: 0.3, wave_amplitude: 1}}\n"
@@ -554,9 +561,9 @@ TEST_CASE("every episode ends in exactly one outcome", "[env][episode]") {
       int steps = 0;
       while (!done) {
         const Vector3d to_goal = env.goal() - env.position();
-        const policy::Action a =
-            seed % 2 == 0 ? policy::Action(env.VelocityCommandToAction(to_goal))
-                          : RandomAction(&rng);
+        const policy::Action a = seed % 2 == 0
+                                     ? policy::Action(env.VelocityCommandToAction(to_goal))
+                                     : RandomAction(&rng);
         const policy::StepResult r = env.Step(a);
         ++steps;
         REQUIRE_FALSE((r.terminated && r.truncated));
@@ -603,7 +610,7 @@ TEST_CASE("a timeout is truncated, never terminated", "[env][episode]") {
     const Vector3d goal(30, 30, 10);
     UavNavEnv env2(Scene(goal - Vector3d(1.05, 0, 0), goal, kFarSphere), short_config);
     env2.Reset(3);
-    CHECK_FALSE(env2.Step(A(1, 0, -1)).terminated);   // d = 1.01
+    CHECK_FALSE(env2.Step(A(1, 0, -1)).terminated);          // d = 1.01
     const policy::StepResult last = env2.Step(A(1, 0, -1));  // d = 0.93
     CHECK(last.terminated);
     CHECK_FALSE(last.truncated);
@@ -656,7 +663,8 @@ TEST_CASE("different seeds draw different obstacle positions", "[env][episode]")
   for (int i = 0; i < 4; ++i) centers1.push_back(env.world().ObstaclePosition(i));
   env.Reset(2);
   bool differs = env.world().active() != active1;
-  for (int i = 0; i < 4; ++i) differs = differs || !env.world().ObstaclePosition(i).isApprox(centers1[i]);
+  for (int i = 0; i < 4; ++i)
+    differs = differs || !env.world().ObstaclePosition(i).isApprox(centers1[i]);
   CHECK(differs);
   CHECK(env.world().active().size() == 3);
 }

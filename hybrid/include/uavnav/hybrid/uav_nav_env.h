@@ -1,12 +1,11 @@
 #pragma once
 /** @file The paper's navigation MDP (paper §3.3–3.5, DESIGN §3) as a policy::Environment. */
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
@@ -172,7 +171,8 @@ class UavNavEnv : public policy::Environment {
 
  private:
   void CheckCanStep() const;
-  policy::StepResult Advance(const Eigen::Vector3d& velocity_command, const KinematicLimits& limits);
+  policy::StepResult Advance(const Eigen::Vector3d& velocity_command,
+                             const KinematicLimits& limits);
   void UpdateClearances();
   bool Hovering(const Eigen::Vector3d& p) const;
   void RememberPosition(const Eigen::Vector3d& p);
@@ -185,7 +185,7 @@ class UavNavEnv : public policy::Environment {
   KinematicLimits policy_limits_;
   KinematicLimits emergency_limits_;
   Eigen::Vector3d position_scale_ = Eigen::Vector3d::Ones();  // 1 / bounds size
-  double goal_scale_ = 1.0;                                    // 1 / largest bounds edge
+  double goal_scale_ = 1.0;                                   // 1 / largest bounds edge
 
   UavState state_;
   double goal_distance_ = 0.0;

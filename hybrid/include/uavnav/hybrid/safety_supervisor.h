@@ -1,0 +1,130 @@
+#pragma once
+/** @file The safety supervisor: emergency maneuvers under 80 % of the safety distance. */
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "uavnav/hybrid/supervisor_config.h"
+#include "uavnav/hybrid/uav_nav_env.h"
+
+namespace uavnav::hybrid {
+
+/** The preset emergency maneuvers of paper §3.2. */
+enum class Maneuver { kLeftTurn, kRightTurn, kDive, kTilt, kClimb };
+constexpr int kNumManeuvers = 5;
+/** "left_turn", "right_turn", "dive", "tilt", "climb". */
+std::string ToString(Maneuver maneuver);
+
+/** Why the supervisor is in control this step. */
+enum class Trigger {
+  kNone,             ///< not supervising: the controller's action was flown
+  kClearance,        ///< current clearance below trigger_ratio × safety distance
+  kPredicted,        ///< the proposed action's next-step clearance would be below that
+  kNonFiniteAction,  ///< the proposed action had a NaN or Inf
+  kHysteresis,       ///< still below the safety distance since an earlier trigger
+};
+/** "none", "clearance", "predicted", "non_finite_action", "hysteresis". */
+std::string ToString(Trigger trigger);
+
+/** What the supervisor decided for one step. */
+struct SupervisorDecision {
+  /** kNone when the proposed action is flown unchanged. */
+  Trigger trigger = Trigger::kNone;
+  /** The chosen maneuver (meaningful when trigger != kNone). */
+  Maneuver maneuver = Maneuver::kTilt;
+  /** Its velocity command (emergency limits), m/s. */
+  Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();
+  /** Predicted minimum clearance over the horizon of every maneuver, metres. */
+  std::array<double, kNumManeuvers> predicted_clearance{};
+  /** The chosen maneuver's predicted minimum clearance, metres. */
+  double chosen_clearance = 0.0;
+  /** No maneuver was predicted to keep clearance > 0. */
+  bool fallback = false;
+  /** First step of a takeover. */
+  bool intervention_started = false;
+  /** Whether the supervisor flies this step. */
+  bool supervising() const { return trigger != Trigger::kNone; }
+};
+
+/** Counts over the episodes since the last ResetStats(). */
+struct SupervisorStats {
+  int episodes = 0;
+  int steps = 0;
+  int interventions = 0;
+  int supervised_steps = 0;
+  /** Supervised steps per maneuver, indexed by Maneuver. */
+  std::array<int, kNumManeuvers> maneuver_steps{};
+  /** Supervised steps by trigger, indexed by Trigger. */
+  std::array<int, 5> trigger_steps{};
+  /** Supervised steps on which no maneuver kept a positive predicted clearance. */
+  int fallbacks = 0;
+  /** Smallest clearance seen after any step, metres. */
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  /** Adds another run's counts. */
+  void Merge(const SupervisorStats& other);
+};
+
+/**
+ * Wraps any controller's proposed action (DESIGN §6). Each step, it takes over when
+ *  - the current clearance is below trigger_ratio × safety_distance (1.6 m by default), or
+ *  - flying the proposed action for one step would end below that, with obstacles moved by the
+ *    prediction model, or
+ *  - the proposed action is not finite;
+ * and keeps control until the clearance exceeds the safety distance again (hysteresis).
+ *
+ * In control, it predicts each of the five maneuvers — left turn, right turn, dive, tilt
+ * (straight retreat), climb — for horizon_s with the UAV kinematics at the emergency limits and
+ * FCL clearances to the moving obstacles, and flies the one with the largest predicted minimum
+ * clearance. Directions, with n the unit vector from the nearest obstacle's nearest surface
+ * point to the UAV (away from the threat), h the horizontal heading (velocity, or the goal
+ * direction when nearly still) and ℓ = ẑ × h (left):
+ *   left = ℓ + b·n, right = −ℓ + b·n, dive = −ẑ + b·n, climb = ẑ + b·n, tilt = n,
+ * each normalised and flown at emergency_speed (b = retreat_blend), accel emergency_accel.
+ * A maneuver whose predicted path would leave the bounds or go below the altitude floor is
+ * only chosen when every maneuver would.
+ *
+ * One instance per env (it holds the hysteresis state); not thread-safe.
+ */
+class SafetySupervisor {
+ public:
+  /** @throws geometry::ConfigError when config is invalid. */
+  explicit SafetySupervisor(SupervisorConfig config);
+
+  /** Clears the hysteresis state; call after every env.Reset. */
+  void Reset();
+  /** Decides for the env's current state and the controller's proposed action. */
+  SupervisorDecision Decide(const UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed);
+  /**
+   * Decides, then flies either the proposed action (env.Step) or the maneuver
+   * (env.StepVelocityCommand with the emergency limits), records supervised steps in the env's
+   * episode info and updates stats().
+   */
+  policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
+                          SupervisorDecision* decision = nullptr);
+
+  /** The velocity command of a maneuver in the env's current state. */
+  Eigen::Vector3d ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const;
+
+  const SupervisorConfig& config() const { return config_; }
+  const SupervisorStats& stats() const { return stats_; }
+  void ResetStats() { stats_ = SupervisorStats{}; }
+  /** Whether the supervisor currently holds control. */
+  bool active() const { return active_; }
+
+ private:
+  // The minimum clearance to the obstacles in nearby_ over `steps` steps of the command;
+  // sets *leaves_volume when the unclamped path would leave the flight volume.
+  double PredictClearance(const UavNavEnv& env, const Eigen::Vector3d& velocity_command, int steps,
+                          const KinematicLimits& limits, bool* leaves_volume) const;
+  // Obstacle centre at time offset dt from now under the prediction model.
+  Eigen::Vector3d PredictCenter(const UavNavEnv& env, int obstacle, double dt) const;
+
+  SupervisorConfig config_;
+  SupervisorStats stats_;
+  bool active_ = false;
+  std::vector<int> nearby_;  // obstacles considered in predictions (scratch)
+};
+
+}  // namespace uavnav::hybrid

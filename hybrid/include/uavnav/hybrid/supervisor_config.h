@@ -1,0 +1,52 @@
+#pragma once
+/** @file Settings of the safety supervisor (DESIGN §6), from configs/supervisor.yaml. */
+
+#include <string>
+
+namespace uavnav::hybrid {
+
+/** How the supervisor predicts obstacle motion over its horizon. */
+enum class PredictionMode {
+  /** Constant velocity from the obstacle's observed position and velocity (deployable). */
+  kConstantVelocity,
+  /** The true trajectories (an upper bound for analysis; not available to a real UAV). */
+  kOracle,
+};
+
+/** "constant_velocity" or "oracle". */
+std::string ToString(PredictionMode mode);
+
+/** Every setting of SafetySupervisor. YAML keys are the field names. SI units. */
+struct SupervisorConfig {
+  /** Takes over below trigger_ratio × the env's safety distance (paper: 80 % of 2 m). */
+  double trigger_ratio = 0.8;
+  /** Maneuver prediction horizon, seconds. */
+  double horizon_s = 1.0;
+  /** Speed of the emergency maneuvers on each axis, m/s ("thrust reinforcement"). */
+  double emergency_speed = 2.5;
+  /** Acceleration limit of the emergency maneuvers, m/s². */
+  double emergency_accel = 8.0;
+  /** How obstacles are extrapolated over the horizon. */
+  PredictionMode prediction = PredictionMode::kConstantVelocity;
+  /** Obstacles with a current clearance above this are ignored in predictions, metres. */
+  double prediction_range = 12.0;
+  /** Weight of the retreat direction blended into the turn, dive and climb maneuvers. */
+  double retreat_blend = 0.5;
+
+  /**
+   * @throws geometry::ConfigError "<source>: <field>: <what>, got <value>" for the first bad
+   * field (non-finite, trigger_ratio outside (0, 1], horizon_s ≤ 0, speeds/accel ≤ 0, ...).
+   */
+  void Validate(const std::string& source = "SupervisorConfig") const;
+};
+
+/**
+ * Loads a SupervisorConfig from YAML (absent keys keep their defaults), validated.
+ * @throws geometry::ConfigError naming the file, key and value (unreadable file, bad YAML,
+ * unknown key, wrong type, out of range).
+ */
+SupervisorConfig LoadSupervisorConfig(const std::string& path);
+/** Same for YAML text; `source` names it in errors. */
+SupervisorConfig SupervisorConfigFromYaml(const std::string& yaml_text, const std::string& source);
+
+}  // namespace uavnav::hybrid

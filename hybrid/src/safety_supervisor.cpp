@@ -1,0 +1,245 @@
+#include "uavnav/hybrid/safety_supervisor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace uavnav::hybrid {
+namespace {
+
+constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
+                                                Maneuver::kDive, Maneuver::kTilt, Maneuver::kClimb};
+
+KinematicLimits EmergencyLimits(const SupervisorConfig& c) {
+  KinematicLimits limits;
+  limits.min_velocity = Eigen::Vector3d::Constant(-c.emergency_speed);
+  limits.max_velocity = Eigen::Vector3d::Constant(c.emergency_speed);
+  limits.max_accel = c.emergency_accel;
+  return limits;
+}
+
+bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
+  return (p.array() >= volume.min.array()).all() && (p.array() <= volume.max.array()).all();
+}
+
+}  // namespace
+
+std::string ToString(Maneuver maneuver) {
+  switch (maneuver) {
+    case Maneuver::kLeftTurn:
+      return "left_turn";
+    case Maneuver::kRightTurn:
+      return "right_turn";
+    case Maneuver::kDive:
+      return "dive";
+    case Maneuver::kTilt:
+      return "tilt";
+    case Maneuver::kClimb:
+      return "climb";
+  }
+  return "unknown";
+}
+
+std::string ToString(Trigger trigger) {
+  switch (trigger) {
+    case Trigger::kNone:
+      return "none";
+    case Trigger::kClearance:
+      return "clearance";
+    case Trigger::kPredicted:
+      return "predicted";
+    case Trigger::kNonFiniteAction:
+      return "non_finite_action";
+    case Trigger::kHysteresis:
+      return "hysteresis";
+  }
+  return "unknown";
+}
+
+void SupervisorStats::Merge(const SupervisorStats& other) {
+  episodes += other.episodes;
+  steps += other.steps;
+  interventions += other.interventions;
+  supervised_steps += other.supervised_steps;
+  for (int k = 0; k < kNumManeuvers; ++k) maneuver_steps[k] += other.maneuver_steps[k];
+  for (size_t k = 0; k < trigger_steps.size(); ++k) trigger_steps[k] += other.trigger_steps[k];
+  fallbacks += other.fallbacks;
+  min_clearance_m = std::min(min_clearance_m, other.min_clearance_m);
+}
+
+SafetySupervisor::SafetySupervisor(SupervisorConfig config) : config_(config) {
+  config_.Validate();
+}
+
+void SafetySupervisor::Reset() {
+  active_ = false;
+  ++stats_.episodes;
+}
+
+Eigen::Vector3d SafetySupervisor::PredictCenter(const UavNavEnv& env, int obstacle,
+                                                double dt) const {
+  const geometry::World& world = env.world();
+  if (config_.prediction == PredictionMode::kOracle) {
+    return world.trajectory(obstacle).Position(world.time() + dt);
+  }
+  return world.ObstaclePosition(obstacle) + dt * world.ObstacleVelocity(obstacle);
+}
+
+double SafetySupervisor::PredictClearance(const UavNavEnv& env,
+                                          const Eigen::Vector3d& velocity_command, int steps,
+                                          const KinematicLimits& limits,
+                                          bool* leaves_volume) const {
+  const double dt = env.config().dt;
+  const FlightVolume& volume = env.flight_volume();
+  FlightVolume unbounded;
+  unbounded.min = Eigen::Vector3d::Constant(-1e9);
+  unbounded.max = Eigen::Vector3d::Constant(1e9);
+  UavState state = env.state();
+  double best = std::numeric_limits<double>::infinity();
+  bool leaves = false;
+  for (int k = 1; k <= steps; ++k) {
+    // Where the command would take the UAV without the clamps tells whether it leaves.
+    leaves |=
+        !Inside(volume, PredictKinematics(state, velocity_command, limits, unbounded, dt).position);
+    state = PredictKinematics(state, velocity_command, limits, volume, dt);
+    for (int i : nearby_) {
+      const double c = env.world()
+                           .ClearanceToAtCenter(i, state.position, PredictCenter(env, i, k * dt))
+                           .distance_m;
+      best = std::min(best, c);
+    }
+  }
+  if (leaves_volume) *leaves_volume = leaves;
+  return best;
+}
+
+Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const {
+  const Eigen::Vector3d p = env.position();
+  // Away from the threat: from the nearest obstacle's nearest surface point to the UAV centre
+  // (reversed when the centre itself is inside the obstacle).
+  Eigen::Vector3d away = Eigen::Vector3d::UnitZ();
+  if (env.num_nearest() > 0) {
+    const geometry::ObstacleClearance& threat = env.nearest_clearances()[0];
+    const Eigen::Vector3d d = p - threat.nearest_point;
+    if (d.norm() > 1e-9) {
+      away = d.normalized();
+      if (threat.distance_m + env.config().uav_radius < 0) away = -away;
+    }
+  }
+  Eigen::Vector3d heading(env.velocity().x(), env.velocity().y(), 0.0);
+  if (heading.norm() < 0.1)
+    heading = Eigen::Vector3d(env.goal().x() - p.x(), env.goal().y() - p.y(), 0);
+  heading =
+      heading.norm() > 1e-9 ? Eigen::Vector3d(heading.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(heading);
+  const double b = config_.retreat_blend;
+  Eigen::Vector3d direction = away;
+  switch (maneuver) {
+    case Maneuver::kLeftTurn:
+      direction = left + b * away;
+      break;
+    case Maneuver::kRightTurn:
+      direction = -left + b * away;
+      break;
+    case Maneuver::kDive:
+      direction = -Eigen::Vector3d::UnitZ() + b * away;
+      break;
+    case Maneuver::kTilt:
+      direction = away;
+      break;
+    case Maneuver::kClimb:
+      direction = Eigen::Vector3d::UnitZ() + b * away;
+      break;
+  }
+  if (direction.norm() < 1e-9) direction = away;
+  return config_.emergency_speed * direction.normalized();
+}
+
+SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
+                                            const Eigen::Ref<const policy::Action>& proposed) {
+  SupervisorDecision decision;
+  const double safety = env.config().safety_distance;
+  const double threshold = config_.trigger_ratio * safety;
+  const double clearance = env.min_clearance();
+  const geometry::World& world = env.world();
+
+  if (proposed.size() != env.action_dim() || !proposed.allFinite()) {
+    decision.trigger = Trigger::kNonFiniteAction;
+  } else if (clearance < threshold) {
+    decision.trigger = Trigger::kClearance;
+  } else if (active_ && clearance <= safety) {
+    decision.trigger = Trigger::kHysteresis;
+  } else {
+    // One step of the proposed action, obstacles moved by the prediction model.
+    const Eigen::Vector3f clipped = proposed.head<3>().cwiseMax(-1.0f).cwiseMin(1.0f);
+    const UavState next =
+        PredictKinematics(env.state(), env.ActionToVelocityCommand(clipped), env.policy_limits(),
+                          env.flight_volume(), env.config().dt);
+    double next_clearance = std::numeric_limits<double>::infinity();
+    for (int i : world.active()) {
+      next_clearance = std::min(
+          next_clearance,
+          world.ClearanceToAtCenter(i, next.position, PredictCenter(env, i, env.config().dt))
+              .distance_m);
+    }
+    if (next_clearance < threshold) decision.trigger = Trigger::kPredicted;
+  }
+  if (decision.trigger == Trigger::kNone) {
+    active_ = false;
+    return decision;
+  }
+  decision.intervention_started = !active_;
+  active_ = true;
+
+  // Only obstacles that can come near within the horizon take part in the predictions.
+  nearby_.clear();
+  for (int i : world.active()) {
+    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range)
+      nearby_.push_back(i);
+  }
+  const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / env.config().dt)));
+  const KinematicLimits limits = EmergencyLimits(config_);
+  int best = -1, best_any = -1;
+  for (int k = 0; k < kNumManeuvers; ++k) {
+    bool leaves = false;
+    decision.predicted_clearance[k] =
+        PredictClearance(env, ManeuverCommand(env, kManeuvers[k]), steps, limits, &leaves);
+    if (best_any < 0 || decision.predicted_clearance[k] > decision.predicted_clearance[best_any]) {
+      best_any = k;
+    }
+    if (!leaves &&
+        (best < 0 || decision.predicted_clearance[k] > decision.predicted_clearance[best])) {
+      best = k;
+    }
+  }
+  if (best < 0) best = best_any;  // every maneuver leaves the flight volume: least bad
+  decision.maneuver = kManeuvers[best];
+  decision.velocity_command = ManeuverCommand(env, decision.maneuver);
+  decision.chosen_clearance = decision.predicted_clearance[best];
+  decision.fallback = !(decision.chosen_clearance > 0);
+  return decision;
+}
+
+policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
+                                          const Eigen::Ref<const policy::Action>& proposed,
+                                          SupervisorDecision* decision_out) {
+  const SupervisorDecision decision = Decide(env, proposed);
+  policy::StepResult result;
+  if (decision.supervising()) {
+    result = env.StepVelocityCommand(decision.velocity_command, EmergencyLimits(config_));
+    env.RecordSupervisedStep(decision.intervention_started);
+    ++stats_.supervised_steps;
+    stats_.interventions += decision.intervention_started;
+    ++stats_.maneuver_steps[static_cast<int>(decision.maneuver)];
+    ++stats_.trigger_steps[static_cast<int>(decision.trigger)];
+    stats_.fallbacks += decision.fallback;
+  } else {
+    result = env.Step(proposed);
+  }
+  ++stats_.steps;
+  stats_.min_clearance_m = std::min(stats_.min_clearance_m, env.min_clearance());
+  if (decision_out) *decision_out = decision;
+  return result;
+}
+
+}  // namespace uavnav::hybrid

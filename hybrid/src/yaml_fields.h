@@ -1,0 +1,151 @@
+#pragma once
+// Internal: reads a flat YAML map into a config struct, one named field at a time, with errors
+// "<source>: <key>: <what>, got <value>" (STYLE.md tier 1). Used by the hybrid config loaders.
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "uavnav/geometry/config_error.h"
+
+namespace uavnav::hybrid::internal {
+
+inline std::string NodeText(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+/** The fields of Config a YAML map may set: key → reader. */
+template <typename Config>
+class YamlFields {
+ public:
+  using Reader = std::function<void(const std::string& source, const std::string& key,
+                                    const YAML::Node& node, Config* config)>;
+
+  YamlFields& Double(const std::string& key, double Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      double value = 0;
+      bool ok = n.IsScalar();
+      if (ok) {
+        try {
+          value = n.as<double>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok) throw geometry::ConfigError(source, k, "expected a number, got " + NodeText(n));
+      if (!std::isfinite(value)) {
+        throw geometry::ConfigError(source, k, "must be finite, got " + n.Scalar());
+      }
+      c->*field = value;
+    };
+    return *this;
+  }
+  YamlFields& Int(const std::string& key, int Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      try {
+        if (n.IsScalar()) {
+          c->*field = n.as<int>();
+          return;
+        }
+      } catch (const YAML::Exception&) {
+      }
+      throw geometry::ConfigError(source, k, "expected an integer, got " + NodeText(n));
+    };
+    return *this;
+  }
+  YamlFields& Bool(const std::string& key, bool Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      bool value;
+      if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value)) {
+        throw geometry::ConfigError(source, k, "expected true or false, got " + NodeText(n));
+      }
+      c->*field = value;
+    };
+    return *this;
+  }
+  YamlFields& String(const std::string& key, std::string Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      if (!n.IsScalar()) {
+        throw geometry::ConfigError(source, k, "expected a string, got " + NodeText(n));
+      }
+      c->*field = n.Scalar();
+    };
+    return *this;
+  }
+  /** A string mapped through `parse`, which throws std::invalid_argument with the choices. */
+  template <typename T>
+  YamlFields& Enum(const std::string& key, T Config::*field,
+                   std::function<T(const std::string&)> parse, const std::string& choices) {
+    readers_[key] = [field, parse, choices](const std::string& source, const std::string& k,
+                                            const YAML::Node& n, Config* c) {
+      if (n.IsScalar()) {
+        try {
+          c->*field = parse(n.Scalar());
+          return;
+        } catch (const std::invalid_argument&) {
+        }
+      }
+      throw geometry::ConfigError(source, k, "must be " + choices + ", got " + NodeText(n));
+    };
+    return *this;
+  }
+
+  /** Reads every key of `root` (a map, or empty for all defaults) into `config`. */
+  void Read(const YAML::Node& root, const std::string& source, Config* config) const {
+    if (!root || root.IsNull()) return;
+    if (!root.IsMap()) throw geometry::ConfigError(source, "", "expected a map, got " + NodeText(root));
+    for (const auto& item : root) {
+      const std::string key = item.first.as<std::string>();
+      const auto it = readers_.find(key);
+      if (it == readers_.end()) {
+        std::string allowed;
+        for (const auto& [name, reader] : readers_) allowed += (allowed.empty() ? "" : ", ") + name;
+        throw geometry::ConfigError(source, key, "unknown key (allowed: " + allowed + ")");
+      }
+      it->second(source, key, item.second, config);
+    }
+  }
+
+  /** Parses YAML text, then Read. */
+  void ReadText(const std::string& text, const std::string& source, Config* config) const {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw geometry::ConfigError(source, "",
+                                  "YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                                      ": " + e.msg);
+    }
+    Read(root, source, config);
+  }
+
+ private:
+  std::map<std::string, Reader> readers_;
+};
+
+/** The whole file as text. @throws geometry::ConfigError when it cannot be read. */
+inline std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw geometry::ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace uavnav::hybrid::internal
