@@ -731,3 +731,27 @@ TEST_CASE("an invalid config is refused by the constructor", "[env][errors]") {
 }
 
 }  // namespace uavnav::hybrid
+
+namespace uavnav::hybrid {
+
+TEST_CASE("the shipped test scenario: 5 static + 7 dynamic active, episodes run to an outcome",
+          "[env][episode]") {
+  auto scenario = std::make_shared<const Scenario>(
+      Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
+  UavNavEnv env(scenario, EnvConfig{});
+  const policy::Observation o = env.Reset(0);
+  CHECK(o.size() == 15);
+  CHECK(env.world().active().size() == 12);
+  CHECK(env.position() == scenario->start());
+  // The start keeps ≥ 4 m from every obstacle (DESIGN §2), so R3 is 0 on a still first step.
+  CHECK(env.min_clearance() >= 4.0 - 0.3);
+  std::mt19937_64 rng(5);
+  policy::StepResult r;
+  do {
+    r = env.Step(RandomAction(&rng));
+  } while (!r.terminated && !r.truncated);
+  CHECK(env.episode_info().outcome != Outcome::kRunning);
+  CHECK(env.episode_info().steps <= 500);
+}
+
+}  // namespace uavnav::hybrid
