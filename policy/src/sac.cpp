@@ -41,6 +41,13 @@ UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng
   return info;
 }
 
+bool SacAgent::ParametersFinite() const {
+  const auto& l = learner_;
+  bool ok = l.actor.parameters().allFinite() && l.log_alpha.allFinite();
+  for (int j = 0; j < 2; ++j) ok = ok && l.critic[j].parameters().allFinite() && l.target[j].parameters().allFinite();
+  return ok;
+}
+
 void SacAgent::WriteState(BinaryWriter* out) const {
   const auto& l = learner_;
   WriteNetwork(l.actor, "actor", out);

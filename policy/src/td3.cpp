@@ -43,6 +43,15 @@ UpdateInfo DeterministicAgent::UpdateOnBatch(const TransitionBatch<float>& batch
   return info;
 }
 
+bool DeterministicAgent::ParametersFinite() const {
+  const auto& l = learner_;
+  bool ok = l.actor.parameters().allFinite() && l.actor_target.parameters().allFinite();
+  for (size_t j = 0; j < l.critic.size(); ++j) {
+    ok = ok && l.critic[j].parameters().allFinite() && l.target[j].parameters().allFinite();
+  }
+  return ok;
+}
+
 void DeterministicAgent::WriteState(BinaryWriter* out) const {
   const auto& l = learner_;
   WriteNetwork(l.actor, "actor", out);

@@ -146,6 +146,9 @@ class Agent {
   /** Reads an agent section into this agent and returns its metadata. @throws CheckpointError. */
   Metadata ReadSection(BinaryReader* in);
 
+  /** True when every network parameter (targets included) is finite. */
+  virtual bool ParametersFinite() const = 0;
+
   /** A bit-exact fingerprint (CRC-32) of all learnable state, for tests and logs. */
   uint32_t StateChecksum() const;
 

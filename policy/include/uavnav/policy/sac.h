@@ -22,6 +22,7 @@ class SacAgent : public Agent {
   void ActInto(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng,
                Eigen::Ref<Action> action) override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
+  bool ParametersFinite() const override;
 
   /** The underlying networks and optimisers (read-only). */
   const SacLearner<float>& learner() const { return learner_; }

@@ -1,0 +1,70 @@
+#include "uavnav/policy/replay_buffer.h"
+
+#include <catch2/catch.hpp>
+
+namespace uavnav::policy {
+namespace {
+
+void AddNumbered(ReplayBuffer* buffer, int value) {
+  Eigen::VectorXf s = Eigen::VectorXf::Constant(2, static_cast<float>(value));
+  Eigen::VectorXf a = Eigen::VectorXf::Constant(1, 0.5f);
+  buffer->Add(s, a, value, s * 2, value % 2 == 0);
+}
+
+TEST_CASE("Replay buffer wraps around and overwrites the oldest", "[replay]") {
+  ReplayBuffer buffer(5, 2, 1);
+  for (int i = 0; i < 7; ++i) AddNumbered(&buffer, i);
+  CHECK(buffer.size() == 5);
+  CHECK(buffer.next_index() == 2);
+  CHECK(buffer.total_added() == 7);
+  CHECK(buffer.reward(0) == 5.0f);  // slots 0, 1 overwritten by transitions 5, 6
+  CHECK(buffer.reward(1) == 6.0f);
+  CHECK(buffer.reward(2) == 2.0f);
+  CHECK(buffer.observation(4)(0) == 4.0f);
+}
+
+TEST_CASE("Replay sampling copies whole transitions", "[replay]") {
+  ReplayBuffer buffer(10, 2, 1);
+  for (int i = 0; i < 10; ++i) AddNumbered(&buffer, i);
+  Rng rng(1);
+  TransitionBatch<float> batch(2, 1, 64);
+  buffer.Sample(rng, &batch);
+  for (int j = 0; j < 64; ++j) {
+    const float v = batch.reward(j);
+    CHECK(batch.observation(0, j) == v);
+    CHECK(batch.next_observation(1, j) == 2 * v);
+    CHECK(batch.terminated(j) == (static_cast<int>(v) % 2 == 0 ? 1.0f : 0.0f));
+  }
+}
+
+TEST_CASE("Replay sampling is uniform (chi-square, fixed seed)", "[replay]") {
+  const int slots = 20, draws = 200000;
+  ReplayBuffer buffer(slots, 2, 1);
+  for (int i = 0; i < slots + 7; ++i) AddNumbered(&buffer, i % slots);  // wrapped, full
+  Rng rng(12345);
+  TransitionBatch<float> batch(2, 1, 1000);
+  std::vector<int> counts(slots, 0);
+  for (int k = 0; k < draws / 1000; ++k) {
+    buffer.Sample(rng, &batch);
+    for (int j = 0; j < 1000; ++j) ++counts[static_cast<int>(batch.reward(j))];
+  }
+  const double expected = static_cast<double>(draws) / slots;
+  double chi2 = 0.0;
+  for (int c : counts) chi2 += (c - expected) * (c - expected) / expected;
+  INFO("chi-square " << chi2 << " with 19 degrees of freedom");
+  CHECK(chi2 < 43.82);  // the 0.999 quantile of chi-square(19)
+  CHECK(chi2 > 5.41);   // the 0.001 quantile: not suspiciously perfect either
+}
+
+TEST_CASE("Replay buffer rejects bad input", "[replay]") {
+  CHECK_THROWS_WITH(ReplayBuffer(0, 2, 1), Catch::Contains("must be >= 1"));
+  ReplayBuffer buffer(4, 2, 1);
+  Rng rng(1);
+  TransitionBatch<float> batch(2, 1, 3);
+  CHECK_THROWS_WITH(buffer.Sample(rng, &batch), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(buffer.Add(Eigen::VectorXf::Zero(3), Eigen::VectorXf::Zero(1), 0, Eigen::VectorXf::Zero(2), false),
+                    Catch::Contains("expected observation size 2"));
+}
+
+}  // namespace
+}  // namespace uavnav::policy
