@@ -9,6 +9,8 @@ namespace uavnav::apps {
 void AddSceneCommand(CLI::App& app);
 /** `uavnav clearance`: per-obstacle clearance and nearest point at a time and point. */
 void AddClearanceCommand(CLI::App& app);
+/** `uavnav eval`: metrics of a controller over seeded episodes. */
+void AddEvalCommand(CLI::App& app);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

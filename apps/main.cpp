@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   uavnav::apps::AddSceneCommand(app);
   uavnav::apps::AddClearanceCommand(app);
+#ifdef UAVNAV_HAVE_EVAL_COMMAND
+  uavnav::apps::AddEvalCommand(app);
+#endif
 #ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif

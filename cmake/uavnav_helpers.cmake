@@ -1,7 +1,9 @@
 # Shared build settings: warnings stay private to our own targets; the native-architecture flag
 # is PUBLIC so that every consumer compiles Eigen with the same alignment (ABI) as the library.
 add_library(uavnav_warnings INTERFACE)
-target_compile_options(uavnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(uavnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  # GCC 12 reports false positives inside Eigen's AVX-512 kernels.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 # uavnav_add_module(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
 # Defines the library uavnav_<name>, alias uavnav::<name>, with headers in <name>/include.

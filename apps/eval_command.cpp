@@ -1,0 +1,141 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/evaluation.h"
+#include "uavnav/planning/reference_planner.h"
+
+namespace uavnav::apps {
+namespace {
+
+bool ParseOnOff(const std::string& flag, const std::string& text) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw geometry::ConfigError("command line", flag, "expected on or off, got '" + text + "'");
+}
+
+std::string Rate(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f %%", 100.0 * x);
+  return buffer;
+}
+
+}  // namespace
+
+double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
+                           const hybrid::EnvConfig& env) {
+  // A repeatable RRT* reference (iteration budget, not the clock) around the static obstacles,
+  // climbing monotonically like the UAV must.
+  planning::PlannerConfig pc;
+  pc.planner = planning::PlannerType::kRrtStar;
+  pc.time_limit_s = 10.0;
+  pc.max_iterations = 4000;
+  pc.safety_distance_m = env.safety_distance;
+  pc.uav_radius_m = env.uav_radius;
+  pc.monotone_altitude = true;
+  const planning::PlanResult plan = planning::ReferencePlanner(scenario, pc).Plan();
+  return plan.solved() ? plan.length_m : 0.0;
+}
+
+void AddEvalCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Evaluate a controller on seeded episodes (episode i uses seed S + i, so every method\n"
+      "sees the same episodes) and print the metrics of DESIGN §7.");
+  struct Args {
+    std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
+    std::string env = "configs/env/hybrid.yaml", supervisor = "off";
+    std::string supervisor_config = "configs/supervisor.yaml";
+    int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    long long seed = 1000000;
+    bool json = false, quiet = false, reference = true;
+  };
+  auto a = std::make_shared<Args>();
+  auto* controller = cmd->add_option("--controller", a->controller,
+                                     "Baseline: straight, random, potential_field, rrtstar_tracker");
+  cmd->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str();
+  cmd->add_option("--env", a->env, "Environment config YAML (profile, limits, rewards)")
+      ->capture_default_str();
+  cmd->add_option("--episodes", a->episodes, "Number of episodes")->capture_default_str();
+  cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
+      ->capture_default_str();
+  cmd->add_option("--supervisor-config", a->supervisor_config, "Supervisor config YAML")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of episode 0 (the test episodes start at 1000000)")
+      ->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
+      ->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print JSON instead of a table");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_flag("!--no-reference", a->reference,
+                "Skip the RRT* reference path (path_length_ratio becomes null)");
+  controller->required();
+  cmd->callback([a] {
+    if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
+    auto scenario =
+        std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
+    const hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
+    hybrid::EvaluationConfig config;
+    config.episodes = a->episodes;
+    config.seed = static_cast<uint64_t>(a->seed);
+    config.threads = a->threads;
+    config.supervisor = ParseOnOff("--supervisor", a->supervisor);
+    if (config.supervisor) config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
+    const auto flyer = hybrid::MakeBaselineController(a->controller, scenario, env);
+    config.Validate();
+    if (a->reference) config.reference_path_length_m = ReferencePathLength(scenario, env);
+
+    const int step = std::max(1, config.episodes / 20);
+    const hybrid::EvaluationResult result = hybrid::Evaluate(
+        scenario, env, *flyer, config, [a, step](int done, int total) {
+          if (!a->quiet && (done % step == 0 || done == total)) {
+            std::fprintf(stderr, "\reval: %d/%d episodes", done, total);
+            if (done == total) std::fprintf(stderr, "\n");
+          }
+        });
+    const std::string name = hybrid::ToString(env.profile) + "/" + flyer->name() +
+                             (config.supervisor ? "+supervisor" : "");
+    if (a->json) {
+      Json out;
+      out["method"] = name;
+      out["scenario"] = scenario->name();
+      out["seed"] = config.seed;
+      out["reference_path_length"] =
+          config.reference_path_length_m > 0 ? Json(config.reference_path_length_m) : Json(nullptr);
+      out["metrics"] = hybrid::ToJson(result.metrics);
+      if (config.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
+      PrintJson(out);
+      return;
+    }
+    const hybrid::Metrics& m = result.metrics;
+    std::printf("%s on %s, %d episodes from seed %llu\n", name.c_str(), scenario->name().c_str(),
+                m.episodes, static_cast<unsigned long long>(config.seed));
+    std::printf("  success %s   collision %s   timeout %s   safety violation %s\n",
+                Rate(m.success_rate).c_str(), Rate(m.collision_rate).c_str(),
+                Rate(m.timeout_rate).c_str(), Rate(m.safety_violation_rate).c_str());
+    std::printf("  mean return %.1f   path %.1f m (ratio to reference %.3f)   time to goal %.1f s\n",
+                m.mean_return, m.mean_path_length, m.path_length_ratio, m.mean_time_to_goal);
+    std::printf("  min clearance: mean %.2f m, p5 %.2f m, min %.2f m\n", m.min_clearance.mean,
+                m.min_clearance.p5, m.min_clearance.min);
+    std::printf("  interventions/episode %.2f   supervised steps %.2f %%   %.4f ms/step\n",
+                m.interventions_per_episode, 100 * m.supervised_step_fraction, m.ms_per_step);
+    if (config.supervisor) {
+      const hybrid::SupervisorStats& s = result.supervisor;
+      std::printf("  supervisor: %d interventions, %d fallbacks; steps per maneuver:",
+                  s.interventions, s.fallbacks);
+      for (int k = 0; k < hybrid::kNumManeuvers; ++k) {
+        std::printf(" %s %d", hybrid::ToString(static_cast<hybrid::Maneuver>(k)).c_str(),
+                    s.maneuver_steps[k]);
+      }
+      std::printf("\n");
+    }
+  });
+}
+
+}  // namespace uavnav::apps

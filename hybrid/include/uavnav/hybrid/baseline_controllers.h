@@ -1,0 +1,39 @@
+#pragma once
+/** @file The planning baselines as Controllers, and the controller factory of the CLI. */
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "uavnav/hybrid/controller.h"
+#include "uavnav/planning/potential_field.h"
+
+namespace uavnav::hybrid {
+
+/** planning::PotentialField flying through the policy's action space. */
+class PotentialFieldController : public Controller {
+ public:
+  explicit PotentialFieldController(planning::PotentialFieldConfig config = {});
+  std::string name() const override { return "potential_field"; }
+  void Reset(const UavNavEnv& env, uint64_t seed) override;
+  policy::Action Act(const UavNavEnv& env, const policy::Observation& observation) override;
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<PotentialFieldController>(*this);
+  }
+
+ private:
+  planning::PotentialField field_;
+};
+
+/** Names MakeBaselineController accepts. */
+std::vector<std::string> BaselineControllerNames();
+
+/**
+ * A baseline controller by name: "straight", "random", "potential_field", "rrtstar_tracker".
+ * @throws geometry::ConfigError naming the value and the choices for an unknown name.
+ */
+std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
+                                                   std::shared_ptr<const geometry::Scenario> scenario,
+                                                   const EnvConfig& env_config);
+
+}  // namespace uavnav::hybrid

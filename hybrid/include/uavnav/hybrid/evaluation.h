@@ -1,0 +1,97 @@
+#pragma once
+/** @file Evaluation: any controller, optionally supervised, on seeded episodes → metrics. */
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/safety_supervisor.h"
+
+namespace uavnav::hybrid {
+
+/** How to evaluate. */
+struct EvaluationConfig {
+  /** Number of episodes; episode i is seeded with seed + i. */
+  int episodes = 100;
+  /** Seed of episode 0. */
+  uint64_t seed = 0;
+  /** Worker threads (each with its own env, controller copy and supervisor). */
+  int threads = 1;
+  /** Wrap the controller in the safety supervisor. */
+  bool supervisor = false;
+  /** The supervisor's settings (used when supervisor is true). */
+  SupervisorConfig supervisor_config;
+  /** Length of the reference path for path_length_ratio, metres; <= 0: not reported. */
+  double reference_path_length_m = 0.0;
+
+  /** @throws geometry::ConfigError for episodes < 1, threads < 1, or a bad supervisor config. */
+  void Validate() const;
+};
+
+/** Summary statistics of the per-episode minimum clearance, metres. */
+struct ClearanceStats {
+  double mean = 0.0;
+  double p5 = 0.0;  ///< 5th percentile (nearest rank)
+  double min = 0.0;
+};
+
+/** The metrics of DESIGN §7 for one method. Rates over success, collision, timeout sum to 1. */
+struct Metrics {
+  int episodes = 0;
+  double success_rate = 0.0;
+  double collision_rate = 0.0;
+  /** Episodes in which the clearance was ever below the safety distance. */
+  double safety_violation_rate = 0.0;
+  double timeout_rate = 0.0;
+  double mean_return = 0.0;
+  /** Mean flown path length of the successful episodes, metres (NaN if none). */
+  double mean_path_length = 0.0;
+  /** Mean over successful episodes of path length / reference length (NaN if not known). */
+  double path_length_ratio = 0.0;
+  /** Mean simulated time of the successful episodes, seconds (NaN if none). */
+  double mean_time_to_goal = 0.0;
+  ClearanceStats min_clearance;
+  double interventions_per_episode = 0.0;
+  /** Supervised steps / all steps. */
+  double supervised_step_fraction = 0.0;
+  /** Wall time per step (controller + supervisor + env) on one core, milliseconds. */
+  double ms_per_step = 0.0;
+};
+
+/** Everything an evaluation produced. */
+struct EvaluationResult {
+  Metrics metrics;
+  /** Per-episode info, in episode order (independent of the thread count). */
+  std::vector<EpisodeInfo> episodes;
+  /** Supervisor counts summed over all threads (zero without the supervisor). */
+  SupervisorStats supervisor;
+};
+
+/** Called with (episodes done, total) from worker threads, serialised. */
+using ProgressCallback = std::function<void(int done, int total)>;
+
+/**
+ * Runs `config.episodes` episodes of `controller` (copied per thread with Clone()) on the
+ * scenario. Episode i is Reset with seed + i, so every method sees identical episodes, and the
+ * results are the same for any thread count (except timing).
+ * @throws geometry::ConfigError for a bad config.
+ */
+EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
+                          const EnvConfig& env_config, const Controller& controller,
+                          const EvaluationConfig& config, const ProgressCallback& progress = {});
+
+/** Metrics of finished episodes (DESIGN §7); `reference_length_m` <= 0 leaves the ratio NaN. */
+Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double reference_length_m,
+                       double ms_per_step);
+
+/** The metrics as the JSON object of DESIGN §7 (NaN → null). */
+nlohmann::ordered_json ToJson(const Metrics& metrics);
+/** Supervisor counts as JSON (interventions, per maneuver, per trigger, fallbacks, ...). */
+nlohmann::ordered_json ToJson(const SupervisorStats& stats);
+
+}  // namespace uavnav::hybrid

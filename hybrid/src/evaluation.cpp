@@ -1,0 +1,178 @@
+#include "uavnav/hybrid/evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "uavnav/geometry/config_error.h"
+
+namespace uavnav::hybrid {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::ordered_json NumberOrNull(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+void EvaluationConfig::Validate() const {
+  if (episodes < 1) {
+    throw geometry::ConfigError("evaluation", "episodes", "must be >= 1, got " + std::to_string(episodes));
+  }
+  if (threads < 1) {
+    throw geometry::ConfigError("evaluation", "threads", "must be >= 1, got " + std::to_string(threads));
+  }
+  supervisor_config.Validate("supervisor");
+}
+
+EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
+                          const EnvConfig& env_config, const Controller& controller,
+                          const EvaluationConfig& config, const ProgressCallback& progress) {
+  config.Validate();
+  EvaluationResult result;
+  result.episodes.resize(config.episodes);
+  const int threads = std::min(config.threads, config.episodes);
+  std::vector<SupervisorStats> stats(threads);
+  std::vector<double> seconds(threads, 0.0);
+  std::vector<long long> steps(threads, 0);
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+
+  auto worker = [&](int w) {
+    UavNavEnv env(scenario, env_config);
+    std::unique_ptr<Controller> own = controller.Clone();
+    std::unique_ptr<SafetySupervisor> supervisor;
+    if (config.supervisor) supervisor = std::make_unique<SafetySupervisor>(config.supervisor_config);
+    for (int i = next++; i < config.episodes; i = next++) {
+      const uint64_t seed = config.seed + static_cast<uint64_t>(i);
+      const auto t0 = std::chrono::steady_clock::now();
+      policy::Observation obs = env.Reset(seed);
+      own->Reset(env, seed);
+      if (supervisor) supervisor->Reset();
+      while (env.running()) {
+        const policy::Action action = own->Act(env, obs);
+        obs = supervisor ? supervisor->Step(env, action).observation : env.Step(action).observation;
+      }
+      seconds[w] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      steps[w] += env.episode_info().steps;
+      result.episodes[i] = env.episode_info();
+      const int finished = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(finished, config.episodes);
+      }
+    }
+    if (supervisor) stats[w] = supervisor->stats();
+  };
+  if (threads == 1) {
+    worker(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < threads; ++w) pool.emplace_back(worker, w);
+    for (auto& t : pool) t.join();
+  }
+  double total_seconds = 0;
+  long long total_steps = 0;
+  for (int w = 0; w < threads; ++w) {
+    result.supervisor.Merge(stats[w]);
+    total_seconds += seconds[w];
+    total_steps += steps[w];
+  }
+  result.metrics = ComputeMetrics(result.episodes, config.reference_path_length_m,
+                                  total_steps > 0 ? 1e3 * total_seconds / total_steps : kNaN);
+  return result;
+}
+
+Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double reference_length_m,
+                       double ms_per_step) {
+  Metrics m;
+  m.episodes = static_cast<int>(episodes.size());
+  m.ms_per_step = ms_per_step;
+  if (episodes.empty()) return m;
+  int success = 0, collision = 0, timeout = 0, violated = 0, interventions = 0;
+  long long steps = 0, supervised = 0;
+  double returns = 0, length = 0, ratio = 0, time = 0;
+  std::vector<double> clearances;
+  for (const EpisodeInfo& e : episodes) {
+    success += e.outcome == Outcome::kSuccess;
+    collision += e.outcome == Outcome::kCollision;
+    timeout += e.outcome == Outcome::kTimeout;
+    violated += e.safety_violated;
+    interventions += e.supervisor_interventions;
+    steps += e.steps;
+    supervised += e.supervised_steps;
+    returns += e.episode_return;
+    clearances.push_back(e.min_clearance_m);
+    if (e.outcome == Outcome::kSuccess) {
+      length += e.path_length_m;
+      time += e.time_s;
+      if (reference_length_m > 0) ratio += e.path_length_m / reference_length_m;
+    }
+  }
+  const double n = static_cast<double>(episodes.size());
+  m.success_rate = success / n;
+  m.collision_rate = collision / n;
+  m.timeout_rate = timeout / n;
+  m.safety_violation_rate = violated / n;
+  m.mean_return = returns / n;
+  m.mean_path_length = success > 0 ? length / success : kNaN;
+  m.mean_time_to_goal = success > 0 ? time / success : kNaN;
+  m.path_length_ratio = success > 0 && reference_length_m > 0 ? ratio / success : kNaN;
+  std::sort(clearances.begin(), clearances.end());
+  double sum = 0;
+  for (double c : clearances) sum += c;
+  m.min_clearance.mean = sum / n;
+  m.min_clearance.min = clearances.front();
+  // Nearest-rank 5th percentile.
+  const size_t rank = static_cast<size_t>(std::ceil(0.05 * n));
+  m.min_clearance.p5 = clearances[std::max<size_t>(rank, 1) - 1];
+  m.interventions_per_episode = interventions / n;
+  m.supervised_step_fraction = steps > 0 ? static_cast<double>(supervised) / steps : 0.0;
+  return m;
+}
+
+nlohmann::ordered_json ToJson(const Metrics& m) {
+  nlohmann::ordered_json j;
+  j["episodes"] = m.episodes;
+  j["success_rate"] = m.success_rate;
+  j["collision_rate"] = m.collision_rate;
+  j["safety_violation_rate"] = m.safety_violation_rate;
+  j["timeout_rate"] = m.timeout_rate;
+  j["mean_return"] = NumberOrNull(m.mean_return);
+  j["mean_path_length"] = NumberOrNull(m.mean_path_length);
+  j["path_length_ratio"] = NumberOrNull(m.path_length_ratio);
+  j["mean_time_to_goal"] = NumberOrNull(m.mean_time_to_goal);
+  j["min_clearance"] = {{"mean", NumberOrNull(m.min_clearance.mean)},
+                        {"p5", NumberOrNull(m.min_clearance.p5)},
+                        {"min", NumberOrNull(m.min_clearance.min)}};
+  j["interventions_per_episode"] = m.interventions_per_episode;
+  j["supervised_step_fraction"] = m.supervised_step_fraction;
+  j["ms_per_step"] = NumberOrNull(m.ms_per_step);
+  return j;
+}
+
+nlohmann::ordered_json ToJson(const SupervisorStats& s) {
+  nlohmann::ordered_json j;
+  j["episodes"] = s.episodes;
+  j["steps"] = s.steps;
+  j["interventions"] = s.interventions;
+  j["supervised_steps"] = s.supervised_steps;
+  nlohmann::ordered_json maneuvers;
+  for (int k = 0; k < kNumManeuvers; ++k) maneuvers[ToString(static_cast<Maneuver>(k))] = s.maneuver_steps[k];
+  j["maneuver_steps"] = maneuvers;
+  nlohmann::ordered_json triggers;
+  for (int k = 1; k < 5; ++k) triggers[ToString(static_cast<Trigger>(k))] = s.trigger_steps[k];
+  j["trigger_steps"] = triggers;
+  j["fallbacks"] = s.fallbacks;
+  j["min_clearance"] = NumberOrNull(s.min_clearance_m);
+  return j;
+}
+
+}  // namespace uavnav::hybrid
