@@ -278,7 +278,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
     // A climbing-only path stays between the start's and the goal's altitude.
     low.z() = std::max(low.z(), query.start.z());
     high.z() = std::min(high.z(), std::max(query.start.z(), query.goal.z()));
-    high.z() = std::max(high.z(), low.z() + 1e-6);
+    high.z() = std::max(high.z(), low.z());  // a flat slab when start and goal are level
   }
   auto inside = [&](const Eigen::Vector3d& p) {
     return p.allFinite() && (p.array() >= low.array()).all() && (p.array() <= high.array()).all();

@@ -1,0 +1,131 @@
+#pragma once
+/** @file The RRT*-tracking baseline controller: plan, follow, replan (DESIGN §5). */
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/world.h"
+#include "uavnav/planning/path.h"
+#include "uavnav/planning/planner_config.h"
+#include "uavnav/planning/reference_planner.h"
+#include "uavnav/planning/velocity_limits.h"
+
+namespace uavnav::planning {
+
+/**
+ * The tracker's default plan around the static obstacles (once per start/goal pair): RRT*,
+ * 0.5 s, climbing only, 2.5 m planned clearance (0.5 m above the 2 m safety distance, so that
+ * pure pursuit's corner cutting and the acceleration lag stay outside the safety distance).
+ */
+PlannerConfig DefaultTrackerInitialPlanner();
+
+/**
+ * The tracker's default replanning: RRT*, stop 150 iterations after the first solution or at
+ * 50 ms, climbing only, 2.5 m planned clearance.
+ */
+PlannerConfig DefaultTrackerReplanner();
+
+/** Settings of RrtStarTracker. */
+struct RrtStarTrackerConfig {
+  /** The plan around the static obstacles made by Reset (cached per start/goal pair). */
+  PlannerConfig initial_planner = DefaultTrackerInitialPlanner();
+  /** The replans around static obstacles plus frozen moving ones. */
+  PlannerConfig replan_planner = DefaultTrackerReplanner();
+  /** Command limits (default: the policy's, no descent). */
+  VelocityLimits limits;
+  /** Pure-pursuit lookahead along the path, metres (> 0). */
+  double lookahead_m = 2.0;
+  /** Periodic replanning interval, seconds (> 0; 1.0 = the required 1 Hz). */
+  double replan_period_s = 1.0;
+  /** Shortest interval between two replans triggered by a blocked path, seconds (>= 0). */
+  double min_replan_interval_s = 0.3;
+  /** Inflation of a moving obstacle's bounding radius when frozen for planning, metres. */
+  double dynamic_margin_m = 1.0;
+  /** How far ahead along the path the blocking check looks, metres (> 0). */
+  double blocked_horizon_m = 8.0;
+  /** Spacing of the blocking check's samples, metres (> 0). */
+  double blocked_check_step_m = 0.25;
+  /** Near the goal the speed is at most gain × distance, 1/s (> 0). */
+  double arrival_gain_per_s = 1.5;
+
+  /** @throws geometry::ConfigError("RrtStarTrackerConfig", field, ...) for a bad field. */
+  void Validate() const;
+};
+
+/** Counters of the current episode (since Reset). */
+struct RrtStarTrackerStats {
+  /** Command() calls. */
+  int steps = 0;
+  /** Replans run (periodic and blocked), successful or not. */
+  int replans = 0;
+  /** Replans run because a moving obstacle blocked the path ahead. */
+  int blocked_replans = 0;
+  /** Replans that found no path (the previous path was kept). */
+  int failed_replans = 0;
+  /** Steps on which the path ahead was blocked. */
+  int blocked_steps = 0;
+  /** Wall time of the replans, seconds. */
+  double replan_time_s = 0.0;
+  /** Longest single replan, seconds. */
+  double max_replan_time_s = 0.0;
+  /** Wall time inside Command() including replans, seconds (ms per step = 1000 × this / steps). */
+  double command_time_s = 0.0;
+  /** Whether Reset's static plan was solved (else the tracker follows the straight line). */
+  bool initial_plan_solved = false;
+};
+
+/**
+ * A classic-planner baseline controller. Reset() plans once around the static obstacles
+ * (cached across episodes with the same start and goal). Command() follows the current path by
+ * pure pursuit at the speed limits and replans from the UAV's position every replan_period_s,
+ * and sooner (at most every min_replan_interval_s) when a moving obstacle, frozen at its current
+ * position and inflated by dynamic_margin_m, comes within the planner's safety distance of the
+ * next blocked_horizon_m of path. A failed replan keeps the last good path.
+ *
+ * Plans are climbing-only (PlannerConfig::monotone_altitude) because the UAV cannot descend.
+ * A moving obstacle whose inflated sphere already covers the UAV or the goal is shrunk for that
+ * replan so that the query stays valid; when the UAV is inside a static obstacle's planned
+ * clearance (after cutting a corner), the replan starts from the path's lookahead point instead.
+ *
+ * Stateful (one instance per concurrently flown episode); not thread-safe.
+ */
+class RrtStarTracker {
+ public:
+  /**
+   * @param scenario the scene whose static obstacles are planned around; the World passed to
+   * Command() must be built on the same scenario.
+   * @throws geometry::ConfigError for a bad config or a null scenario.
+   */
+  RrtStarTracker(std::shared_ptr<const geometry::Scenario> scenario,
+                 RrtStarTrackerConfig config = {});
+  ~RrtStarTracker();
+  RrtStarTracker(RrtStarTracker&&) noexcept;
+  RrtStarTracker& operator=(RrtStarTracker&&) noexcept;
+
+  /** Starts an episode: plans (or reuses) the static path and clears timers and counters. */
+  void Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& goal);
+
+  /**
+   * Velocity command (m/s, within config().limits) for a UAV at position p with velocity v at
+   * time t (seconds since the episode start, non-decreasing); `world` must be at time t.
+   * Precondition: Reset() was called.
+   */
+  Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                          const geometry::World& world);
+
+  /** The path being followed. */
+  const Path& path() const;
+  /** The static plan made (or reused) by the last Reset. */
+  const Path& static_path() const;
+  /** This episode's counters. */
+  const RrtStarTrackerStats& stats() const;
+  const RrtStarTrackerConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace uavnav::planning

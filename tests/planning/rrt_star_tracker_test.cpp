@@ -1,0 +1,108 @@
+// RrtStarTracker in closed loop with DESIGN §3 kinematics.
+#include <catch2/catch.hpp>
+
+#include "planning_test_support.h"
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/planning/rrt_star_tracker.h"
+
+namespace uavnav::planning {
+namespace {
+
+using test::SceneFromYaml;
+
+TEST_CASE("the tracker reaches the goal in static scenes without violations", "[planning]") {
+  for (const char* yaml : {test::kPillarScene, test::kSlalomScene}) {
+    const auto scene = SceneFromYaml(yaml);
+    RrtStarTracker tracker(scene);
+    const test::Flight flight = test::Fly(tracker, scene);
+    INFO(scene->name() << ": steps " << flight.steps << ", min clearance "
+                       << flight.min_clearance_m);
+    CHECK(flight.reached);
+    CHECK(flight.min_clearance_m >= 2.0);
+    CHECK(flight.max_command_error <= 1e-12);
+    const RrtStarTrackerStats& stats = tracker.stats();
+    CHECK(stats.initial_plan_solved);
+    // At least one replan a second, none of them because of moving obstacles.
+    CHECK(stats.replans >= static_cast<int>(0.1 * flight.steps / 1.0) - 1);
+    CHECK(stats.blocked_replans == 0);
+    CHECK(stats.steps == flight.steps);
+  }
+}
+
+TEST_CASE("the tracker caches the static plan across episodes", "[planning]") {
+  const auto scene = SceneFromYaml(test::kPillarScene);
+  RrtStarTracker tracker(scene);
+  tracker.Reset(scene->start(), scene->goal());
+  const Path first = tracker.static_path();
+  tracker.Reset(scene->start(), scene->goal());
+  CHECK(tracker.static_path() == first);
+  CHECK(tracker.path() == first);
+  CHECK(first.front() == scene->start());
+  CHECK(first.back() == scene->goal());
+}
+
+TEST_CASE("the tracker replans around a moving obstacle parked on its path", "[planning]") {
+  // No static obstacles, so the static plan is the straight line; a slowly bobbing sphere sits
+  // on it halfway.
+  const auto scene = SceneFromYaml(R"(
+name: parked
+bounds: {min: [0, 0, 0], max: [40, 20, 15]}
+start: [4, 10, 5]
+goal: [36, 10, 5]
+dynamic_obstacles:
+  - name: bobber
+    shape: sphere
+    radius: 1.5
+    trajectory: {type: vertical, center: [20, 10, 5], amplitude: 0.2, angular_speed: 0.1}
+)");
+  auto fly = [&](RrtStarTracker& tracker, double* min_clearance) {
+    geometry::World world(scene, 0.3);
+    Eigen::Vector3d p = scene->start(), v = Eigen::Vector3d::Zero();
+    tracker.Reset(p, scene->goal());
+    CHECK(tracker.path().size() == 2);
+    *min_clearance = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 500; ++k) {
+      const double t = 0.1 * k;
+      world.SetTime(t);
+      const Eigen::Vector3d command = tracker.Command(t, p, v, world);
+      test::KinematicStep(command, 0.1, 4.0, *scene, &p, &v);
+      world.SetTime(t + 0.1);
+      *min_clearance = std::min(*min_clearance, world.MinClearance(p));
+      if ((p - scene->goal()).norm() < 1.0) return true;
+    }
+    return false;
+  };
+  double min_clearance = 0.0;
+  SECTION("periodic replans see it") {
+    RrtStarTracker tracker(scene);
+    CHECK(fly(tracker, &min_clearance));
+    CHECK(min_clearance >= 2.0);
+    CHECK(tracker.stats().failed_replans == 0);
+  }
+  SECTION("without periodic replans, the blocked path triggers one") {
+    RrtStarTrackerConfig config;
+    config.replan_period_s = 1000.0;
+    RrtStarTracker tracker(scene, config);
+    CHECK(fly(tracker, &min_clearance));
+    CHECK(min_clearance >= 2.0);
+    CHECK(tracker.stats().blocked_replans >= 1);
+    CHECK(tracker.stats().replans == tracker.stats().blocked_replans);
+    CHECK(tracker.stats().failed_replans == 0);
+  }
+}
+
+TEST_CASE("bad tracker configs are refused with the nested field", "[planning]") {
+  const auto scene = SceneFromYaml(test::kPillarScene);
+  RrtStarTrackerConfig config;
+  config.replan_planner.time_limit_s = 0;
+  REQUIRE_THROWS_WITH(RrtStarTracker(scene, config),
+                      "RrtStarTrackerConfig: replan_planner.time_limit_s: must be > 0, got 0");
+  config = RrtStarTrackerConfig{};
+  config.lookahead_m = -1;
+  REQUIRE_THROWS_WITH(RrtStarTracker(scene, config),
+                      "RrtStarTrackerConfig: lookahead_m: must be > 0, got -1");
+  REQUIRE_THROWS_AS(RrtStarTracker(nullptr), geometry::ConfigError);
+}
+
+}  // namespace
+}  // namespace uavnav::planning
