@@ -1,7 +1,9 @@
 // uavnav: the command-line front end. Parsing only; every subcommand calls the library.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +22,15 @@ int main(int argc, char** argv) {
 #ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif
+  const auto subcommands = app.get_subcommands({});
+  const bool known = argc > 1 && std::any_of(subcommands.begin(), subcommands.end(),
+                                             [&](const CLI::App* s) { return s->get_name() == argv[1]; });
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::string names;
+    for (const CLI::App* sub : subcommands) names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "uavnav: unknown subcommand '" << argv[1] << "' (expected " << names << ")\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
