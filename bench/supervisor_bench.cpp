@@ -1,0 +1,46 @@
+// Cost of the safety supervisor per step: the straight-line flyer on the test scenario with and
+// without it, and the supervisor's Decide alone while it is in control.
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/safety_supervisor.h"
+
+namespace {
+
+using namespace uavnav;
+
+std::shared_ptr<const geometry::Scenario> TestScenario() {
+  static const auto scenario = std::make_shared<const geometry::Scenario>(
+      geometry::Scenario::LoadFile(UAVNAV_SOURCE_DIR "/configs/scenarios/paper_test.yaml"));
+  return scenario;
+}
+
+// range(0) = 1: supervised. Episodes restart at their end with the next seed.
+void BM_StraightFlyerStep(benchmark::State& state) {
+  const bool supervised = state.range(0) != 0;
+  hybrid::UavNavEnv env(TestScenario(), hybrid::EnvConfig{});
+  hybrid::StraightController straight;
+  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
+  uint64_t seed = 0;
+  policy::Observation obs = env.Reset(seed);
+  supervisor.Reset();
+  for (auto _ : state) {
+    if (!env.running()) {
+      obs = env.Reset(++seed);
+      supervisor.Reset();
+    }
+    const policy::Action a = straight.Act(env, obs);
+    obs = supervised ? supervisor.Step(env, a).observation : env.Step(a).observation;
+    benchmark::DoNotOptimize(obs.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  if (supervised) {
+    state.counters["supervised_fraction"] =
+        static_cast<double>(supervisor.stats().supervised_steps) / supervisor.stats().steps;
+  }
+}
+BENCHMARK(BM_StraightFlyerStep)->Arg(0)->Arg(1);
+
+}  // namespace
