@@ -35,9 +35,17 @@ class ClearanceField {
                  const std::vector<SphereObstacle>* frozen, const std::vector<SphereObstacle>* extra);
   /** Smallest surface-to-surface clearance at p, metres (+inf with no obstacles). */
   double Clearance(const Eigen::Vector3d& p) const;
+  /**
+   * Clearance(p) >= required_m, answered with exact queries only for obstacles whose bounding
+   * sphere is closer than required_m (the validity check: most samples are far from most
+   * obstacles).
+   */
+  bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const;
 
  private:
   const geometry::World* world_;
+  std::vector<Eigen::Vector3d> static_centers_;
+  std::vector<double> static_bounding_radii_;
   double uav_radius_m_;
   std::vector<SphereObstacle> spheres_;
 };

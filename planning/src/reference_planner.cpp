@@ -10,21 +10,11 @@
 #include <mutex>
 #include <utility>
 
-#include <ompl/base/DiscreteMotionValidator.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateValidityChecker.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_problem.h"
 #include "planning_internal.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -32,6 +22,8 @@ namespace uavnav::planning {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using internal::MixSeed;
+using internal::ToVector;
 
 namespace {
 
@@ -39,125 +31,6 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-Eigen::Vector3d ToVector(const ob::State* state) {
-  const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1], s->values[2]};
-}
-
-/** A uniform sampler whose generator is seeded locally (not from OMPL's global sequence). */
-class SeededSampler : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, uint32_t seed) : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-/** Any planner whose own `rng_` member (RRT*'s goal bias, PRM*'s roadmap) we reseed. */
-template <class Base>
-class Seeded : public Base {
- public:
-  Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : Base(si) {
-    this->rng_.setLocalSeed(seed);
-  }
-};
-
-/** PathSimplifier with its shortcut generator seeded locally. */
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-/** Valid = clearance >= required; clearance() reports the real clearance (for benchmarks). */
-class ClearanceValidityChecker : public ob::StateValidityChecker {
- public:
-  ClearanceValidityChecker(const ob::SpaceInformationPtr& si, const ClearanceField* field,
-                           double required_m)
-      : ob::StateValidityChecker(si), field_(field), required_m_(required_m) {
-    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
-  }
-  bool isValid(const ob::State* state) const override {
-    return field_->Clearance(ToVector(state)) >= required_m_;
-  }
-  bool isValid(const ob::State* state, double& dist) const override {
-    dist = field_->Clearance(ToVector(state));
-    return dist >= required_m_;
-  }
-  double clearance(const ob::State* state) const override {
-    return field_->Clearance(ToVector(state));
-  }
-
- private:
-  const ClearanceField* field_;
-  double required_m_;
-};
-
-/** The discrete motion check, plus: z may not decrease from s1 to s2. */
-class MonotoneAltitudeMotionValidator : public ob::DiscreteMotionValidator {
- public:
-  explicit MonotoneAltitudeMotionValidator(const ob::SpaceInformationPtr& si)
-      : ob::DiscreteMotionValidator(si) {}
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    if (Descends(s1, s2)) {
-      invalid_++;
-      return false;
-    }
-    return ob::DiscreteMotionValidator::checkMotion(s1, s2);
-  }
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
-    if (Descends(s1, s2)) {
-      // Only the first state of a descending motion is known to be reachable.
-      if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
-      last_valid.second = 0.0;
-      invalid_++;
-      return false;
-    }
-    return ob::DiscreteMotionValidator::checkMotion(s1, s2, last_valid);
-  }
-
- private:
-  static bool Descends(const ob::State* s1, const ob::State* s2) {
-    return ToVector(s2).z() < ToVector(s1).z() - 1e-9;
-  }
-};
-
-/** Mixes a seed and a stream number into a non-zero 32-bit seed (splitmix64). */
-uint32_t MixSeed(uint32_t seed, uint32_t stream) {
-  uint64_t z = (static_cast<uint64_t>(seed) << 32 | stream) + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  const auto out = static_cast<uint32_t>(z);
-  return out == 0 ? 1u : out;
-}
-
-ob::PlannerPtr MakePlanner(const PlannerConfig& config, const ob::SpaceInformationPtr& si,
-                           uint32_t seed) {
-  switch (config.planner) {
-    case PlannerType::kRrtStar: {
-      auto planner = std::make_shared<Seeded<og::RRTstar>>(si, seed);
-      if (config.range_m > 0) planner->setRange(config.range_m);
-      planner->setGoalBias(config.goal_bias);
-      return planner;
-    }
-    case PlannerType::kInformedRrtStar: {
-      auto planner = std::make_shared<Seeded<og::InformedRRTstar>>(si, seed);
-      if (config.range_m > 0) planner->setRange(config.range_m);
-      planner->setGoalBias(config.goal_bias);
-      return planner;
-    }
-    case PlannerType::kPrmStar:
-      return std::make_shared<Seeded<og::PRMstar>>(si, seed);
-    case PlannerType::kBitStar:
-      // BIT*'s default is the k-nearest variant, which OMPL wants named "kBITstar".
-      return std::make_shared<og::BITstar>(si, "kBITstar");
-  }
-  UAVNAV_PLANNING_DEMAND(false, "unknown PlannerType");
-  return nullptr;
 }
 
 void QuietOmplOnce() {
@@ -177,6 +50,25 @@ ClearanceField::ClearanceField(const geometry::World* world, double uav_radius_m
   for (const auto* list : {frozen, extra}) {
     if (list != nullptr) spheres_.insert(spheres_.end(), list->begin(), list->end());
   }
+  const auto& obstacles = world_->scenario().obstacles();
+  for (int i = 0; i < world_->scenario().num_static(); ++i) {
+    static_centers_.push_back(world_->ObstaclePosition(i));
+    static_bounding_radii_.push_back(obstacles[i].shape.BoundingRadius());
+  }
+}
+
+bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const {
+  for (const SphereObstacle& s : spheres_) {
+    if ((p - s.center).norm() - s.radius_m - uav_radius_m_ < required_m) return false;
+  }
+  for (size_t i = 0; i < static_centers_.size(); ++i) {
+    // The bounding sphere's clearance is a lower bound of the shape's.
+    if ((p - static_centers_[i]).norm() - static_bounding_radii_[i] - uav_radius_m_ >= required_m) {
+      continue;
+    }
+    if (world_->ClearanceTo(static_cast<int>(i), p).distance_m < required_m) return false;
+  }
+  return true;
 }
 
 double ClearanceField::Clearance(const Eigen::Vector3d& p) const {
@@ -297,36 +189,9 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
   }
 
   const uint32_t seed = config.seed + query.seed_offset;
-  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-  ob::RealVectorBounds bounds(3);
-  for (int i = 0; i < 3; ++i) {
-    bounds.setLow(i, low[i]);
-    bounds.setHigh(i, high[i]);
-  }
-  space->setBounds(bounds);
-  // Every sampler OMPL allocates gets its own stream of this query's seed, in allocation order.
-  auto sampler_count = std::make_shared<uint32_t>(0);
-  space->setStateSamplerAllocator([seed, sampler_count](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, MixSeed(seed, 100 + (*sampler_count)++));
-  });
-
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<ClearanceValidityChecker>(si, &field, required));
-  if (config.monotone_altitude) {
-    si->setMotionValidator(std::make_shared<MonotoneAltitudeMotionValidator>(si));
-  }
-  si->setStateValidityCheckingResolution(config.validity_resolution_m /
-                                         space->getMaximumExtent());
-  si->setup();
-
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  for (int i = 0; i < 3; ++i) {
-    start[i] = query.start[i];
-    goal[i] = query.goal[i];
-  }
-  pdef->setStartAndGoalStates(start, goal);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  const internal::OmplProblem problem = internal::MakeOmplProblem(
+      config, low, high, &field, required, query.start, query.goal, seed);
+  const ob::ProblemDefinitionPtr& pdef = problem.pdef;
 
   // RRT* and BIT* report each improved solution; the first one gives the first-solution time.
   std::atomic<bool> have_solution{false};
@@ -351,7 +216,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
     return Clock::now() >= deadline;
   });
 
-  ob::PlannerPtr planner = MakePlanner(config, si, MixSeed(seed, 1));
+  ob::PlannerPtr planner = internal::MakePlanner(config, problem.si, MixSeed(seed, 1));
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(ptc);
@@ -368,17 +233,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
 
   auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
   og::PathGeometric path(*solution);
-  if (config.simplify && path.getStateCount() > 2) {
-    // Bounded passes of the randomized simplifications (no B-spline smoothing: it turns a few
-    // waypoints into hundreds, and the tracker's pure pursuit rounds corners anyway).
-    SeededSimplifier simplifier(si, MixSeed(seed, 2));
-    for (int pass = 0; pass < 5 && simplifier.reduceVertices(path); ++pass) {
-    }
-    simplifier.collapseCloseVertices(path);
-    for (int pass = 0; pass < 5 && simplifier.shortcutPath(path); ++pass) {
-    }
-    simplifier.reduceVertices(path);
-  }
+  if (config.simplify) internal::SimplifyPath(problem.si, MixSeed(seed, 2), &path);
   result.waypoints.reserve(path.getStateCount());
   for (size_t i = 0; i < path.getStateCount(); ++i) {
     result.waypoints.push_back(ToVector(path.getState(i)));
