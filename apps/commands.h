@@ -11,6 +11,8 @@ void AddSceneCommand(CLI::App& app);
 void AddClearanceCommand(CLI::App& app);
 /** `uavnav eval`: metrics of a controller over seeded episodes. */
 void AddEvalCommand(CLI::App& app);
+/** `uavnav train`: train an agent, with a CSV log and resumable checkpoints. */
+void AddTrainCommand(CLI::App& app);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

@@ -9,6 +9,8 @@
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/evaluation.h"
+#include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/hybrid/training.h"
 #include "uavnav/planning/reference_planner.h"
 
 namespace uavnav::apps {
@@ -59,8 +61,11 @@ void AddEvalCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   auto* controller = cmd->add_option("--controller", a->controller,
                                      "Baseline: straight, random, potential_field, rrtstar_tracker");
+  auto* checkpoint = cmd->add_option("--checkpoint", a->checkpoint,
+                                     "A trained agent (uavnav train's model.ckpt); its env settings "
+                                     "(profile, observation) apply unless --env is given");
   cmd->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str();
-  cmd->add_option("--env", a->env, "Environment config YAML (profile, limits, rewards)")
+  auto* env_option = cmd->add_option("--env", a->env, "Environment config YAML (profile, limits, rewards)")
       ->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
@@ -75,19 +80,30 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("!--no-reference", a->reference,
                 "Skip the RRT* reference path (path_length_ratio becomes null)");
-  controller->required();
-  cmd->callback([a] {
+  controller->excludes(checkpoint);
+  cmd->callback([a, env_option] {
+    if (a->controller.empty() == a->checkpoint.empty()) {
+      throw geometry::ConfigError("command line", "--controller",
+                                  "give exactly one of --controller and --checkpoint");
+    }
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
-    const hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
+    hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
+    std::unique_ptr<hybrid::Controller> flyer;
+    if (!a->checkpoint.empty()) {
+      auto policy = std::make_unique<hybrid::PolicyController>(a->checkpoint);
+      if (env_option->count() == 0) env = hybrid::ApplyEnvMetadata(env, policy->metadata());
+      flyer = std::move(policy);
+    } else {
+      flyer = hybrid::MakeBaselineController(a->controller, scenario, env);
+    }
     hybrid::EvaluationConfig config;
     config.episodes = a->episodes;
     config.seed = static_cast<uint64_t>(a->seed);
     config.threads = a->threads;
     config.supervisor = ParseOnOff("--supervisor", a->supervisor);
     if (config.supervisor) config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
-    const auto flyer = hybrid::MakeBaselineController(a->controller, scenario, env);
     config.Validate();
     if (a->reference) config.reference_path_length_m = ReferencePathLength(scenario, env);
 

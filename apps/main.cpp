@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "uavnav/policy/checkpoint.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"uavnav: learning-based UAV navigation among moving obstacles (SAC, TD3, DDPG, "
@@ -16,6 +17,9 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   uavnav::apps::AddSceneCommand(app);
   uavnav::apps::AddClearanceCommand(app);
+#ifdef UAVNAV_HAVE_TRAIN_COMMAND
+  uavnav::apps::AddTrainCommand(app);
+#endif
 #ifdef UAVNAV_HAVE_EVAL_COMMAND
   uavnav::apps::AddEvalCommand(app);
 #endif
@@ -40,6 +44,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Bad flags are bad input: one line, exit code 2 (DESIGN §7).
     std::cerr << "uavnav: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const uavnav::policy::CheckpointError& e) {
+    std::cerr << "uavnav: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
     // Bad input in a file, flag or value (geometry::ConfigError and friends).

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -65,6 +66,43 @@ class YamlFields {
     };
     return *this;
   }
+  /** Any integer type (int64_t, uint64_t, ...): rejects fractions and out-of-range values. */
+  template <typename T>
+  YamlFields& Integer(const std::string& key, T Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      try {
+        if (n.IsScalar()) {
+          c->*field = n.as<T>();
+          return;
+        }
+      } catch (const YAML::Exception&) {
+      }
+      throw geometry::ConfigError(source, k, "expected an integer, got " + NodeText(n));
+    };
+    return *this;
+  }
+  /** A list of positive integers, e.g. hidden layer sizes. */
+  YamlFields& PositiveIntList(const std::string& key, std::vector<int> Config::*field) {
+    readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
+                            Config* c) {
+      std::vector<int> values;
+      bool ok = n.IsSequence() && n.size() > 0;
+      for (size_t i = 0; ok && i < n.size(); ++i) {
+        try {
+          values.push_back(n[i].as<int>());
+          ok = values.back() > 0;
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok) {
+        throw geometry::ConfigError(source, k, "expected a list of positive integers, got " + NodeText(n));
+      }
+      c->*field = values;
+    };
+    return *this;
+  }
   YamlFields& Bool(const std::string& key, bool Config::*field) {
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
@@ -104,13 +142,20 @@ class YamlFields {
     return *this;
   }
 
-  /** Reads every key of `root` (a map, or empty for all defaults) into `config`. */
-  void Read(const YAML::Node& root, const std::string& source, Config* config) const {
+  /**
+   * Reads every key of `root` (a map, or empty for all defaults) into `config`; errors name
+   * keys as "<section>.<key>" when `section` is given.
+   */
+  void Read(const YAML::Node& root, const std::string& source, Config* config,
+            const std::string& section = "") const {
     if (!root || root.IsNull()) return;
-    if (!root.IsMap()) throw geometry::ConfigError(source, "", "expected a map, got " + NodeText(root));
+    if (!root.IsMap()) {
+      throw geometry::ConfigError(source, section, "expected a map, got " + NodeText(root));
+    }
     for (const auto& item : root) {
-      const std::string key = item.first.as<std::string>();
-      const auto it = readers_.find(key);
+      const std::string name = item.first.as<std::string>();
+      const std::string key = section.empty() ? name : section + "." + name;
+      const auto it = readers_.find(name);
       if (it == readers_.end()) {
         std::string allowed;
         for (const auto& [name, reader] : readers_) allowed += (allowed.empty() ? "" : ", ") + name;

@@ -1,0 +1,45 @@
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "uavnav/hybrid/training.h"
+
+namespace uavnav::apps {
+
+void AddTrainCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "train",
+      "Train SAC, TD3 or DDPG on the navigation MDP with the paper's decaying epsilon-greedy\n"
+      "exploration and LR schedule. Writes <out>/train_log.csv (one row per episode),\n"
+      "<out>/checkpoint.ckpt (resumable, every checkpoint_every episodes) and <out>/model.ckpt.");
+  struct Args {
+    std::string config, out;
+    long long seed = -1;
+    bool resume = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--config", a->config, "Training config YAML (configs/train/*.yaml)")->required();
+  cmd->add_option("--out", a->out, "Output folder")->required();
+  cmd->add_option("--seed", a->seed, "Override the config's trainer.seed (>= 0)");
+  cmd->add_flag("--resume", a->resume, "Continue the run in --out from its last checkpoint");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] {
+    const hybrid::TrainingConfig config = hybrid::LoadTrainingConfig(a->config);
+    hybrid::Train(config, a->out, a->seed, a->resume, [a](const hybrid::TrainingProgress& p) {
+      if (a->quiet) return;
+      const int64_t done = p.stats.episode + 1;
+      const int width = 30;
+      const int filled = static_cast<int>(width * done / std::max<int64_t>(1, p.total_episodes));
+      std::fprintf(stderr, "\r[%-*s] %lld/%lld  steps %lld  ma50 %.1f  success50 %.0f%%  eps %.3f  %.0fs",
+                   width, std::string(filled, '#').c_str(), static_cast<long long>(done),
+                   static_cast<long long>(p.total_episodes), static_cast<long long>(p.stats.env_steps),
+                   p.reward_ma50, 100 * p.success_rate_50, p.stats.epsilon, p.stats.wall_seconds);
+      if (done == p.total_episodes) std::fprintf(stderr, "\n");
+    });
+    std::printf("trained %s: %s\n", config.agent.algorithm.c_str(),
+                hybrid::TrainingOutputs::In(a->out).final_model.c_str());
+  });
+}
+
+}  // namespace uavnav::apps

@@ -1,0 +1,273 @@
+#include "uavnav/hybrid/training.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/uav_nav_env.h"
+#include "yaml_fields.h"
+
+namespace uavnav::hybrid {
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::ConfigError;
+
+const char* kCsvHeader =
+    "episode,env_steps,return,outcome,reward_ma50,success_rate_50,epsilon,lr,alpha,wall_seconds";
+
+struct TopLevel {
+  std::string scenario, env;
+  int64_t episodes = 0, checkpoint_every = 0;
+};
+
+// Reads one optional section with `fields`.
+template <typename Config>
+void ReadSection(const YAML::Node& root, const std::string& key, const std::string& source,
+                 const internal::YamlFields<Config>& fields, Config* config) {
+  const YAML::Node node = root[key];
+  if (node.IsDefined()) fields.Read(node, source, config, key);
+}
+
+std::string Resolve(const std::string& base_dir, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+// Keeps the first `rows` data rows of the log (dropping episodes after the checkpoint) and
+// returns them.
+std::vector<std::string> TruncateLog(const std::string& path, int64_t rows) {
+  std::vector<std::string> kept;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (static_cast<int64_t>(kept.size()) < rows && std::getline(in, line)) kept.push_back(line);
+  in.close();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << kCsvHeader << "\n";
+    for (const auto& row : kept) out << row << "\n";
+  }
+  fs::rename(tmp, path);
+  return kept;
+}
+
+}  // namespace
+
+void TrainingConfig::Validate(const std::string& source) const {
+  if (episodes < 1) throw ConfigError(source, "episodes", "must be >= 1, got " + std::to_string(episodes));
+  if (checkpoint_every < 1) {
+    throw ConfigError(source, "checkpoint_every", "must be >= 1, got " + std::to_string(checkpoint_every));
+  }
+  try {
+    agent.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(source, "agent", e.what());
+  }
+  try {
+    trainer.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(source, "trainer", e.what());
+  }
+}
+
+TrainingConfig LoadTrainingConfig(const std::string& path) {
+  const std::string text = internal::ReadTextFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(path, "", "expected a map, got " + internal::NodeText(root));
+  const std::set<std::string> sections = {"agent", "trainer", "exploration", "lr_schedule"};
+  YAML::Node top;
+  for (const auto& item : root) {
+    const std::string key = item.first.as<std::string>();
+    if (!sections.count(key)) top[key] = item.second;
+  }
+  TrainingConfig config;
+  TopLevel t{config.scenario, config.env, config.episodes, config.checkpoint_every};
+  internal::YamlFields<TopLevel>()
+      .String("scenario", &TopLevel::scenario)
+      .String("env", &TopLevel::env)
+      .Integer("episodes", &TopLevel::episodes)
+      .Integer("checkpoint_every", &TopLevel::checkpoint_every)
+      .Read(top, path, &t);
+  const std::string base = fs::path(path).parent_path().string();
+  config.scenario = Resolve(base, t.scenario);
+  config.env = Resolve(base, t.env);
+  config.episodes = t.episodes;
+  config.checkpoint_every = t.checkpoint_every;
+
+  using policy::AgentConfig;
+  ReadSection(root, "agent", path,
+              internal::YamlFields<AgentConfig>()
+                  .String("algorithm", &AgentConfig::algorithm)
+                  .PositiveIntList("actor_hidden", &AgentConfig::actor_hidden)
+                  .PositiveIntList("critic_hidden", &AgentConfig::critic_hidden)
+                  .Double("actor_lr", &AgentConfig::actor_lr)
+                  .Double("critic_lr", &AgentConfig::critic_lr)
+                  .Double("alpha_lr", &AgentConfig::alpha_lr)
+                  .Double("gamma", &AgentConfig::gamma)
+                  .Double("tau", &AgentConfig::tau)
+                  .Int("batch_size", &AgentConfig::batch_size)
+                  .Double("initial_alpha", &AgentConfig::initial_alpha)
+                  .Bool("auto_alpha", &AgentConfig::auto_alpha)
+                  .Double("target_entropy_per_dim", &AgentConfig::target_entropy_per_dim)
+                  .Double("log_std_min", &AgentConfig::log_std_min)
+                  .Double("log_std_max", &AgentConfig::log_std_max)
+                  .Int("policy_delay", &AgentConfig::policy_delay)
+                  .Double("target_noise", &AgentConfig::target_noise)
+                  .Double("target_noise_clip", &AgentConfig::target_noise_clip),
+              &config.agent);
+  using policy::TrainerConfig;
+  ReadSection(root, "trainer", path,
+              internal::YamlFields<TrainerConfig>()
+                  .Integer("seed", &TrainerConfig::seed)
+                  .Int("replay_capacity", &TrainerConfig::replay_capacity)
+                  .Integer("learning_starts", &TrainerConfig::learning_starts)
+                  .Int("updates_per_step", &TrainerConfig::updates_per_step),
+              &config.trainer);
+  using policy::ExplorationConfig;
+  ReadSection(root, "exploration", path,
+              internal::YamlFields<ExplorationConfig>()
+                  .Double("epsilon_initial", &ExplorationConfig::epsilon_initial)
+                  .Double("epsilon_min", &ExplorationConfig::epsilon_min)
+                  .Double("epsilon_decay", &ExplorationConfig::epsilon_decay)
+                  .Double("noise_sigma0", &ExplorationConfig::noise_sigma0)
+                  .Double("noise_sigma_min", &ExplorationConfig::noise_sigma_min)
+                  .Double("noise_decay", &ExplorationConfig::noise_decay),
+              &config.trainer.exploration);
+  using policy::LrScheduleConfig;
+  ReadSection(root, "lr_schedule", path,
+              internal::YamlFields<LrScheduleConfig>()
+                  .String("type", &LrScheduleConfig::type)
+                  .Double("decay", &LrScheduleConfig::decay)
+                  .Double("floor", &LrScheduleConfig::floor)
+                  .Double("linear_episodes", &LrScheduleConfig::linear_episodes),
+              &config.trainer.lr_schedule);
+  config.Validate(path);
+  return config;
+}
+
+TrainingOutputs TrainingOutputs::In(const std::string& out_dir) {
+  const fs::path dir(out_dir);
+  return {(dir / "train_log.csv").string(), (dir / "checkpoint.ckpt").string(),
+          (dir / "model.ckpt").string()};
+}
+
+policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_name) {
+  auto number = [](double x) {
+    std::ostringstream out;
+    out.precision(17);
+    out << x;
+    return out.str();
+  };
+  return {{"env.profile", ToString(env.profile)},
+          {"env.observation", ToString(env.observation)},
+          {"env.dt", number(env.dt)},
+          {"env.max_steps", std::to_string(env.max_steps)},
+          {"env.uav_radius", number(env.uav_radius)},
+          {"env.safety_distance", number(env.safety_distance)},
+          {"train.scenario", scenario_name}};
+}
+
+EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
+  if (auto it = metadata.find("env.profile"); it != metadata.end()) env.profile = ParseProfile(it->second);
+  if (auto it = metadata.find("env.observation"); it != metadata.end()) {
+    env.observation = ParseObservationType(it->second);
+  }
+  return env;
+}
+
+void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t seed_override,
+           bool resume, const std::function<void(const TrainingProgress&)>& progress) {
+  TrainingConfig config = config_in;
+  if (seed_override >= 0) config.trainer.seed = static_cast<uint64_t>(seed_override);
+  config.Validate();
+  auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
+  const EnvConfig env_config = LoadEnvConfig(config.env);
+  UavNavEnv env(scenario, env_config);
+  const TrainingOutputs files = TrainingOutputs::In(out_dir);
+
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw ConfigError("command line", "--out", "cannot create '" + out_dir + "': " + ec.message());
+  const bool has_run = fs::exists(files.checkpoint) || fs::exists(files.log_csv);
+  if (has_run && !resume) {
+    throw ConfigError("command line", "--out",
+                      "'" + out_dir + "' already holds a training run; pass --resume to continue it "
+                      "or choose another folder");
+  }
+  if (resume && !fs::exists(files.checkpoint)) {
+    throw ConfigError("command line", "--resume", "no checkpoint in '" + out_dir + "' to resume from");
+  }
+
+  policy::Rng init_rng(policy::MixSeed(config.trainer.seed, 0x1417));
+  std::unique_ptr<policy::Agent> agent =
+      policy::MakeAgent(config.agent, env.observation_dim(), env.action_dim(), init_rng);
+  policy::Trainer trainer(config.trainer, env.observation_dim(), env.action_dim());
+  const policy::Metadata metadata = EnvMetadata(env_config, scenario->name());
+
+  std::deque<double> recent_returns;
+  std::deque<int> recent_success;
+  if (resume) {
+    trainer.LoadCheckpoint(files.checkpoint, agent.get());
+    for (const std::string& row : TruncateLog(files.log_csv, trainer.episode())) {
+      std::stringstream fields(row);
+      std::string episode, steps, ret, outcome;
+      std::getline(fields, episode, ',');
+      std::getline(fields, steps, ',');
+      std::getline(fields, ret, ',');
+      std::getline(fields, outcome, ',');
+      recent_returns.push_back(std::stod(ret));
+      recent_success.push_back(outcome == "success");
+      if (recent_returns.size() > 50) recent_returns.pop_front(), recent_success.pop_front();
+    }
+  } else {
+    std::ofstream(files.log_csv, std::ios::trunc) << kCsvHeader << "\n";
+  }
+  std::ofstream log(files.log_csv, std::ios::app);
+  if (!log) throw ConfigError(files.log_csv, "", "cannot write the training log");
+
+  auto on_episode = [&](const policy::EpisodeStats& s) {
+    const std::string outcome = ToString(env.episode_info().outcome);
+    recent_returns.push_back(s.episode_return);
+    recent_success.push_back(outcome == "success");
+    if (recent_returns.size() > 50) recent_returns.pop_front(), recent_success.pop_front();
+    TrainingProgress p;
+    p.stats = s;
+    p.outcome = outcome;
+    for (double r : recent_returns) p.reward_ma50 += r / recent_returns.size();
+    for (int x : recent_success) p.success_rate_50 += static_cast<double>(x) / recent_success.size();
+    p.total_episodes = config.episodes;
+    char row[512];
+    std::snprintf(row, sizeof(row), "%lld,%lld,%.6g,%s,%.6g,%.4g,%.6g,%.6g,%.6g,%.3f\n",
+                  static_cast<long long>(s.episode), static_cast<long long>(s.env_steps),
+                  s.episode_return, outcome.c_str(), p.reward_ma50, p.success_rate_50, s.epsilon,
+                  s.learning_rate, s.alpha, s.wall_seconds);
+    log << row << std::flush;
+    if (progress) progress(p);
+    return true;
+  };
+  // Train in chunks that end on checkpoint boundaries (Train always stops between episodes).
+  while (trainer.episode() < config.episodes) {
+    policy::TrainLimits limits;
+    limits.max_episodes = std::min(config.episodes,
+                                   (trainer.episode() / config.checkpoint_every + 1) * config.checkpoint_every);
+    trainer.Train(env, *agent, limits, on_episode);
+    trainer.SaveCheckpoint(files.checkpoint, *agent, metadata);
+  }
+  agent->Save(files.final_model, metadata);
+}
+
+}  // namespace uavnav::hybrid
