@@ -117,6 +117,12 @@ ReferencePlanner::ReferencePlanner(std::shared_ptr<const geometry::Scenario> sce
 }
 
 ReferencePlanner::~ReferencePlanner() = default;
+ReferencePlanner::ReferencePlanner(const ReferencePlanner& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)) {}
+ReferencePlanner& ReferencePlanner::operator=(const ReferencePlanner& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 ReferencePlanner::ReferencePlanner(ReferencePlanner&&) noexcept = default;
 ReferencePlanner& ReferencePlanner::operator=(ReferencePlanner&&) noexcept = default;
 

@@ -178,6 +178,12 @@ RrtStarTracker::RrtStarTracker(std::shared_ptr<const geometry::Scenario> scenari
 }
 
 RrtStarTracker::~RrtStarTracker() = default;
+RrtStarTracker::RrtStarTracker(const RrtStarTracker& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)) {}
+RrtStarTracker& RrtStarTracker::operator=(const RrtStarTracker& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 RrtStarTracker::RrtStarTracker(RrtStarTracker&&) noexcept = default;
 RrtStarTracker& RrtStarTracker::operator=(RrtStarTracker&&) noexcept = default;
 

@@ -106,3 +106,23 @@ TEST_CASE("bad tracker configs are refused with the nested field", "[planning]")
 
 }  // namespace
 }  // namespace uavnav::planning
+
+namespace uavnav::planning {
+namespace {
+
+TEST_CASE("a copied tracker flies on from the same state", "[planning]") {
+  const auto scene = test::SceneFromYaml(test::kPillarScene);
+  RrtStarTracker tracker(scene);
+  tracker.Reset(scene->start(), scene->goal());
+  geometry::World world(scene, 0.3);
+  const Eigen::Vector3d p = scene->start() + Eigen::Vector3d(0.5, 0, 0);
+  RrtStarTracker copy = tracker;
+  CHECK(copy.static_path() == tracker.static_path());
+  // Before the first periodic replan neither plans, so both follow the same path.
+  CHECK(copy.Command(0.1, p, Eigen::Vector3d::Zero(), world) ==
+        tracker.Command(0.1, p, Eigen::Vector3d::Zero(), world));
+  CHECK(copy.stats().steps == 1);
+}
+
+}  // namespace
+}  // namespace uavnav::planning

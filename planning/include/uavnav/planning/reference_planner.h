@@ -110,6 +110,9 @@ class ReferencePlanner {
    */
   ReferencePlanner(std::shared_ptr<const geometry::Scenario> scenario, PlannerConfig config);
   ~ReferencePlanner();
+  /** Copies share the scenario and copy the config and geometry. */
+  ReferencePlanner(const ReferencePlanner& other);
+  ReferencePlanner& operator=(const ReferencePlanner& other);
   ReferencePlanner(ReferencePlanner&&) noexcept;
   ReferencePlanner& operator=(ReferencePlanner&&) noexcept;
 

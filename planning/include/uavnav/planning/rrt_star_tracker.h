@@ -89,7 +89,7 @@ struct RrtStarTrackerStats {
  * replan so that the query stays valid; when the UAV is inside a static obstacle's planned
  * clearance (after cutting a corner), the replan starts from the path's lookahead point instead.
  *
- * Stateful (one instance per concurrently flown episode); not thread-safe.
+ * Stateful (one instance, or copy, per concurrently flown episode); not thread-safe.
  */
 class RrtStarTracker {
  public:
@@ -101,6 +101,12 @@ class RrtStarTracker {
   RrtStarTracker(std::shared_ptr<const geometry::Scenario> scenario,
                  RrtStarTrackerConfig config = {});
   ~RrtStarTracker();
+  /**
+   * A copy continues from the same state (path, timers, counters, cached static plan), e.g. to
+   * clone a controller per evaluation thread.
+   */
+  RrtStarTracker(const RrtStarTracker& other);
+  RrtStarTracker& operator=(const RrtStarTracker& other);
   RrtStarTracker(RrtStarTracker&&) noexcept;
   RrtStarTracker& operator=(RrtStarTracker&&) noexcept;
 

@@ -1,0 +1,141 @@
+// Planning: reference-path quality (RRT* 0.5 s vs InformedRRT* 10 s, medians of 10 seeds, issue
+// 5) and the per-step cost of the two baseline controllers on the test scenario.
+//
+// The quality runs take ~2 minutes, so they are registered only with
+// UAVNAV_BENCH_PLANNER_QUALITY=1 (scripts/bench_planners sets it).
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <tuple>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "uavnav/geometry/episode_sample.h"
+#include "uavnav/geometry/world.h"
+#include "uavnav/planning/planner_benchmark.h"
+#include "uavnav/planning/potential_field.h"
+#include "uavnav/planning/rrt_star_tracker.h"
+
+namespace {
+
+using uavnav::geometry::Scenario;
+using uavnav::geometry::World;
+namespace planning = uavnav::planning;
+
+std::shared_ptr<const Scenario> TestScenario() {
+  static const auto scenario = std::make_shared<const Scenario>(
+      Scenario::LoadFile(UAVNAV_SOURCE_DIR "/configs/scenarios/paper_test.yaml"));
+  return scenario;
+}
+
+// Median length, first-solution time and planning time over 10 seeds (one benchmark iteration
+// runs all ten). Only the static obstacles are planned around.
+void BM_PlannerQuality(benchmark::State& state, planning::PlannerType type, double time_s) {
+  planning::PlannerConfig config;
+  config.planner = type;
+  config.time_limit_s = time_s;
+  const auto scenario = TestScenario();
+  planning::PlannerTrials trials;
+  for (auto _ : state) trials = planning::RunPlannerTrials(scenario, config, 10, 1);
+  const double straight = (scenario->goal() - scenario->start()).norm();
+  state.counters["solved_of_10"] = trials.solved;
+  state.counters["median_length_m"] = trials.median_length_m;
+  state.counters["length_over_straight"] = trials.median_length_m / straight;
+  state.counters["median_first_solution_ms"] = 1000.0 * trials.median_first_solution_s;
+  double best = 1e9, worst = 0.0;
+  for (const auto& r : trials.results) {
+    if (!r.solved()) continue;
+    best = std::min(best, r.length_m);
+    worst = std::max(worst, r.length_m);
+  }
+  state.counters["min_length_m"] = best;
+  state.counters["max_length_m"] = worst;
+}
+
+// Time to the first exact RRT* solution on the test scenario (the replanning regime).
+void BM_RrtStarFirstSolution(benchmark::State& state) {
+  planning::PlannerConfig config;
+  config.time_limit_s = 1.0;
+  config.iterations_after_first_solution = 0;
+  const planning::ReferencePlanner planner(TestScenario(), config);
+  planning::PlanQuery query;
+  query.start = TestScenario()->start();
+  query.goal = TestScenario()->goal();
+  int solved = 0;
+  for (auto _ : state) {
+    ++query.seed_offset;
+    solved += planner.Plan(query).solved();
+  }
+  state.counters["solved_fraction"] = static_cast<double>(solved) / state.iterations();
+}
+
+// One controller step (Command + DESIGN §3 kinematics) over consecutive seeded episodes of the
+// test scenario; the iteration time is the cost per step. Episodes end at the goal, at contact or
+// after 500 steps; the tracker's static plan is made before timing (it is cached per start/goal).
+template <class Controller>
+void RunControllerSteps(benchmark::State& state, Controller& controller) {
+  const auto scenario = TestScenario();
+  World world(scenario, 0.3);
+  uint64_t seed = 1;
+  int step = 0, episodes = 0, successes = 0;
+  Eigen::Vector3d p, v;
+  auto reset = [&] {
+    world.SetEpisode(uavnav::geometry::SampleEpisode(*scenario, seed++));
+    p = scenario->start();
+    v.setZero();
+    step = 0;
+    controller.Reset(p, scenario->goal());
+    ++episodes;
+  };
+  reset();
+  for (auto _ : state) {
+    const double t = 0.1 * step;
+    world.SetTime(t);
+    const Eigen::Vector3d command = controller.Command(t, p, v, world);
+    const Eigen::Vector3d dv = (command - v).cwiseMax(-0.4).cwiseMin(0.4);
+    v += dv;
+    p += 0.1 * v;
+    p.z() = std::max(p.z(), scenario->min_altitude());
+    ++step;
+    world.SetTime(t + 0.1);
+    const bool success = (p - scenario->goal()).norm() < 1.0;
+    successes += success;
+    if (success || step >= 500 || world.MinClearance(p) <= 0.0) reset();
+  }
+  state.counters["episodes"] = episodes;
+  state.counters["success_fraction"] = static_cast<double>(successes) / std::max(1, episodes - 1);
+}
+
+void BM_RrtStarTrackerStep(benchmark::State& state) {
+  planning::RrtStarTracker tracker(TestScenario());
+  RunControllerSteps(state, tracker);
+}
+
+void BM_PotentialFieldStep(benchmark::State& state) {
+  planning::PotentialField field;
+  RunControllerSteps(state, field);
+}
+
+BENCHMARK(BM_RrtStarFirstSolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RrtStarTrackerStep)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+BENCHMARK(BM_PotentialFieldStep)->Unit(benchmark::kMicrosecond);
+
+const bool kQualityRegistered = [] {
+  const char* flag = std::getenv("UAVNAV_BENCH_PLANNER_QUALITY");
+  if (flag == nullptr || std::string(flag) != "1") return false;
+  using planning::PlannerType;
+  for (const auto& [name, type, time_s] :
+       {std::make_tuple("rrtstar/0.5s", PlannerType::kRrtStar, 0.5),
+        std::make_tuple("rrtstar/1s", PlannerType::kRrtStar, 1.0),
+        std::make_tuple("informed_rrtstar/0.5s", PlannerType::kInformedRrtStar, 0.5),
+        std::make_tuple("informed_rrtstar/10s", PlannerType::kInformedRrtStar, 10.0)}) {
+    benchmark::RegisterBenchmark((std::string("BM_PlannerQuality/") + name).c_str(),
+                                 BM_PlannerQuality, type, time_s)
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  }
+  return true;
+}();
+
+}  // namespace
