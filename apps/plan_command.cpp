@@ -30,8 +30,8 @@ void RunPlan(const PlanOptions& options) {
   // Before any OMPL generator exists: seeds what the library cannot seed itself (InformedRRT*'s
   // ellipsoid sampler, BIT*, the benchmark's runs).
   planning::SeedOmplGlobalRng(options.seed);
-  auto scenario = std::make_shared<const geometry::Scenario>(
-      geometry::Scenario::LoadFile(options.scenario));
+  auto scenario =
+      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(options.scenario));
   planning::PlannerConfig config;
   config.planner = planning::ParsePlannerType(options.planner, "uavnav plan", "--planner");
   if (!(std::isfinite(options.time_s) && options.time_s > 0)) {
@@ -78,10 +78,11 @@ void RunPlan(const PlanOptions& options) {
               planning::ToString(result.planner).c_str(), result.planning_time_s,
               result.first_solution_time_s, static_cast<long long>(result.iterations));
   if (result.waypoints.empty()) return;
-  std::printf("  length %.2f m (straight line %.2f m, ratio %.3f), min clearance %.2f m "
-              "(safety distance %.2f m)\n",
-              result.length_m, straight, result.length_m / straight, result.min_clearance_m,
-              config.safety_distance_m);
+  std::printf(
+      "  length %.2f m (straight line %.2f m, ratio %.3f), min clearance %.2f m "
+      "(safety distance %.2f m)\n",
+      result.length_m, straight, result.length_m / straight, result.min_clearance_m,
+      config.safety_distance_m);
   std::printf("  %zu waypoints:\n", result.waypoints.size());
   for (const Eigen::Vector3d& p : result.waypoints) {
     std::printf("    [%7.2f, %7.2f, %7.2f]\n", p.x(), p.y(), p.z());

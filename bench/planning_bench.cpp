@@ -3,13 +3,13 @@
 //
 // The quality runs take ~2 minutes, so they are registered only with
 // UAVNAV_BENCH_PLANNER_QUALITY=1 (scripts/bench_planners sets it).
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <tuple>
-#include <memory>
-
-#include <benchmark/benchmark.h>
 
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/world.h"

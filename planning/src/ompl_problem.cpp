@@ -1,8 +1,5 @@
 #include "ompl_problem.h"
 
-#include <memory>
-#include <utility>
-
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -12,6 +9,9 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include <memory>
+#include <utility>
 
 namespace uavnav::planning::internal {
 

@@ -1,13 +1,13 @@
 #pragma once
 /** @file OMPL set-up shared by ReferencePlanner and the benchmark runner (not installed). */
 
-#include <cstdint>
-
-#include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <Eigen/Core>
+#include <cstdint>
 
 #include "planning_internal.h"
 #include "uavnav/planning/planner_config.h"

@@ -1,14 +1,14 @@
 #include "uavnav/planning/planner_benchmark.h"
 
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
-
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/tools/benchmark/Benchmark.h>
 
 #include "ompl_problem.h"
 #include "uavnav/geometry/config_error.h"
@@ -45,7 +45,8 @@ void OmplBenchmarkConfig::Validate() const {
 void WriteOmplBenchmarkLog(std::shared_ptr<const geometry::Scenario> scenario,
                            const PlannerConfig& base, const OmplBenchmarkConfig& bench,
                            const std::string& log_path) {
-  if (!scenario) throw geometry::ConfigError("WriteOmplBenchmarkLog", "scenario", "must not be null");
+  if (!scenario)
+    throw geometry::ConfigError("WriteOmplBenchmarkLog", "scenario", "must not be null");
   base.Validate();
   bench.Validate();
   // The same bounds and validity rules as ReferencePlanner (a planner also gives the checks).
@@ -107,9 +108,9 @@ void WriteOmplBenchmarkLog(std::shared_ptr<const geometry::Scenario> scenario,
 }
 
 double Median(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(),
-                              [](double v) { return !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(values.begin(), values.end());
   const size_t n = values.size();

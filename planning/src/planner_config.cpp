@@ -42,21 +42,21 @@ PlannerType ParsePlannerType(const std::string& name, const std::string& source,
                            PlannerType::kPrmStar, PlannerType::kBitStar}) {
     if (name == ToString(type)) return type;
   }
-  throw ConfigError(source, key,
-                    "must be one of rrtstar, informed_rrtstar, prmstar, bitstar, got '" + name +
-                        "'");
+  throw ConfigError(
+      source, key,
+      "must be one of rrtstar, informed_rrtstar, prmstar, bitstar, got '" + name + "'");
 }
 
 void PlannerConfig::Validate() const {
   const int planner_index = static_cast<int>(planner);
-  Require(planner_index >= 0 && planner_index <= static_cast<int>(PlannerType::kBitStar),
-          "planner", "must be a PlannerType", planner_index);
+  Require(planner_index >= 0 && planner_index <= static_cast<int>(PlannerType::kBitStar), "planner",
+          "must be a PlannerType", planner_index);
   Require(std::isfinite(time_limit_s) && time_limit_s > 0, "time_limit_s", "must be > 0",
           time_limit_s);
   Require(max_iterations >= 0, "max_iterations", "must be >= 0",
           static_cast<double>(max_iterations));
-  Require(iterations_after_first_solution >= -1, "iterations_after_first_solution",
-          "must be >= -1", static_cast<double>(iterations_after_first_solution));
+  Require(iterations_after_first_solution >= -1, "iterations_after_first_solution", "must be >= -1",
+          static_cast<double>(iterations_after_first_solution));
   Require(std::isfinite(range_m) && range_m >= 0, "range_m", "must be >= 0", range_m);
   Require(goal_bias >= 0 && goal_bias <= 1, "goal_bias", "must be in [0, 1]", goal_bias);
   Require(std::isfinite(safety_distance_m) && safety_distance_m >= 0, "safety_distance_m",

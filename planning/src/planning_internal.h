@@ -1,23 +1,22 @@
 #pragma once
 /** @file Internals shared by the planning sources (not installed). */
 
+#include <Eigen/Core>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/reference_planner.h"
 
 /** Always-on invariant check (STYLE tier 3): prints the message and aborts. */
-#define UAVNAV_PLANNING_DEMAND(condition, message)                                        \
-  do {                                                                                    \
-    if (!(condition)) {                                                                   \
+#define UAVNAV_PLANNING_DEMAND(condition, message)                                         \
+  do {                                                                                     \
+    if (!(condition)) {                                                                    \
       std::fprintf(stderr, "%s:%d: uavnav planning invariant failed: %s (%s)\n", __FILE__, \
-                   __LINE__, #condition, message);                                       \
-      std::abort();                                                                       \
-    }                                                                                     \
+                   __LINE__, #condition, message);                                         \
+      std::abort();                                                                        \
+    }                                                                                      \
   } while (0)
 
 namespace uavnav::planning {
@@ -32,7 +31,8 @@ inline constexpr double kValidityMarginM = 0.002;
 class ClearanceField {
  public:
   ClearanceField(const geometry::World* world, double uav_radius_m,
-                 const std::vector<SphereObstacle>* frozen, const std::vector<SphereObstacle>* extra);
+                 const std::vector<SphereObstacle>* frozen,
+                 const std::vector<SphereObstacle>* extra);
   /** Smallest surface-to-surface clearance at p, metres (+inf with no obstacles). */
   double Clearance(const Eigen::Vector3d& p) const;
   /**

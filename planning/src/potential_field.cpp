@@ -43,14 +43,14 @@ void PotentialFieldConfig::Validate() const {
           "must be > 0", max_attraction_mps);
   Require(std::isfinite(safety_distance_m) && safety_distance_m >= 0, "safety_distance_m",
           "must be >= 0", safety_distance_m);
-  Require(std::isfinite(influence_distance_m) && influence_distance_m > 0,
-          "influence_distance_m", "must be > 0", influence_distance_m);
+  Require(std::isfinite(influence_distance_m) && influence_distance_m > 0, "influence_distance_m",
+          "must be > 0", influence_distance_m);
   Require(std::isfinite(repulsion_gain_mps) && repulsion_gain_mps >= 0, "repulsion_gain_mps",
           "must be >= 0", repulsion_gain_mps);
-  Require(std::isfinite(circulation_gain_mps) && circulation_gain_mps >= 0,
-          "circulation_gain_mps", "must be >= 0", circulation_gain_mps);
-  Require(std::isfinite(ceiling_above_goal_m) && ceiling_above_goal_m >= 0,
-          "ceiling_above_goal_m", "must be >= 0", ceiling_above_goal_m);
+  Require(std::isfinite(circulation_gain_mps) && circulation_gain_mps >= 0, "circulation_gain_mps",
+          "must be >= 0", circulation_gain_mps);
+  Require(std::isfinite(ceiling_above_goal_m) && ceiling_above_goal_m >= 0, "ceiling_above_goal_m",
+          "must be >= 0", ceiling_above_goal_m);
   Require(std::isfinite(approach_rate_per_s) && approach_rate_per_s >= 0, "approach_rate_per_s",
           "must be >= 0", approach_rate_per_s);
 }
@@ -98,8 +98,8 @@ Eigen::Vector3d PotentialField::Command(double /*t*/, const Eigen::Vector3d& p,
     if (margin >= c.influence_distance_m) continue;
 
     // Weight 0 at the edge of influence, 1 at zero margin, up to 4 inside the safety distance.
-    const double w = std::min(
-        4.0, std::pow((c.influence_distance_m - margin) / c.influence_distance_m, 2.0));
+    const double w =
+        std::min(4.0, std::pow((c.influence_distance_m - margin) / c.influence_distance_m, 2.0));
     command += c.repulsion_gain_mps * w * normal;
 
     // Circulate only around obstacles that stand between the UAV and the goal.

@@ -1,5 +1,9 @@
 #include "uavnav/planning/reference_planner.h"
 
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -9,10 +13,6 @@
 #include <limits>
 #include <mutex>
 #include <utility>
-
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "ompl_problem.h"
 #include "planning_internal.h"
@@ -146,7 +146,8 @@ double ReferencePlanner::PathClearance(const Path& path, const std::vector<Spher
   const ClearanceField field(&impl_->world, impl_->config.uav_radius_m, &impl_->frozen_dynamic,
                              &extra);
   double best = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : SamplePath(path, step_m)) best = std::min(best, field.Clearance(p));
+  for (const Eigen::Vector3d& p : SamplePath(path, step_m))
+    best = std::min(best, field.Clearance(p));
   return best;
 }
 
@@ -195,8 +196,8 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
   }
 
   const uint32_t seed = config.seed + query.seed_offset;
-  const internal::OmplProblem problem = internal::MakeOmplProblem(
-      config, low, high, &field, required, query.start, query.goal, seed);
+  const internal::OmplProblem problem =
+      internal::MakeOmplProblem(config, low, high, &field, required, query.start, query.goal, seed);
   const ob::ProblemDefinitionPtr& pdef = problem.pdef;
 
   // RRT* and BIT* report each improved solution; the first one gives the first-solution time.
@@ -209,9 +210,8 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
 
   std::atomic<int64_t> iterations{0};
   std::atomic<int64_t> after_solution{0};
-  const Clock::time_point deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(
-               std::chrono::duration<double>(config.time_limit_s));
+  const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(config.time_limit_s));
   const ob::PlannerTerminationCondition ptc([&] {
     const int64_t n = ++iterations;
     if (config.max_iterations > 0 && n > config.max_iterations) return true;
@@ -235,7 +235,8 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
   } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     plan_status = PlanStatus::kApproximate;
   }
-  if (plan_status == PlanStatus::kNoPath || !pdef->hasSolution()) return finish(PlanStatus::kNoPath);
+  if (plan_status == PlanStatus::kNoPath || !pdef->hasSolution())
+    return finish(PlanStatus::kNoPath);
 
   auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
   og::PathGeometric path(*solution);

@@ -30,7 +30,8 @@ void ValidateNested(const PlannerConfig& config, const std::string& name) {
     std::string message = e.what();
     const std::string prefix = "PlannerConfig: ";
     if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
-    throw geometry::ConfigError("RrtStarTrackerConfig", name + "." + message.substr(0, message.find(':')),
+    throw geometry::ConfigError("RrtStarTrackerConfig",
+                                name + "." + message.substr(0, message.find(':')),
                                 message.substr(message.find(':') + 2));
   }
 }
@@ -224,8 +225,7 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   ++m.stats.steps;
 
   // Progress along the path: the nearest point in a window ahead (never far backwards).
-  m.progress_m = ProjectOntoPath(m.path, p, m.progress_m - 0.5,
-                                 m.progress_m + c.lookahead_m + 3.0);
+  m.progress_m = ProjectOntoPath(m.path, p, m.progress_m - 0.5, m.progress_m + c.lookahead_m + 3.0);
 
   const std::vector<SphereObstacle> spheres = DynamicObstaclesAsSpheres(world, c.dynamic_margin_m);
   const bool blocked = m.Blocked(spheres, world.uav_radius());

@@ -40,8 +40,10 @@ Eigen::Vector3d VelocityLimits::Apply(const Eigen::Vector3d& v) const {
     out.z() = -max_descent_mps;
   }
   double scale = 1.0;
-  if (std::abs(out.x()) > max_horizontal_mps) scale = std::min(scale, max_horizontal_mps / std::abs(out.x()));
-  if (std::abs(out.y()) > max_horizontal_mps) scale = std::min(scale, max_horizontal_mps / std::abs(out.y()));
+  if (std::abs(out.x()) > max_horizontal_mps)
+    scale = std::min(scale, max_horizontal_mps / std::abs(out.x()));
+  if (std::abs(out.y()) > max_horizontal_mps)
+    scale = std::min(scale, max_horizontal_mps / std::abs(out.y()));
   if (out.z() > max_climb_mps) scale = std::min(scale, max_climb_mps / out.z());
   return scale * out;
 }

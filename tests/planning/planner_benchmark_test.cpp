@@ -1,6 +1,7 @@
 // Planner comparisons: the OMPL Benchmark log and the seeded trial summaries.
-#include <catch2/catch.hpp>
+#include "uavnav/planning/planner_benchmark.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,7 +9,6 @@
 
 #include "planning_test_support.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/planning/planner_benchmark.h"
 
 namespace uavnav::planning {
 namespace {

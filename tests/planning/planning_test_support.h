@@ -2,17 +2,16 @@
 // Helpers for the planning tests: scenes written as YAML, closed-form clearances (independent of
 // FCL and of the library), and the DESIGN §3 kinematics for closed-loop controller tests.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
+#include <vector>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
-#include <vector>
 
 namespace uavnav::test {
 
@@ -73,7 +72,7 @@ inline void KinematicStep(const Eigen::Vector3d& command, double dt, double acce
 
 /** What a closed-loop run of a controller did. */
 struct Flight {
-  bool reached = false;       // came within 1 m of the goal (DESIGN §3 success)
+  bool reached = false;  // came within 1 m of the goal (DESIGN §3 success)
   int steps = 0;
   double min_clearance_m = std::numeric_limits<double>::infinity();  // closed form, static only
   double max_command_error = 0.0;  // worst violation of the default command limits, m/s
@@ -95,9 +94,9 @@ Flight Fly(Controller& controller, const std::shared_ptr<const geometry::Scenari
     const double t = 0.1 * k;
     world.SetTime(t);
     const Eigen::Vector3d command = controller.Command(t, p, v, world);
-    flight.max_command_error = std::max(
-        {flight.max_command_error, std::abs(command.x()) - 1.5, std::abs(command.y()) - 1.5,
-         command.z() - 1.5, -command.z(), command.allFinite() ? 0.0 : 1e9});
+    flight.max_command_error = std::max({flight.max_command_error, std::abs(command.x()) - 1.5,
+                                         std::abs(command.y()) - 1.5, command.z() - 1.5,
+                                         -command.z(), command.allFinite() ? 0.0 : 1e9});
     KinematicStep(command, 0.1, 4.0, *scene, &p, &v);
     flight.trajectory.push_back(p);
     flight.min_clearance_m = std::min(flight.min_clearance_m, TrueStaticClearance(*scene, p, 0.3));

@@ -1,9 +1,10 @@
 // PotentialField in closed loop with DESIGN §3 kinematics, and its config errors.
+#include "uavnav/planning/potential_field.h"
+
 #include <catch2/catch.hpp>
 
 #include "planning_test_support.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/planning/potential_field.h"
 
 namespace uavnav::planning {
 namespace {

@@ -1,13 +1,13 @@
 // ReferencePlanner against closed-form clearances: path end points, clearance every 0.05 m,
 // length, infeasible problems, time limits, repeatability, config errors.
-#include <catch2/catch.hpp>
+#include "uavnav/planning/reference_planner.h"
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 
 #include "planning_test_support.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/planning/reference_planner.h"
 
 namespace uavnav::planning {
 namespace {
@@ -157,8 +157,10 @@ TEST_CASE("the time limit is respected", "[planning]") {
   const auto scene = SceneFromYaml(test::kPillarScene);
   for (double limit : {0.05, 0.4}) {
     const auto t0 = std::chrono::steady_clock::now();
-    const PlanResult result = ReferencePlanner(scene, FastConfig(PlannerType::kRrtStar, limit)).Plan();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const PlanResult result =
+        ReferencePlanner(scene, FastConfig(PlannerType::kRrtStar, limit)).Plan();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // RRT* keeps improving until the limit: it uses most of it, and not much more (slack for
     // simplification and a loaded machine).
     CHECK(result.planning_time_s >= 0.9 * limit);

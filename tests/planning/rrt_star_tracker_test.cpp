@@ -1,9 +1,10 @@
 // RrtStarTracker in closed loop with DESIGN §3 kinematics.
+#include "uavnav/planning/rrt_star_tracker.h"
+
 #include <catch2/catch.hpp>
 
 #include "planning_test_support.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/planning/rrt_star_tracker.h"
 
 namespace uavnav::planning {
 namespace {

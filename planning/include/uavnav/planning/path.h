@@ -1,9 +1,8 @@
 #pragma once
 /** @file Polyline path utilities: length, arc-length interpolation, projection. */
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace uavnav::planning {
 

@@ -1,12 +1,11 @@
 #pragma once
 /** @file OMPL reference paths in R³ around the static obstacles (DESIGN §5). */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"

@@ -1,9 +1,8 @@
 #pragma once
 /** @file The RRT*-tracking baseline controller: plan, follow, replan (DESIGN §5). */
 
-#include <memory>
-
 #include <Eigen/Core>
+#include <memory>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"

@@ -1,9 +1,8 @@
 #pragma once
 /** @file The UAV's velocity command limits and the projection onto them. */
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace uavnav::planning {
 
