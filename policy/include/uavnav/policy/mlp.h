@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +33,40 @@ using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 /** Dynamic row vector of the given scalar (one value per batch column). */
 template <typename Scalar>
 using RowVectorX = Eigen::Matrix<Scalar, 1, Eigen::Dynamic>;
+
+/**
+ * C += op(A) · op(B) through Eigen's GEBP kernel with cache-blocking buffers allocated once.
+ *
+ * `dst.noalias() = A * B` zero-fills dst and allocates its packing buffers on the heap on
+ * every call when they exceed EIGEN_STACK_ALLOCATION_LIMIT (they do at 256 x 256: seconds of
+ * page-fault system time over a training run). This keeps one blocking per call site instead.
+ */
+template <typename Scalar>
+class GemmSite {
+ public:
+  /** Buffers for products of at most m x n with inner size k. */
+  GemmSite(Eigen::Index m, Eigen::Index n, Eigen::Index k)
+      : blocking_(std::make_unique<Blocking>(m, n, k, 1, true)) {
+    blocking_->allocateAll();
+  }
+  /**
+   * C[m x n] += op(A) op(B), all column-major in memory; `transpose_a` reads A's storage
+   * (ld `lda`) as its transpose, likewise B.
+   */
+  template <bool kTransposeA, bool kTransposeB>
+  void Accumulate(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Scalar* a, Eigen::Index lda,
+                  const Scalar* b, Eigen::Index ldb, Scalar* c, Eigen::Index ldc) {
+    Eigen::internal::general_matrix_matrix_product<
+        Eigen::Index, Scalar, kTransposeA ? Eigen::RowMajor : Eigen::ColMajor, false, Scalar,
+        kTransposeB ? Eigen::RowMajor : Eigen::ColMajor, false, Eigen::ColMajor,
+        1>::run(m, n, k, a, lda, b, ldb, c, 1, ldc, Scalar(1), *blocking_, nullptr);
+  }
+
+ private:
+  using Blocking = Eigen::internal::gemm_blocking_space<Eigen::ColMajor, Scalar, Scalar, Eigen::Dynamic,
+                                                        Eigen::Dynamic, Eigen::Dynamic, 1, false>;
+  std::unique_ptr<Blocking> blocking_;
+};
 
 /** A half-open range of batch columns [begin, begin + count). */
 struct ColumnRange {
@@ -79,6 +114,8 @@ class MlpWorkspace {
   // deltas_[l] is the loss gradient w.r.t. the pre-activation of activations_[l]
   // (deltas_[0]: w.r.t. the input).
   std::vector<MatrixX<Scalar>> deltas_;
+  // Per layer: forward W x, weight gradient δ xᵀ, input gradient Wᵀ δ.
+  std::vector<GemmSite<Scalar>> forward_gemm_, weight_gemm_, input_gemm_;
 };
 
 /**
@@ -185,15 +222,14 @@ class Mlp {
     const int n = columns < 0 ? ws.batch_ : columns;
     UAVNAV_POLICY_DEMAND(n <= ws.batch_, "more columns than the workspace holds");
     for (int l = 0; l < num_layers(); ++l) {
-      auto x = ws.activations_[l].leftCols(n);
-      auto z = ws.activations_[l + 1].leftCols(n);
-      z.noalias() = weight(l) * x;
-      if (l + 1 < num_layers()) {
-        // Bias and ReLU in one pass over the layer output.
-        z = (z.colwise() + bias(l)).cwiseMax(Scalar(0));
-      } else {
-        z.colwise() += bias(l);
-      }
+      const MatrixX<Scalar>& x = ws.activations_[l];
+      MatrixX<Scalar>& z = ws.activations_[l + 1];
+      const auto w = weight(l);
+      // z = b (broadcast), then z += W x in the GEMM kernel, then ReLU in place.
+      z.leftCols(n).colwise() = bias(l);
+      ws.forward_gemm_[l].template Accumulate<false, false>(w.rows(), n, w.cols(), w.data(), w.rows(),
+                                                            x.data(), x.rows(), z.data(), z.rows());
+      if (l + 1 < num_layers()) z.leftCols(n) = z.leftCols(n).cwiseMax(Scalar(0));
     }
   }
 
@@ -222,22 +258,31 @@ class Mlp {
     if (end <= begin) return;
     const int n = end - begin;
     for (int l = num_layers() - 1; l >= 0; --l) {
+      const auto w = weight(l);
+      const MatrixX<Scalar>& delta = ws.deltas_[l + 1];
       if (param_grad != nullptr && param_columns.count > 0) {
-        const auto delta = ws.deltas_[l + 1].middleCols(param_columns.begin, param_columns.count);
-        const auto x = ws.activations_[l].middleCols(param_columns.begin, param_columns.count);
-        WeightIn(*param_grad, l).noalias() = delta * x.transpose();
-        BiasIn(*param_grad, l).noalias() = delta.rowwise().sum();
+        // dW = δ xᵀ, db = Σ_columns δ over the parameter columns.
+        const int c0 = param_columns.begin, nc = param_columns.count;
+        const MatrixX<Scalar>& x = ws.activations_[l];
+        auto grad_w = WeightIn(*param_grad, l);
+        grad_w.setZero();
+        ws.weight_gemm_[l].template Accumulate<false, true>(
+            w.rows(), w.cols(), nc, delta.data() + delta.rows() * c0, delta.rows(),
+            x.data() + x.rows() * c0, x.rows(), grad_w.data(), grad_w.rows());
+        BiasIn(*param_grad, l).noalias() = delta.middleCols(c0, nc).rowwise().sum();
       }
+      const int c0 = l > 0 ? begin : input_columns.begin;
+      const int nc = l > 0 ? n : input_columns.count;
+      if (nc <= 0) continue;
+      // δ_prev = Wᵀ δ, then the ReLU derivative (pass where the activation was positive).
+      MatrixX<Scalar>& prev = ws.deltas_[l];
+      prev.middleCols(c0, nc).setZero();
+      ws.input_gemm_[l].template Accumulate<true, false>(
+          w.cols(), nc, w.rows(), w.data(), w.rows(), delta.data() + delta.rows() * c0, delta.rows(),
+          prev.data() + prev.rows() * c0, prev.rows());
       if (l > 0) {
-        auto prev = ws.deltas_[l].middleCols(begin, n);
-        prev.noalias() = weight(l).transpose() * ws.deltas_[l + 1].middleCols(begin, n);
-        // ReLU derivative: pass where the activation was positive.
-        prev = (ws.activations_[l].middleCols(begin, n).array() > Scalar(0))
-                   .select(prev, Scalar(0));
-      } else if (input_columns.count > 0) {
-        ws.deltas_[0].middleCols(input_columns.begin, input_columns.count).noalias() =
-            weight(0).transpose() *
-            ws.deltas_[1].middleCols(input_columns.begin, input_columns.count);
+        prev.middleCols(c0, nc) = (ws.activations_[l].middleCols(c0, nc).array() > Scalar(0))
+                                      .select(prev.middleCols(c0, nc), Scalar(0));
       }
     }
   }
@@ -256,6 +301,12 @@ MlpWorkspace<Scalar>::MlpWorkspace(const Mlp<Scalar>& net, int batch)
   for (int s : sizes_) {
     activations_.push_back(MatrixX<Scalar>::Zero(s, batch));
     deltas_.push_back(MatrixX<Scalar>::Zero(s, batch));
+  }
+  for (size_t l = 0; l + 1 < sizes_.size(); ++l) {
+    const int in = sizes_[l], out = sizes_[l + 1];
+    forward_gemm_.emplace_back(out, batch, in);
+    weight_gemm_.emplace_back(out, in, batch);
+    input_gemm_.emplace_back(in, batch, out);
   }
 }
 

@@ -2,6 +2,7 @@
 /** @file The explicit, seedable random generator every stochastic function of policy/ takes. */
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -43,6 +44,22 @@ class Rng {
     const double u1 = 1.0 - Uniform();  // in (0, 1]: log(u1) is finite
     const double u2 = Uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+
+  /**
+   * Fills out[0..n) with standard normal draws, using both values of each Box-Muller pair
+   * (half the transcendental calls of n Normal() calls; nothing is cached between calls).
+   */
+  template <typename T>
+  void FillNormal(T* out, size_t n) {
+    size_t i = 0;
+    for (; i + 1 < n; i += 2) {
+      const double r = std::sqrt(-2.0 * std::log(1.0 - Uniform()));
+      const double angle = 6.283185307179586 * Uniform();
+      out[i] = static_cast<T>(r * std::cos(angle));
+      out[i + 1] = static_cast<T>(r * std::sin(angle));
+    }
+    if (i < n) out[i] = static_cast<T>(Normal());
   }
 
   /** Normal draw with the given mean and standard deviation. */

@@ -94,8 +94,7 @@ class SacLearner {
 
   /** Draws the reparameterisation noise ε ~ N(0, I) for the next ComputeGradients. */
   void DrawNoise(Rng& rng) {
-    for (Eigen::Index j = 0; j < noise_.cols(); ++j)
-      for (Eigen::Index i = 0; i < noise_.rows(); ++i) noise_(i, j) = static_cast<Scalar>(rng.Normal());
+    rng.FillNormal(noise_.data(), static_cast<size_t>(noise_.size()));
   }
   /** The noise [A x 2B]: columns [0, B) for π(s), [B, 2B) for π(s'). */
   MatrixX<Scalar>& noise() { return noise_; }

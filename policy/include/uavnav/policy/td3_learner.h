@@ -74,8 +74,7 @@ class Td3Learner {
   /** Draws the target smoothing noise ε ~ N(0, I) [A x B] for the next ComputeGradients. */
   void DrawNoise(Rng& rng) {
     if (!smoothing_) return;
-    for (Eigen::Index j = 0; j < noise_.cols(); ++j)
-      for (Eigen::Index i = 0; i < noise_.rows(); ++i) noise_(i, j) = static_cast<Scalar>(rng.Normal());
+    rng.FillNormal(noise_.data(), static_cast<size_t>(noise_.size()));
   }
   /** The smoothing noise (standard normal, scaled by config.target_noise inside). */
   MatrixX<Scalar>& noise() { return noise_; }
