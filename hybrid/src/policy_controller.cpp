@@ -7,6 +7,7 @@ namespace uavnav::hybrid {
 PolicyController::PolicyController(const std::string& checkpoint_path, bool deterministic)
     : path_(checkpoint_path),
       deterministic_(deterministic),
+      metadata_(),
       agent_(policy::LoadAgent(checkpoint_path, &metadata_)),
       action_(agent_->action_dim()) {}
 

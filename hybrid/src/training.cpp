@@ -241,7 +241,11 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
 
   auto on_episode = [&](const policy::EpisodeStats& s) {
     const std::string outcome = ToString(env.episode_info().outcome);
-    recent_returns.push_back(s.episode_return);
+    // The moving averages use the return as logged, so that a resumed run (which reads them
+    // back from the log) computes the same figures.
+    char logged_return[32];
+    std::snprintf(logged_return, sizeof(logged_return), "%.6g", s.episode_return);
+    recent_returns.push_back(std::stod(logged_return));
     recent_success.push_back(outcome == "success");
     if (recent_returns.size() > 50) recent_returns.pop_front(), recent_success.pop_front();
     TrainingProgress p;
@@ -251,9 +255,9 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
     for (int x : recent_success) p.success_rate_50 += static_cast<double>(x) / recent_success.size();
     p.total_episodes = config.episodes;
     char row[512];
-    std::snprintf(row, sizeof(row), "%lld,%lld,%.6g,%s,%.6g,%.4g,%.6g,%.6g,%.6g,%.3f\n",
+    std::snprintf(row, sizeof(row), "%lld,%lld,%s,%s,%.6g,%.4g,%.6g,%.6g,%.6g,%.3f\n",
                   static_cast<long long>(s.episode), static_cast<long long>(s.env_steps),
-                  s.episode_return, outcome.c_str(), p.reward_ma50, p.success_rate_50, s.epsilon,
+                  logged_return, outcome.c_str(), p.reward_ma50, p.success_rate_50, s.epsilon,
                   s.learning_rate, s.alpha, s.wall_seconds);
     log << row << std::flush;
     if (progress) progress(p);

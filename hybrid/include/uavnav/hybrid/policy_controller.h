@@ -36,8 +36,8 @@ class PolicyController : public Controller {
  private:
   std::string path_;
   bool deterministic_;
+  policy::Metadata metadata_;  // before agent_: the agent's loading fills it
   std::unique_ptr<policy::Agent> agent_;
-  policy::Metadata metadata_;
   policy::Rng rng_{0};
   policy::Action action_;
 };

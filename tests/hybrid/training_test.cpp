@@ -1,0 +1,130 @@
+// Training on UavNavEnv: config files, the CSV log, checkpoints and bit-exact resume.
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+
+#include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/hybrid/training.h"
+
+namespace uavnav::hybrid {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempDir(const std::string& name) {
+  const fs::path dir = fs::path(UAVNAV_BINARY_DIR) / "test_tmp" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// A small, fast run: tiny networks, short episodes.
+std::string WriteSmallConfig(const std::string& dir, int episodes) {
+  const std::string env = dir + "/env.yaml";
+  std::ofstream(env) << "profile: hybrid\nobservation: extended27\nmax_steps: 60\n";
+  const std::string path = dir + "/train.yaml";
+  std::ofstream(path) << "scenario: " << UAVNAV_SOURCE_DIR << "/configs/scenarios/paper_train.yaml\n"
+                      << "env: env.yaml\nepisodes: " << episodes << "\ncheckpoint_every: 2\n"
+                      << "agent: {algorithm: sac, actor_hidden: [16, 16], critic_hidden: [16, 16], batch_size: 32}\n"
+                      << "trainer: {seed: 5, replay_capacity: 1000, learning_starts: 50}\n"
+                      << "exploration: {noise_sigma0: 0.3}\n"
+                      << "lr_schedule: {type: exponential, decay: 0.99, floor: 0.5}\n";
+  return path;
+}
+
+std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST_CASE("The shipped training configs load", "[training]") {
+  for (const char* name : {"paper_sac", "paper_td3", "paper_ddpg", "hybrid_sac", "hybrid_td3", "hybrid_ddpg"}) {
+    INFO(name);
+    const TrainingConfig c =
+        LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/" + name + ".yaml");
+    CHECK(c.episodes == 2000);
+    CHECK(c.agent.actor_hidden == std::vector<int>{256, 256});
+    CHECK(c.agent.batch_size == 128);
+    CHECK(c.trainer.replay_capacity == 100000);
+    CHECK(c.trainer.exploration.epsilon_initial == 0.5);
+    CHECK(c.trainer.exploration.epsilon_min == 0.01);
+    CHECK(c.trainer.exploration.epsilon_decay == 0.995);
+    CHECK(fs::exists(c.scenario));  // resolved against the config's folder
+    CHECK(fs::exists(c.env));
+  }
+}
+
+TEST_CASE("Bad training configs name the file, key and value", "[training][errors]") {
+  const std::string dir = TempDir("bad_config");
+  auto load = [&dir](const std::string& text) {
+    std::ofstream(dir + "/t.yaml") << text;
+    return LoadTrainingConfig(dir + "/t.yaml");
+  };
+  REQUIRE_THROWS_WITH(load("episodes: 0\n"), Catch::Contains("t.yaml: episodes: must be >= 1, got 0"));
+  REQUIRE_THROWS_WITH(load("epochs: 3\n"), Catch::Contains("t.yaml: epochs: unknown key"));
+  REQUIRE_THROWS_WITH(load("agent: {gamma: high}\n"),
+                      Catch::Contains("t.yaml: agent.gamma: expected a number, got 'high'"));
+  REQUIRE_THROWS_WITH(load("agent: {actor_hidden: [256, -1]}\n"),
+                      Catch::Contains("agent.actor_hidden: expected a list of positive integers"));
+  REQUIRE_THROWS_WITH(load("agent: {algorithm: ppo}\n"), Catch::Contains("t.yaml: agent:"));
+  REQUIRE_THROWS_WITH(load("exploration: {epsilon_decay: 1.5}\n"), Catch::Contains("t.yaml: trainer:"));
+  REQUIRE_THROWS_WITH(load("trainer: {learning_starts: 1.5}\n"),
+                      Catch::Contains("trainer.learning_starts: expected an integer"));
+}
+
+TEST_CASE("Training writes the log, the checkpoints and a usable model", "[training]") {
+  const std::string dir = TempDir("train_small");
+  const TrainingConfig config = LoadTrainingConfig(WriteSmallConfig(dir, 4));
+  Train(config, dir + "/out", -1, false);
+  const TrainingOutputs files = TrainingOutputs::In(dir + "/out");
+  const auto lines = Lines(files.log_csv);
+  REQUIRE(lines.size() == 5);
+  CHECK(lines[0] == "episode,env_steps,return,outcome,reward_ma50,success_rate_50,epsilon,lr,alpha,wall_seconds");
+  CHECK(lines[1].rfind("0,", 0) == 0);
+  CHECK(lines[4].rfind("3,", 0) == 0);
+  // The model flies in eval with the env settings it recorded.
+  PolicyController controller(files.final_model);
+  CHECK(controller.metadata().at("env.observation") == "extended27");
+  CHECK(controller.agent().observation_dim() == 27);
+  // A second run into the same folder is refused rather than overwriting it.
+  REQUIRE_THROWS_WITH(Train(config, dir + "/out", -1, false), Catch::Contains("--resume"));
+}
+
+TEST_CASE("Resuming equals training straight through, bit for bit", "[training]") {
+  const std::string dir = TempDir("resume");
+  const std::string config_path = WriteSmallConfig(dir, 6);
+  const TrainingConfig full = LoadTrainingConfig(config_path);
+  Train(full, dir + "/straight", -1, false);
+
+  // Stop after 4 episodes (two checkpoints), then resume to 6 from the checkpoint.
+  TrainingConfig first = full;
+  first.episodes = 4;
+  Train(first, dir + "/resumed", -1, false);
+  // A crash after the checkpoint leaves extra log rows: resume must drop them.
+  std::ofstream(TrainingOutputs::In(dir + "/resumed").log_csv, std::ios::app) << "99,0,0,timeout,0,0,0,0,0,0\n";
+  Train(full, dir + "/resumed", -1, true);
+
+  const auto a = TrainingOutputs::In(dir + "/straight"), b = TrainingOutputs::In(dir + "/resumed");
+  PolicyController one(a.final_model), two(b.final_model);
+  CHECK(one.agent().update_steps() == two.agent().update_steps());
+  CHECK(one.agent().StateChecksum() == two.agent().StateChecksum());
+  const auto la = Lines(a.log_csv), lb = Lines(b.log_csv);
+  REQUIRE(la.size() == lb.size());
+  for (size_t i = 0; i < la.size(); ++i) {
+    // Same episodes and returns; wall_seconds (the last column) differ.
+    CHECK(la[i].substr(0, la[i].rfind(',')) == lb[i].substr(0, lb[i].rfind(',')));
+  }
+}
+
+TEST_CASE("A corrupt checkpoint is refused with a message naming the file", "[training][errors]") {
+  const std::string dir = TempDir("corrupt");
+  const std::string path = dir + "/model.ckpt";
+  std::ofstream(path) << "not a checkpoint";
+  REQUIRE_THROWS_WITH(PolicyController(path), Catch::Contains(path));
+}
+
+}  // namespace
+}  // namespace uavnav::hybrid
