@@ -37,15 +37,16 @@ void BM_Update(benchmark::State& state, const char* algorithm) {
     auto info = agent->Update(buffer, rng);
     benchmark::DoNotOptimize(info);
   }
-  state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                   benchmark::Counter::kIsRate);
+  state.counters["updates/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_SacUpdate(benchmark::State& state) {
   BM_Update(state, "sac");
   // ~0.29 GFLOP per update (see DESIGN §8).
-  state.counters["GFLOP/s"] = benchmark::Counter(0.29e9 * static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(0.29e9 * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 void BM_Td3Update(benchmark::State& state) { BM_Update(state, "td3"); }
 void BM_DdpgUpdate(benchmark::State& state) { BM_Update(state, "ddpg"); }
@@ -67,8 +68,9 @@ void BM_MlpForwardBackward(benchmark::State& state) {
   }
   // Forward 2·128·(18·256 + 256·256 + 256) FLOP, backward twice that.
   const double flop = 3.0 * 2 * 128 * (18.0 * 256 + 256.0 * 256 + 256);
-  state.counters["GFLOP/s"] = benchmark::Counter(flop * static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(flop * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 
 }  // namespace

@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
   policy::Trainer trainer(config, env.observation_dim(), env.action_dim());
   trainer.Train(env, *agent, {steps}, [](const policy::EpisodeStats& s) {
     if (s.episode % 10 == 9)
-      std::printf("episode %4lld  steps %6lld  return %8.1f  alpha %.3f\n", (long long)s.episode + 1,
-                  (long long)s.env_steps, s.episode_return, s.alpha);
+      std::printf("episode %4lld  steps %6lld  return %8.1f  alpha %.3f\n",
+                  (long long)s.episode + 1, (long long)s.env_steps, s.episode_return, s.alpha);
     return true;
   });
   agent->Save("pendulum_sac.ckpt", {{"task", "pendulum"}});

@@ -110,7 +110,8 @@ void AgentConfig::Validate() const {
   }
   for (const auto* hidden : {&actor_hidden, &critic_hidden}) {
     const std::string name = hidden == &actor_hidden ? "actor_hidden" : "critic_hidden";
-    if (hidden->empty() || hidden->size() > 16) Bad(name, "must list 1 to 16 layer sizes", Join(*hidden));
+    if (hidden->empty() || hidden->size() > 16)
+      Bad(name, "must list 1 to 16 layer sizes", Join(*hidden));
     for (int h : *hidden) {
       if (h < 1 || h > 65536) Bad(name, "every size must be in [1, 65536]", Join(*hidden));
     }
@@ -122,14 +123,19 @@ void AgentConfig::Validate() const {
   }
   if (!(gamma >= 0.0 && gamma <= 1.0)) Bad("gamma", "must be in [0, 1]", Str(gamma));
   if (!(tau > 0.0 && tau <= 1.0)) Bad("tau", "must be in (0, 1]", Str(tau));
-  if (batch_size < 1 || batch_size > 1 << 20) Bad("batch_size", "must be in [1, 2^20]", std::to_string(batch_size));
-  if (!(initial_alpha > 0.0) || !std::isfinite(initial_alpha)) Bad("initial_alpha", "must be > 0", Str(initial_alpha));
-  if (!std::isfinite(target_entropy_per_dim)) Bad("target_entropy_per_dim", "must be finite", Str(target_entropy_per_dim));
+  if (batch_size < 1 || batch_size > 1 << 20)
+    Bad("batch_size", "must be in [1, 2^20]", std::to_string(batch_size));
+  if (!(initial_alpha > 0.0) || !std::isfinite(initial_alpha))
+    Bad("initial_alpha", "must be > 0", Str(initial_alpha));
+  if (!std::isfinite(target_entropy_per_dim))
+    Bad("target_entropy_per_dim", "must be finite", Str(target_entropy_per_dim));
   if (!(log_std_min < log_std_max) || !std::isfinite(log_std_min) || !std::isfinite(log_std_max)) {
-    Bad("log_std_min", "must be finite and < log_std_max", Str(log_std_min) + " vs " + Str(log_std_max));
+    Bad("log_std_min", "must be finite and < log_std_max",
+        Str(log_std_min) + " vs " + Str(log_std_max));
   }
   if (policy_delay < 1) Bad("policy_delay", "must be >= 1", std::to_string(policy_delay));
-  if (!(target_noise >= 0.0) || !std::isfinite(target_noise)) Bad("target_noise", "must be >= 0", Str(target_noise));
+  if (!(target_noise >= 0.0) || !std::isfinite(target_noise))
+    Bad("target_noise", "must be >= 0", Str(target_noise));
   if (!(target_noise_clip >= 0.0) || !std::isfinite(target_noise_clip)) {
     Bad("target_noise_clip", "must be >= 0", Str(target_noise_clip));
   }
@@ -141,7 +147,8 @@ Agent::Agent(const AgentConfig& config, const char* algorithm, int observation_d
   config_.Validate();
   if (observation_dim < 1 || action_dim < 1) {
     throw std::invalid_argument("Agent: observation_dim and action_dim must be >= 1, got " +
-                                std::to_string(observation_dim) + " and " + std::to_string(action_dim));
+                                std::to_string(observation_dim) + " and " +
+                                std::to_string(action_dim));
   }
   batch_ = TransitionBatch<float>(observation_dim, action_dim, config.batch_size);
 }
@@ -198,8 +205,9 @@ Metadata Agent::ReadSection(BinaryReader* in) {
   }
   if (h.info.observation_dim != observation_dim_ || h.info.action_dim != action_dim_) {
     in->Fail("dimension mismatch: the file has observation_dim " +
-             std::to_string(h.info.observation_dim) + ", action_dim " + std::to_string(h.info.action_dim) +
-             "; this agent has " + std::to_string(observation_dim_) + ", " + std::to_string(action_dim_));
+             std::to_string(h.info.observation_dim) + ", action_dim " +
+             std::to_string(h.info.action_dim) + "; this agent has " +
+             std::to_string(observation_dim_) + ", " + std::to_string(action_dim_));
   }
   if (c.actor_hidden != config_.actor_hidden || c.critic_hidden != config_.critic_hidden) {
     in->Fail("hidden size mismatch: the file has actor " + Join(c.actor_hidden) + ", critic " +
@@ -235,8 +243,10 @@ uint32_t Agent::StateChecksum() const {
 std::unique_ptr<Agent> MakeAgent(const AgentConfig& config, int observation_dim, int action_dim,
                                  Rng& rng) {
   config.Validate();
-  if (config.algorithm == "sac") return std::make_unique<SacAgent>(config, observation_dim, action_dim, rng);
-  if (config.algorithm == "td3") return std::make_unique<Td3Agent>(config, observation_dim, action_dim, rng);
+  if (config.algorithm == "sac")
+    return std::make_unique<SacAgent>(config, observation_dim, action_dim, rng);
+  if (config.algorithm == "td3")
+    return std::make_unique<Td3Agent>(config, observation_dim, action_dim, rng);
   return std::make_unique<DdpgAgent>(config, observation_dim, action_dim, rng);
 }
 

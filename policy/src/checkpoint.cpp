@@ -63,7 +63,8 @@ void BinaryReader::GetBytes(void* data, size_t size) {
 
 std::string BinaryReader::GetString() {
   const int64_t n = GetI64();
-  if (n < 0 || static_cast<uint64_t>(n) > remaining()) Fail("corrupt checkpoint: bad string length");
+  if (n < 0 || static_cast<uint64_t>(n) > remaining())
+    Fail("corrupt checkpoint: bad string length");
   std::string s(bytes_->data() + position_, static_cast<size_t>(n));
   position_ += static_cast<size_t>(n);
   return s;
@@ -80,7 +81,8 @@ void BinaryReader::GetFloatsInto(float* data, int64_t expected, const std::strin
 
 std::vector<int> BinaryReader::GetInts() {
   const int64_t n = GetI64();
-  if (n < 0 || static_cast<uint64_t>(n) > remaining() / 4) Fail("corrupt checkpoint: bad list length");
+  if (n < 0 || static_cast<uint64_t>(n) > remaining() / 4)
+    Fail("corrupt checkpoint: bad list length");
   std::vector<int> v(static_cast<size_t>(n));
   for (int& x : v) x = GetI32();
   return v;

@@ -21,8 +21,7 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_dim, int action_dim)
 
 void ReplayBuffer::Add(const Eigen::Ref<const Eigen::VectorXf>& observation,
                        const Eigen::Ref<const Eigen::VectorXf>& action, double reward,
-                       const Eigen::Ref<const Eigen::VectorXf>& next_observation,
-                       bool terminated) {
+                       const Eigen::Ref<const Eigen::VectorXf>& next_observation, bool terminated) {
   if (observation.size() != observation_.rows() || next_observation.size() != observation_.rows() ||
       action.size() != action_.rows()) {
     throw std::invalid_argument("ReplayBuffer::Add: expected observation size " +

@@ -9,7 +9,8 @@
 namespace uavnav::policy {
 
 SacAgent::SacAgent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng)
-    : Agent(config, "sac", observation_dim, action_dim), learner_(config, observation_dim, action_dim) {
+    : Agent(config, "sac", observation_dim, action_dim),
+      learner_(config, observation_dim, action_dim) {
   learner_.Initialize(rng);
 }
 
@@ -21,8 +22,9 @@ void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool de
 
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
   if (batch.size() != config_.batch_size) {
-    throw std::invalid_argument("SacAgent::UpdateOnBatch: batch of " + std::to_string(batch.size()) +
-                                ", config.batch_size is " + std::to_string(config_.batch_size));
+    throw std::invalid_argument("SacAgent::UpdateOnBatch: batch of " +
+                                std::to_string(batch.size()) + ", config.batch_size is " +
+                                std::to_string(config_.batch_size));
   }
   learner_.DrawNoise(rng);
   const SacLosses losses = learner_.ComputeGradients(batch);
@@ -44,7 +46,8 @@ UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng
 bool SacAgent::ParametersFinite() const {
   const auto& l = learner_;
   bool ok = l.actor.parameters().allFinite() && l.log_alpha.allFinite();
-  for (int j = 0; j < 2; ++j) ok = ok && l.critic[j].parameters().allFinite() && l.target[j].parameters().allFinite();
+  for (int j = 0; j < 2; ++j)
+    ok = ok && l.critic[j].parameters().allFinite() && l.target[j].parameters().allFinite();
   return ok;
 }
 

@@ -22,12 +22,15 @@ void ExplorationConfig::Validate() const {
   const char* t = "ExplorationConfig";
   if (!InUnit(epsilon_initial)) Bad(t, "epsilon_initial", "must be in [0, 1]", epsilon_initial);
   if (!InUnit(epsilon_min)) Bad(t, "epsilon_min", "must be in [0, 1]", epsilon_min);
-  if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0)) Bad(t, "epsilon_decay", "must be in (0, 1]", epsilon_decay);
-  if (!(noise_sigma0 >= 0.0) || !std::isfinite(noise_sigma0)) Bad(t, "noise_sigma0", "must be >= 0", noise_sigma0);
+  if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0))
+    Bad(t, "epsilon_decay", "must be in (0, 1]", epsilon_decay);
+  if (!(noise_sigma0 >= 0.0) || !std::isfinite(noise_sigma0))
+    Bad(t, "noise_sigma0", "must be >= 0", noise_sigma0);
   if (!(noise_sigma_min >= 0.0) || !std::isfinite(noise_sigma_min)) {
     Bad(t, "noise_sigma_min", "must be >= 0", noise_sigma_min);
   }
-  if (!(noise_decay > 0.0 && noise_decay <= 1.0)) Bad(t, "noise_decay", "must be in (0, 1]", noise_decay);
+  if (!(noise_decay > 0.0 && noise_decay <= 1.0))
+    Bad(t, "noise_decay", "must be in (0, 1]", noise_decay);
 }
 
 ExplorationSchedule::ExplorationSchedule(const ExplorationConfig& config) : config_(config) {
@@ -35,18 +38,21 @@ ExplorationSchedule::ExplorationSchedule(const ExplorationConfig& config) : conf
 }
 
 double ExplorationSchedule::epsilon(int64_t episode) const {
-  return std::max(config_.epsilon_min,
-                  config_.epsilon_initial * std::pow(config_.epsilon_decay, static_cast<double>(episode)));
+  return std::max(
+      config_.epsilon_min,
+      config_.epsilon_initial * std::pow(config_.epsilon_decay, static_cast<double>(episode)));
 }
 
 double ExplorationSchedule::noise_sigma(int64_t episode) const {
-  return std::max(config_.noise_sigma_min,
-                  config_.noise_sigma0 * std::pow(config_.noise_decay, static_cast<double>(episode)));
+  return std::max(
+      config_.noise_sigma_min,
+      config_.noise_sigma0 * std::pow(config_.noise_decay, static_cast<double>(episode)));
 }
 
 void ExplorationSchedule::Perturb(int64_t episode, Rng& rng, Eigen::Ref<Action> action) const {
   if (rng.Uniform() < epsilon(episode)) {
-    for (Eigen::Index i = 0; i < action.size(); ++i) action(i) = static_cast<float>(rng.Uniform(-1.0, 1.0));
+    for (Eigen::Index i = 0; i < action.size(); ++i)
+      action(i) = static_cast<float>(rng.Uniform(-1.0, 1.0));
     return;
   }
   const double sigma = noise_sigma(episode);
@@ -59,8 +65,8 @@ void ExplorationSchedule::Perturb(int64_t episode, Rng& rng, Eigen::Ref<Action> 
 void LrScheduleConfig::Validate() const {
   const char* t = "LrScheduleConfig";
   if (type != "exponential" && type != "linear" && type != "constant") {
-    throw std::invalid_argument(std::string(t) + ".type: must be exponential, linear or constant, got '" +
-                                type + "'");
+    throw std::invalid_argument(
+        std::string(t) + ".type: must be exponential, linear or constant, got '" + type + "'");
   }
   if (!(decay > 0.0 && decay <= 1.0)) Bad(t, "decay", "must be in (0, 1]", decay);
   if (!(floor > 0.0 && floor <= 1.0)) Bad(t, "floor", "must be in (0, 1]", floor);

@@ -38,11 +38,10 @@ inline void ReadAdam(Adam<float>* adam, const std::string& name, BinaryReader* i
 inline void CheckActSizes(const Eigen::Ref<const Observation>& observation,
                           const Eigen::Ref<Action>& action, int observation_dim, int action_dim) {
   if (observation.size() != observation_dim || action.size() != action_dim) {
-    throw std::invalid_argument("Agent::Act: expected an observation of size " +
-                                std::to_string(observation_dim) + " and an action of size " +
-                                std::to_string(action_dim) + ", got " +
-                                std::to_string(observation.size()) + " and " +
-                                std::to_string(action.size()));
+    throw std::invalid_argument(
+        "Agent::Act: expected an observation of size " + std::to_string(observation_dim) +
+        " and an action of size " + std::to_string(action_dim) + ", got " +
+        std::to_string(observation.size()) + " and " + std::to_string(action.size()));
   }
 }
 

@@ -77,7 +77,8 @@ void DeterministicAgent::ReadState(BinaryReader* in) {
 }
 
 Td3Agent::Td3Agent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng)
-    : DeterministicAgent(config, observation_dim, action_dim, rng, 2, true, config.policy_delay, "td3") {}
+    : DeterministicAgent(config, observation_dim, action_dim, rng, 2, true, config.policy_delay,
+                         "td3") {}
 
 DdpgAgent::DdpgAgent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng)
     : DeterministicAgent(config, observation_dim, action_dim, rng, 1, false, 1, "ddpg") {}

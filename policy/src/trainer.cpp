@@ -11,12 +11,12 @@ namespace {
 void CheckDims(const Environment& env, const Agent& agent, int observation_dim, int action_dim) {
   if (env.observation_dim() != observation_dim || env.action_dim() != action_dim ||
       agent.observation_dim() != observation_dim || agent.action_dim() != action_dim) {
-    throw std::invalid_argument(
-        "Trainer: dimension mismatch: trainer " + std::to_string(observation_dim) + "/" +
-        std::to_string(action_dim) + ", environment " + std::to_string(env.observation_dim()) +
-        "/" + std::to_string(env.action_dim()) + ", agent " +
-        std::to_string(agent.observation_dim()) + "/" + std::to_string(agent.action_dim()) +
-        " (observation/action)");
+    throw std::invalid_argument("Trainer: dimension mismatch: trainer " +
+                                std::to_string(observation_dim) + "/" + std::to_string(action_dim) +
+                                ", environment " + std::to_string(env.observation_dim()) + "/" +
+                                std::to_string(env.action_dim()) + ", agent " +
+                                std::to_string(agent.observation_dim()) + "/" +
+                                std::to_string(agent.action_dim()) + " (observation/action)");
   }
 }
 
@@ -103,7 +103,8 @@ void Trainer::Train(Environment& env, Agent& agent, const TrainLimits& limits,
       }
     }
     ++episode_;
-    wall_seconds_ = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    wall_seconds_ = wall_before +
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.env_steps = env_steps_;
     stats.alpha = agent.alpha();
     stats.wall_seconds = wall_seconds_;
@@ -138,7 +139,8 @@ Metadata Trainer::LoadCheckpoint(const std::string& path, Agent* agent) {
   const int64_t episode = in.GetI64();
   const int64_t env_steps = in.GetI64();
   const double wall = in.GetF64();
-  if (episode < 0 || env_steps < 0 || !(wall >= 0.0)) in.Fail("corrupt checkpoint: trainer counters out of range");
+  if (episode < 0 || env_steps < 0 || !(wall >= 0.0))
+    in.Fail("corrupt checkpoint: trainer counters out of range");
   Rng rng;
   try {
     rng.LoadState(in.GetString());
@@ -155,7 +157,8 @@ Metadata Trainer::LoadCheckpoint(const std::string& path, Agent* agent) {
 }
 
 EvaluationResult Evaluate(Environment& env, Agent& agent, int episodes, uint64_t seed) {
-  if (episodes < 1) throw std::invalid_argument("Evaluate: episodes must be >= 1, got " + std::to_string(episodes));
+  if (episodes < 1)
+    throw std::invalid_argument("Evaluate: episodes must be >= 1, got " + std::to_string(episodes));
   if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim()) {
     throw std::invalid_argument("Evaluate: environment and agent dimensions differ");
   }

@@ -1,11 +1,10 @@
 // Checkpoint round trips and every failure mode, with the messages asserted.
 #include "uavnav/policy/checkpoint.h"
 
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-
-#include <catch2/catch.hpp>
 
 #include "test_helpers.h"
 #include "uavnav/policy/agent.h"
@@ -42,8 +41,9 @@ std::unique_ptr<Agent> TrainedAgent(const std::string& algorithm, Rng& rng) {
   auto agent = MakeAgent(Small(algorithm), 4, 2, rng);
   ReplayBuffer buffer(50, 4, 2);
   for (int i = 0; i < 50; ++i) {
-    buffer.Add(testing::RandomMatrix(4, 1, rng).cast<float>(), testing::RandomMatrix(2, 1, rng).cast<float>(),
-               rng.Normal(), testing::RandomMatrix(4, 1, rng).cast<float>(), i % 7 == 0);
+    buffer.Add(testing::RandomMatrix(4, 1, rng).cast<float>(),
+               testing::RandomMatrix(2, 1, rng).cast<float>(), rng.Normal(),
+               testing::RandomMatrix(4, 1, rng).cast<float>(), i % 7 == 0);
   }
   for (int i = 0; i < 5; ++i) agent->Update(buffer, rng);
   return agent;
@@ -81,7 +81,8 @@ TEST_CASE("Agents round-trip through a checkpoint bit for bit", "[checkpoint]") 
   }
 }
 
-TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear message", "[checkpoint]") {
+TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear message",
+          "[checkpoint]") {
   Rng rng(4);
   auto agent = TrainedAgent("sac", rng);
   const std::string good = TempPath("good.ckpt"), bad = TempPath("bad.ckpt");
@@ -92,7 +93,8 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
 
   SECTION("missing file") {
     const std::string missing = TempPath("does_not_exist.ckpt");
-    CHECK_THROWS_WITH(LoadAgent(missing), Catch::Contains(missing) && Catch::Contains("cannot open"));
+    CHECK_THROWS_WITH(LoadAgent(missing),
+                      Catch::Contains(missing) && Catch::Contains("cannot open"));
     CHECK_THROWS_AS(other->Load(missing), CheckpointError);
   }
   SECTION("truncated file") {
@@ -107,7 +109,8 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
     std::string flipped = bytes;
     flipped[bytes.size() / 2] ^= 0x10;
     WriteAll(bad, flipped);
-    CHECK_THROWS_WITH(other->Load(bad), Catch::Contains(bad) && Catch::Contains("checksum mismatch"));
+    CHECK_THROWS_WITH(other->Load(bad),
+                      Catch::Contains(bad) && Catch::Contains("checksum mismatch"));
     const uint32_t before = other->StateChecksum();
     CHECK_THROWS(other->Load(bad));
     CHECK(other->StateChecksum() == before);  // nothing was half-loaded
@@ -116,7 +119,8 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
     std::string flipped = bytes;
     flipped[19] ^= 0x40;  // most significant byte of the payload length: absurd size
     WriteAll(bad, flipped);
-    CHECK_THROWS_WITH(LoadAgent(bad), Catch::Contains(bad) && Catch::Contains("truncated or corrupt"));
+    CHECK_THROWS_WITH(LoadAgent(bad),
+                      Catch::Contains(bad) && Catch::Contains("truncated or corrupt"));
   }
   SECTION("wrong magic") {
     std::string wrong = bytes;
@@ -128,13 +132,15 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
     std::string wrong = bytes;
     wrong[8] = 7;
     WriteAll(bad, wrong);
-    CHECK_THROWS_WITH(other->Load(bad), Catch::Contains(bad) &&
-                                            Catch::Contains("unsupported checkpoint format version 7"));
+    CHECK_THROWS_WITH(
+        other->Load(bad),
+        Catch::Contains(bad) && Catch::Contains("unsupported checkpoint format version 7"));
   }
   SECTION("mismatched dimensions") {
     Rng r(1);
     auto wider = MakeAgent(Small("sac"), 5, 2, r);
-    CHECK_THROWS_WITH(wider->Load(good), Catch::Contains(good) && Catch::Contains("dimension mismatch") &&
+    CHECK_THROWS_WITH(wider->Load(good), Catch::Contains(good) &&
+                                             Catch::Contains("dimension mismatch") &&
                                              Catch::Contains("observation_dim 4"));
   }
   SECTION("mismatched hidden sizes") {
@@ -147,7 +153,8 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
   SECTION("another algorithm") {
     Rng r(1);
     auto td3 = MakeAgent(Small("td3"), 4, 2, r);
-    CHECK_THROWS_WITH(td3->Load(good), Catch::Contains("algorithm mismatch") && Catch::Contains("sac"));
+    CHECK_THROWS_WITH(td3->Load(good),
+                      Catch::Contains("algorithm mismatch") && Catch::Contains("sac"));
   }
   SECTION("valid CRC around absurd lengths: checked before allocating") {
     BinaryWriter w;
@@ -162,7 +169,8 @@ TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear
     w2.PutString("sac");
     w2.PutInts({65536, 65536});
     WriteCheckpointFile(bad, w2.bytes());
-    CHECK_THROWS_WITH(LoadAgent(bad), Catch::Contains(bad) && Catch::Contains("corrupt checkpoint"));
+    CHECK_THROWS_WITH(LoadAgent(bad),
+                      Catch::Contains(bad) && Catch::Contains("corrupt checkpoint"));
   }
   SECTION("an agent-only file cannot resume a trainer") {
     Trainer trainer(TrainerConfig{}, 4, 2);

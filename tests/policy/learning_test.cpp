@@ -1,10 +1,9 @@
 // Learning: SAC, TD3 and DDPG each solve Pendulum swing-up (Gymnasium's dynamics) within
 // 20 000 environment steps: mean deterministic return over 10 episodes better than -200
 // (random actions score about -1200; the public reference SAC reaches about -157).
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
-
-#include <catch2/catch.hpp>
 
 #include "test_helpers.h"
 #include "uavnav/policy/trainer.h"
@@ -33,10 +32,12 @@ double TrainAndEvaluate(const AgentConfig& agent_config, uint64_t seed, int upda
   trainer.Train(env, *agent, {kEnvSteps});
   // The same 10 evaluation episodes for every algorithm.
   const EvaluationResult eval = Evaluate(env, *agent, 10, kEvaluationSeed);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("learning %s: %lld env steps, %lld updates, mean deterministic return %.1f (%.1f s)\n",
-              agent->algorithm().c_str(), static_cast<long long>(trainer.env_steps()),
-              static_cast<long long>(agent->update_steps()), eval.mean_return, seconds);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "learning %s: %lld env steps, %lld updates, mean deterministic return %.1f (%.1f s)\n",
+      agent->algorithm().c_str(), static_cast<long long>(trainer.env_steps()),
+      static_cast<long long>(agent->update_steps()), eval.mean_return, seconds);
   std::printf("  returns:");
   for (double r : eval.returns) std::printf(" %.0f", r);
   std::printf("\n");

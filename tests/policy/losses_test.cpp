@@ -39,7 +39,8 @@ TEST_CASE("SAC critic, actor and alpha gradients match central differences", "[s
   SacLearner<double> sac(SmallConfig(), kObs, kAct);
   sac.Initialize(rng);
   // Targets differ from the critics, as they do during training.
-  for (auto& t : sac.target) t.parameters() += RandomMatrix(static_cast<int>(t.num_parameters()), 1, rng, 0.1);
+  for (auto& t : sac.target)
+    t.parameters() += RandomMatrix(static_cast<int>(t.num_parameters()), 1, rng, 0.1);
   const TransitionBatch<double> batch = RandomBatch(rng);
   sac.DrawNoise(rng);
   sac.ComputeGradients(batch);

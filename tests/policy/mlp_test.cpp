@@ -65,7 +65,8 @@ TEST_CASE("Mlp backward matches central differences in double", "[mlp][gradient]
     return (weights.array() * ws.output().array()).sum();
   };
   const Eigen::VectorXd fd_x = CentralDifference(&x, input_loss);
-  const Eigen::VectorXd an_x = Eigen::Map<const Eigen::VectorXd>(input_grad.data(), input_grad.size());
+  const Eigen::VectorXd an_x =
+      Eigen::Map<const Eigen::VectorXd>(input_grad.data(), input_grad.size());
   CHECK(RelativeError(an_x, fd_x) <= 1e-6);
 }
 

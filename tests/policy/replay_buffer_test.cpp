@@ -62,7 +62,8 @@ TEST_CASE("Replay buffer rejects bad input", "[replay]") {
   Rng rng(1);
   TransitionBatch<float> batch(2, 1, 3);
   CHECK_THROWS_WITH(buffer.Sample(rng, &batch), Catch::Contains("empty"));
-  CHECK_THROWS_WITH(buffer.Add(Eigen::VectorXf::Zero(3), Eigen::VectorXf::Zero(1), 0, Eigen::VectorXf::Zero(2), false),
+  CHECK_THROWS_WITH(buffer.Add(Eigen::VectorXf::Zero(3), Eigen::VectorXf::Zero(1), 0,
+                               Eigen::VectorXf::Zero(2), false),
                     Catch::Contains("expected observation size 2"));
 }
 

@@ -1,7 +1,6 @@
 // The squashed Gaussian's log-density against an independent numerical density and entropy.
-#include <cmath>
-
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "test_helpers.h"
 #include "uavnav/policy/sac_learner.h"
@@ -36,7 +35,8 @@ TEST_CASE("tanh-Gaussian log-prob equals the numerically differentiated CDF", "[
     // P(A ≤ a) = Φ((atanh(a) − μ)/σ); its derivative is the density of A.
     const double h = 1e-6 * (1 - a * a);
     const double density = (NormalCdf((std::atanh(a + h) - mu) / sigma) -
-                            NormalCdf((std::atanh(a - h) - mu) / sigma)) / (2 * h);
+                            NormalCdf((std::atanh(a - h) - mu) / sigma)) /
+                           (2 * h);
     INFO("a = " << a);
     CHECK(std::exp(sac.log_prob()(j)) == Approx(density).epsilon(1e-6));
   }
@@ -50,7 +50,8 @@ TEST_CASE("tanh-Gaussian log-prob is stable where tanh saturates", "[tanh_gaussi
   sac.SamplePolicy(head, noise);
   // log(1 - tanh²(30)) = 2 (log 2 - 30 - softplus(-60)): finite, about -58.6.
   CHECK(std::isfinite(sac.log_prob()(0)));
-  CHECK(sac.log_prob()(0) == Approx(-0.5 * std::log(2 * M_PI) - 2 * (std::log(2.0) - 30.0)).epsilon(1e-9));
+  CHECK(sac.log_prob()(0) ==
+        Approx(-0.5 * std::log(2 * M_PI) - 2 * (std::log(2.0) - 30.0)).epsilon(1e-9));
   CHECK(sac.log_prob()(0) == Approx(sac.log_prob()(1)));
 }
 
@@ -64,7 +65,8 @@ TEST_CASE("log σ is clamped to [-20, 2]", "[tanh_gaussian]") {
   CHECK(sac.log_prob()(0) == sac.log_prob()(1));
 }
 
-TEST_CASE("Monte Carlo entropy -E[log π] matches the numerically integrated entropy", "[tanh_gaussian]") {
+TEST_CASE("Monte Carlo entropy -E[log π] matches the numerically integrated entropy",
+          "[tanh_gaussian]") {
   const double mu = -0.5, log_std = 0.2, sigma = std::exp(log_std);
   // H = ∫ N(u; μ, σ) [-log N(u; μ, σ) + log(1 - tanh² u)] du, trapezoid rule on μ ± 12σ.
   const int grid = 200000;
@@ -89,7 +91,8 @@ TEST_CASE("Monte Carlo entropy -E[log π] matches the numerically integrated ent
   sac.SamplePolicy(head, noise);
   const Eigen::ArrayXd lp = sac.log_prob().transpose().array();
   const double estimate = -lp.mean();
-  const double standard_error = std::sqrt((lp - lp.mean()).square().sum() / (lp.size() - 1) / lp.size());
+  const double standard_error =
+      std::sqrt((lp - lp.mean()).square().sum() / (lp.size() - 1) / lp.size());
   INFO("entropy " << entropy << " estimate " << estimate << " ± " << standard_error);
   CHECK(std::abs(estimate - entropy) < 4 * standard_error);
 }

@@ -1,11 +1,10 @@
 #pragma once
 // Shared helpers of the policy tests: finite differences and the Pendulum task.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <functional>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/environment.h"
 #include "uavnav/policy/random.h"
@@ -39,7 +38,8 @@ inline double RelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) 
  * entries that matter (much smaller ones are dominated by the differences' rounding noise,
  * about 1e-16 · |loss| / h).
  */
-inline double MaxEntryRelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double floor) {
+inline double MaxEntryRelativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                    double floor) {
   double worst = 0.0;
   floor *= a.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < a.size(); ++i) {
@@ -77,7 +77,8 @@ class Pendulum : public Environment {
     const double u = std::clamp(2.0 * static_cast<double>(action(0)), -2.0, 2.0);
     const double th = std::remainder(theta_, 2 * M_PI);  // in [-π, π]
     const double cost = th * th + 0.1 * theta_dot_ * theta_dot_ + 0.001 * u * u;
-    theta_dot_ = std::clamp(theta_dot_ + (3 * 10.0 / 2 * std::sin(theta_) + 3.0 * u) * 0.05, -8.0, 8.0);
+    theta_dot_ =
+        std::clamp(theta_dot_ + (3 * 10.0 / 2 * std::sin(theta_) + 3.0 * u) * 0.05, -8.0, 8.0);
     theta_ += theta_dot_ * 0.05;
     ++steps_;
     StepResult r;

@@ -1,10 +1,9 @@
 // Training loop: determinism, bit-exact resume, divergence handling, schedules.
 #include "uavnav/policy/trainer.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-
-#include <catch2/catch.hpp>
 
 #include "test_helpers.h"
 
@@ -60,7 +59,8 @@ TEST_CASE("Same seed gives bit-identical training after 1000 steps", "[trainer][
   }
 }
 
-TEST_CASE("Train N, save, load, train M equals training N + M bit for bit", "[trainer][checkpoint]") {
+TEST_CASE("Train N, save, load, train M equals training N + M bit for bit",
+          "[trainer][checkpoint]") {
   for (const std::string algorithm : {"sac", "td3", "ddpg"}) {
     INFO(algorithm);
     Pendulum env;
@@ -71,7 +71,8 @@ TEST_CASE("Train N, save, load, train M equals training N + M bit for bit", "[tr
     trainer_a.Train(env, *straight, {2000});
 
     // 1000 steps, checkpoint, fresh objects (different initial weights), resume to 2000.
-    const std::string path = std::string(UAVNAV_BINARY_DIR) + "/policy_test_resume_" + algorithm + ".ckpt";
+    const std::string path =
+        std::string(UAVNAV_BINARY_DIR) + "/policy_test_resume_" + algorithm + ".ckpt";
     {
       Rng init_b(5);
       auto first = MakeAgent(Small(algorithm), 3, 1, init_b);
@@ -116,7 +117,8 @@ class PoisonedPendulum : public Pendulum {
   int count_ = 0;
 };
 
-TEST_CASE("A NaN loss stops training with the update step named, parameters untouched", "[trainer]") {
+TEST_CASE("A NaN loss stops training with the update step named, parameters untouched",
+          "[trainer]") {
   PoisonedPendulum env(450);
   Rng init(1);
   auto agent = MakeAgent(Small("sac"), 3, 1, init);
@@ -162,10 +164,12 @@ TEST_CASE("Exploration and LR schedules follow the paper's formulas", "[schedule
   CHECK(LrSchedule(constant).Lambda(1234) == 1.0);
   LrScheduleConfig bad;
   bad.type = "cosine";
-  CHECK_THROWS_WITH(LrSchedule(bad), Catch::Contains("LrScheduleConfig.type") && Catch::Contains("cosine"));
+  CHECK_THROWS_WITH(LrSchedule(bad),
+                    Catch::Contains("LrScheduleConfig.type") && Catch::Contains("cosine"));
   ExplorationConfig bad_eps;
   bad_eps.epsilon_initial = 1.5;
-  CHECK_THROWS_WITH(ExplorationSchedule(bad_eps), Catch::Contains("epsilon_initial") && Catch::Contains("1.5"));
+  CHECK_THROWS_WITH(ExplorationSchedule(bad_eps),
+                    Catch::Contains("epsilon_initial") && Catch::Contains("1.5"));
 
   // ε-greedy frequency: with ε = 0.5 about half the actions are replaced.
   ExplorationConfig half;
@@ -184,7 +188,8 @@ TEST_CASE("Exploration and LR schedules follow the paper's formulas", "[schedule
 TEST_CASE("Agent config validation names the field and value", "[agent]") {
   AgentConfig c;
   c.algorithm = "ppo";
-  CHECK_THROWS_WITH(c.Validate(), Catch::Contains("AgentConfig.algorithm") && Catch::Contains("ppo"));
+  CHECK_THROWS_WITH(c.Validate(),
+                    Catch::Contains("AgentConfig.algorithm") && Catch::Contains("ppo"));
   c = AgentConfig{};
   c.tau = 0;
   CHECK_THROWS_WITH(c.Validate(), Catch::Contains("AgentConfig.tau") && Catch::Contains("got 0"));

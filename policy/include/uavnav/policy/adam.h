@@ -1,10 +1,9 @@
 #pragma once
 /** @file Adam over one flat parameter vector (Kingma & Ba; PyTorch's bias-corrected form). */
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/check.h"
 #include "uavnav/policy/mlp.h"
@@ -13,9 +12,9 @@ namespace uavnav::policy {
 
 /** Adam hyperparameters (the learning rate is passed per step, for schedules). */
 struct AdamConfig {
-  double beta1 = 0.9;    ///< first-moment decay
-  double beta2 = 0.999;  ///< second-moment decay
-  double epsilon = 1e-8; ///< added to sqrt(v_hat) in the denominator
+  double beta1 = 0.9;     ///< first-moment decay
+  double beta2 = 0.999;   ///< second-moment decay
+  double epsilon = 1e-8;  ///< added to sqrt(v_hat) in the denominator
 };
 
 /** Adam state (moments and step count) for a flat parameter vector of fixed size. */

@@ -6,13 +6,12 @@
  * is inside: act, update from a replay buffer, save and load.
  */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/checkpoint.h"
 #include "uavnav/policy/environment.h"
@@ -70,10 +69,10 @@ class DivergenceError : public std::runtime_error {
 
 /** Losses and temperature of one update (for logging and divergence checks). */
 struct UpdateInfo {
-  double critic_loss = 0.0;  ///< critic loss (sum over the critics)
-  double actor_loss = 0.0;   ///< actor loss (0 on TD3 steps without an actor update)
-  double alpha_loss = 0.0;   ///< temperature loss, SAC
-  double alpha = 0.0;        ///< temperature after the update, SAC (0 otherwise)
+  double critic_loss = 0.0;    ///< critic loss (sum over the critics)
+  double actor_loss = 0.0;     ///< actor loss (0 on TD3 steps without an actor update)
+  double alpha_loss = 0.0;     ///< temperature loss, SAC
+  double alpha = 0.0;          ///< temperature after the update, SAC (0 otherwise)
   bool actor_updated = false;  ///< whether this step updated the actor
 };
 
@@ -180,11 +179,11 @@ std::unique_ptr<Agent> MakeAgent(const AgentConfig& config, int observation_dim,
 
 /** What a checkpoint holds, readable without knowing the algorithm in advance. */
 struct CheckpointInfo {
-  AgentConfig config;          ///< the agent's configuration (algorithm, sizes, hyperparameters)
-  int observation_dim = 0;     ///< observation size
-  int action_dim = 0;          ///< action size
-  int64_t update_steps = 0;    ///< gradient updates done
-  Metadata metadata;           ///< free-form metadata
+  AgentConfig config;        ///< the agent's configuration (algorithm, sizes, hyperparameters)
+  int observation_dim = 0;   ///< observation size
+  int action_dim = 0;        ///< action size
+  int64_t update_steps = 0;  ///< gradient updates done
+  Metadata metadata;         ///< free-form metadata
   bool has_trainer_state = false;  ///< written by Trainer::SaveCheckpoint (resumable)
 };
 

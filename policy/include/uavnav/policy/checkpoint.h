@@ -8,13 +8,12 @@
  * against the bytes that remain before it allocates anything.
  */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace uavnav::policy {
 
@@ -67,19 +66,40 @@ class BinaryWriter {
 class BinaryReader {
  public:
   /** Reads from `bytes`; `source` (the file name) prefixes every error message. */
-  BinaryReader(const std::string* bytes, std::string source) : bytes_(bytes), source_(std::move(source)) {}
+  BinaryReader(const std::string* bytes, std::string source)
+      : bytes_(bytes), source_(std::move(source)) {}
   /** Copies `size` raw bytes. @throws CheckpointError past the end. */
   void GetBytes(void* data, size_t size);
   /** Reads a u8. */
-  uint8_t GetU8() { uint8_t v; GetBytes(&v, 1); return v; }
+  uint8_t GetU8() {
+    uint8_t v;
+    GetBytes(&v, 1);
+    return v;
+  }
   /** Reads a u32. */
-  uint32_t GetU32() { uint32_t v; GetBytes(&v, 4); return v; }
+  uint32_t GetU32() {
+    uint32_t v;
+    GetBytes(&v, 4);
+    return v;
+  }
   /** Reads an i32. */
-  int32_t GetI32() { int32_t v; GetBytes(&v, 4); return v; }
+  int32_t GetI32() {
+    int32_t v;
+    GetBytes(&v, 4);
+    return v;
+  }
   /** Reads an i64. */
-  int64_t GetI64() { int64_t v; GetBytes(&v, 8); return v; }
+  int64_t GetI64() {
+    int64_t v;
+    GetBytes(&v, 8);
+    return v;
+  }
   /** Reads a double. */
-  double GetF64() { double v; GetBytes(&v, 8); return v; }
+  double GetF64() {
+    double v;
+    GetBytes(&v, 8);
+    return v;
+  }
   /** Reads a length-prefixed string (length checked against the remaining bytes). */
   std::string GetString();
   /**
@@ -88,7 +108,9 @@ class BinaryReader {
    */
   void GetFloatsInto(float* data, int64_t expected, const std::string& what);
   /** Reads a float vector of exactly v->size() values. */
-  void GetVectorInto(Eigen::VectorXf* v, const std::string& what) { GetFloatsInto(v->data(), v->size(), what); }
+  void GetVectorInto(Eigen::VectorXf* v, const std::string& what) {
+    GetFloatsInto(v->data(), v->size(), what);
+  }
   /** Reads a list of ints (count checked against the remaining bytes). */
   std::vector<int> GetInts();
   /** Bytes not read yet. */

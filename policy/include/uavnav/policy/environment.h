@@ -1,9 +1,8 @@
 #pragma once
 /** @file The task interface every agent trains on (Gymnasium semantics). */
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace uavnav::policy {
 

@@ -10,14 +10,13 @@
  * the very same code in double precision against finite differences.
  */
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/check.h"
 #include "uavnav/policy/random.h"
@@ -58,13 +57,19 @@ class GemmSite {
                   const Scalar* b, Eigen::Index ldb, Scalar* c, Eigen::Index ldc) {
     Eigen::internal::general_matrix_matrix_product<
         Eigen::Index, Scalar, kTransposeA ? Eigen::RowMajor : Eigen::ColMajor, false, Scalar,
-        kTransposeB ? Eigen::RowMajor : Eigen::ColMajor, false, Eigen::ColMajor,
-        1>::run(m, n, k, a, lda, b, ldb, c, 1, ldc, Scalar(1), *blocking_, nullptr);
+        kTransposeB ? Eigen::RowMajor : Eigen::ColMajor, false, Eigen::ColMajor, 1>::run(m, n, k, a,
+                                                                                         lda, b,
+                                                                                         ldb, c, 1,
+                                                                                         ldc,
+                                                                                         Scalar(1),
+                                                                                         *blocking_,
+                                                                                         nullptr);
   }
 
  private:
-  using Blocking = Eigen::internal::gemm_blocking_space<Eigen::ColMajor, Scalar, Scalar, Eigen::Dynamic,
-                                                        Eigen::Dynamic, Eigen::Dynamic, 1, false>;
+  using Blocking =
+      Eigen::internal::gemm_blocking_space<Eigen::ColMajor, Scalar, Scalar, Eigen::Dynamic,
+                                           Eigen::Dynamic, Eigen::Dynamic, 1, false>;
   std::unique_ptr<Blocking> blocking_;
 };
 
@@ -137,8 +142,8 @@ class Mlp {
     for (int h : hidden) sizes_.push_back(h);
     sizes_.push_back(output_dim);
     for (int s : sizes_) {
-      if (s < 1) throw std::invalid_argument("Mlp: every layer size must be >= 1, got " +
-                                             std::to_string(s));
+      if (s < 1)
+        throw std::invalid_argument("Mlp: every layer size must be >= 1, got " + std::to_string(s));
     }
     Eigen::Index offset = 0;
     for (int l = 0; l + 1 < static_cast<int>(sizes_.size()); ++l) {
@@ -206,7 +211,8 @@ class Mlp {
         for (Eigen::Index i = 0; i < w.rows(); ++i)
           w(i, j) = static_cast<Scalar>(rng.Uniform(-bound, bound));
       auto b = bias(l);
-      for (Eigen::Index i = 0; i < b.size(); ++i) b(i) = static_cast<Scalar>(rng.Uniform(-bound, bound));
+      for (Eigen::Index i = 0; i < b.size(); ++i)
+        b(i) = static_cast<Scalar>(rng.Uniform(-bound, bound));
     }
   }
 
@@ -227,8 +233,8 @@ class Mlp {
       const auto w = weight(l);
       // z = b (broadcast), then z += W x in the GEMM kernel, then ReLU in place.
       z.leftCols(n).colwise() = bias(l);
-      ws.forward_gemm_[l].template Accumulate<false, false>(w.rows(), n, w.cols(), w.data(), w.rows(),
-                                                            x.data(), x.rows(), z.data(), z.rows());
+      ws.forward_gemm_[l].template Accumulate<false, false>(
+          w.rows(), n, w.cols(), w.data(), w.rows(), x.data(), x.rows(), z.data(), z.rows());
       if (l + 1 < num_layers()) z.leftCols(n) = z.leftCols(n).cwiseMax(Scalar(0));
     }
   }
@@ -278,8 +284,8 @@ class Mlp {
       MatrixX<Scalar>& prev = ws.deltas_[l];
       prev.middleCols(c0, nc).setZero();
       ws.input_gemm_[l].template Accumulate<true, false>(
-          w.cols(), nc, w.rows(), w.data(), w.rows(), delta.data() + delta.rows() * c0, delta.rows(),
-          prev.data() + prev.rows() * c0, prev.rows());
+          w.cols(), nc, w.rows(), w.data(), w.rows(), delta.data() + delta.rows() * c0,
+          delta.rows(), prev.data() + prev.rows() * c0, prev.rows());
       if (l > 0) {
         prev.middleCols(c0, nc) = (ws.activations_[l].middleCols(c0, nc).array() > Scalar(0))
                                       .select(prev.middleCols(c0, nc), Scalar(0));

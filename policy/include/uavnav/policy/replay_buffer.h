@@ -1,9 +1,8 @@
 #pragma once
 /** @file Uniform experience replay storing (s, a, r, s', terminated) as float columns. */
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "uavnav/policy/mlp.h"
 #include "uavnav/policy/random.h"

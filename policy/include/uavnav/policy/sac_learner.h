@@ -13,11 +13,10 @@
  * PyTorch reference steps the critics first). Gradients are exact for the losses as defined here.
  */
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/adam.h"
 #include "uavnav/policy/agent.h"
@@ -29,9 +28,9 @@ namespace uavnav::policy {
 
 /** Loss values of one SAC gradient computation. */
 struct SacLosses {
-  double critic = 0.0;  ///< Eq. (4) summed over both critics
-  double actor = 0.0;   ///< Eq. (6)
-  double alpha = 0.0;   ///< Eq. (7), in the log α parameterisation
+  double critic = 0.0;         ///< Eq. (4) summed over both critics
+  double actor = 0.0;          ///< Eq. (6)
+  double alpha = 0.0;          ///< Eq. (7), in the log α parameterisation
   double mean_log_prob = 0.0;  ///< mean log π(a|s) over the batch (−entropy estimate)
 };
 
@@ -43,8 +42,7 @@ template <typename Derived>
 auto LogOneMinusTanhSquared(const Eigen::ArrayBase<Derived>& u) {
   using Scalar = typename Derived::Scalar;
   const auto x = Scalar(-2) * u;
-  return Scalar(2) * (Scalar(std::log(2.0)) - u -
-                      (x.max(Scalar(0)) + (-x.abs()).exp().log1p()));
+  return Scalar(2) * (Scalar(std::log(2.0)) - u - (x.max(Scalar(0)) + (-x.abs()).exp().log1p()));
 }
 
 /**
@@ -64,18 +62,22 @@ class SacLearner {
         critic{Mlp<Scalar>(observation_dim + action_dim, config.critic_hidden, 1),
                Mlp<Scalar>(observation_dim + action_dim, config.critic_hidden, 1)},
         target(critic),
-        log_alpha(VectorX<Scalar>::Constant(1, static_cast<Scalar>(std::log(config.initial_alpha)))),
+        log_alpha(
+            VectorX<Scalar>::Constant(1, static_cast<Scalar>(std::log(config.initial_alpha)))),
         actor_grad(VectorX<Scalar>::Zero(actor.num_parameters())),
         critic_grad{VectorX<Scalar>::Zero(critic[0].num_parameters()),
                     VectorX<Scalar>::Zero(critic[1].num_parameters())},
         log_alpha_grad(VectorX<Scalar>::Zero(1)),
         actor_opt(actor.num_parameters()),
-        critic_opt{Adam<Scalar>(critic[0].num_parameters()), Adam<Scalar>(critic[1].num_parameters())},
+        critic_opt{Adam<Scalar>(critic[0].num_parameters()),
+                   Adam<Scalar>(critic[1].num_parameters())},
         alpha_opt(1),
         actor_ws_(actor, 2 * batch_),
         act_ws_(actor, 1),
-        critic_ws_{MlpWorkspace<Scalar>(critic[0], 2 * batch_), MlpWorkspace<Scalar>(critic[1], 2 * batch_)},
-        target_ws_{MlpWorkspace<Scalar>(target[0], batch_), MlpWorkspace<Scalar>(target[1], batch_)},
+        critic_ws_{MlpWorkspace<Scalar>(critic[0], 2 * batch_),
+                   MlpWorkspace<Scalar>(critic[1], 2 * batch_)},
+        target_ws_{MlpWorkspace<Scalar>(target[0], batch_),
+                   MlpWorkspace<Scalar>(target[1], batch_)},
         noise_(MatrixX<Scalar>::Zero(action_dim, 2 * batch_)),
         log_std_(MatrixX<Scalar>::Zero(action_dim, 2 * batch_)),
         std_(MatrixX<Scalar>::Zero(action_dim, 2 * batch_)),
@@ -93,9 +95,7 @@ class SacLearner {
   }
 
   /** Draws the reparameterisation noise ε ~ N(0, I) for the next ComputeGradients. */
-  void DrawNoise(Rng& rng) {
-    rng.FillNormal(noise_.data(), static_cast<size_t>(noise_.size()));
-  }
+  void DrawNoise(Rng& rng) { rng.FillNormal(noise_.data(), static_cast<size_t>(noise_.size())); }
   /** The noise [A x 2B]: columns [0, B) for π(s), [B, 2B) for π(s'). */
   MatrixX<Scalar>& noise() { return noise_; }
 
@@ -170,9 +170,10 @@ class SacLearner {
     auto head_grad = actor_ws_.output_grad().leftCols(B);
     const auto act = action_.leftCols(B).array();
     const auto loss_grad_action = critic_ws_[0].input_grad().bottomRightCorner(A, B).array() +
-                       critic_ws_[1].input_grad().bottomRightCorner(A, B).array();
+                                  critic_ws_[1].input_grad().bottomRightCorner(A, B).array();
     const Scalar g_logp = a * inv_b;
-    head_grad.topRows(A).array() = loss_grad_action * (Scalar(1) - act.square()) + g_logp * Scalar(2) * act;
+    head_grad.topRows(A).array() =
+        loss_grad_action * (Scalar(1) - act.square()) + g_logp * Scalar(2) * act;
     // dL/dlogσ = dL/du · σ ε - g_logp, zero where log σ was clamped.
     const auto raw_log_std = actor_ws_.output().bottomLeftCorner(A, B).array();
     const Scalar lo = static_cast<Scalar>(config_.log_std_min);
@@ -200,7 +201,8 @@ class SacLearner {
     }
     actor_opt.Step(actor_grad, config_.actor_lr * lr_scale, &actor.parameters());
     if (config_.auto_alpha) alpha_opt.Step(log_alpha_grad, config_.alpha_lr * lr_scale, &log_alpha);
-    for (int j = 0; j < 2; ++j) SoftUpdate(critic[j].parameters(), config_.tau, &target[j].parameters());
+    for (int j = 0; j < 2; ++j)
+      SoftUpdate(critic[j].parameters(), config_.tau, &target[j].parameters());
   }
 
   /** Action for one observation: tanh(μ) when deterministic, else a tanh-Gaussian sample. */
@@ -212,8 +214,9 @@ class SacLearner {
     for (int i = 0; i < act_dim_; ++i) {
       Scalar u = head(i);
       if (!deterministic) {
-        const Scalar log_std = std::clamp(head(act_dim_ + i), static_cast<Scalar>(config_.log_std_min),
-                                          static_cast<Scalar>(config_.log_std_max));
+        const Scalar log_std =
+            std::clamp(head(act_dim_ + i), static_cast<Scalar>(config_.log_std_min),
+                       static_cast<Scalar>(config_.log_std_max));
         u += std::exp(log_std) * static_cast<Scalar>(rng.Normal());
       }
       out(i) = std::tanh(u);
@@ -227,7 +230,8 @@ class SacLearner {
   void SamplePolicy(const MatrixX<Scalar>& head, const MatrixX<Scalar>& noise) {
     const int A = act_dim_;
     const Scalar half_log_2pi = static_cast<Scalar>(0.91893853320467274178);
-    log_std_ = head.bottomRows(A).cwiseMax(static_cast<Scalar>(config_.log_std_min))
+    log_std_ = head.bottomRows(A)
+                   .cwiseMax(static_cast<Scalar>(config_.log_std_min))
                    .cwiseMin(static_cast<Scalar>(config_.log_std_max));
     std_ = log_std_.array().exp().matrix();
     pre_tanh_ = head.topRows(A) + std_.cwiseProduct(noise);
@@ -253,16 +257,16 @@ class SacLearner {
   int batch_;
 
  public:
-  Mlp<Scalar> actor;                     ///< π: s -> [μ; log σ]
-  std::array<Mlp<Scalar>, 2> critic;     ///< Q_1, Q_2: [s; a] -> Q
-  std::array<Mlp<Scalar>, 2> target;     ///< Q̂_1, Q̂_2
-  VectorX<Scalar> log_alpha;             ///< log α (size 1)
-  VectorX<Scalar> actor_grad;            ///< dL_π/dφ
+  Mlp<Scalar> actor;                           ///< π: s -> [μ; log σ]
+  std::array<Mlp<Scalar>, 2> critic;           ///< Q_1, Q_2: [s; a] -> Q
+  std::array<Mlp<Scalar>, 2> target;           ///< Q̂_1, Q̂_2
+  VectorX<Scalar> log_alpha;                   ///< log α (size 1)
+  VectorX<Scalar> actor_grad;                  ///< dL_π/dφ
   std::array<VectorX<Scalar>, 2> critic_grad;  ///< dL_Q/dθ_j
-  VectorX<Scalar> log_alpha_grad;        ///< dL_α/dlog α (size 1)
-  Adam<Scalar> actor_opt;                ///< actor optimiser
-  std::array<Adam<Scalar>, 2> critic_opt;  ///< critic optimisers
-  Adam<Scalar> alpha_opt;                ///< temperature optimiser
+  VectorX<Scalar> log_alpha_grad;              ///< dL_α/dlog α (size 1)
+  Adam<Scalar> actor_opt;                      ///< actor optimiser
+  std::array<Adam<Scalar>, 2> critic_opt;      ///< critic optimisers
+  Adam<Scalar> alpha_opt;                      ///< temperature optimiser
 
  private:
   MlpWorkspace<Scalar> actor_ws_;

@@ -1,10 +1,9 @@
 #pragma once
 /** @file The paper's decaying ε-greedy + Gaussian-noise exploration and the LambdaLR schedule. */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/environment.h"
 #include "uavnav/policy/random.h"

@@ -8,11 +8,10 @@
  * actor therefore sees the critics before this step's critic update.
  */
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/policy/adam.h"
 #include "uavnav/policy/agent.h"
@@ -185,14 +184,14 @@ class Td3Learner {
   bool smoothing_;
 
  public:
-  Mlp<Scalar> actor;                    ///< μ: s -> pre-tanh action
-  Mlp<Scalar> actor_target;             ///< μ̂
-  std::vector<Mlp<Scalar>> critic;      ///< Q_j: [s; a] -> Q
-  std::vector<Mlp<Scalar>> target;      ///< Q̂_j
-  VectorX<Scalar> actor_grad;           ///< dL_μ/dφ
+  Mlp<Scalar> actor;                         ///< μ: s -> pre-tanh action
+  Mlp<Scalar> actor_target;                  ///< μ̂
+  std::vector<Mlp<Scalar>> critic;           ///< Q_j: [s; a] -> Q
+  std::vector<Mlp<Scalar>> target;           ///< Q̂_j
+  VectorX<Scalar> actor_grad;                ///< dL_μ/dφ
   std::vector<VectorX<Scalar>> critic_grad;  ///< dL_Q/dθ_j
-  Adam<Scalar> actor_opt;               ///< actor optimiser
-  std::vector<Adam<Scalar>> critic_opt;  ///< critic optimisers
+  Adam<Scalar> actor_opt;                    ///< actor optimiser
+  std::vector<Adam<Scalar>> critic_opt;      ///< critic optimisers
 
  private:
   MlpWorkspace<Scalar> actor_ws_;

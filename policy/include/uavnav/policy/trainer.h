@@ -89,7 +89,8 @@ class Trainer {
    * wall time and the replay buffer. Written atomically.
    * @throws CheckpointError when it cannot be written.
    */
-  void SaveCheckpoint(const std::string& path, const Agent& agent, const Metadata& metadata = {}) const;
+  void SaveCheckpoint(const std::string& path, const Agent& agent,
+                      const Metadata& metadata = {}) const;
 
   /**
    * Restores agent and trainer from SaveCheckpoint's file; returns its metadata.
