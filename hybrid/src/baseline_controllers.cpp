@@ -16,16 +16,34 @@ policy::Action PotentialFieldController::Act(const UavNavEnv& env, const policy:
       field_.Command(env.time(), env.position(), env.velocity(), env.world()));
 }
 
+RrtStarTrackerController::RrtStarTrackerController(
+    std::shared_ptr<const geometry::Scenario> scenario, planning::RrtStarTrackerConfig config)
+    : tracker_(std::move(scenario), config) {}
+
+void RrtStarTrackerController::Reset(const UavNavEnv& env, uint64_t) {
+  tracker_.Reset(env.position(), env.goal());
+}
+
+policy::Action RrtStarTrackerController::Act(const UavNavEnv& env, const policy::Observation&) {
+  return env.VelocityCommandToAction(
+      tracker_.Command(env.time(), env.position(), env.velocity(), env.world()));
+}
+
 std::vector<std::string> BaselineControllerNames() {
-  return {"straight", "random", "potential_field"};
+  return {"straight", "random", "potential_field", "rrtstar_tracker"};
 }
 
 std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
-                                                   std::shared_ptr<const geometry::Scenario>,
-                                                   const EnvConfig&) {
+                                                   std::shared_ptr<const geometry::Scenario> scenario,
+                                                   const EnvConfig& env_config) {
   if (name == "straight") return std::make_unique<StraightController>();
   if (name == "random") return std::make_unique<RandomController>();
   if (name == "potential_field") return std::make_unique<PotentialFieldController>();
+  if (name == "rrtstar_tracker") {
+    planning::RrtStarTrackerConfig config;
+    config.initial_planner.uav_radius_m = config.replan_planner.uav_radius_m = env_config.uav_radius;
+    return std::make_unique<RrtStarTrackerController>(std::move(scenario), config);
+  }
   std::string choices;
   for (const auto& n : BaselineControllerNames()) choices += (choices.empty() ? "" : ", ") + n;
   throw geometry::ConfigError("command line", "--controller",

@@ -7,6 +7,7 @@
 
 #include "uavnav/hybrid/controller.h"
 #include "uavnav/planning/potential_field.h"
+#include "uavnav/planning/rrt_star_tracker.h"
 
 namespace uavnav::hybrid {
 
@@ -23,6 +24,26 @@ class PotentialFieldController : public Controller {
 
  private:
   planning::PotentialField field_;
+};
+
+/**
+ * planning::RrtStarTracker: plans around the static obstacles once per start/goal, follows
+ * the path by pure pursuit, replans around the moving obstacles at >= 1 Hz or when blocked.
+ */
+class RrtStarTrackerController : public Controller {
+ public:
+  RrtStarTrackerController(std::shared_ptr<const geometry::Scenario> scenario,
+                           planning::RrtStarTrackerConfig config = {});
+  std::string name() const override { return "rrtstar_tracker"; }
+  void Reset(const UavNavEnv& env, uint64_t seed) override;
+  policy::Action Act(const UavNavEnv& env, const policy::Observation& observation) override;
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<RrtStarTrackerController>(*this);
+  }
+  const planning::RrtStarTracker& tracker() const { return tracker_; }
+
+ private:
+  planning::RrtStarTracker tracker_;
 };
 
 /** Names MakeBaselineController accepts. */
