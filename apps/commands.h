@@ -13,6 +13,8 @@ void AddClearanceCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 /** `uavnav train`: train an agent, with a CSV log and resumable checkpoints. */
 void AddTrainCommand(CLI::App& app);
+/** `uavnav bench`: the comparison of every method on the same test episodes. */
+void AddBenchCommand(CLI::App& app);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

@@ -8,10 +8,10 @@
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/evaluation.h"
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/training.h"
-#include "uavnav/planning/reference_planner.h"
 
 namespace uavnav::apps {
 namespace {
@@ -29,21 +29,6 @@ std::string Rate(double x) {
 }
 
 }  // namespace
-
-double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
-                           const hybrid::EnvConfig& env) {
-  // A repeatable RRT* reference (iteration budget, not the clock) around the static obstacles,
-  // climbing monotonically like the UAV must.
-  planning::PlannerConfig pc;
-  pc.planner = planning::PlannerType::kRrtStar;
-  pc.time_limit_s = 10.0;
-  pc.max_iterations = 4000;
-  pc.safety_distance_m = env.safety_distance;
-  pc.uav_radius_m = env.uav_radius;
-  pc.monotone_altitude = true;
-  const planning::PlanResult plan = planning::ReferencePlanner(scenario, pc).Plan();
-  return plan.solved() ? plan.length_m : 0.0;
-}
 
 void AddEvalCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -105,7 +90,7 @@ void AddEvalCommand(CLI::App& app) {
     config.supervisor = ParseOnOff("--supervisor", a->supervisor);
     if (config.supervisor) config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
     config.Validate();
-    if (a->reference) config.reference_path_length_m = ReferencePathLength(scenario, env);
+    if (a->reference) config.reference_path_length_m = hybrid::ReferencePathLength(scenario, env);
 
     const int step = std::max(1, config.episodes / 20);
     const hybrid::EvaluationResult result = hybrid::Evaluate(

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
 #ifdef UAVNAV_HAVE_EVAL_COMMAND
   uavnav::apps::AddEvalCommand(app);
 #endif
+#ifdef UAVNAV_HAVE_BENCH_COMMAND
+  uavnav::apps::AddBenchCommand(app);
+#endif
 #ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif

@@ -1,0 +1,20 @@
+# The comparison benchmark (DESIGN §7): every method on the same 2000 test episodes of
+# paper_test (5 static + 7 of 8 dynamic obstacles, random phases), episode i seeded 1000000 + i.
+# Paths are relative to this file. Checkpoints are models/<profile>_<algo>.ckpt; a missing one
+# is reported as skipped (models/README.md says how each was trained).
+scenario: scenarios/paper_test.yaml
+episodes: 2000
+seed: 1000000
+supervisor: supervisor.yaml
+methods:
+  - {name: paper/sac, checkpoint: ../models/paper_sac.ckpt, env: env/paper.yaml}
+  - {name: paper/td3, checkpoint: ../models/paper_td3.ckpt, env: env/paper.yaml}
+  - {name: paper/ddpg, checkpoint: ../models/paper_ddpg.ckpt, env: env/paper.yaml}
+  - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml}
+  - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml, supervisor: true}
+  - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid.yaml, supervisor: true}
+  - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
+  - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}
+  - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env/hybrid.yaml, supervisor: true}
+  - {name: hybrid/straight, controller: straight, env: env/hybrid.yaml}
+  - {name: hybrid/straight+supervisor, controller: straight, env: env/hybrid.yaml, supervisor: true}

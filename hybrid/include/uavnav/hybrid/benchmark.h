@@ -1,0 +1,66 @@
+#pragma once
+/** @file The comparison benchmark: every method on the same test episodes (DESIGN §7). */
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "uavnav/hybrid/evaluation.h"
+
+namespace uavnav::hybrid {
+
+/** One compared method: a baseline controller or a checkpoint, in an env, maybe supervised. */
+struct BenchMethod {
+  /** Row name, e.g. "paper/sac" or "hybrid/sac+supervisor". */
+  std::string name;
+  /** A baseline controller name (straight, random, potential_field, rrtstar_tracker), or empty. */
+  std::string controller;
+  /** A trained agent (model.ckpt), or empty. Exactly one of controller and checkpoint is set. */
+  std::string checkpoint;
+  /** The env config; for checkpoints the file's profile/observation metadata override it. */
+  std::string env;
+  /** Wrap in the safety supervisor. */
+  bool supervisor = false;
+};
+
+/** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */
+struct BenchConfig {
+  std::string scenario;
+  int episodes = 2000;
+  uint64_t seed = 1000000;
+  std::string supervisor_config;
+  std::vector<BenchMethod> methods;
+};
+
+/** @throws geometry::ConfigError naming the file, key and value. */
+BenchConfig LoadBenchConfig(const std::string& path);
+
+/** What RunBenchmark produced. */
+struct BenchResult {
+  /** summary.json's content: {episodes, seed, reference_path_length, methods, skipped}. */
+  nlohmann::ordered_json summary;
+  /** The Markdown table of summary.md. */
+  std::string table;
+};
+
+/**
+ * Runs every method on episodes seed .. seed + episodes - 1 of the scenario and writes
+ * <out>/summary.json, <out>/summary.md and <out>/episodes.csv (one row per method and episode).
+ * A method whose checkpoint file does not exist is skipped and listed under "skipped" with the
+ * reason (a corrupt one is an error). Files are written to temporaries and renamed.
+ * @throws geometry::ConfigError / policy::CheckpointError for bad input.
+ */
+BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, int threads,
+                         const std::function<void(const std::string& method, int done, int total)>& progress = {});
+
+/** The Markdown results table of a summary.json object (the README's table). */
+std::string ResultsTable(const nlohmann::ordered_json& summary);
+
+/** A repeatable RRT* reference path length around the static obstacles (0 if unsolved). */
+double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
+                           const EnvConfig& env);
+
+}  // namespace uavnav::hybrid
