@@ -2,6 +2,7 @@
 /** @file Adam over one flat parameter vector (Kingma & Ba; PyTorch's bias-corrected form). */
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -31,7 +32,17 @@ class Adam {
    * `grad` must have the optimiser's size.
    */
   void Step(const VectorX<Scalar>& grad, double learning_rate, VectorX<Scalar>* params) {
-    UAVNAV_POLICY_DEMAND(grad.size() == m_.size() && params->size() == m_.size(),
+    StepAndTrack(grad, learning_rate, params, 0.0, nullptr);
+  }
+
+  /**
+   * Step(), then (when `target` is not null) the soft update target <- tau * params +
+   * (1 - tau) * target, in the same pass over memory. No allocation.
+   */
+  void StepAndTrack(const VectorX<Scalar>& grad, double learning_rate, VectorX<Scalar>* params,
+                    double tau, VectorX<Scalar>* target) {
+    UAVNAV_POLICY_DEMAND(grad.size() == m_.size() && params->size() == m_.size() &&
+                             (target == nullptr || target->size() == m_.size()),
                          "Adam step with a vector of the wrong size");
     ++steps_;
     const double bc1 = 1.0 - std::pow(config_.beta1, static_cast<double>(steps_));
@@ -41,9 +52,23 @@ class Adam {
     const Scalar step = static_cast<Scalar>(learning_rate / bc1);
     const Scalar inv_sqrt_bc2 = static_cast<Scalar>(1.0 / std::sqrt(bc2));
     const Scalar eps = static_cast<Scalar>(config_.epsilon);
-    m_.array() = b1 * m_.array() + (Scalar(1) - b1) * grad.array();
-    v_.array() = b2 * v_.array() + (Scalar(1) - b2) * grad.array().square();
-    params->array() -= step * m_.array() / (v_.array().sqrt() * inv_sqrt_bc2 + eps);
+    const Scalar t = static_cast<Scalar>(tau);
+    // Chunks small enough to stay in L1 between the vectorised passes.
+    constexpr Eigen::Index kChunk = 1024;
+    for (Eigen::Index begin = 0; begin < m_.size(); begin += kChunk) {
+      const Eigen::Index n = std::min(kChunk, m_.size() - begin);
+      auto g = grad.segment(begin, n).array();
+      auto m = m_.segment(begin, n).array();
+      auto v = v_.segment(begin, n).array();
+      auto p = params->segment(begin, n).array();
+      m = b1 * m + (Scalar(1) - b1) * g;
+      v = b2 * v + (Scalar(1) - b2) * g.square();
+      p -= step * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+      if (target != nullptr) {
+        auto q = target->segment(begin, n).array();
+        q = t * p + (Scalar(1) - t) * q;
+      }
+    }
   }
 
   /** Steps taken so far. */

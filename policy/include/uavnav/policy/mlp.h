@@ -110,6 +110,25 @@ class MlpWorkspace {
   /** Gradient of the loss w.r.t. the input, for the input columns requested in Backward. */
   const MatrixX<Scalar>& input_grad() const { return deltas_.front(); }
 
+  /** Rows of the widest layer (for scratch buffers of PermuteColumns). */
+  int max_layer_size() const { return *std::max_element(sizes_.begin(), sizes_.end()); }
+
+  /**
+   * Between Forward and Backward: reorders columns [begin, begin + order.size()) of every
+   * stored activation so that column begin + k then holds the old column begin + order[k].
+   * Used to make the columns that carry gradient contiguous. `scratch` needs at least
+   * max_layer_size() rows and order.size() columns. No allocation.
+   */
+  void PermuteColumns(int begin, const std::vector<int>& order, MatrixX<Scalar>* scratch) {
+    const int n = static_cast<int>(order.size());
+    UAVNAV_POLICY_DEMAND(begin >= 0 && begin + n <= batch_, "permutation out of range");
+    UAVNAV_POLICY_DEMAND(scratch->rows() >= max_layer_size() && scratch->cols() >= n, "scratch too small");
+    for (MatrixX<Scalar>& a : activations_) {
+      for (int k = 0; k < n; ++k) scratch->col(k).head(a.rows()) = a.col(begin + order[k]);
+      a.middleCols(begin, n) = scratch->topLeftCorner(a.rows(), n);
+    }
+  }
+
  private:
   friend class Mlp<Scalar>;
   int batch_ = 0;

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "uavnav/policy/adam.h"
 #include "uavnav/policy/agent.h"
@@ -84,7 +85,12 @@ class SacLearner {
         pre_tanh_(MatrixX<Scalar>::Zero(action_dim, 2 * batch_)),
         action_(MatrixX<Scalar>::Zero(action_dim, 2 * batch_)),
         log_prob_(RowVectorX<Scalar>::Zero(2 * batch_)),
-        target_value_(RowVectorX<Scalar>::Zero(batch_)) {}
+        target_value_(RowVectorX<Scalar>::Zero(batch_)),
+        action_grad_(MatrixX<Scalar>::Zero(action_dim, batch_)),
+        scratch_(MatrixX<Scalar>::Zero(critic_ws_[0].max_layer_size(), batch_)) {
+    for (auto& order : min_order_) order.reserve(batch_);
+    permutation_.reserve(batch_);
+  }
 
   /** Initialises actor and critics from `rng`, copies critics into targets, sets α. */
   void Initialize(Rng& rng) {
@@ -152,25 +158,36 @@ class SacLearner {
     // Eq. (6): mean(α log π(a|s) - min_j Q_j(s, a)); the gradient flows through the smaller Q.
     const auto log_prob = log_prob_.leftCols(B);
     double min_q_sum = 0.0;
+    for (auto& order : min_order_) order.clear();
     for (int b = 0; b < B; ++b) {
       const bool first = q1(B + b) <= q2(B + b);
       min_q_sum += static_cast<double>(first ? q1(B + b) : q2(B + b));
-      critic_ws_[0].output_grad()(0, B + b) = first ? -inv_b : Scalar(0);
-      critic_ws_[1].output_grad()(0, B + b) = first ? Scalar(0) : -inv_b;
+      min_order_[first ? 0 : 1].push_back(b);
     }
     losses.actor = static_cast<double>(a * log_prob.sum() * inv_b) - min_q_sum / B;
     losses.mean_log_prob = static_cast<double>(log_prob.sum() * inv_b);
 
-    // Critic parameter gradients from the first half, action gradients from the second.
+    // Critic parameter gradients from the first half; action gradients from the second half,
+    // where each critic back-propagates only the samples in which it is the minimum (its other
+    // columns have zero gradient): they are moved to the front first, saving a quarter of the
+    // critics' backward work.
     for (int j = 0; j < 2; ++j) {
-      critic[j].Backward(critic_ws_[j], &critic_grad[j], {0, B}, {B, B});
+      const std::vector<int>& mine = min_order_[j];
+      const int n = static_cast<int>(mine.size());
+      permutation_.assign(mine.begin(), mine.end());
+      permutation_.insert(permutation_.end(), min_order_[1 - j].begin(), min_order_[1 - j].end());
+      critic_ws_[j].PermuteColumns(B, permutation_, &scratch_);
+      critic_ws_[j].output_grad().row(0).segment(B, n).setConstant(-inv_b);
+      critic[j].Backward(critic_ws_[j], &critic_grad[j], {0, B}, {B, n});
+      for (int k = 0; k < n; ++k) {
+        action_grad_.col(mine[k]) = critic_ws_[j].input_grad().col(B + k).tail(A);
+      }
     }
     // Through the tanh-Gaussian: u = μ + σ ε, a = tanh(u), log π = Σ[-ε²/2 - log σ - log√(2π)
     // - log(1 - tanh²u)]; d log π/du = 2 tanh(u), d log π/d log σ (explicit) = -1.
     auto head_grad = actor_ws_.output_grad().leftCols(B);
     const auto act = action_.leftCols(B).array();
-    const auto loss_grad_action = critic_ws_[0].input_grad().bottomRightCorner(A, B).array() +
-                                  critic_ws_[1].input_grad().bottomRightCorner(A, B).array();
+    const auto loss_grad_action = action_grad_.array();
     const Scalar g_logp = a * inv_b;
     head_grad.topRows(A).array() =
         loss_grad_action * (Scalar(1) - act.square()) + g_logp * Scalar(2) * act;
@@ -197,12 +214,11 @@ class SacLearner {
   /** Adam steps with lr0 · lr_scale, then the soft target update (τ). */
   void ApplyGradients(double lr_scale) {
     for (int j = 0; j < 2; ++j) {
-      critic_opt[j].Step(critic_grad[j], config_.critic_lr * lr_scale, &critic[j].parameters());
+      critic_opt[j].StepAndTrack(critic_grad[j], config_.critic_lr * lr_scale, &critic[j].parameters(),
+                                 config_.tau, &target[j].parameters());
     }
     actor_opt.Step(actor_grad, config_.actor_lr * lr_scale, &actor.parameters());
     if (config_.auto_alpha) alpha_opt.Step(log_alpha_grad, config_.alpha_lr * lr_scale, &log_alpha);
-    for (int j = 0; j < 2; ++j)
-      SoftUpdate(critic[j].parameters(), config_.tau, &target[j].parameters());
   }
 
   /** Action for one observation: tanh(μ) when deterministic, else a tanh-Gaussian sample. */
@@ -280,6 +296,10 @@ class SacLearner {
   MatrixX<Scalar> action_;
   RowVectorX<Scalar> log_prob_;
   RowVectorX<Scalar> target_value_;
+  MatrixX<Scalar> action_grad_;
+  MatrixX<Scalar> scratch_;
+  std::array<std::vector<int>, 2> min_order_;
+  std::vector<int> permutation_;
 };
 
 }  // namespace uavnav::policy

@@ -156,14 +156,12 @@ class Td3Learner {
   /** Critic Adam steps; with `with_actor` also the actor step and the soft target updates. */
   void ApplyGradients(double lr_scale, bool with_actor) {
     for (size_t j = 0; j < critic.size(); ++j) {
-      critic_opt[j].Step(critic_grad[j], config_.critic_lr * lr_scale, &critic[j].parameters());
+      critic_opt[j].StepAndTrack(critic_grad[j], config_.critic_lr * lr_scale, &critic[j].parameters(),
+                                 config_.tau, with_actor ? &target[j].parameters() : nullptr);
     }
     if (!with_actor) return;
-    actor_opt.Step(actor_grad, config_.actor_lr * lr_scale, &actor.parameters());
-    SoftUpdate(actor.parameters(), config_.tau, &actor_target.parameters());
-    for (size_t j = 0; j < critic.size(); ++j) {
-      SoftUpdate(critic[j].parameters(), config_.tau, &target[j].parameters());
-    }
+    actor_opt.StepAndTrack(actor_grad, config_.actor_lr * lr_scale, &actor.parameters(), config_.tau,
+                           &actor_target.parameters());
   }
 
   /** Deterministic action tanh(π(s)) for one observation. */
