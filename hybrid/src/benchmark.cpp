@@ -19,11 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using geometry::ConfigError;
 
-std::string Resolve(const std::string& base_dir, const std::string& path) {
-  if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(base_dir) / path).lexically_normal().string();
-}
-
 // Writes `text` to `path` through a temporary and a rename (no partial file on a crash).
 void WriteAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -66,14 +61,7 @@ double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
 }
 
 BenchConfig LoadBenchConfig(const std::string& path) {
-  const std::string text = internal::ReadTextFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw ConfigError(path, "", "expected a map, got " + internal::NodeText(root));
+  const YAML::Node root = internal::LoadYamlMapFile(path);
   struct Top {
     std::string scenario, supervisor;
     int episodes = 2000;
@@ -91,8 +79,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       .Read(top_node, path, &top);
   const std::string base = fs::path(path).parent_path().string();
   BenchConfig config;
-  config.scenario = Resolve(base, top.scenario);
-  config.supervisor_config = Resolve(base, top.supervisor);
+  config.scenario = internal::ResolvePath(base, top.scenario);
+  config.supervisor_config = internal::ResolvePath(base, top.supervisor);
   config.episodes = top.episodes;
   config.seed = top.seed;
   if (config.scenario.empty()) throw ConfigError(path, "scenario", "missing");
@@ -116,8 +104,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       throw ConfigError(path, key, "needs exactly one of controller and checkpoint");
     }
     if (m.env.empty()) throw ConfigError(path, key + ".env", "missing");
-    m.checkpoint = Resolve(base, m.checkpoint);
-    m.env = Resolve(base, m.env);
+    m.checkpoint = internal::ResolvePath(base, m.checkpoint);
+    m.env = internal::ResolvePath(base, m.env);
     config.methods.push_back(m);
   }
   return config;

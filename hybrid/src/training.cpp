@@ -36,11 +36,6 @@ void ReadSection(const YAML::Node& root, const std::string& key, const std::stri
   if (node.IsDefined()) fields.Read(node, source, config, key);
 }
 
-std::string Resolve(const std::string& base_dir, const std::string& path) {
-  if (path.empty() || fs::path(path).is_absolute()) return path;
-  return (fs::path(base_dir) / path).lexically_normal().string();
-}
-
 // Keeps the first `rows` data rows of the log (dropping episodes after the checkpoint) and
 // returns them.
 std::vector<std::string> TruncateLog(const std::string& path, int64_t rows) {
@@ -80,14 +75,7 @@ void TrainingConfig::Validate(const std::string& source) const {
 }
 
 TrainingConfig LoadTrainingConfig(const std::string& path) {
-  const std::string text = internal::ReadTextFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw ConfigError(path, "", "expected a map, got " + internal::NodeText(root));
+  const YAML::Node root = internal::LoadYamlMapFile(path);
   const std::set<std::string> sections = {"agent", "trainer", "exploration", "lr_schedule"};
   YAML::Node top;
   for (const auto& item : root) {
@@ -103,8 +91,8 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
       .Integer("checkpoint_every", &TopLevel::checkpoint_every)
       .Read(top, path, &t);
   const std::string base = fs::path(path).parent_path().string();
-  config.scenario = Resolve(base, t.scenario);
-  config.env = Resolve(base, t.env);
+  config.scenario = internal::ResolvePath(base, t.scenario);
+  config.env = internal::ResolvePath(base, t.env);
   config.episodes = t.episodes;
   config.checkpoint_every = t.checkpoint_every;
 

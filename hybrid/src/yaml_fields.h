@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -191,6 +192,30 @@ inline std::string ReadTextFile(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/**
+ * Reads and parses a YAML file whose document must be a map.
+ * @throws geometry::ConfigError for an unreadable file, bad YAML or a non-map document.
+ */
+inline YAML::Node LoadYamlMapFile(const std::string& path) {
+  const std::string text = ReadTextFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw geometry::ConfigError(path, "", "YAML syntax error at line " +
+                                              std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw geometry::ConfigError(path, "", "expected a map, got " + NodeText(root));
+  return root;
+}
+
+/** `path` relative to `base_dir` unless it is absolute or empty. */
+inline std::string ResolvePath(const std::string& base_dir, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base_dir) / path).lexically_normal().string();
 }
 
 }  // namespace uavnav::hybrid::internal
