@@ -134,9 +134,12 @@ class Agent {
 
   /**
    * Restores an agent saved by Save() (or by Trainer::SaveCheckpoint). The algorithm,
-   * dimensions and hidden sizes must match this agent; the other config fields are taken from
-   * the file. Returns the metadata stored with it.
-   * @throws CheckpointError naming the file on any corruption or mismatch.
+   * dimensions and hidden sizes must match this agent; the other config fields stay this
+   * agent's (so a resumed run may change e.g. the learning rate; ReadCheckpointInfo() shows the
+   * file's). Returns the metadata stored with it.
+   * @throws CheckpointError naming the file on any corruption or mismatch. File-level damage
+   *         (size, magic, version, CRC) and dimension mismatches are detected before anything
+   *         is changed; LoadAgent() is all-or-nothing in every case.
    */
   Metadata Load(const std::string& path);
 

@@ -122,7 +122,8 @@ class MlpWorkspace {
   void PermuteColumns(int begin, const std::vector<int>& order, MatrixX<Scalar>* scratch) {
     const int n = static_cast<int>(order.size());
     UAVNAV_POLICY_DEMAND(begin >= 0 && begin + n <= batch_, "permutation out of range");
-    UAVNAV_POLICY_DEMAND(scratch->rows() >= max_layer_size() && scratch->cols() >= n, "scratch too small");
+    UAVNAV_POLICY_DEMAND(scratch->rows() >= max_layer_size() && scratch->cols() >= n,
+                         "scratch too small");
     for (MatrixX<Scalar>& a : activations_) {
       for (int k = 0; k < n; ++k) scratch->col(k).head(a.rows()) = a.col(begin + order[k]);
       a.middleCols(begin, n) = scratch->topLeftCorner(a.rows(), n);
@@ -252,8 +253,13 @@ class Mlp {
       const auto w = weight(l);
       // z = b (broadcast), then z += W x in the GEMM kernel, then ReLU in place.
       z.leftCols(n).colwise() = bias(l);
-      ws.forward_gemm_[l].template Accumulate<false, false>(
-          w.rows(), n, w.cols(), w.data(), w.rows(), x.data(), x.rows(), z.data(), z.rows());
+      if (w.rows() == 1) {
+        // A single output row is a vector-matrix product: Eigen's GEMV, no packing.
+        z.leftCols(n).noalias() += w * x.leftCols(n);
+      } else {
+        ws.forward_gemm_[l].template Accumulate<false, false>(
+            w.rows(), n, w.cols(), w.data(), w.rows(), x.data(), x.rows(), z.data(), z.rows());
+      }
       if (l + 1 < num_layers()) z.leftCols(n) = z.leftCols(n).cwiseMax(Scalar(0));
     }
   }
@@ -290,10 +296,14 @@ class Mlp {
         const int c0 = param_columns.begin, nc = param_columns.count;
         const MatrixX<Scalar>& x = ws.activations_[l];
         auto grad_w = WeightIn(*param_grad, l);
-        grad_w.setZero();
-        ws.weight_gemm_[l].template Accumulate<false, true>(
-            w.rows(), w.cols(), nc, delta.data() + delta.rows() * c0, delta.rows(),
-            x.data() + x.rows() * c0, x.rows(), grad_w.data(), grad_w.rows());
+        if (w.rows() == 1) {
+          grad_w.noalias() = delta.middleCols(c0, nc) * x.middleCols(c0, nc).transpose();  // GEMV
+        } else {
+          grad_w.setZero();
+          ws.weight_gemm_[l].template Accumulate<false, true>(
+              w.rows(), w.cols(), nc, delta.data() + delta.rows() * c0, delta.rows(),
+              x.data() + x.rows() * c0, x.rows(), grad_w.data(), grad_w.rows());
+        }
         BiasIn(*param_grad, l).noalias() = delta.middleCols(c0, nc).rowwise().sum();
       }
       const int c0 = l > 0 ? begin : input_columns.begin;
