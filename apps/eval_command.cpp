@@ -37,8 +37,7 @@ void AddEvalCommand(CLI::App& app) {
       "sees the same episodes) and print the metrics of DESIGN §7.");
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
-    std::string env = "configs/env/hybrid.yaml", supervisor = "off";
-    std::string supervisor_config = "configs/supervisor.yaml";
+    std::string env, supervisor = "off", supervisor_config;
     int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long long seed = 1000000;
     bool json = false, quiet = false, reference = true;
@@ -50,13 +49,15 @@ void AddEvalCommand(CLI::App& app) {
                                      "A trained agent (uavnav train's model.ckpt); its env settings "
                                      "(profile, observation) apply unless --env is given");
   cmd->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str();
-  auto* env_option = cmd->add_option("--env", a->env, "Environment config YAML (profile, limits, rewards)")
-      ->capture_default_str();
+  auto* env_option = cmd->add_option(
+      "--env", a->env,
+      "Environment config YAML (profile, limits, rewards); default: the built-in hybrid profile, "
+      "as in configs/env/hybrid.yaml");
   cmd->add_option("--episodes", a->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
       ->capture_default_str();
-  cmd->add_option("--supervisor-config", a->supervisor_config, "Supervisor config YAML")
-      ->capture_default_str();
+  cmd->add_option("--supervisor-config", a->supervisor_config,
+                  "Supervisor config YAML; default: the built-in values of configs/supervisor.yaml");
   cmd->add_option("--seed", a->seed, "Seed of episode 0 (the test episodes start at 1000000)")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
@@ -74,7 +75,7 @@ void AddEvalCommand(CLI::App& app) {
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
-    hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
+    hybrid::EnvConfig env = a->env.empty() ? hybrid::EnvConfig{} : hybrid::LoadEnvConfig(a->env);
     std::unique_ptr<hybrid::Controller> flyer;
     if (!a->checkpoint.empty()) {
       auto policy = std::make_unique<hybrid::PolicyController>(a->checkpoint);
@@ -88,7 +89,9 @@ void AddEvalCommand(CLI::App& app) {
     config.seed = static_cast<uint64_t>(a->seed);
     config.threads = a->threads;
     config.supervisor = ParseOnOff("--supervisor", a->supervisor);
-    if (config.supervisor) config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
+    if (config.supervisor && !a->supervisor_config.empty()) {
+      config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
+    }
     config.Validate();
     if (a->reference) config.reference_path_length_m = hybrid::ReferencePathLength(scenario, env);
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 #include "yaml_fields.h"
 
@@ -24,7 +25,7 @@ const char* kCsvHeader =
     "episode,env_steps,return,outcome,reward_ma50,success_rate_50,epsilon,lr,alpha,wall_seconds";
 
 struct TopLevel {
-  std::string scenario, env;
+  std::string scenario, env, warmup_controller;
   int64_t episodes = 0, checkpoint_every = 0;
 };
 
@@ -62,6 +63,15 @@ void TrainingConfig::Validate(const std::string& source) const {
   if (checkpoint_every < 1) {
     throw ConfigError(source, "checkpoint_every", "must be >= 1, got " + std::to_string(checkpoint_every));
   }
+  if (!warmup_controller.empty()) {
+    const auto names = BaselineControllerNames();
+    if (std::find(names.begin(), names.end(), warmup_controller) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw ConfigError(source, "warmup_controller",
+                        "unknown controller '" + warmup_controller + "' (expected " + list + ")");
+    }
+  }
   try {
     agent.Validate();
   } catch (const std::invalid_argument& e) {
@@ -83,10 +93,12 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
     if (!sections.count(key)) top[key] = item.second;
   }
   TrainingConfig config;
-  TopLevel t{config.scenario, config.env, config.episodes, config.checkpoint_every};
+  TopLevel t{config.scenario, config.env, config.warmup_controller, config.episodes,
+             config.checkpoint_every};
   internal::YamlFields<TopLevel>()
       .String("scenario", &TopLevel::scenario)
       .String("env", &TopLevel::env)
+      .String("warmup_controller", &TopLevel::warmup_controller)
       .Integer("episodes", &TopLevel::episodes)
       .Integer("checkpoint_every", &TopLevel::checkpoint_every)
       .Read(top, path, &t);
@@ -94,6 +106,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
   config.scenario = internal::ResolvePath(base, t.scenario);
   config.env = internal::ResolvePath(base, t.env);
   config.episodes = t.episodes;
+  config.warmup_controller = t.warmup_controller;
   config.checkpoint_every = t.checkpoint_every;
 
   using policy::AgentConfig;
@@ -251,12 +264,22 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
     if (progress) progress(p);
     return true;
   };
+  // Demonstrations during warmup: the controller flies, its actions go into the replay buffer.
+  std::unique_ptr<Controller> demonstrator;
+  policy::Trainer::WarmupPolicy warmup;
+  if (!config.warmup_controller.empty()) {
+    demonstrator = MakeBaselineController(config.warmup_controller, scenario, env_config);
+    warmup = [&env, &demonstrator](const policy::Observation& obs, Eigen::Ref<policy::Action> action) {
+      if (env.steps() == 0) demonstrator->Reset(env, env.episode_info().seed);
+      action = demonstrator->Act(env, obs);
+    };
+  }
   // Train in chunks that end on checkpoint boundaries (Train always stops between episodes).
   while (trainer.episode() < config.episodes) {
     policy::TrainLimits limits;
     limits.max_episodes = std::min(config.episodes,
                                    (trainer.episode() / config.checkpoint_every + 1) * config.checkpoint_every);
-    trainer.Train(env, *agent, limits, on_episode);
+    trainer.Train(env, *agent, limits, on_episode, warmup);
     trainer.SaveCheckpoint(files.checkpoint, *agent, metadata);
   }
   agent->Save(files.final_model, metadata);

@@ -55,7 +55,7 @@ Trainer::Trainer(const TrainerConfig& config, int observation_dim, int action_di
       rng_(config.seed) {}
 
 void Trainer::Train(Environment& env, Agent& agent, const TrainLimits& limits,
-                    const EpisodeCallback& on_episode) {
+                    const EpisodeCallback& on_episode, const WarmupPolicy& warmup) {
   const int obs_dim = replay_.observation_dim(), act_dim = replay_.action_dim();
   CheckDims(env, agent, obs_dim, act_dim);
   const auto start = std::chrono::steady_clock::now();
@@ -72,7 +72,10 @@ void Trainer::Train(Environment& env, Agent& agent, const TrainLimits& limits,
     stats.noise_sigma = exploration_.noise_sigma(k);
     stats.learning_rate = agent.config().actor_lr * agent.learning_rate_scale();
     while (true) {
-      if (env_steps_ < config_.learning_starts) {
+      if (env_steps_ < config_.learning_starts && warmup) {
+        warmup(obs, action);
+        action = action.cwiseMax(-1.0f).cwiseMin(1.0f);
+      } else if (env_steps_ < config_.learning_starts) {
         for (int i = 0; i < act_dim; ++i) action(i) = static_cast<float>(rng_.Uniform(-1.0, 1.0));
       } else {
         agent.ActInto(obs, /*deterministic=*/false, rng_, action);

@@ -20,7 +20,9 @@ struct Run {
 // Runs the CLI with `args`; stdout and stderr are captured separately.
 Run Cli(const std::string& args) {
   const std::string err_file = std::string(UAVNAV_BINARY_DIR) + "/cli_test_stderr.txt";
-  const std::string command = std::string(UAVNAV_CLI) + " " + args + " 2>" + err_file;
+  // From the repository root, as the README's commands are written.
+  const std::string command = std::string("cd ") + UAVNAV_SOURCE_DIR + " && " + UAVNAV_CLI + " " +
+                              args + " 2>" + err_file;
   Run run;
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);

@@ -272,6 +272,14 @@ TEST_CASE("Supervisor config files are validated with keyed errors", "[superviso
   CHECK(c.trigger_ratio == 0.8);
   CHECK(c.horizon_s == 1.0);
   CHECK(c.prediction == PredictionMode::kConstantVelocity);
+  // The shipped file holds the built-in defaults (eval uses those without --supervisor-config).
+  const SupervisorConfig d;
+  CHECK(c.emergency_speed == d.emergency_speed);
+  CHECK(c.emergency_accel == d.emergency_accel);
+  CHECK(c.prediction_range == d.prediction_range);
+  CHECK(c.retreat_blend == d.retreat_blend);
+  CHECK(c.trigger_ratio == d.trigger_ratio);
+  CHECK(c.horizon_s == d.horizon_s);
   REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("trigger_ratio: 1.5\n", "s.yaml"),
                       "s.yaml: trigger_ratio: must be in (0, 1], got 1.5");
   REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("horizon: 1\n", "s.yaml"),

@@ -149,6 +149,28 @@ TEST_CASE("A NaN loss stops training with the update step named, parameters unto
   std::remove(path.c_str());
 }
 
+TEST_CASE("A warmup policy replaces the random actions before learning starts", "[trainer]") {
+  Pendulum env;
+  Rng init(3);
+  auto agent = MakeAgent(Small("sac"), 3, 1, init);
+  TrainerConfig config = Fast(3);
+  Trainer trainer(config, 3, 1);
+  int calls = 0;
+  // A demonstrator that pushes toward +0.25, and once out of range (clipped to 1).
+  trainer.Train(env, *agent, TrainLimits{config.learning_starts + 100}, {},
+                [&calls](const Observation&, Eigen::Ref<Action> a) { a(0) = ++calls == 7 ? 5.0f : 0.25f; });
+  CHECK(calls == config.learning_starts);
+  for (int i = 0; i < config.learning_starts; ++i) {
+    CHECK(trainer.replay().action(i)(0) == (i == 6 ? 1.0f : 0.25f));
+  }
+  // After learning starts, the agent acts: not the demonstrator's constant.
+  int differing = 0;
+  for (int i = config.learning_starts; i < config.learning_starts + 100; ++i) {
+    differing += trainer.replay().action(i)(0) != 0.25f;
+  }
+  CHECK(differing > 90);
+}
+
 TEST_CASE("Exploration and LR schedules follow the paper's formulas", "[schedules]") {
   ExplorationSchedule exploration;
   CHECK(exploration.epsilon(0) == 0.5);

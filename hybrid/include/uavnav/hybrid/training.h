@@ -24,6 +24,12 @@ struct TrainingConfig {
   int64_t episodes = 2000;
   /** Write a resumable checkpoint every this many episodes (and at the end). */
   int64_t checkpoint_every = 100;
+  /**
+   * Who flies the first trainer.learning_starts steps: empty for uniform random actions (the
+   * paper), or a baseline controller name (e.g. rrtstar_tracker) whose demonstrations seed
+   * the replay buffer.
+   */
+  std::string warmup_controller;
   /** Network sizes and hyperparameters (paper §3.2, Table 2). */
   policy::AgentConfig agent;
   /** Replay, learning start, updates per step, exploration, LR schedule, seed. */
@@ -34,7 +40,8 @@ struct TrainingConfig {
 };
 
 /**
- * Loads a training config: top-level keys scenario, env, episodes, checkpoint_every, and the
+ * Loads a training config: top-level keys scenario, env, episodes, checkpoint_every,
+ * warmup_controller, and the
  * sections agent (AgentConfig fields), trainer (seed, replay_capacity, learning_starts,
  * updates_per_step), exploration (ExplorationConfig fields), lr_schedule (LrScheduleConfig).
  * @throws geometry::ConfigError naming the file, key and value.

@@ -77,6 +77,8 @@ class ReplayBuffer {
   float reward(int i) const { return reward_(i); }
   /** Observation stored in slot i. */
   Eigen::VectorXf observation(int i) const { return observation_.col(i); }
+  /** The action of slot i. */
+  Eigen::VectorXf action(int i) const { return action_.col(i); }
 
   /** Appends the buffer (shape, counters and the stored transitions) to a checkpoint. */
   void Write(BinaryWriter* out) const;

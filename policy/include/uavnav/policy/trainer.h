@@ -70,19 +70,26 @@ class Trainer {
  public:
   /** Called after every episode; return false to stop training after it. */
   using EpisodeCallback = std::function<bool(const EpisodeStats&)>;
+  /**
+   * Chooses the action for the current observation during the first learning_starts steps,
+   * instead of uniform random actions (e.g. a demonstrator whose transitions seed the replay
+   * buffer). Must write an action in [-1, 1]^action_dim.
+   */
+  using WarmupPolicy = std::function<void(const Observation& observation, Eigen::Ref<Action> action)>;
 
   /** @throws std::invalid_argument on an invalid config or dims < 1. */
   Trainer(const TrainerConfig& config, int observation_dim, int action_dim);
 
   /**
    * Trains until `limits` (or the callback) stop it. Before learning_starts steps: uniform
-   * random actions; after: agent sample + exploration, `updates_per_step` updates per step.
+   * random actions (or `warmup`'s); after: agent sample + exploration, `updates_per_step`
+   * updates per step.
    * Bootstraps through truncation, not termination (stores `terminated` only).
    * @throws std::invalid_argument when env and agent dimensions differ from the trainer's.
    * @throws DivergenceError naming episode, env step and update step on a non-finite loss.
    */
   void Train(Environment& env, Agent& agent, const TrainLimits& limits,
-             const EpisodeCallback& on_episode = {});
+             const EpisodeCallback& on_episode = {}, const WarmupPolicy& warmup = {});
 
   /**
    * One file with the agent (as Agent::Save) and the trainer state: counters, generator,
