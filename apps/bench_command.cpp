@@ -10,9 +10,8 @@
 namespace uavnav::apps {
 
 void AddBenchCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "bench",
-      "The comparison: every method of the config on the same test episodes. Writes\n"
+  auto* cmd = app.add_subcommand("bench", "The comparison benchmark: every method on the same test episodes");
+  cmd->footer("The comparison: every method of the config on the same test episodes. Writes\n"
       "<out>/summary.json, <out>/summary.md (the table, also printed) and <out>/episodes.csv.\n"
       "Plot with scripts/plot_results <out>.");
   struct Args {

@@ -11,9 +11,8 @@
 namespace uavnav::apps {
 
 void AddClearanceCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "clearance",
-      "Clearance from a sphere at a point to every obstacle at a time: surface-to-surface\n"
+  auto* cmd = app.add_subcommand("clearance", "Clearance and nearest point of every obstacle for a sphere at a point and time");
+  cmd->footer("Clearance from a sphere at a point to every obstacle at a time: surface-to-surface\n"
       "distance (negative depth when overlapping) and the nearest point on each obstacle.\n"
       "Without --seed every obstacle of the file is present with the file's phases (0 unless\n"
       "the file sets 'phase'); with --seed, that episode's active subset and phases.");

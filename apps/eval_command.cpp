@@ -31,9 +31,8 @@ std::string Rate(double x) {
 }  // namespace
 
 void AddEvalCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "eval",
-      "Evaluate a controller on seeded episodes (episode i uses seed S + i, so every method\n"
+  auto* cmd = app.add_subcommand("eval", "Evaluate a baseline or a checkpoint on seeded episodes (DESIGN §7 metrics)");
+  cmd->footer("Evaluate a controller on seeded episodes (episode i uses seed S + i, so every method\n"
       "sees the same episodes) and print the metrics of DESIGN §7.");
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";

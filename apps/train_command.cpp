@@ -8,9 +8,8 @@
 namespace uavnav::apps {
 
 void AddTrainCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "train",
-      "Train SAC, TD3 or DDPG on the navigation MDP with the paper's decaying epsilon-greedy\n"
+  auto* cmd = app.add_subcommand("train", "Train SAC, TD3 or DDPG with a CSV log and resumable checkpoints");
+  cmd->footer("Train SAC, TD3 or DDPG on the navigation MDP with the paper's decaying epsilon-greedy\n"
       "exploration and LR schedule. Writes <out>/train_log.csv (one row per episode),\n"
       "<out>/checkpoint.ckpt (resumable, every checkpoint_every episodes) and <out>/model.ckpt.");
   struct Args {
