@@ -57,6 +57,17 @@ TEST_CASE("The shipped training configs load", "[training]") {
   }
 }
 
+TEST_CASE("The experiment configs load", "[training]") {
+  const TrainingConfig demo =
+      LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/hybrid_sac_demo.yaml");
+  CHECK(demo.warmup_controller == "rrtstar_tracker");
+  CHECK(demo.trainer.learning_starts == 20000);
+  const TrainingConfig empty =
+      LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/hybrid_sac_empty.yaml");
+  CHECK(empty.episodes == 100);
+  CHECK(fs::exists(empty.scenario));
+}
+
 TEST_CASE("Bad training configs name the file, key and value", "[training][errors]") {
   const std::string dir = TempDir("bad_config");
   auto load = [&dir](const std::string& text) {
@@ -71,6 +82,8 @@ TEST_CASE("Bad training configs name the file, key and value", "[training][error
                       Catch::Contains("agent.actor_hidden: expected a list of positive integers"));
   REQUIRE_THROWS_WITH(load("agent: {algorithm: ppo}\n"), Catch::Contains("t.yaml: agent:"));
   REQUIRE_THROWS_WITH(load("exploration: {epsilon_decay: 1.5}\n"), Catch::Contains("t.yaml: trainer:"));
+  REQUIRE_THROWS_WITH(load("warmup_controller: pilot\n"),
+                      Catch::Contains("t.yaml: warmup_controller: unknown controller 'pilot'"));
   REQUIRE_THROWS_WITH(load("trainer: {learning_starts: 1.5}\n"),
                       Catch::Contains("trainer.learning_starts: expected an integer"));
 }
