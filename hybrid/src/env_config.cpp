@@ -1,15 +1,12 @@
 #include "uavnav/hybrid/env_config.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <functional>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "uavnav/geometry/config_error.h"
+#include "yaml_fields.h"
 
 namespace uavnav::hybrid {
 namespace {
@@ -41,116 +38,33 @@ void RequireNonPositive(const std::string& source, const char* key, double value
   if (!(value <= 0.0)) throw ConfigError(source, key, "must be <= 0, got " + FormatNumber(value));
 }
 
-// The scalar text of a node, for error messages.
-std::string NodeText(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a sequence";
-  if (node.IsMap()) return "a map";
-  return "null";
-}
-
-double ReadDouble(const std::string& source, const std::string& key, const YAML::Node& node) {
-  if (node.IsScalar()) {
-    // yaml-cpp accepts "true" etc. only for bool; a plain number converts.
-    try {
-      const double value = node.as<double>();
-      return value;
-    } catch (const YAML::Exception&) {
-    }
-  }
-  throw ConfigError(source, key, "expected a number, got " + NodeText(node));
-}
-
-int ReadInt(const std::string& source, const std::string& key, const YAML::Node& node) {
-  if (node.IsScalar()) {
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-    }
-  }
-  throw ConfigError(source, key, "expected an integer, got " + NodeText(node));
-}
-
-std::string ReadString(const std::string& source, const std::string& key, const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  throw ConfigError(source, key, "expected a string, got " + NodeText(node));
-}
-
-// One YAML key: how to read it into the config.
-using FieldReader = std::function<void(const std::string& source, const std::string& key,
-                                       const YAML::Node& node, EnvConfig* config)>;
-
-FieldReader DoubleField(double EnvConfig::*field) {
-  return [field](const std::string& source, const std::string& key, const YAML::Node& node,
-                 EnvConfig* config) { config->*field = ReadDouble(source, key, node); };
-}
-FieldReader IntField(int EnvConfig::*field) {
-  return [field](const std::string& source, const std::string& key, const YAML::Node& node,
-                 EnvConfig* config) { config->*field = ReadInt(source, key, node); };
-}
-
-const std::map<std::string, FieldReader>& FieldReaders() {
-  static const std::map<std::string, FieldReader> readers = {
-      {"profile",
-       [](const std::string& source, const std::string& key, const YAML::Node& node,
-          EnvConfig* config) {
-         const std::string text = ReadString(source, key, node);
-         try {
-           config->profile = ParseProfile(text);
-         } catch (const std::invalid_argument&) {
-           throw ConfigError(source, key, "must be paper or hybrid, got '" + text + "'");
-         }
-       }},
-      {"observation",
-       [](const std::string& source, const std::string& key, const YAML::Node& node,
-          EnvConfig* config) {
-         const std::string text = ReadString(source, key, node);
-         try {
-           config->observation = ParseObservationType(text);
-         } catch (const std::invalid_argument&) {
-           throw ConfigError(source, key, "must be paper15 or extended27, got '" + text + "'");
-         }
-       }},
-      {"dt", DoubleField(&EnvConfig::dt)},
-      {"max_steps", IntField(&EnvConfig::max_steps)},
-      {"uav_radius", DoubleField(&EnvConfig::uav_radius)},
-      {"safety_distance", DoubleField(&EnvConfig::safety_distance)},
-      {"caution_distance", DoubleField(&EnvConfig::caution_distance)},
-      {"safety_penalty", DoubleField(&EnvConfig::safety_penalty)},
-      {"contact_penalty", DoubleField(&EnvConfig::contact_penalty)},
-      {"success_radius", DoubleField(&EnvConfig::success_radius)},
-      {"success_bonus", DoubleField(&EnvConfig::success_bonus)},
-      {"hover_window", IntField(&EnvConfig::hover_window)},
-      {"hover_displacement", DoubleField(&EnvConfig::hover_displacement)},
-      {"hover_penalty", DoubleField(&EnvConfig::hover_penalty)},
-      {"sensing_range", DoubleField(&EnvConfig::sensing_range)},
-      {"max_horizontal_speed", DoubleField(&EnvConfig::max_horizontal_speed)},
-      {"min_vertical_speed", DoubleField(&EnvConfig::min_vertical_speed)},
-      {"max_vertical_speed", DoubleField(&EnvConfig::max_vertical_speed)},
-      {"max_accel", DoubleField(&EnvConfig::max_accel)},
-      {"emergency_speed", DoubleField(&EnvConfig::emergency_speed)},
-      {"emergency_accel", DoubleField(&EnvConfig::emergency_accel)},
-  };
-  return readers;
-}
-
-EnvConfig FromNode(const YAML::Node& root, const std::string& source) {
-  EnvConfig config;
-  if (!root || root.IsNull()) return config;  // an empty file: all defaults
-  if (!root.IsMap()) {
-    throw ConfigError(source, "", "expected a map of env settings, got " + NodeText(root));
-  }
-  const auto& readers = FieldReaders();
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    const auto reader = readers.find(key);
-    if (reader == readers.end()) {
-      throw ConfigError(source, key, "unknown key");
-    }
-    reader->second(source, key, entry.second, &config);
-  }
-  config.Validate(source);
-  return config;
+// The YAML keys are exactly the field names.
+const internal::YamlFields<EnvConfig>& Fields() {
+  static const auto fields =
+      internal::YamlFields<EnvConfig>()
+          .Enum<Profile>("profile", &EnvConfig::profile, ParseProfile, "paper or hybrid")
+          .Enum<ObservationType>("observation", &EnvConfig::observation, ParseObservationType,
+                                 "paper15 or extended27")
+          .Double("dt", &EnvConfig::dt)
+          .Int("max_steps", &EnvConfig::max_steps)
+          .Double("uav_radius", &EnvConfig::uav_radius)
+          .Double("safety_distance", &EnvConfig::safety_distance)
+          .Double("caution_distance", &EnvConfig::caution_distance)
+          .Double("safety_penalty", &EnvConfig::safety_penalty)
+          .Double("contact_penalty", &EnvConfig::contact_penalty)
+          .Double("success_radius", &EnvConfig::success_radius)
+          .Double("success_bonus", &EnvConfig::success_bonus)
+          .Int("hover_window", &EnvConfig::hover_window)
+          .Double("hover_displacement", &EnvConfig::hover_displacement)
+          .Double("hover_penalty", &EnvConfig::hover_penalty)
+          .Double("sensing_range", &EnvConfig::sensing_range)
+          .Double("max_horizontal_speed", &EnvConfig::max_horizontal_speed)
+          .Double("min_vertical_speed", &EnvConfig::min_vertical_speed)
+          .Double("max_vertical_speed", &EnvConfig::max_vertical_speed)
+          .Double("max_accel", &EnvConfig::max_accel)
+          .Double("emergency_speed", &EnvConfig::emergency_speed)
+          .Double("emergency_accel", &EnvConfig::emergency_accel);
+  return fields;
 }
 
 }  // namespace
@@ -211,22 +125,14 @@ void EnvConfig::Validate(const std::string& source) const {
 }
 
 EnvConfig LoadEnvConfig(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(path, "", "cannot open file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return EnvConfigFromYaml(text.str(), path);
+  return EnvConfigFromYaml(internal::ReadTextFile(path), path);
 }
 
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source, "",
-                      "invalid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
-  return FromNode(root, source);
+  EnvConfig config;
+  Fields().ReadText(yaml_text, source, &config);  // an empty document keeps every default
+  config.Validate(source);
+  return config;
 }
 
 }  // namespace uavnav::hybrid

@@ -93,7 +93,7 @@ TEST_CASE("keys map one-to-one onto fields; absent keys keep defaults", "[env_co
 
 TEST_CASE("unknown keys are errors naming file and key", "[env_config][errors]") {
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: 0.1\nsafety_dist: 2\n", "t.yaml"),
-                    "t.yaml: safety_dist: unknown key");
+                    Catch::StartsWith("t.yaml: safety_dist: unknown key (allowed: caution_distance,"));
   CHECK_THROWS_AS(EnvConfigFromYaml("bogus: 1\n", "t.yaml"), geometry::ConfigError);
 }
 
@@ -102,13 +102,13 @@ TEST_CASE("values of the wrong type are errors naming file, key and value",
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: fast\n", "t.yaml"),
                     "t.yaml: dt: expected a number, got 'fast'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: [0.1, 0.2]\n", "t.yaml"),
-                    "t.yaml: dt: expected a number, got a sequence");
+                    "t.yaml: dt: expected a number, got a list");
   CHECK_THROWS_WITH(EnvConfigFromYaml("max_steps: 2.5\n", "t.yaml"),
                     "t.yaml: max_steps: expected an integer, got '2.5'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("hover_window: {a: 1}\n", "t.yaml"),
                     "t.yaml: hover_window: expected an integer, got a map");
   CHECK_THROWS_WITH(EnvConfigFromYaml("profile: [paper]\n", "t.yaml"),
-                    "t.yaml: profile: expected a string, got a sequence");
+                    "t.yaml: profile: must be paper or hybrid, got a list");
   CHECK_THROWS_WITH(EnvConfigFromYaml("safety_penalty: true\n", "t.yaml"),
                     "t.yaml: safety_penalty: expected a number, got 'true'");
 }
@@ -116,7 +116,7 @@ TEST_CASE("values of the wrong type are errors naming file, key and value",
 TEST_CASE("out-of-range values are errors naming file, key and value", "[env_config][errors]") {
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: -1\n", "t.yaml"), "t.yaml: dt: must be > 0, got -1");
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: .nan\n", "t.yaml"),
-                    "t.yaml: dt: must be finite, got nan");
+                    "t.yaml: dt: must be finite, got .nan");
   CHECK_THROWS_WITH(EnvConfigFromYaml("max_steps: 0\n", "t.yaml"),
                     "t.yaml: max_steps: must be >= 1, got 0");
   CHECK_THROWS_WITH(EnvConfigFromYaml("profile: quantum\n", "t.yaml"),
@@ -134,7 +134,7 @@ TEST_CASE("out-of-range values are errors naming file, key and value", "[env_con
   CHECK_THROWS_WITH(EnvConfigFromYaml("max_vertical_speed: 0\n", "t.yaml"),
                     "t.yaml: max_vertical_speed: must be > min_vertical_speed (0), got 0");
   CHECK_THROWS_WITH(EnvConfigFromYaml("emergency_accel: .inf\n", "t.yaml"),
-                    "t.yaml: emergency_accel: must be finite, got inf");
+                    "t.yaml: emergency_accel: must be finite, got .inf");
 }
 
 TEST_CASE("Validate names the source and the field", "[env_config][errors]") {
@@ -149,11 +149,11 @@ TEST_CASE("Validate names the source and the field", "[env_config][errors]") {
 
 TEST_CASE("bad files: missing, not YAML, not a map", "[env_config][errors]") {
   CHECK_THROWS_WITH(LoadEnvConfig(kEnvDir + "does_not_exist.yaml"),
-                    Catch::Contains("does_not_exist.yaml") && Catch::Contains("cannot open file"));
+                    Catch::Contains("does_not_exist.yaml") && Catch::Contains("cannot read file"));
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: [0.1,\n", "t.yaml"),
-                    Catch::StartsWith("t.yaml: invalid YAML"));
+                    Catch::StartsWith("t.yaml: YAML syntax error at line 2"));
   CHECK_THROWS_WITH(EnvConfigFromYaml("- 1\n- 2\n", "t.yaml"),
-                    "t.yaml: expected a map of env settings, got a sequence");
+                    "t.yaml: expected a map, got a list");
 }
 
 TEST_CASE("profile and observation names round-trip", "[env_config]") {
