@@ -7,11 +7,9 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/evaluation.h"
-#include "uavnav/hybrid/policy_controller.h"
-#include "uavnav/hybrid/training.h"
+#include "uavnav/hybrid/controller_factory.h"
 
 namespace uavnav::apps {
 namespace {
@@ -75,14 +73,9 @@ void AddEvalCommand(CLI::App& app) {
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
     hybrid::EnvConfig env = a->env.empty() ? hybrid::EnvConfig{} : hybrid::LoadEnvConfig(a->env);
-    std::unique_ptr<hybrid::Controller> flyer;
-    if (!a->checkpoint.empty()) {
-      auto policy = std::make_unique<hybrid::PolicyController>(a->checkpoint);
-      if (env_option->count() == 0) env = hybrid::ApplyEnvMetadata(env, policy->metadata());
-      flyer = std::move(policy);
-    } else {
-      flyer = hybrid::MakeBaselineController(a->controller, scenario, env);
-    }
+    // A checkpoint's env settings apply unless --env says otherwise.
+    const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
+        a->controller, a->checkpoint, scenario, &env, env_option->count() == 0);
     hybrid::EvaluationConfig config;
     config.episodes = a->episodes;
     config.seed = static_cast<uint64_t>(a->seed);

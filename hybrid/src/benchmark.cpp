@@ -7,9 +7,7 @@
 #include <sstream>
 
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/baseline_controllers.h"
-#include "uavnav/hybrid/policy_controller.h"
-#include "uavnav/hybrid/training.h"
+#include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/planning/reference_planner.h"
 #include "yaml_fields.h"
 
@@ -134,18 +132,12 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
 
   for (const BenchMethod& m : config.methods) {
     EnvConfig env = LoadEnvConfig(m.env);
-    std::unique_ptr<Controller> controller;
-    if (!m.checkpoint.empty()) {
-      if (!fs::exists(m.checkpoint)) {
-        summary["skipped"][m.name] = "no checkpoint at " + m.checkpoint + " (train it: see models/README.md)";
-        continue;
-      }
-      auto policy = std::make_unique<PolicyController>(m.checkpoint);
-      env = ApplyEnvMetadata(env, policy->metadata());
-      controller = std::move(policy);
-    } else {
-      controller = MakeBaselineController(m.controller, scenario, env);
+    if (!m.checkpoint.empty() && !fs::exists(m.checkpoint)) {
+      summary["skipped"][m.name] = "no checkpoint at " + m.checkpoint + " (train it: see models/README.md)";
+      continue;
     }
+    const std::unique_ptr<Controller> controller =
+        MakeController(m.controller, m.checkpoint, scenario, &env);
     EvaluationConfig ec_config;
     ec_config.episodes = config.episodes;
     ec_config.seed = config.seed;
