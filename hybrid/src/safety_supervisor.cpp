@@ -200,10 +200,11 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / env.config().dt)));
   const KinematicLimits limits = EmergencyLimits(config_);
   int best = -1, best_any = -1;
+  std::array<Eigen::Vector3d, kNumManeuvers> commands;
   for (int k = 0; k < kNumManeuvers; ++k) {
     bool leaves = false;
-    decision.predicted_clearance[k] =
-        PredictClearance(env, ManeuverCommand(env, kManeuvers[k]), steps, limits, &leaves);
+    commands[k] = ManeuverCommand(env, kManeuvers[k]);
+    decision.predicted_clearance[k] = PredictClearance(env, commands[k], steps, limits, &leaves);
     if (best_any < 0 || decision.predicted_clearance[k] > decision.predicted_clearance[best_any]) {
       best_any = k;
     }
@@ -214,7 +215,7 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   }
   if (best < 0) best = best_any;  // every maneuver leaves the flight volume: least bad
   decision.maneuver = kManeuvers[best];
-  decision.velocity_command = ManeuverCommand(env, decision.maneuver);
+  decision.velocity_command = commands[best];
   decision.chosen_clearance = decision.predicted_clearance[best];
   decision.fallback = !(decision.chosen_clearance > 0);
   return decision;
