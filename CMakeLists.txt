@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(uavnav VERSION 0.1.0 LANGUAGES CXX)
 
 option(UAVNAV_NATIVE "Compile with -march=native (about 4x faster MLP kernels, see NOTES)" ON)
+option(UAVNAV_BLAS "Single-precision GEMMs through OpenBLAS when it is found (about 1.4x faster)" ON)
 option(UAVNAV_BUILD_TESTS "Build the Catch2 tests" ON)
 option(UAVNAV_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(UAVNAV_BUILD_EXAMPLES "Build the examples" ON)

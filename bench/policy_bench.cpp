@@ -1,6 +1,10 @@
 // Policy microbenchmarks: one update of SAC/TD3/DDPG and one MLP forward+backward at the paper's
 // sizes (obs 15, action 3, 2 x 256, batch 128). One SAC update is about 0.29 GFLOP.
+// The *_EigenKernel variants run the same code with Eigen's GEBP kernel instead of the default
+// backend (OpenBLAS when built in and AVX-512; see uavnav/policy/gemm.h), for the ratio.
 #include <benchmark/benchmark.h>
+
+#include "uavnav/policy/gemm.h"
 
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/mlp.h"
@@ -41,6 +45,24 @@ void BM_Update(benchmark::State& state, const char* algorithm) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+using uavnav::policy::GemmBackend;
+
+// Names the single-precision backend in the benchmark's context header.
+const bool kBackendInContext = [] {
+  benchmark::AddCustomContext(
+      "uavnav_gemm", uavnav::policy::GemmBackendName(uavnav::policy::CurrentGemmBackend()));
+  return true;
+}();
+
+// Runs `body` with the Eigen kernel selected, restoring the default afterwards.
+template <typename Body>
+void WithEigenKernel(benchmark::State& state, Body body) {
+  const GemmBackend saved = uavnav::policy::CurrentGemmBackend();
+  uavnav::policy::SetGemmBackend(GemmBackend::kEigen);
+  body(state);
+  uavnav::policy::SetGemmBackend(saved);
+}
+
 void BM_SacUpdate(benchmark::State& state) {
   BM_Update(state, "sac");
   // ~0.29 GFLOP per update (see DESIGN §8).
@@ -48,6 +70,7 @@ void BM_SacUpdate(benchmark::State& state) {
       benchmark::Counter(0.29e9 * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
+void BM_SacUpdate_EigenKernel(benchmark::State& state) { WithEigenKernel(state, BM_SacUpdate); }
 void BM_Td3Update(benchmark::State& state) { BM_Update(state, "td3"); }
 void BM_DdpgUpdate(benchmark::State& state) { BM_Update(state, "ddpg"); }
 
@@ -73,9 +96,15 @@ void BM_MlpForwardBackward(benchmark::State& state) {
                          benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 
+void BM_MlpForwardBackward_EigenKernel(benchmark::State& state) {
+  WithEigenKernel(state, BM_MlpForwardBackward);
+}
+
 }  // namespace
 
 BENCHMARK(BM_SacUpdate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SacUpdate_EigenKernel)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DdpgUpdate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MlpForwardBackward)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MlpForwardBackward_EigenKernel)->Unit(benchmark::kMicrosecond);

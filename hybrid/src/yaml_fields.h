@@ -159,7 +159,7 @@ class YamlFields {
       const auto it = readers_.find(name);
       if (it == readers_.end()) {
         std::string allowed;
-        for (const auto& [name, reader] : readers_) allowed += (allowed.empty() ? "" : ", ") + name;
+        for (const auto& entry : readers_) allowed += (allowed.empty() ? "" : ", ") + entry.first;
         throw geometry::ConfigError(source, key, "unknown key (allowed: " + allowed + ")");
       }
       it->second(source, key, item.second, config);

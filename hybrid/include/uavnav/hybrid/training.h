@@ -12,8 +12,8 @@
 namespace uavnav::hybrid {
 
 /**
- * A training run (configs/train/*.yaml). Relative paths in the file are resolved against the
- * file's own folder.
+ * A training run (a YAML file under configs/train/). Relative paths in the file are resolved
+ * against the file's own folder.
  */
 struct TrainingConfig {
   /** The training scenario (paper: 5 static + 5 of 8 dynamic per episode). */

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "uavnav/policy/check.h"
+#include "uavnav/policy/gemm.h"
 #include "uavnav/policy/random.h"
 
 namespace uavnav::policy {
@@ -32,46 +33,6 @@ using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 /** Dynamic row vector of the given scalar (one value per batch column). */
 template <typename Scalar>
 using RowVectorX = Eigen::Matrix<Scalar, 1, Eigen::Dynamic>;
-
-/**
- * C += op(A) · op(B) through Eigen's GEBP kernel with cache-blocking buffers allocated once.
- *
- * `dst.noalias() = A * B` zero-fills dst and allocates its packing buffers on the heap on
- * every call when they exceed EIGEN_STACK_ALLOCATION_LIMIT (they do at 256 x 256: seconds of
- * page-fault system time over a training run). This keeps one blocking per call site instead.
- */
-template <typename Scalar>
-class GemmSite {
- public:
-  /** Buffers for products of at most m x n with inner size k. */
-  GemmSite(Eigen::Index m, Eigen::Index n, Eigen::Index k)
-      : blocking_(std::make_unique<Blocking>(m, n, k, 1, true)) {
-    blocking_->allocateAll();
-  }
-  /**
-   * C[m x n] += op(A) op(B), all column-major in memory; `transpose_a` reads A's storage
-   * (ld `lda`) as its transpose, likewise B.
-   */
-  template <bool kTransposeA, bool kTransposeB>
-  void Accumulate(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Scalar* a, Eigen::Index lda,
-                  const Scalar* b, Eigen::Index ldb, Scalar* c, Eigen::Index ldc) {
-    Eigen::internal::general_matrix_matrix_product<
-        Eigen::Index, Scalar, kTransposeA ? Eigen::RowMajor : Eigen::ColMajor, false, Scalar,
-        kTransposeB ? Eigen::RowMajor : Eigen::ColMajor, false, Eigen::ColMajor, 1>::run(m, n, k, a,
-                                                                                         lda, b,
-                                                                                         ldb, c, 1,
-                                                                                         ldc,
-                                                                                         Scalar(1),
-                                                                                         *blocking_,
-                                                                                         nullptr);
-  }
-
- private:
-  using Blocking =
-      Eigen::internal::gemm_blocking_space<Eigen::ColMajor, Scalar, Scalar, Eigen::Dynamic,
-                                           Eigen::Dynamic, Eigen::Dynamic, 1, false>;
-  std::unique_ptr<Blocking> blocking_;
-};
 
 /** A half-open range of batch columns [begin, begin + count). */
 struct ColumnRange {
@@ -256,6 +217,9 @@ class Mlp {
       if (w.rows() == 1) {
         // A single output row is a vector-matrix product: Eigen's GEMV, no packing.
         z.leftCols(n).noalias() += w * x.leftCols(n);
+      } else if (n == 1) {
+        // One column (acting): a matrix-vector product, no packing either.
+        z.col(0).noalias() += w * x.col(0);
       } else {
         ws.forward_gemm_[l].template Accumulate<false, false>(
             w.rows(), n, w.cols(), w.data(), w.rows(), x.data(), x.rows(), z.data(), z.rows());
