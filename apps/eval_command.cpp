@@ -34,7 +34,7 @@ void AddEvalCommand(CLI::App& app) {
       "sees the same episodes) and print the metrics of DESIGN §7.");
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
-    std::string env, supervisor = "off", supervisor_config;
+    std::string env, supervisor = "off", supervisor_config, episodes_csv;
     int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long long seed = 1000000;
     bool json = false, quiet = false, reference = true;
@@ -59,6 +59,8 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
       ->capture_default_str();
+  cmd->add_option("--episodes-csv", a->episodes_csv,
+                  "Also write one row per episode (outcome, return, final position, ...) to this CSV");
   cmd->add_flag("--json", a->json, "Print JSON instead of a table");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("!--no-reference", a->reference,
@@ -97,6 +99,11 @@ void AddEvalCommand(CLI::App& app) {
         });
     const std::string name = hybrid::ToString(env.profile) + "/" + flyer->name() +
                              (config.supervisor ? "+supervisor" : "");
+    if (!a->episodes_csv.empty()) {
+      std::string csv = hybrid::EpisodeCsvHeader();
+      for (const hybrid::EpisodeInfo& e : result.episodes) csv += hybrid::EpisodeCsvRow(name, e);
+      hybrid::WriteAtomically(a->episodes_csv, csv);
+    }
     if (a->json) {
       Json out;
       out["method"] = name;

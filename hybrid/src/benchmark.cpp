@@ -17,17 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using geometry::ConfigError;
 
-// Writes `text` to `path` through a temporary and a rename (no partial file on a crash).
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out) throw ConfigError(path, "", "cannot write");
-  }
-  fs::rename(tmp, path);
-}
-
 std::string Percent(const nlohmann::ordered_json& x) {
   if (!x.is_number()) return "–";
   char b[32];
@@ -43,6 +32,16 @@ std::string Fixed(const nlohmann::ordered_json& x, int digits) {
 }
 
 }  // namespace
+
+void WriteAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    if (!out) throw ConfigError(path, "", "cannot write");
+  }
+  fs::rename(tmp, path);
+}
 
 double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
                            const EnvConfig& env) {
@@ -127,8 +126,7 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
   summary["methods"] = nlohmann::ordered_json::object();
   summary["skipped"] = nlohmann::ordered_json::object();
   std::ostringstream episodes_csv;
-  episodes_csv << "method,episode_seed,outcome,steps,return,path_length,time,min_clearance,"
-                  "safety_violated,interventions,supervised_steps\n";
+  episodes_csv << EpisodeCsvHeader();
 
   for (const BenchMethod& m : config.methods) {
     EnvConfig env = LoadEnvConfig(m.env);
@@ -154,14 +152,7 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
     j["observation"] = ToString(env.observation);
     if (m.supervisor) j["supervisor"] = ToJson(r.supervisor);
     summary["methods"][m.name] = j;
-    for (const EpisodeInfo& e : r.episodes) {
-      char row[512];
-      std::snprintf(row, sizeof(row), "%s,%llu,%s,%d,%.6g,%.6g,%.6g,%.6g,%d,%d,%d\n", m.name.c_str(),
-                    static_cast<unsigned long long>(e.seed), ToString(e.outcome).c_str(), e.steps,
-                    e.episode_return, e.path_length_m, e.time_s, e.min_clearance_m,
-                    static_cast<int>(e.safety_violated), e.supervisor_interventions, e.supervised_steps);
-      episodes_csv << row;
-    }
+    for (const EpisodeInfo& e : r.episodes) episodes_csv << EpisodeCsvRow(m.name, e);
   }
   BenchResult result;
   result.summary = summary;

@@ -12,6 +12,7 @@
 
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 #include "yaml_fields.h"
 
@@ -24,10 +25,79 @@ using geometry::ConfigError;
 const char* kCsvHeader =
     "episode,env_steps,return,outcome,reward_ma50,success_rate_50,epsilon,lr,alpha,wall_seconds";
 
+const char* kValidationHeader =
+    "episode,success_rate,collision_rate,timeout_rate,mean_return,mean_final_goal_distance,best";
+
 struct TopLevel {
   std::string scenario, env, warmup_controller;
-  int64_t episodes = 0, checkpoint_every = 0;
+  int64_t episodes = 0, checkpoint_every = 0, validation_episodes = 0;
 };
+
+// Deterministic validation of the current policy on `episodes` seeded episodes.
+struct Validation {
+  int64_t episode = 0;
+  double success_rate = 0, collision_rate = 0, timeout_rate = 0, mean_return = 0;
+  double mean_final_goal_distance = 0;
+  // Most successes, then fewest collisions, then the highest return.
+  bool BetterThan(const Validation& o) const {
+    if (success_rate != o.success_rate) return success_rate > o.success_rate;
+    if (collision_rate != o.collision_rate) return collision_rate < o.collision_rate;
+    return mean_return > o.mean_return;
+  }
+};
+
+Validation Validate(UavNavEnv& env, policy::Agent& agent, int64_t episodes, int64_t at_episode) {
+  Validation v;
+  v.episode = at_episode;
+  policy::Rng unused(0);  // deterministic actions draw nothing
+  policy::Action action(env.action_dim());
+  for (int64_t i = 0; i < episodes; ++i) {
+    policy::Observation obs = env.Reset(kValidationSeed + static_cast<uint64_t>(i));
+    for (;;) {
+      agent.ActInto(obs, true, unused, action);
+      policy::StepResult r = env.Step(action);
+      if (r.terminated || r.truncated) break;
+      obs = std::move(r.observation);
+    }
+    const EpisodeInfo& info = env.episode_info();
+    const double w = 1.0 / static_cast<double>(episodes);
+    v.success_rate += w * (info.outcome == Outcome::kSuccess);
+    v.collision_rate += w * (info.outcome == Outcome::kCollision);
+    v.timeout_rate += w * (info.outcome == Outcome::kTimeout);
+    v.mean_return += w * info.episode_return;
+    v.mean_final_goal_distance += w * info.final_goal_distance_m;
+  }
+  return v;
+}
+
+// Rows of validation.csv up to `last_episode` (dropping later ones, as after a resume).
+std::vector<Validation> TruncateValidation(const std::string& path, int64_t last_episode) {
+  std::vector<Validation> kept;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    Validation v;
+    long long episode = 0;
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf,%lf", &episode, &v.success_rate,
+                    &v.collision_rate, &v.timeout_rate, &v.mean_return,
+                    &v.mean_final_goal_distance) != 6 ||
+        episode > last_episode) {
+      break;
+    }
+    v.episode = episode;
+    kept.push_back(v);
+  }
+  return kept;
+}
+
+std::string ValidationRow(const Validation& v, bool best) {
+  char row[256];
+  std::snprintf(row, sizeof(row), "%lld,%.4f,%.4f,%.4f,%.6g,%.4f,%d\n",
+                static_cast<long long>(v.episode), v.success_rate, v.collision_rate,
+                v.timeout_rate, v.mean_return, v.mean_final_goal_distance, static_cast<int>(best));
+  return row;
+}
 
 // Reads one optional section with `fields`.
 template <typename Config>
@@ -60,6 +130,10 @@ std::vector<std::string> TruncateLog(const std::string& path, int64_t rows) {
 
 void TrainingConfig::Validate(const std::string& source) const {
   if (episodes < 1) throw ConfigError(source, "episodes", "must be >= 1, got " + std::to_string(episodes));
+  if (validation_episodes < 0) {
+    throw ConfigError(source, "validation_episodes",
+                      "must be >= 0, got " + std::to_string(validation_episodes));
+  }
   if (checkpoint_every < 1) {
     throw ConfigError(source, "checkpoint_every", "must be >= 1, got " + std::to_string(checkpoint_every));
   }
@@ -94,13 +168,14 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
   }
   TrainingConfig config;
   TopLevel t{config.scenario, config.env, config.warmup_controller, config.episodes,
-             config.checkpoint_every};
+             config.checkpoint_every, config.validation_episodes};
   internal::YamlFields<TopLevel>()
       .String("scenario", &TopLevel::scenario)
       .String("env", &TopLevel::env)
       .String("warmup_controller", &TopLevel::warmup_controller)
       .Integer("episodes", &TopLevel::episodes)
       .Integer("checkpoint_every", &TopLevel::checkpoint_every)
+      .Integer("validation_episodes", &TopLevel::validation_episodes)
       .Read(top, path, &t);
   const std::string base = fs::path(path).parent_path().string();
   config.scenario = internal::ResolvePath(base, t.scenario);
@@ -108,6 +183,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
   config.episodes = t.episodes;
   config.warmup_controller = t.warmup_controller;
   config.checkpoint_every = t.checkpoint_every;
+  config.validation_episodes = t.validation_episodes;
 
   using policy::AgentConfig;
   ReadSection(root, "agent", path,
@@ -163,7 +239,8 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
 TrainingOutputs TrainingOutputs::In(const std::string& out_dir) {
   const fs::path dir(out_dir);
   return {(dir / "train_log.csv").string(), (dir / "checkpoint.ckpt").string(),
-          (dir / "model.ckpt").string()};
+          (dir / "model.ckpt").string(), (dir / "validation.csv").string(),
+          (dir / "best_model.ckpt").string()};
 }
 
 policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_name) {
@@ -274,12 +351,38 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
       action = demonstrator->Act(env, obs);
     };
   }
+  // Validation history (kept consistent with the checkpoint on resume).
+  std::vector<Validation> validations;
+  if (config.validation_episodes > 0) {
+    if (resume) validations = TruncateValidation(files.validation_csv, trainer.episode());
+    std::string csv = std::string(kValidationHeader) + "\n";
+    const Validation* best = nullptr;
+    for (const Validation& v : validations) {
+      const bool is_best = best == nullptr || v.BetterThan(*best);
+      if (is_best) best = &v;
+      csv += ValidationRow(v, is_best);
+    }
+    WriteAtomically(files.validation_csv, csv);
+  }
+  UavNavEnv validation_env(scenario, env_config);
+  auto validate = [&] {
+    if (config.validation_episodes <= 0) return;
+    const Validation v = Validate(validation_env, *agent, config.validation_episodes, trainer.episode());
+    bool is_best = true;
+    for (const Validation& old : validations) is_best = is_best && v.BetterThan(old);
+    validations.push_back(v);
+    // The best model first, then the row that names it: a crash in between leaves a log
+    // that does not yet claim it.
+    if (is_best) agent->Save(files.best_model, metadata);
+    std::ofstream(files.validation_csv, std::ios::app) << ValidationRow(v, is_best) << std::flush;
+  };
   // Train in chunks that end on checkpoint boundaries (Train always stops between episodes).
   while (trainer.episode() < config.episodes) {
     policy::TrainLimits limits;
     limits.max_episodes = std::min(config.episodes,
                                    (trainer.episode() / config.checkpoint_every + 1) * config.checkpoint_every);
     trainer.Train(env, *agent, limits, on_episode, warmup);
+    validate();
     trainer.SaveCheckpoint(files.checkpoint, *agent, metadata);
   }
   agent->Save(files.final_model, metadata);

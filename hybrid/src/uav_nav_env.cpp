@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,23 @@ std::string ToString(Outcome outcome) {
   return "unknown";
 }
 
+std::string EpisodeCsvHeader() {
+  return "method,episode_seed,outcome,steps,return,path_length,time,min_clearance,"
+         "safety_violated,interventions,supervised_steps,final_x,final_y,final_z,"
+         "final_goal_distance\n";
+}
+
+std::string EpisodeCsvRow(const std::string& method, const EpisodeInfo& e) {
+  char row[640];
+  std::snprintf(row, sizeof(row), "%s,%llu,%s,%d,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%.4f,%.4f,%.4f,%.4f\n",
+                method.c_str(), static_cast<unsigned long long>(e.seed), ToString(e.outcome).c_str(),
+                e.steps, e.episode_return, e.path_length_m, e.time_s, e.min_clearance_m,
+                static_cast<int>(e.safety_violated), e.supervisor_interventions, e.supervised_steps,
+                e.final_position[0], e.final_position[1], e.final_position[2],
+                e.final_goal_distance_m);
+  return row;
+}
+
 UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config)
     : scenario_(RequireScenario(std::move(scenario))),
       config_(Validated(config)),
@@ -77,6 +95,7 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   RememberPosition(state_.position);
   UpdateClearances();
   info_.min_clearance_m = min_clearance_;
+  RecordFinalState();
   reset_done_ = true;
   policy::Observation observation(observation_dim());
   WriteObservation(&observation);
@@ -184,6 +203,7 @@ policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
   info_.episode_return += result.reward;
   info_.path_length_m += (state_.position - previous_position).norm();
   info_.min_clearance_m = std::min(info_.min_clearance_m, c);
+  RecordFinalState();
 
   result.observation.resize(observation_dim());
   WriteObservation(&result.observation);
@@ -199,6 +219,11 @@ bool UavNavEnv::Hovering(const Eigen::Vector3d& p) const {
     if ((p - recent_positions_[k]).squaredNorm() >= limit_sq) return false;
   }
   return true;
+}
+
+void UavNavEnv::RecordFinalState() {
+  for (int i = 0; i < 3; ++i) info_.final_position[i] = state_.position(i);
+  info_.final_goal_distance_m = goal_distance_;
 }
 
 void UavNavEnv::RememberPosition(const Eigen::Vector3d& p) {

@@ -1,4 +1,6 @@
 // Training on UavNavEnv: config files, the CSV log, checkpoints and bit-exact resume.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -130,6 +132,49 @@ TEST_CASE("Resuming equals training straight through, bit for bit", "[training]"
     // Same episodes and returns; wall_seconds (the last column) differ.
     CHECK(la[i].substr(0, la[i].rfind(',')) == lb[i].substr(0, lb[i].rfind(',')));
   }
+}
+
+TEST_CASE("Validation logs every checkpoint and keeps the best policy", "[training]") {
+  const std::string dir = TempDir("validation");
+  TrainingConfig config = LoadTrainingConfig(WriteSmallConfig(dir, 6));
+  config.validation_episodes = 3;
+  Train(config, dir + "/straight", -1, false);
+  const TrainingOutputs files = TrainingOutputs::In(dir + "/straight");
+  const auto rows = Lines(files.validation_csv);
+  REQUIRE(rows.size() == 4);  // header + episodes 2, 4, 6
+  CHECK(rows[0] == "episode,success_rate,collision_rate,timeout_rate,mean_return,"
+                   "mean_final_goal_distance,best");
+  CHECK(rows[1].rfind("2,", 0) == 0);
+  CHECK(rows[3].rfind("6,", 0) == 0);
+  CHECK(rows[1].back() == '1');  // the first validation is the best so far by definition
+  // Each row's rates are fractions of 3 episodes that sum to 1.
+  for (size_t i = 1; i < rows.size(); ++i) {
+    double success = 0, collision = 0, timeout = 0;
+    REQUIRE(std::sscanf(rows[i].c_str(), "%*d,%lf,%lf,%lf", &success, &collision, &timeout) == 3);
+    CHECK(success + collision + timeout == Approx(1.0).margin(1e-3));
+    CHECK(std::fmod(3 * timeout + 1e-6, 1.0) < 1e-3);
+  }
+  PolicyController best(files.best_model);
+  CHECK(best.metadata().at("env.observation") == "extended27");
+
+  // Validation leaves training untouched (it draws no training randomness)...
+  TrainingConfig plain = config;
+  plain.validation_episodes = 0;
+  Train(plain, dir + "/plain", -1, false);
+  CHECK(PolicyController(TrainingOutputs::In(dir + "/plain").final_model).agent().StateChecksum() ==
+        PolicyController(files.final_model).agent().StateChecksum());
+  CHECK_FALSE(fs::exists(TrainingOutputs::In(dir + "/plain").validation_csv));
+
+  // ...and a resumed run rebuilds the same validation log.
+  TrainingConfig first = config;
+  first.episodes = 4;
+  Train(first, dir + "/resumed", -1, false);
+  std::ofstream(TrainingOutputs::In(dir + "/resumed").validation_csv, std::ios::app)
+      << "6,1,0,0,999,0,1\n";  // a row after the checkpoint, as left by a crash
+  Train(config, dir + "/resumed", -1, true);
+  const auto resumed = Lines(TrainingOutputs::In(dir + "/resumed").validation_csv);
+  REQUIRE(resumed.size() == rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) CHECK(resumed[i] == rows[i]);
 }
 
 TEST_CASE("A corrupt checkpoint is refused with a message naming the file", "[training][errors]") {

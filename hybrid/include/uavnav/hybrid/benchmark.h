@@ -38,6 +38,12 @@ struct BenchConfig {
 /** @throws geometry::ConfigError naming the file, key and value. */
 BenchConfig LoadBenchConfig(const std::string& path);
 
+/**
+ * Writes `text` to `path` through `path`.tmp and a rename, so no partial file is left on a crash.
+ * @throws geometry::ConfigError when the file cannot be written.
+ */
+void WriteAtomically(const std::string& path, const std::string& text);
+
 /** What RunBenchmark produced. */
 struct BenchResult {
   /** summary.json's content: {episodes, seed, reference_path_length, methods, skipped}. */

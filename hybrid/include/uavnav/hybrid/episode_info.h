@@ -42,6 +42,15 @@ struct EpisodeInfo {
   int supervisor_interventions = 0;
   /** Steps flown under the supervisor's control. */
   int supervised_steps = 0;
+  /** Where the UAV is after the last step (or Reset), metres. */
+  double final_position[3] = {0.0, 0.0, 0.0};
+  /** Distance from the UAV centre to the goal after the last step, metres. */
+  double final_goal_distance_m = 0.0;
 };
+
+/** Header of the per-episode CSV (bench's episodes.csv, eval --episodes-csv), with newline. */
+std::string EpisodeCsvHeader();
+/** One CSV row for `info` of method `method`, with newline. */
+std::string EpisodeCsvRow(const std::string& method, const EpisodeInfo& info);
 
 }  // namespace uavnav::hybrid

@@ -30,6 +30,13 @@ struct TrainingConfig {
    * the replay buffer.
    */
   std::string warmup_controller;
+  /**
+   * At every checkpoint, fly this many validation episodes with the policy mean (seeds
+   * kValidationSeed + i: neither training nor test episodes), log them to validation.csv and
+   * keep the best policy so far as best_model.ckpt (most successes, then fewest collisions,
+   * then highest mean return). 0: no validation.
+   */
+  int64_t validation_episodes = 0;
   /** Network sizes and hyperparameters (paper §3.2, Table 2). */
   policy::AgentConfig agent;
   /** Replay, learning start, updates per step, exploration, LR schedule, seed. */
@@ -48,6 +55,9 @@ struct TrainingConfig {
  */
 TrainingConfig LoadTrainingConfig(const std::string& path);
 
+/** Seed of validation episode 0 (training episodes use the trainer's seed, tests 1000000+). */
+inline constexpr uint64_t kValidationSeed = 500000;
+
 /** Progress of a training run, after each episode. */
 struct TrainingProgress {
   policy::EpisodeStats stats;
@@ -62,6 +72,8 @@ struct TrainingOutputs {
   std::string log_csv;           ///< <out>/train_log.csv (DESIGN §7 columns)
   std::string checkpoint;        ///< <out>/checkpoint.ckpt: agent + trainer state (resumable)
   std::string final_model;       ///< <out>/model.ckpt: the agent alone, for eval and bench
+  std::string validation_csv;    ///< <out>/validation.csv: one row per validation
+  std::string best_model;        ///< <out>/best_model.ckpt: the best validated agent
   static TrainingOutputs In(const std::string& out_dir);
 };
 

@@ -176,6 +176,8 @@ class UavNavEnv : public policy::Environment {
   void UpdateClearances();
   bool Hovering(const Eigen::Vector3d& p) const;
   void RememberPosition(const Eigen::Vector3d& p);
+  // Copies the position and goal distance into info_ (after Reset and every step).
+  void RecordFinalState();
   void WriteObservation(policy::Observation* out) const;
 
   std::shared_ptr<const geometry::Scenario> scenario_;
