@@ -12,6 +12,10 @@ safety_penalty: -20
 contact_penalty: -200
 success_radius: 1.0
 success_bonus: 200
+# R2's approach bands as a potential difference, not every step (the paper): with per_step,
+# SAC learned to circle the goal at 1 m < d < 2 m, collecting up to 40 per step without ending
+# the episode (README "Training"). Potential-based shaping keeps the optimal policy.
+goal_reward: difference     # per_step | difference
 hover_window: 20            # R4 when within hover_displacement of each of the last 20 positions
 hover_displacement: 0.1
 hover_penalty: -10

@@ -12,6 +12,7 @@ safety_penalty: -20
 contact_penalty: -200
 success_radius: 1.0
 success_bonus: 200
+goal_reward: per_step       # Eq. (9) every step (per_step | difference)
 hover_window: 20            # R4 when within hover_displacement of each of the last 20 positions
 hover_displacement: 0.1
 hover_penalty: -10

@@ -7,6 +7,9 @@ scenario: ../scenarios/paper_train.yaml
 env: ../env/hybrid_extended27.yaml   # the UAV sees obstacle motion (paper15 cannot)
 episodes: 2000
 checkpoint_every: 100
+# Not in the paper: 20 deterministic validation episodes (seeds 500000+) at every checkpoint;
+# best_model.ckpt keeps the best (uavnav bench uses it, see models/README.md).
+validation_episodes: 20
 agent:
   algorithm: sac
   actor_hidden: [256, 256]

@@ -54,6 +54,8 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("contact_penalty", &EnvConfig::contact_penalty)
           .Double("success_radius", &EnvConfig::success_radius)
           .Double("success_bonus", &EnvConfig::success_bonus)
+          .Enum<GoalReward>("goal_reward", &EnvConfig::goal_reward, ParseGoalReward,
+                            "per_step or difference")
           .Int("hover_window", &EnvConfig::hover_window)
           .Double("hover_displacement", &EnvConfig::hover_displacement)
           .Double("hover_penalty", &EnvConfig::hover_penalty)
@@ -73,6 +75,16 @@ std::string ToString(Profile profile) { return profile == Profile::kPaper ? "pap
 
 std::string ToString(ObservationType type) {
   return type == ObservationType::kPaper15 ? "paper15" : "extended27";
+}
+
+std::string ToString(GoalReward goal_reward) {
+  return goal_reward == GoalReward::kPerStep ? "per_step" : "difference";
+}
+
+GoalReward ParseGoalReward(const std::string& text) {
+  if (text == "per_step") return GoalReward::kPerStep;
+  if (text == "difference") return GoalReward::kDifference;
+  throw std::invalid_argument("goal_reward must be per_step or difference, got '" + text + "'");
 }
 
 Profile ParseProfile(const std::string& text) {

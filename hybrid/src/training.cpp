@@ -212,6 +212,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
                   .Integer("seed", &TrainerConfig::seed)
                   .Int("replay_capacity", &TrainerConfig::replay_capacity)
                   .Integer("learning_starts", &TrainerConfig::learning_starts)
+                  .Bool("keep_warmup", &TrainerConfig::keep_warmup)
                   .Int("updates_per_step", &TrainerConfig::updates_per_step),
               &config.trainer);
   using policy::ExplorationConfig;
@@ -252,6 +253,7 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
   };
   return {{"env.profile", ToString(env.profile)},
           {"env.observation", ToString(env.observation)},
+          {"env.goal_reward", ToString(env.goal_reward)},
           {"env.dt", number(env.dt)},
           {"env.max_steps", std::to_string(env.max_steps)},
           {"env.uav_radius", number(env.uav_radius)},
@@ -263,6 +265,9 @@ EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
   if (auto it = metadata.find("env.profile"); it != metadata.end()) env.profile = ParseProfile(it->second);
   if (auto it = metadata.find("env.observation"); it != metadata.end()) {
     env.observation = ParseObservationType(it->second);
+  }
+  if (auto it = metadata.find("env.goal_reward"); it != metadata.end()) {
+    env.goal_reward = ParseGoalReward(it->second);
   }
   return env;
 }

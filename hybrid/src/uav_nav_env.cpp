@@ -159,7 +159,10 @@ policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
   const double c = min_clearance_;
   RewardTerms terms;
   terms.progress = previous_goal_distance - d;                                 // Eq. (8)
-  terms.goal = 10.0 * std::max(0.0, 3.0 - d) + 20.0 * std::max(0.0, 2.0 - d);  // Eq. (9)
+  // Eq. (9)'s approach bands, every step or as a potential difference.
+  const auto bands = [](double x) { return 10.0 * std::max(0.0, 3.0 - x) + 20.0 * std::max(0.0, 2.0 - x); };
+  terms.goal = config_.goal_reward == GoalReward::kPerStep ? bands(d)
+                                                           : bands(d) - bands(previous_goal_distance);
 
   // Eq. (10), with the profile's rule below the safety distance.
   bool collision = false;

@@ -19,6 +19,15 @@ ReplayBuffer::ReplayBuffer(int capacity, int observation_dim, int action_dim)
   terminated_ = Eigen::RowVectorXf::Zero(capacity);
 }
 
+void ReplayBuffer::KeepFirst(int n) {
+  if (n < 0 || n >= capacity_) {
+    throw std::invalid_argument("ReplayBuffer::KeepFirst: need 0 <= n < capacity (" +
+                                std::to_string(capacity_) + "), got " + std::to_string(n));
+  }
+  if (total_added_ != 0) throw std::logic_error("ReplayBuffer::KeepFirst: the buffer is not empty");
+  keep_first_ = n;
+}
+
 void ReplayBuffer::Add(const Eigen::Ref<const Eigen::VectorXf>& observation,
                        const Eigen::Ref<const Eigen::VectorXf>& action, double reward,
                        const Eigen::Ref<const Eigen::VectorXf>& next_observation, bool terminated) {
@@ -33,7 +42,7 @@ void ReplayBuffer::Add(const Eigen::Ref<const Eigen::VectorXf>& observation,
   reward_(next_) = static_cast<float>(reward);
   next_observation_.col(next_) = next_observation;
   terminated_(next_) = terminated ? 1.0f : 0.0f;
-  next_ = (next_ + 1) % capacity_;
+  if (++next_ == capacity_) next_ = keep_first_;
   if (size_ < capacity_) ++size_;
   ++total_added_;
 }
@@ -85,7 +94,8 @@ void ReplayBuffer::Read(BinaryReader* in) {
   const int size = in->GetI32();
   const int next = in->GetI32();
   const int64_t total = in->GetI64();
-  if (size < 0 || size > capacity_ || next < 0 || next >= capacity_ || total < size) {
+  if (size < 0 || size > capacity_ || next < 0 || next >= capacity_ || total < size ||
+      (size == capacity_ && next < keep_first_)) {
     in->Fail("corrupt checkpoint: replay counters out of range");
   }
   const int64_t n = size;

@@ -39,6 +39,12 @@ void TrainerConfig::Validate() const {
     throw std::invalid_argument("TrainerConfig.learning_starts: must be >= 0, got " +
                                 std::to_string(learning_starts));
   }
+  if (keep_warmup && learning_starts >= replay_capacity) {
+    throw std::invalid_argument("TrainerConfig.keep_warmup: learning_starts (" +
+                                std::to_string(learning_starts) +
+                                ") must be below replay_capacity (" +
+                                std::to_string(replay_capacity) + ")");
+  }
   if (updates_per_step < 0) {
     throw std::invalid_argument("TrainerConfig.updates_per_step: must be >= 0, got " +
                                 std::to_string(updates_per_step));
@@ -52,7 +58,9 @@ Trainer::Trainer(const TrainerConfig& config, int observation_dim, int action_di
       exploration_(config.exploration),
       lr_schedule_(config.lr_schedule),
       replay_(config.replay_capacity, observation_dim, action_dim),
-      rng_(config.seed) {}
+      rng_(config.seed) {
+  if (config_.keep_warmup) replay_.KeepFirst(static_cast<int>(config_.learning_starts));
+}
 
 void Trainer::Train(Environment& env, Agent& agent, const TrainLimits& limits,
                     const EpisodeCallback& on_episode, const WarmupPolicy& warmup) {

@@ -2,6 +2,7 @@
 // Every expected value below is worked out in the comment next to it, not read back from the
 // implementation.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -233,6 +234,40 @@ TEST_CASE("R2 = 10 max(0, 3 - d) + 20 max(0, 2 - d), continuous at 2 and 3", "[e
   CHECK(reward_at(2.0 + 1e-7) == Approx(10.0).margin(1e-5));
   CHECK(reward_at(3.0 - 1e-7) == Approx(0.0).margin(1e-5));
   CHECK(reward_at(3.0 + 1e-7) == Approx(0.0).margin(1e-5));
+}
+
+TEST_CASE("goal_reward difference pays R2's bands as Phi(d) - Phi(d_prev)", "[env][reward]") {
+  // Phi(d) = 10 max(0, 3 - d) + 20 max(0, 2 - d), written out here independently.
+  auto phi = [](double d) { return 10 * std::max(0.0, 3 - d) + 20 * std::max(0.0, 2 - d); };
+  const Vector3d goal(30, 30, 10);
+  EnvConfig config = Config();
+  config.goal_reward = GoalReward::kDifference;
+  UavNavEnv env(Scene(goal - Vector3d(3.5, 0, 0), goal, kFarSphere), config);
+  env.Reset(1);
+  // Fly +x toward the goal: the band terms telescope to Phi(d_now) - Phi(3.5) = Phi(d_now).
+  double sum = 0;
+  double d = 3.5;
+  for (int k = 0; k < 12; ++k) {
+    env.Step(A(1, 0, -1));
+    sum += env.last_reward_terms().goal;
+    d = env.goal_distance();
+    CHECK(sum == Approx(phi(d)).margin(1e-9));
+  }
+  REQUIRE(d < 2.0);  // inside both bands: Phi(1.x) is well above 0
+  // Holding still in the bands (even with the hover penalty) pays no band reward at all,
+  // where per_step would pay Phi(d) every step.
+  for (int k = 0; k < 5; ++k) {
+    const double before = env.goal_distance();
+    env.Step(kStill);
+    CHECK(env.last_reward_terms().goal == Approx(phi(env.goal_distance()) - phi(before)).margin(1e-9));
+  }
+  const double still_d = env.goal_distance();
+  env.Step(kStill);
+  CHECK(env.goal_distance() == Approx(still_d).margin(1e-12));
+  CHECK(env.last_reward_terms().goal == Approx(0.0).margin(1e-9));
+  CHECK(ToString(GoalReward::kDifference) == "difference");
+  CHECK(ParseGoalReward("per_step") == GoalReward::kPerStep);
+  CHECK_THROWS_WITH(ParseGoalReward("once"), Catch::Contains("per_step or difference, got 'once'"));
 }
 
 TEST_CASE("success at d < 1: +200 and terminated", "[env][reward]") {

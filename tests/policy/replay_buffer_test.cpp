@@ -23,6 +23,23 @@ TEST_CASE("Replay buffer wraps around and overwrites the oldest", "[replay]") {
   CHECK(buffer.observation(4)(0) == 4.0f);
 }
 
+TEST_CASE("Replay buffer keeps its first transitions when asked", "[replay]") {
+  ReplayBuffer buffer(5, 2, 1);
+  buffer.KeepFirst(2);
+  for (int i = 0; i < 9; ++i) AddNumbered(&buffer, i);
+  // Slots 0, 1 keep transitions 0, 1; slots 2..4 cycle: 2 3 4 | 5 6 7 | 8 -> 8 6 7.
+  CHECK(buffer.reward(0) == 0.0f);
+  CHECK(buffer.reward(1) == 1.0f);
+  CHECK(buffer.reward(2) == 8.0f);
+  CHECK(buffer.reward(3) == 6.0f);
+  CHECK(buffer.reward(4) == 7.0f);
+  CHECK(buffer.next_index() == 3);
+  CHECK(buffer.size() == 5);
+  CHECK_THROWS_WITH(buffer.KeepFirst(1), Catch::Contains("not empty"));
+  ReplayBuffer other(5, 2, 1);
+  CHECK_THROWS_WITH(other.KeepFirst(5), Catch::Contains("0 <= n < capacity (5), got 5"));
+}
+
 TEST_CASE("Replay sampling copies whole transitions", "[replay]") {
   ReplayBuffer buffer(10, 2, 1);
   for (int i = 0; i < 10; ++i) AddNumbered(&buffer, i);

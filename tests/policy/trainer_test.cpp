@@ -171,6 +171,29 @@ TEST_CASE("A warmup policy replaces the random actions before learning starts", 
   CHECK(differing > 90);
 }
 
+TEST_CASE("keep_warmup keeps the demonstrations in the buffer for good", "[trainer]") {
+  Pendulum env;
+  Rng init(4);
+  auto agent = MakeAgent(Small("sac"), 3, 1, init);
+  TrainerConfig config = Fast(4);
+  config.replay_capacity = 1000;
+  config.keep_warmup = true;
+  Trainer trainer(config, 3, 1);
+  // 2.5 buffer capacities of steps: without keep_warmup the demonstrations would be gone.
+  trainer.Train(env, *agent, TrainLimits{2500}, {},
+                [](const Observation&, Eigen::Ref<Action> a) { a(0) = 0.25f; });
+  CHECK(trainer.replay().keep_first() == config.learning_starts);
+  for (int i = 0; i < config.learning_starts; ++i) CHECK(trainer.replay().action(i)(0) == 0.25f);
+  int agent_actions = 0;
+  for (int i = config.learning_starts; i < config.replay_capacity; ++i) {
+    agent_actions += trainer.replay().action(i)(0) != 0.25f;
+  }
+  CHECK(agent_actions > 650);
+  TrainerConfig too_many = config;
+  too_many.learning_starts = 1000;
+  CHECK_THROWS_WITH(Trainer(too_many, 3, 1), Catch::Contains("keep_warmup: learning_starts (1000)"));
+}
+
 TEST_CASE("Exploration and LR schedules follow the paper's formulas", "[schedules]") {
   ExplorationSchedule exploration;
   CHECK(exploration.epsilon(0) == 0.5);

@@ -21,8 +21,27 @@ enum class ObservationType {
   kExtended27,
 };
 
+/**
+ * How the approach bands of R2 are paid (Eq. (9): Φ(d) = 10·max(0, 3 − d) + 20·max(0, 2 − d)).
+ */
+enum class GoalReward {
+  /** Φ(d) every step, as the paper (and DESIGN §3) has it. */
+  kPerStep,
+  /**
+   * Φ(d) − Φ(d_prev): potential-based shaping (Ng et al. 1999), which keeps the optimal policy.
+   * Measured reason: with kPerStep, SAC learns to circle the goal at 1 m < d < 2 m, where the
+   * bands pay up to 40 per step without ending the episode (returns ~1750 in 500-step
+   * timeouts against ~270 for a success; README "Training").
+   */
+  kDifference,
+};
+
 /** "paper" or "hybrid". */
 std::string ToString(Profile profile);
+/** "per_step" or "difference". */
+std::string ToString(GoalReward goal_reward);
+/** Parses "per_step" / "difference". @throws std::invalid_argument for anything else. */
+GoalReward ParseGoalReward(const std::string& text);
 /** "paper15" or "extended27". */
 std::string ToString(ObservationType type);
 /** Parses "paper" / "hybrid". @throws std::invalid_argument for anything else. */
@@ -56,6 +75,8 @@ struct EnvConfig {
   double success_radius = 1.0;
   /** Reward added on success. */
   double success_bonus = 200.0;
+  /** How R2's approach bands are paid (the paper: every step). */
+  GoalReward goal_reward = GoalReward::kPerStep;
   /** Hover window: number of previous positions compared with the current one (R4). */
   int hover_window = 20;
   /** R4 applies when the UAV moved less than this from each of the window's positions, metres. */

@@ -93,7 +93,7 @@ void Train(const TrainingConfig& config, const std::string& out_dir, int64_t see
 
 /** The metadata keys a checkpoint carries for the environment. */
 policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_name);
-/** Applies a checkpoint's env metadata (profile, observation) onto `env`. */
+/** Applies a checkpoint's env metadata (profile, observation, goal_reward) onto `env`. */
 EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata);
 
 }  // namespace uavnav::hybrid

@@ -36,7 +36,8 @@ struct TransitionBatch {
 /**
  * A fixed-capacity ring buffer of transitions with uniform sampling (with replacement).
  *
- * Once full, each Add overwrites the oldest transition. Memory is allocated once.
+ * Once full, each Add overwrites the oldest transition, except the first keep_first() ever
+ * added, which stay (e.g. demonstrations, as in DQfD). Memory is allocated once.
  */
 class ReplayBuffer {
  public:
@@ -60,6 +61,15 @@ class ReplayBuffer {
    * @throws std::logic_error when the buffer is empty.
    */
   void Sample(Rng& rng, TransitionBatch<float>* batch) const;
+
+  /**
+   * Keeps the first `n` transitions added for good: once full, Add cycles over the slots
+   * [n, capacity) only. Call on an empty buffer.
+   * @throws std::invalid_argument unless 0 <= n < capacity; std::logic_error when not empty.
+   */
+  void KeepFirst(int n);
+  /** Number of transitions that are never overwritten. */
+  int keep_first() const { return keep_first_; }
 
   /** Stored transitions. */
   int size() const { return size_; }
@@ -90,6 +100,7 @@ class ReplayBuffer {
 
  private:
   int capacity_;
+  int keep_first_ = 0;
   int size_ = 0;
   int next_ = 0;
   int64_t total_added_ = 0;

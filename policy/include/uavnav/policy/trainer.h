@@ -23,6 +23,12 @@ struct TrainerConfig {
   int replay_capacity = 100000;
   /** Environment steps with uniform random actions, and no updates, before learning starts. */
   int64_t learning_starts = 1000;
+  /**
+   * Keep the learning_starts warmup transitions (e.g. a demonstrator's, see Train's warmup)
+   * in the replay buffer for the whole run instead of letting them age out (DQfD-style).
+   * Needs learning_starts < replay_capacity.
+   */
+  bool keep_warmup = false;
   /** Gradient updates after every environment step once learning has started. */
   int updates_per_step = 1;
   /** The paper's ε-greedy + Gaussian exploration. */
