@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/training.h"
 
@@ -43,27 +44,47 @@ std::vector<std::string> Lines(const std::string& path) {
 }
 
 TEST_CASE("The shipped training configs load", "[training]") {
+  const std::string dir = std::string(UAVNAV_SOURCE_DIR) + "/configs/train/";
   for (const char* name : {"paper_sac", "paper_td3", "paper_ddpg", "hybrid_sac", "hybrid_td3", "hybrid_ddpg"}) {
     INFO(name);
-    const TrainingConfig c =
-        LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/" + name + ".yaml");
-    CHECK(c.episodes == 2000);
+    const TrainingConfig c = LoadTrainingConfig(dir + name + ".yaml");
+    // The paper's Table 2 in every config.
     CHECK(c.agent.actor_hidden == std::vector<int>{256, 256});
+    CHECK(c.agent.critic_hidden == std::vector<int>{256, 256});
     CHECK(c.agent.batch_size == 128);
+    CHECK(c.agent.gamma == 0.99);
+    CHECK(c.agent.tau == 0.005);
     CHECK(c.trainer.replay_capacity == 100000);
+    CHECK(fs::exists(c.scenario));  // resolved against the config's folder
+    CHECK(fs::exists(c.env));
+    CHECK(c.validation_episodes > 0);
+  }
+  for (const char* name : {"paper_sac", "paper_td3", "paper_ddpg"}) {
+    INFO(name);
+    const TrainingConfig c = LoadTrainingConfig(dir + name + ".yaml");
+    // The paper's protocol: 2000 episodes, decaying epsilon-greedy, uniform random warmup.
+    CHECK(c.episodes == 2000);
     CHECK(c.trainer.exploration.epsilon_initial == 0.5);
     CHECK(c.trainer.exploration.epsilon_min == 0.01);
     CHECK(c.trainer.exploration.epsilon_decay == 0.995);
-    CHECK(fs::exists(c.scenario));  // resolved against the config's folder
-    CHECK(fs::exists(c.env));
+    CHECK(c.warmup_controller.empty());
+    CHECK(LoadEnvConfig(c.env).goal_reward == GoalReward::kPerStep);
+  }
+  for (const char* name : {"hybrid_sac", "hybrid_td3", "hybrid_ddpg"}) {
+    INFO(name);
+    const TrainingConfig c = LoadTrainingConfig(dir + name + ".yaml");
+    // The hybrid recipe (README "Training"): demonstrations kept, no epsilon-greedy.
+    CHECK(c.warmup_controller == "rrtstar_tracker");
+    CHECK(c.trainer.keep_warmup);
+    CHECK(c.trainer.exploration.epsilon_initial == 0.0);
+    CHECK(c.trainer.exploration.epsilon_min == 0.0);
+    const EnvConfig env = LoadEnvConfig(c.env);
+    CHECK(env.goal_reward == GoalReward::kDifference);
+    CHECK(env.observation == ObservationType::kExtended27);
   }
 }
 
 TEST_CASE("The experiment configs load", "[training]") {
-  const TrainingConfig demo =
-      LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/hybrid_sac_demo.yaml");
-  CHECK(demo.warmup_controller == "rrtstar_tracker");
-  CHECK(demo.trainer.learning_starts == 20000);
   const TrainingConfig empty =
       LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/hybrid_sac_empty.yaml");
   CHECK(empty.episodes == 100);
