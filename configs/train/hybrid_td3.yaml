@@ -12,7 +12,7 @@
 #  4. constant learning rates.
 scenario: ../scenarios/paper_train.yaml
 env: ../env/hybrid_extended27.yaml
-episodes: 1000
+episodes: 2000
 checkpoint_every: 50
 # 30 deterministic validation episodes (seeds 500000+) at every checkpoint; best_model.ckpt keeps
 # the best, which models/hybrid_td3.ckpt is (models/README.md).
