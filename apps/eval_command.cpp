@@ -34,7 +34,7 @@ void AddEvalCommand(CLI::App& app) {
       "sees the same episodes) and print the metrics of DESIGN §7.");
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
-    std::string env, supervisor = "off", supervisor_config, episodes_csv;
+    std::string env = "configs/env/hybrid.yaml", supervisor = "off", supervisor_config, episodes_csv;
     int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long long seed = 1000000;
     bool json = false, quiet = false, reference = true;
@@ -48,8 +48,8 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str();
   auto* env_option = cmd->add_option(
       "--env", a->env,
-      "Environment config YAML (profile, limits, rewards); default: the built-in hybrid profile, "
-      "as in configs/env/hybrid.yaml");
+      "Environment config YAML (profile, limits, rewards); with --checkpoint, its recorded "
+      "profile, observation and goal_reward apply unless --env is given")->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
       ->capture_default_str();
@@ -74,7 +74,7 @@ void AddEvalCommand(CLI::App& app) {
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
-    hybrid::EnvConfig env = a->env.empty() ? hybrid::EnvConfig{} : hybrid::LoadEnvConfig(a->env);
+    hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
     // A checkpoint's env settings apply unless --env says otherwise.
     const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
         a->controller, a->checkpoint, scenario, &env, env_option->count() == 0);

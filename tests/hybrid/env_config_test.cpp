@@ -70,9 +70,14 @@ TEST_CASE("the shipped env files load", "[env_config]") {
   const EnvConfig paper = LoadEnvConfig(kEnvDir + "paper.yaml");
   CHECK(paper.profile == Profile::kPaper);
   CheckSameAsDefaultsExceptProfile(paper);
+  CHECK(paper.goal_reward == GoalReward::kPerStep);  // the paper's Eq. (9), the default
   const EnvConfig hybrid = LoadEnvConfig(kEnvDir + "hybrid.yaml");
   CHECK(hybrid.profile == Profile::kHybrid);
   CheckSameAsDefaultsExceptProfile(hybrid);
+  CHECK(hybrid.goal_reward == GoalReward::kDifference);  // README "Training", change 1
+  const EnvConfig extended = LoadEnvConfig(kEnvDir + "hybrid_extended27.yaml");
+  CHECK(extended.goal_reward == GoalReward::kDifference);
+  CHECK(extended.observation == ObservationType::kExtended27);
 }
 
 TEST_CASE("keys map one-to-one onto fields; absent keys keep defaults", "[env_config]") {
