@@ -12,6 +12,7 @@ methods:
   - {name: paper/ddpg, checkpoint: ../models/paper_ddpg.ckpt, env: env/paper.yaml}
   - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml}
   - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml, supervisor: true}
+  - {name: hybrid/td3, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid.yaml}
   - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid.yaml, supervisor: true}
   - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
   - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}

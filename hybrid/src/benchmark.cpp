@@ -97,6 +97,9 @@ BenchConfig LoadBenchConfig(const std::string& path) {
     BenchMethod m;
     fields.Read(methods[k], path, &m, key);
     if (m.name.empty()) throw ConfigError(path, key + ".name", "missing");
+    for (const BenchMethod& earlier : config.methods) {
+      if (earlier.name == m.name) throw ConfigError(path, key + ".name", "duplicate name '" + m.name + "'");
+    }
     if (m.controller.empty() == m.checkpoint.empty()) {
       throw ConfigError(path, key, "needs exactly one of controller and checkpoint");
     }
