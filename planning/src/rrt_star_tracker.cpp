@@ -45,7 +45,10 @@ double SphereClearance(const Eigen::Vector3d& p, const SphereObstacle& s, double
 PlannerConfig DefaultTrackerInitialPlanner() {
   PlannerConfig config;
   config.planner = PlannerType::kRrtStar;
-  config.time_limit_s = 0.5;
+  // An iteration budget, not the clock, so that every run (and every thread) flies the same
+  // path; the time limit only guards against a pathological scene.
+  config.max_iterations = 100000;  // ~0.5 s here; a first solution can take ~20 000
+  config.time_limit_s = 5.0;
   config.safety_distance_m = 2.5;
   config.monotone_altitude = true;
   return config;
@@ -54,7 +57,9 @@ PlannerConfig DefaultTrackerInitialPlanner() {
 PlannerConfig DefaultTrackerReplanner() {
   PlannerConfig config;
   config.planner = PlannerType::kRrtStar;
-  config.time_limit_s = 0.05;
+  // Ends 150 iterations after the first solution (repeatable); the clock only stops searches
+  // that find nothing.
+  config.time_limit_s = 0.2;
   config.iterations_after_first_solution = 150;
   config.safety_distance_m = 2.5;
   config.monotone_altitude = true;

@@ -15,7 +15,8 @@ namespace uavnav::planning {
 
 /**
  * The tracker's default plan around the static obstacles (once per start/goal pair): RRT*,
- * 0.5 s, climbing only, 2.5 m planned clearance (0.5 m above the 2 m safety distance, so that
+ * 100 000 iterations (about 0.5 s; an iteration budget, so every run and thread flies the same
+ * path), climbing only, 2.5 m planned clearance (0.5 m above the 2 m safety distance, so that
  * pure pursuit's corner cutting and the acceleration lag stay outside the safety distance).
  */
 PlannerConfig DefaultTrackerInitialPlanner();
