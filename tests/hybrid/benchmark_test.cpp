@@ -10,27 +10,16 @@
 #include <vector>
 
 #include "uavnav/hybrid/policy_controller.h"
+#include "test_files.h"
 
 namespace uavnav::hybrid {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Lines;
+using testing::TempDir;
 
 const std::string kSource = UAVNAV_SOURCE_DIR;
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::path(UAVNAV_BINARY_DIR) / "test_tmp" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 TEST_CASE("The shipped bench config has DESIGN's methods and matching checkpoints", "[bench]") {
   const BenchConfig config = LoadBenchConfig(kSource + "/configs/bench.yaml");

@@ -9,18 +9,14 @@
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/training.h"
+#include "test_files.h"
 
 namespace uavnav::hybrid {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::path(UAVNAV_BINARY_DIR) / "test_tmp" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+using testing::Lines;
+using testing::TempDir;
 
 // A small, fast run: tiny networks, short episodes.
 std::string WriteSmallConfig(const std::string& dir, int episodes) {
@@ -34,13 +30,6 @@ std::string WriteSmallConfig(const std::string& dir, int episodes) {
                       << "exploration: {noise_sigma0: 0.3}\n"
                       << "lr_schedule: {type: exponential, decay: 0.99, floor: 0.5}\n";
   return path;
-}
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 TEST_CASE("The shipped training configs load", "[training]") {
