@@ -30,12 +30,13 @@ ReplayBuffer FilledBuffer(Rng& rng) {
   return buffer;
 }
 
-void BM_Update(benchmark::State& state, const char* algorithm) {
+void BM_Update(benchmark::State& state, const char* algorithm, int threads = 1) {
   Rng rng(1);
   const ReplayBuffer buffer = FilledBuffer(rng);
   AgentConfig config;
   config.algorithm = algorithm;
   auto agent = uavnav::policy::MakeAgent(config, kObs, kAct, rng);
+  agent->SetUpdateThreads(threads);
   for (int i = 0; i < 20; ++i) agent->Update(buffer, rng);
   for (auto _ : state) {
     auto info = agent->Update(buffer, rng);
@@ -71,6 +72,8 @@ void BM_SacUpdate(benchmark::State& state) {
                          benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 void BM_SacUpdate_EigenKernel(benchmark::State& state) { WithEigenKernel(state, BM_SacUpdate); }
+// The two critics on two threads (DESIGN §8's optional second core); wall time is what counts.
+void BM_SacUpdate_TwoThreads(benchmark::State& state) { BM_Update(state, "sac", 2); }
 void BM_Td3Update(benchmark::State& state) { BM_Update(state, "td3"); }
 void BM_DdpgUpdate(benchmark::State& state) { BM_Update(state, "ddpg"); }
 
@@ -104,6 +107,7 @@ void BM_MlpForwardBackward_EigenKernel(benchmark::State& state) {
 
 BENCHMARK(BM_SacUpdate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SacUpdate_EigenKernel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SacUpdate_TwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Td3Update)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DdpgUpdate)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MlpForwardBackward)->Unit(benchmark::kMicrosecond);

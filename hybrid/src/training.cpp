@@ -213,6 +213,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
                   .Int("replay_capacity", &TrainerConfig::replay_capacity)
                   .Integer("learning_starts", &TrainerConfig::learning_starts)
                   .Bool("keep_warmup", &TrainerConfig::keep_warmup)
+                  .Int("update_threads", &TrainerConfig::update_threads)
                   .Int("updates_per_step", &TrainerConfig::updates_per_step),
               &config.trainer);
   using policy::ExplorationConfig;

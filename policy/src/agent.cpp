@@ -160,6 +160,13 @@ void Agent::SetLearningRateScale(double scale) {
   learning_rate_scale_ = scale;
 }
 
+void Agent::SetUpdateThreads(int threads) {
+  if (threads != 1 && threads != 2) {
+    throw std::invalid_argument("Agent::SetUpdateThreads: must be 1 or 2, got " +
+                                std::to_string(threads));
+  }
+}
+
 Action Agent::Act(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng) {
   Action action(action_dim_);
   ActInto(observation, deterministic, rng, action);

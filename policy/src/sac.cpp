@@ -20,6 +20,11 @@ void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool de
   learner_.Act(observation, deterministic, rng, action);
 }
 
+void SacAgent::SetUpdateThreads(int threads) {
+  Agent::SetUpdateThreads(threads);
+  learner_.SetParallelCritics(threads == 2);
+}
+
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
   if (batch.size() != config_.batch_size) {
     throw std::invalid_argument("SacAgent::UpdateOnBatch: batch of " +

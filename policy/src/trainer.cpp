@@ -45,6 +45,10 @@ void TrainerConfig::Validate() const {
                                 ") must be below replay_capacity (" +
                                 std::to_string(replay_capacity) + ")");
   }
+  if (update_threads != 1 && update_threads != 2) {
+    throw std::invalid_argument("TrainerConfig.update_threads: must be 1 or 2, got " +
+                                std::to_string(update_threads));
+  }
   if (updates_per_step < 0) {
     throw std::invalid_argument("TrainerConfig.updates_per_step: must be >= 0, got " +
                                 std::to_string(updates_per_step));
@@ -66,6 +70,7 @@ void Trainer::Train(Environment& env, Agent& agent, const TrainLimits& limits,
                     const EpisodeCallback& on_episode, const WarmupPolicy& warmup) {
   const int obs_dim = replay_.observation_dim(), act_dim = replay_.action_dim();
   CheckDims(env, agent, obs_dim, act_dim);
+  agent.SetUpdateThreads(config_.update_threads);
   const auto start = std::chrono::steady_clock::now();
   const double wall_before = wall_seconds_;
   Action action(act_dim);

@@ -171,6 +171,27 @@ TEST_CASE("A warmup policy replaces the random actions before learning starts", 
   CHECK(differing > 90);
 }
 
+TEST_CASE("Two update threads give bit-identical training", "[trainer][determinism]") {
+  for (const char* algorithm : {"sac", "td3"}) {
+    INFO(algorithm);
+    uint32_t checksum[2] = {0, 0};
+    for (int threads : {1, 2}) {
+      Pendulum env;
+      Rng init(8);
+      auto agent = MakeAgent(Small(algorithm), 3, 1, init);
+      TrainerConfig config = Fast(8);
+      config.update_threads = threads;
+      Trainer trainer(config, 3, 1);
+      trainer.Train(env, *agent, TrainLimits{1000});
+      checksum[threads - 1] = agent->StateChecksum();
+    }
+    CHECK(checksum[0] == checksum[1]);
+  }
+  Rng init(1);
+  auto agent = MakeAgent(Small("sac"), 3, 1, init);
+  CHECK_THROWS_WITH(agent->SetUpdateThreads(3), Catch::Contains("must be 1 or 2, got 3"));
+}
+
 TEST_CASE("keep_warmup keeps the demonstrations in the buffer for good", "[trainer]") {
   Pendulum env;
   Rng init(4);

@@ -101,6 +101,13 @@ class Agent {
   double learning_rate_scale() const { return learning_rate_scale_; }
   /** Sets the LR multiplier λ: each optimiser then steps with lr0 · λ. @throws if λ <= 0. */
   void SetLearningRateScale(double scale);
+  /**
+   * Threads an update may use, 1 (default) or 2. SAC runs its two critics on two threads;
+   * TD3 and DDPG stay on one. Results are bit-identical for either count; not saved in
+   * checkpoints (a runtime setting, like the thread count of an evaluation).
+   * @throws std::invalid_argument for other values.
+   */
+  virtual void SetUpdateThreads(int threads);
 
   /**
    * Writes the policy's action for `observation` into `action` (size action_dim()).

@@ -23,6 +23,8 @@ class SacAgent : public Agent {
                Eigen::Ref<Action> action) override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
   bool ParametersFinite() const override;
+  /** 2: the two critics run on two threads (bit-identical results). */
+  void SetUpdateThreads(int threads) override;
 
   /** The underlying networks and optimisers (read-only). */
   const SacLearner<float>& learner() const { return learner_; }

@@ -17,11 +17,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "uavnav/policy/adam.h"
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/mlp.h"
+#include "uavnav/policy/pair_runner.h"
 #include "uavnav/policy/random.h"
 #include "uavnav/policy/replay_buffer.h"
 
@@ -87,10 +89,18 @@ class SacLearner {
         log_prob_(RowVectorX<Scalar>::Zero(2 * batch_)),
         target_value_(RowVectorX<Scalar>::Zero(batch_)),
         action_grad_(MatrixX<Scalar>::Zero(action_dim, batch_)),
-        scratch_(MatrixX<Scalar>::Zero(critic_ws_[0].max_layer_size(), batch_)) {
+        scratch_{MatrixX<Scalar>::Zero(critic_ws_[0].max_layer_size(), batch_),
+                 MatrixX<Scalar>::Zero(critic_ws_[1].max_layer_size(), batch_)},
+        critics_(std::make_unique<PairRunner>()) {
     for (auto& order : min_order_) order.reserve(batch_);
-    permutation_.reserve(batch_);
+    for (auto& permutation : permutation_) permutation.reserve(batch_);
   }
+
+  /**
+   * Runs the two critics' forward, backward and Adam work on two threads (true) or on the
+   * calling thread (false, the default). The results are bit-identical either way.
+   */
+  void SetParallelCritics(bool parallel) { critics_->SetParallel(parallel); }
 
   /** Initialises actor and critics from `rng`, copies critics into targets, sets α. */
   void Initialize(Rng& rng) {
@@ -125,11 +135,13 @@ class SacLearner {
     SamplePolicy(actor_ws_.output(), noise_);
 
     // Eq. (5): y = r + γ (1 - terminated) (min_j Q̂_j(s', a') - α log π(a'|s')).
-    for (int j = 0; j < 2; ++j) {
+    // Each critic j (with its target) is one task; the two may run on two threads.
+    auto target_forward = [&](int j) {
       target_ws_[j].input().topRows(O) = batch.next_observation;
       target_ws_[j].input().bottomRows(A) = action_.rightCols(B);
       target[j].Forward(target_ws_[j]);
-    }
+    };
+    critics_->Run(target_forward);
     const Scalar gamma = static_cast<Scalar>(config_.gamma);
     target_value_ = batch.reward.array() +
                     gamma * (Scalar(1) - batch.terminated.array()) *
@@ -137,14 +149,15 @@ class SacLearner {
                          a * log_prob_.rightCols(B).array());
 
     // Critics over [(s, a_replay) | (s, a ~ π(s))].
-    for (int j = 0; j < 2; ++j) {
+    auto critic_forward = [&](int j) {
       auto& in = critic_ws_[j].input();
       in.topLeftCorner(O, B) = batch.observation;
       in.bottomLeftCorner(A, B) = batch.action;
       in.topRightCorner(O, B) = batch.observation;
       in.bottomRightCorner(A, B) = action_.leftCols(B);
       critic[j].Forward(critic_ws_[j]);
-    }
+    };
+    critics_->Run(critic_forward);
     const auto q1 = critic_ws_[0].output().row(0);
     const auto q2 = critic_ws_[1].output().row(0);
 
@@ -171,18 +184,21 @@ class SacLearner {
     // where each critic back-propagates only the samples in which it is the minimum (its other
     // columns have zero gradient): they are moved to the front first, saving a quarter of the
     // critics' backward work.
-    for (int j = 0; j < 2; ++j) {
+    // (Each critic writes only the action_grad_ columns where it is the minimum.)
+    auto critic_backward = [&](int j) {
       const std::vector<int>& mine = min_order_[j];
       const int n = static_cast<int>(mine.size());
-      permutation_.assign(mine.begin(), mine.end());
-      permutation_.insert(permutation_.end(), min_order_[1 - j].begin(), min_order_[1 - j].end());
-      critic_ws_[j].PermuteColumns(B, permutation_, &scratch_);
+      std::vector<int>& permutation = permutation_[j];
+      permutation.assign(mine.begin(), mine.end());
+      permutation.insert(permutation.end(), min_order_[1 - j].begin(), min_order_[1 - j].end());
+      critic_ws_[j].PermuteColumns(B, permutation, &scratch_[j]);
       critic_ws_[j].output_grad().row(0).segment(B, n).setConstant(-inv_b);
       critic[j].Backward(critic_ws_[j], &critic_grad[j], {0, B}, {B, n});
       for (int k = 0; k < n; ++k) {
         action_grad_.col(mine[k]) = critic_ws_[j].input_grad().col(B + k).tail(A);
       }
-    }
+    };
+    critics_->Run(critic_backward);
     // Through the tanh-Gaussian: u = μ + σ ε, a = tanh(u), log π = Σ[-ε²/2 - log σ - log√(2π)
     // - log(1 - tanh²u)]; d log π/du = 2 tanh(u), d log π/d log σ (explicit) = -1.
     auto head_grad = actor_ws_.output_grad().leftCols(B);
@@ -213,10 +229,11 @@ class SacLearner {
 
   /** Adam steps with lr0 · lr_scale, then the soft target update (τ). */
   void ApplyGradients(double lr_scale) {
-    for (int j = 0; j < 2; ++j) {
+    auto critic_step = [&](int j) {
       critic_opt[j].StepAndTrack(critic_grad[j], config_.critic_lr * lr_scale, &critic[j].parameters(),
                                  config_.tau, &target[j].parameters());
-    }
+    };
+    critics_->Run(critic_step);
     actor_opt.Step(actor_grad, config_.actor_lr * lr_scale, &actor.parameters());
     if (config_.auto_alpha) alpha_opt.Step(log_alpha_grad, config_.alpha_lr * lr_scale, &log_alpha);
   }
@@ -297,9 +314,10 @@ class SacLearner {
   RowVectorX<Scalar> log_prob_;
   RowVectorX<Scalar> target_value_;
   MatrixX<Scalar> action_grad_;
-  MatrixX<Scalar> scratch_;
+  std::array<MatrixX<Scalar>, 2> scratch_;
   std::array<std::vector<int>, 2> min_order_;
-  std::vector<int> permutation_;
+  std::array<std::vector<int>, 2> permutation_;
+  std::unique_ptr<PairRunner> critics_;
 };
 
 }  // namespace uavnav::policy

@@ -29,6 +29,8 @@ struct TrainerConfig {
    * Needs learning_starts < replay_capacity.
    */
   bool keep_warmup = false;
+  /** Threads per gradient update, 1 or 2 (Agent::SetUpdateThreads; bit-identical results). */
+  int update_threads = 1;
   /** Gradient updates after every environment step once learning has started. */
   int updates_per_step = 1;
   /** The paper's ε-greedy + Gaussian exploration. */
