@@ -112,6 +112,8 @@ TEST_CASE("values of the wrong type are errors naming file, key and value",
                     "t.yaml: max_steps: expected an integer, got '2.5'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("hover_window: {a: 1}\n", "t.yaml"),
                     "t.yaml: hover_window: expected an integer, got a map");
+  CHECK_THROWS_WITH(EnvConfigFromYaml("goal_reward: once\n", "t.yaml"),
+                    Catch::StartsWith("t.yaml: goal_reward:") && Catch::Contains("'once'"));
   CHECK_THROWS_WITH(EnvConfigFromYaml("profile: [paper]\n", "t.yaml"),
                     "t.yaml: profile: must be paper or hybrid, got a list");
   CHECK_THROWS_WITH(EnvConfigFromYaml("safety_penalty: true\n", "t.yaml"),

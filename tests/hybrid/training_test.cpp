@@ -78,6 +78,15 @@ TEST_CASE("The experiment configs load", "[training]") {
       LoadTrainingConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/train/hybrid_sac_empty.yaml");
   CHECK(empty.episodes == 100);
   CHECK(fs::exists(empty.scenario));
+  // README "Training", change 1: the recipe with per-step bands and no kept demonstrations.
+  const TrainingConfig per_step = LoadTrainingConfig(
+      std::string(UAVNAV_SOURCE_DIR) + "/configs/train/experiments/hybrid_sac_per_step_bands.yaml");
+  CHECK(per_step.episodes == 1200);
+  CHECK(per_step.warmup_controller == "rrtstar_tracker");
+  CHECK_FALSE(per_step.trainer.keep_warmup);
+  const EnvConfig env = LoadEnvConfig(per_step.env);
+  CHECK(env.goal_reward == GoalReward::kPerStep);
+  CHECK(env.observation == ObservationType::kExtended27);
 }
 
 TEST_CASE("Bad training configs name the file, key and value", "[training][errors]") {
@@ -96,6 +105,12 @@ TEST_CASE("Bad training configs name the file, key and value", "[training][error
   REQUIRE_THROWS_WITH(load("exploration: {epsilon_decay: 1.5}\n"), Catch::Contains("t.yaml: trainer:"));
   REQUIRE_THROWS_WITH(load("warmup_controller: pilot\n"),
                       Catch::Contains("t.yaml: warmup_controller: unknown controller 'pilot'"));
+  REQUIRE_THROWS_WITH(load("trainer: {update_threads: 3}\n"),
+                      Catch::Contains("t.yaml: trainer: TrainerConfig.update_threads: must be 1 or 2, got 3"));
+  REQUIRE_THROWS_WITH(load("validation_episodes: -1\n"),
+                      Catch::Contains("t.yaml: validation_episodes: must be >= 0, got -1"));
+  REQUIRE_THROWS_WITH(load("trainer: {keep_warmup: true, learning_starts: 100000}\n"),
+                      Catch::Contains("keep_warmup: learning_starts (100000) must be below replay_capacity"));
   REQUIRE_THROWS_WITH(load("trainer: {learning_starts: 1.5}\n"),
                       Catch::Contains("trainer.learning_starts: expected an integer"));
 }

@@ -48,8 +48,8 @@ struct TrainingConfig {
 
 /**
  * Loads a training config: top-level keys scenario, env, episodes, checkpoint_every,
- * warmup_controller, and the
- * sections agent (AgentConfig fields), trainer (seed, replay_capacity, learning_starts,
+ * validation_episodes, warmup_controller, and the sections agent (AgentConfig fields),
+ * trainer (seed, replay_capacity, learning_starts, keep_warmup, update_threads,
  * updates_per_step), exploration (ExplorationConfig fields), lr_schedule (LrScheduleConfig).
  * @throws geometry::ConfigError naming the file, key and value.
  */
