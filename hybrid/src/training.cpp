@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -357,26 +358,28 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
       action = demonstrator->Act(env, obs);
     };
   }
-  // Validation history (kept consistent with the checkpoint on resume).
-  std::vector<Validation> validations;
+  // The best validation so far decides which policy best_model.ckpt holds.
+  std::optional<Validation> best;
+  auto record = [&best](const Validation& v) {
+    const bool is_best = !best || v.BetterThan(*best);
+    if (is_best) best = v;
+    return is_best;
+  };
+  std::optional<UavNavEnv> validation_env;
   if (config.validation_episodes > 0) {
-    if (resume) validations = TruncateValidation(files.validation_csv, trainer.episode());
+    validation_env.emplace(scenario, env_config);
+    // On resume, the log keeps the rows up to the checkpoint (consistent with it).
     std::string csv = std::string(kValidationHeader) + "\n";
-    const Validation* best = nullptr;
-    for (const Validation& v : validations) {
-      const bool is_best = best == nullptr || v.BetterThan(*best);
-      if (is_best) best = &v;
-      csv += ValidationRow(v, is_best);
+    if (resume) {
+      for (const Validation& v : TruncateValidation(files.validation_csv, trainer.episode()))
+        csv += ValidationRow(v, record(v));
     }
     WriteAtomically(files.validation_csv, csv);
   }
-  UavNavEnv validation_env(scenario, env_config);
   auto validate = [&] {
-    if (config.validation_episodes <= 0) return;
-    const Validation v = Validate(validation_env, *agent, config.validation_episodes, trainer.episode());
-    bool is_best = true;
-    for (const Validation& old : validations) is_best = is_best && v.BetterThan(old);
-    validations.push_back(v);
+    if (!validation_env) return;
+    const Validation v = Validate(*validation_env, *agent, config.validation_episodes, trainer.episode());
+    const bool is_best = record(v);
     // The best model first, then the row that names it: a crash in between leaves a log
     // that does not yet claim it.
     if (is_best) agent->Save(files.best_model, metadata);
