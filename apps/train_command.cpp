@@ -9,9 +9,11 @@ namespace uavnav::apps {
 
 void AddTrainCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("train", "Train SAC, TD3 or DDPG with a CSV log and resumable checkpoints");
-  cmd->footer("Train SAC, TD3 or DDPG on the navigation MDP with the paper's decaying epsilon-greedy\n"
-      "exploration and LR schedule. Writes <out>/train_log.csv (one row per episode),\n"
-      "<out>/checkpoint.ckpt (resumable, every checkpoint_every episodes) and <out>/model.ckpt.");
+  cmd->footer("Train SAC, TD3 or DDPG on the navigation MDP, as the config says (configs/train/paper_*:\n"
+      "the paper's protocol; configs/train/hybrid_*: ours, README \"Training\"). Writes\n"
+      "<out>/train_log.csv (one row per episode), <out>/checkpoint.ckpt (resumable, every\n"
+      "checkpoint_every episodes), <out>/validation.csv and <out>/best_model.ckpt (with\n"
+      "validation_episodes > 0) and, at the end, <out>/model.ckpt.");
   struct Args {
     std::string config, out;
     long long seed = -1;
