@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -72,6 +73,15 @@ void AddEvalCommand(CLI::App& app) {
                                   "give exactly one of --controller and --checkpoint");
     }
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
+    // Refuse an unwritable CSV before the evaluation, not after it.
+    if (!a->episodes_csv.empty()) {
+      const std::filesystem::path folder =
+          std::filesystem::absolute(a->episodes_csv).parent_path();
+      if (!std::filesystem::is_directory(folder)) {
+        throw geometry::ConfigError("command line", "--episodes-csv",
+                                    "no folder '" + folder.string() + "' to write into");
+      }
+    }
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
     hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);

@@ -101,6 +101,9 @@ TEST_CASE("Bad input exits 2 with one line naming the problem", "[cli]") {
       {"eval --controller teleport --episodes 1", "unknown controller 'teleport'"},
       {"eval --controller straight --episodes 0 --no-reference", "episodes: must be >= 1"},
       {"eval --controller straight --supervisor maybe", "--supervisor: expected on or off"},
+      {"eval --controller straight --episodes-csv /nonexistent/e.csv",
+       "--episodes-csv: no folder '/nonexistent' to write into"},
+      {"eval --checkpoint /nonexistent.ckpt --episodes 1", "/nonexistent.ckpt"},
   };
   for (const Case& c : cases) {
     INFO(c.args);
