@@ -46,6 +46,7 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Enum<ObservationType>("observation", &EnvConfig::observation, ParseObservationType,
                                  "paper15 or extended27")
           .Double("dt", &EnvConfig::dt)
+          .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
           .Double("uav_radius", &EnvConfig::uav_radius)
           .Double("safety_distance", &EnvConfig::safety_distance)
@@ -101,6 +102,10 @@ ObservationType ParseObservationType(const std::string& text) {
 
 void EnvConfig::Validate(const std::string& source) const {
   RequirePositive(source, "dt", dt);
+  if (action_repeat < 1 || action_repeat > 1000) {
+    throw ConfigError(source, "action_repeat",
+                      "must be in [1, 1000], got " + std::to_string(action_repeat));
+  }
   if (max_steps < 1) {
     throw ConfigError(source, "max_steps", "must be >= 1, got " + std::to_string(max_steps));
   }

@@ -224,22 +224,38 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
 policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
                                           const Eigen::Ref<const policy::Action>& proposed,
                                           SupervisorDecision* decision_out) {
-  const SupervisorDecision decision = Decide(env, proposed);
+  // The supervisor decides before every physics substep of the decision (action_repeat).
+  const policy::Action held = proposed;
+  int interventions = 0;
+  bool supervised = false;
+  SupervisorDecision reported;
+  const UavNavEnv::SubstepHook hook = [&](const UavNavEnv& e, UavNavEnv::SubstepCommand* command) {
+    const SupervisorDecision decision = Decide(e, held);
+    if (decision.supervising()) {
+      command->velocity = decision.velocity_command;
+      command->limits = EmergencyLimits(config_);
+      supervised = true;
+      interventions += decision.intervention_started;
+      ++stats_.supervised_steps;
+      stats_.interventions += decision.intervention_started;
+      ++stats_.maneuver_steps[static_cast<int>(decision.maneuver)];
+      ++stats_.trigger_steps[static_cast<int>(decision.trigger)];
+      stats_.fallbacks += decision.fallback;
+    }
+    if (decision.supervising() || !reported.supervising()) reported = decision;
+    ++stats_.steps;
+    stats_.min_clearance_m = std::min(stats_.min_clearance_m, e.min_clearance());
+  };
   policy::StepResult result;
-  if (decision.supervising()) {
-    result = env.StepVelocityCommand(decision.velocity_command, EmergencyLimits(config_));
-    env.RecordSupervisedStep(decision.intervention_started);
-    ++stats_.supervised_steps;
-    stats_.interventions += decision.intervention_started;
-    ++stats_.maneuver_steps[static_cast<int>(decision.maneuver)];
-    ++stats_.trigger_steps[static_cast<int>(decision.trigger)];
-    stats_.fallbacks += decision.fallback;
+  if (held.size() == env.action_dim() && held.allFinite()) {
+    result = env.Step(held, hook);
   } else {
-    result = env.Step(proposed);
+    // Every substep triggers (kNonFiniteAction): the hook replaces this placeholder command.
+    result = env.StepVelocityCommand(Eigen::Vector3d::Zero(), env.policy_limits(), hook);
   }
-  ++stats_.steps;
+  if (supervised) env.RecordSupervisedStep(interventions);
   stats_.min_clearance_m = std::min(stats_.min_clearance_m, env.min_clearance());
-  if (decision_out) *decision_out = decision;
+  if (decision_out) *decision_out = reported;
   return result;
 }
 

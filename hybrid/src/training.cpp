@@ -1,6 +1,7 @@
 #include "uavnav/hybrid/training.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -257,6 +258,7 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
           {"env.observation", ToString(env.observation)},
           {"env.goal_reward", ToString(env.goal_reward)},
           {"env.dt", number(env.dt)},
+          {"env.action_repeat", std::to_string(env.action_repeat)},
           {"env.max_steps", std::to_string(env.max_steps)},
           {"env.uav_radius", number(env.uav_radius)},
           {"env.safety_distance", number(env.safety_distance)},
@@ -271,6 +273,25 @@ EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
   if (auto it = metadata.find("env.goal_reward"); it != metadata.end()) {
     env.goal_reward = ParseGoalReward(it->second);
   }
+  // The decision interval is part of the policy: 0.5 s decisions flown at 0.1 s are another
+  // controller. Checkpoints from before the key existed were trained with one substep.
+  const auto number = [&](const char* key, double fallback) {
+    const auto it = metadata.find(key);
+    if (it == metadata.end()) return fallback;
+    char* end = nullptr;
+    const double value = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || !std::isfinite(value)) {
+      throw ConfigError("checkpoint metadata", key, "not a number: '" + it->second + "'");
+    }
+    return value;
+  };
+  env.dt = number("env.dt", env.dt);
+  const double repeat = number("env.action_repeat", 1.0);
+  if (repeat != std::floor(repeat) || repeat < 1 || repeat > 1000) {
+    throw ConfigError("checkpoint metadata", "env.action_repeat",
+                      "must be an integer in [1, 1000], got " + std::to_string(repeat));
+  }
+  env.action_repeat = static_cast<int>(repeat);
   return env;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -84,6 +85,7 @@ int UavNavEnv::observation_dim() const {
 policy::Observation UavNavEnv::Reset(uint64_t seed) {
   world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
   world_.SetTime(0.0);
+  physics_steps_ = 0;
   state_.position = scenario_->start();
   state_.velocity.setZero();
   goal_distance_ = (scenario_->goal() - state_.position).norm();
@@ -111,6 +113,11 @@ void UavNavEnv::CheckCanStep() const {
 }
 
 policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& action) {
+  return Step(action, SubstepHook());
+}
+
+policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& action,
+                                   const SubstepHook& hook) {
   if (action.size() != 3) {
     throw std::invalid_argument("UavNavEnv::Step: action must have 3 entries, got " +
                                 std::to_string(action.size()));
@@ -119,74 +126,109 @@ policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& actio
     throw std::invalid_argument("UavNavEnv::Step: action has a non-finite entry");
   }
   CheckCanStep();
-  return Advance(ActionToVelocity(config_, Eigen::Vector3f(action)), policy_limits_);
+  const SubstepCommand command{ActionToVelocity(config_, Eigen::Vector3f(action)), policy_limits_};
+  return Advance(command, hook ? &hook : nullptr);
 }
+
+namespace {
+
+bool ValidLimits(const KinematicLimits& limits) {
+  return limits.min_velocity.allFinite() && limits.max_velocity.allFinite() &&
+         !(limits.min_velocity.array() > limits.max_velocity.array()).any() &&
+         std::isfinite(limits.max_accel) && limits.max_accel > 0.0;
+}
+
+}  // namespace
 
 policy::StepResult UavNavEnv::StepVelocityCommand(const Eigen::Vector3d& velocity_command,
                                                   const KinematicLimits& limits) {
+  return StepVelocityCommand(velocity_command, limits, SubstepHook());
+}
+
+policy::StepResult UavNavEnv::StepVelocityCommand(const Eigen::Vector3d& velocity_command,
+                                                  const KinematicLimits& limits,
+                                                  const SubstepHook& hook) {
   if (!velocity_command.allFinite()) {
     throw std::invalid_argument("UavNavEnv::StepVelocityCommand: non-finite velocity command");
   }
-  if (!limits.min_velocity.allFinite() || !limits.max_velocity.allFinite() ||
-      (limits.min_velocity.array() > limits.max_velocity.array()).any() ||
-      !std::isfinite(limits.max_accel) || !(limits.max_accel > 0.0)) {
+  if (!ValidLimits(limits)) {
     throw std::invalid_argument(
         "UavNavEnv::StepVelocityCommand: limits need finite min <= max and max_accel > 0");
   }
   CheckCanStep();
-  return Advance(velocity_command, limits);
+  return Advance(SubstepCommand{velocity_command, limits}, hook ? &hook : nullptr);
 }
 
-void UavNavEnv::RecordSupervisedStep(bool intervention_started) {
+void UavNavEnv::RecordSupervisedStep(int interventions_started) {
   ++info_.supervised_steps;
-  if (intervention_started) ++info_.supervisor_interventions;
+  info_.supervisor_interventions += interventions_started;
 }
 
-policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
-                                      const KinematicLimits& limits) {
-  const Eigen::Vector3d previous_position = state_.position;
-  const double previous_goal_distance = goal_distance_;
+policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const SubstepHook* hook) {
+  const double start_goal_distance = goal_distance_;
+  // Eq. (9)'s approach bands.
+  const auto bands = [](double x) {
+    return 10.0 * std::max(0.0, 3.0 - x) + 20.0 * std::max(0.0, 2.0 - x);
+  };
+  const double rate_scale = 1.0 / config_.action_repeat;
 
-  state_ = PredictKinematics(state_, velocity_command, limits, volume_, config_.dt);
-  ++info_.steps;
-  // Time from the step count, not a running sum, so that it does not drift.
-  info_.time_s = info_.steps * config_.dt;
-  world_.SetTime(info_.time_s);
-  UpdateClearances();
-  goal_distance_ = (scenario_->goal() - state_.position).norm();
-
-  const double d = goal_distance_;
-  const double c = min_clearance_;
   RewardTerms terms;
-  terms.progress = previous_goal_distance - d;                                 // Eq. (8)
-  // Eq. (9)'s approach bands, every step or as a potential difference.
-  const auto bands = [](double x) { return 10.0 * std::max(0.0, 3.0 - x) + 20.0 * std::max(0.0, 2.0 - x); };
-  terms.goal = config_.goal_reward == GoalReward::kPerStep ? bands(d)
-                                                           : bands(d) - bands(previous_goal_distance);
-
-  // Eq. (10), with the profile's rule below the safety distance.
   bool collision = false;
-  if (c < config_.safety_distance) {
+  bool success = false;
+  bool violated = false;
+  for (int k = 0; k < config_.action_repeat && !collision && !success; ++k) {
+    SubstepCommand substep = command;
+    if (hook) {
+      (*hook)(*this, &substep);
+      if (!substep.velocity.allFinite() || !ValidLimits(substep.limits)) {
+        throw std::invalid_argument(
+            "UavNavEnv::Step: the substep hook left a non-finite command or invalid limits");
+      }
+    }
+    const Eigen::Vector3d previous_position = state_.position;
+    state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt);
+    ++physics_steps_;
+    // Time from the step count, not a running sum, so that it does not drift.
+    world_.SetTime(physics_steps_ * config_.dt);
+    UpdateClearances();
+    goal_distance_ = (scenario_->goal() - state_.position).norm();
+    info_.path_length_m += (state_.position - previous_position).norm();
+    info_.min_clearance_m = std::min(info_.min_clearance_m, min_clearance_);
+
+    const double d = goal_distance_;
+    const double c = min_clearance_;
+    if (config_.goal_reward == GoalReward::kPerStep) terms.goal += rate_scale * bands(d);
+    // Eq. (10), with the profile's rule below the safety distance.
+    if (c < config_.safety_distance) {
+      violated = true;
+      if (config_.profile == Profile::kPaper) {
+        terms.obstacle += config_.safety_penalty;
+        collision = true;
+      } else if (c <= 0.0) {
+        terms.obstacle += config_.contact_penalty;
+        collision = true;
+      } else {
+        terms.obstacle += rate_scale * config_.safety_penalty;
+      }
+    } else if (c < config_.caution_distance) {
+      terms.obstacle += rate_scale * (-2.0 / c);
+    }
+    success = !collision && d < config_.success_radius;
+  }
+  ++info_.steps;
+  info_.time_s = physics_steps_ * config_.dt;
+  if (violated) {
     info_.safety_violated = true;
     ++info_.safety_violation_steps;
-    if (config_.profile == Profile::kPaper) {
-      terms.obstacle = config_.safety_penalty;
-      collision = true;
-    } else if (c <= 0.0) {
-      terms.obstacle = config_.contact_penalty;
-      collision = true;
-    } else {
-      terms.obstacle = config_.safety_penalty;
-    }
-  } else if (c < config_.caution_distance) {
-    terms.obstacle = -2.0 / c;
   }
 
-  // Eq. (11): compare with the previous hover_window positions, then remember this one.
+  terms.progress = start_goal_distance - goal_distance_;  // Eq. (8), summed over the substeps
+  if (config_.goal_reward == GoalReward::kDifference) {
+    terms.goal = bands(goal_distance_) - bands(start_goal_distance);
+  }
+  // Eq. (11): compare with the previous hover_window decisions, then remember this one.
   if (Hovering(state_.position)) terms.hover = config_.hover_penalty;
   RememberPosition(state_.position);
-
-  const bool success = !collision && d < config_.success_radius;
   if (success) terms.goal += config_.success_bonus;
 
   policy::StepResult result;
@@ -204,8 +246,6 @@ policy::StepResult UavNavEnv::Advance(const Eigen::Vector3d& velocity_command,
   }
 
   info_.episode_return += result.reward;
-  info_.path_length_m += (state_.position - previous_position).norm();
-  info_.min_clearance_m = std::min(info_.min_clearance_m, c);
   RecordFinalState();
 
   result.observation.resize(observation_dim());

@@ -98,7 +98,7 @@ TEST_CASE("keys map one-to-one onto fields; absent keys keep defaults", "[env_co
 
 TEST_CASE("unknown keys are errors naming file and key", "[env_config][errors]") {
   CHECK_THROWS_WITH(EnvConfigFromYaml("dt: 0.1\nsafety_dist: 2\n", "t.yaml"),
-                    Catch::StartsWith("t.yaml: safety_dist: unknown key (allowed: caution_distance,"));
+                    Catch::StartsWith("t.yaml: safety_dist: unknown key (allowed: action_repeat, caution_distance,"));
   CHECK_THROWS_AS(EnvConfigFromYaml("bogus: 1\n", "t.yaml"), geometry::ConfigError);
 }
 

@@ -57,9 +57,14 @@ ObservationType ParseObservationType(const std::string& text);
 struct EnvConfig {
   /** MDP variant: `paper` or `hybrid` (default). */
   Profile profile = Profile::kHybrid;
-  /** Control period, seconds. */
+  /** Physics step, seconds: kinematics, clearance, collision tests and the supervisor run at it. */
   double dt = 0.1;
-  /** Steps per episode before truncation (a timeout). */
+  /**
+   * Decision interval in physics steps: each action is held for this many dt (the paper gives no
+   * step duration; measured: its SAC learns with 0.5 s decisions, not with 0.1 s, README).
+   */
+  int action_repeat = 1;
+  /** Decisions (env steps) per episode before truncation (a timeout). */
   int max_steps = 500;
   /** Radius of the UAV sphere used for clearances, metres. */
   double uav_radius = 0.3;

@@ -97,9 +97,11 @@ class SafetySupervisor {
   /** Decides for the env's current state and the controller's proposed action. */
   SupervisorDecision Decide(const UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed);
   /**
-   * Decides, then flies either the proposed action (env.Step) or the maneuver
-   * (env.StepVelocityCommand with the emergency limits), records supervised steps in the env's
-   * episode info and updates stats().
+   * One env decision of the proposed action, with the supervisor deciding before every physics
+   * substep (action_repeat of them): each substep flies either the proposed action or the chosen
+   * maneuver (emergency limits). Records the decision as supervised in the env's episode info
+   * when any substep was, and updates stats() per substep.
+   * @param decision the last substep decision that supervised, else the last one.
    */
   policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
                           SupervisorDecision* decision = nullptr);

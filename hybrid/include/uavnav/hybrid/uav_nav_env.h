@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -34,10 +35,12 @@ struct RewardTerms {
 /**
  * UAV navigation among static and moving obstacles (DESIGN §3).
  *
- * Action a ∈ [-1, 1]³ (entries outside are clipped) → velocity command (ActionToVelocity),
- * acceleration-limited response and clamps (PredictKinematics), then the obstacles move to the
- * new time and one clearance pass (World::NearestK with k = 3) feeds both the reward and the
- * observation.
+ * One env step is one decision: the action a ∈ [-1, 1]³ (entries outside are clipped) → velocity
+ * command (ActionToVelocity), held for n = action_repeat physics substeps of dt. Each substep
+ * runs the acceleration-limited response and clamps (PredictKinematics), moves the obstacles to
+ * the new time and makes one clearance pass (World::NearestK with k = 3), which feeds the
+ * collision and safety tests, the reward and (after the last substep) the observation. With
+ * n = 1 a decision is one physics step.
  *
  * Observation (every component clipped to [-1, 1]; L = bounds_max − bounds_min):
  *  - [0, 3)   (p − bounds_min) / L          (= p / (60, 60, 30) for the default bounds)
@@ -48,21 +51,26 @@ struct RewardTerms {
  *  - extended27 only: [15, 18) (goal − p) / max_i L_i (= /60 m by default);
  *             [18, 27) the same 3 obstacles' centre velocities minus v, / 1.5 m/s (0 if missing)
  *
- * Reward per step, d = |goal − p| after the step, c = min clearance after the step:
- *  - R1 = d_prev − d                                                        Eq. (8)
- *  - R2 = 10·max(0, 3 − d) + 20·max(0, 2 − d); d < success_radius: + success_bonus, success
+ * Reward per decision, d = |goal − p| after substep k (d_0 before the decision, d_m after the
+ * last flown substep m ≤ n), c_k = min clearance after substep k:
+ *  - R1 = d_0 − d_m (the sum of the substeps' progress)                          Eq. (8)
+ *  - R2 = Φ(d) = 10·max(0, 3 − d) + 20·max(0, 2 − d) as a rate: (1/n)·Σ_k Φ(d_k) (per_step),
+ *    or Φ(d_m) − Φ(d_0) (difference); d_k < success_radius: + success_bonus, success
  *    (the paper lists the bands as cases; summing keeps R2 continuous at d = 2)   Eq. (9)
- *  - R3 = −2/c for safety_distance ≤ c < caution_distance, else 0 above;        Eq. (10)
- *    below safety_distance: paper: safety_penalty and collision;
- *    hybrid: safety_penalty per step and a safety violation, or contact_penalty (replacing it)
- *    and collision when c ≤ 0
- *  - R4 = hover_penalty when the UAV is hovering: at least hover_window steps were taken and
- *    max_{k=1..W} |p_t − p_{t−k}| < hover_displacement (W = hover_window; p_0 is the reset
- *    position), i.e. the current position is within 0.1 m of every one of the previous 20
- *    positions. From rest, the 20th still step is the first one penalised.       Eq. (11)
- * A collision on the same step as d < success_radius counts as a collision (no bonus). A
- * terminal step at max_steps is terminated, not truncated; otherwise step max_steps is
- * truncated (timeout).
+ *  - R3 = −2/c for safety_distance ≤ c < caution_distance, as a rate (1/n)·Σ_k;  Eq. (10)
+ *    below safety_distance: paper: safety_penalty once and collision;
+ *    hybrid: safety_penalty as a rate and a safety violation, or contact_penalty once and
+ *    collision when c_k ≤ 0
+ *  - R4 = hover_penalty when the UAV is hovering: at least hover_window decisions were taken
+ *    and max_{k=1..W} |p_t − p_{t−k}| < hover_displacement (W = hover_window, positions at
+ *    decisions; p_0 is the reset position). From rest, the 20th still step is the first
+ *    one penalised.                                                              Eq. (11)
+ * Rate terms are divided by n so that a decision of n substeps pays what one step of n·dt
+ * pays when nothing changes within it (the measured lead trained with a coarse 0.5 s step);
+ * event terms (R1, the difference form of R2, the bonus and the collision penalties) are paid
+ * once. The episode ends at the first substep with a collision or success. A collision on the
+ * same substep as d < success_radius counts as a collision (no bonus). A terminal decision at
+ * max_steps is terminated, not truncated; otherwise decision max_steps is truncated (timeout).
  *
  * Not thread-safe (one env per thread); const accessors can be read between steps.
  */
@@ -81,6 +89,20 @@ class UavNavEnv : public policy::Environment {
    */
   UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config);
 
+  /** A physics substep's velocity command and the limits it is flown with. */
+  struct SubstepCommand {
+    /** Velocity command, m/s. */
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    /** Its limits (the policy's, or KinematicLimits::Emergency for maneuvers). */
+    KinematicLimits limits;
+  };
+  /**
+   * Called before every physics substep of a decision with the decision's command, which it
+   * may replace for that substep (the safety supervisor does, DESIGN §6). It must leave a
+   * finite command and valid limits.
+   */
+  using SubstepHook = std::function<void(const UavNavEnv& env, SubstepCommand* command)>;
+
   /** 15 (paper15) or 27 (extended27). */
   int observation_dim() const override;
   /** 3: (a_x, a_y, a_z). */
@@ -93,28 +115,38 @@ class UavNavEnv : public policy::Environment {
   policy::Observation Reset(uint64_t seed) override;
 
   /**
-   * One policy step: the action (clipped to [-1, 1]) mapped to a velocity command with the
-   * policy's limits (KinematicLimits::Policy).
+   * One decision: the action (clipped to [-1, 1]) mapped to a velocity command with the
+   * policy's limits (KinematicLimits::Policy), held for action_repeat physics substeps.
    * @throws std::invalid_argument for a wrong size or a non-finite entry; the state is untouched.
    * @throws std::logic_error before Reset or after the episode ended.
    */
   policy::StepResult Step(const Eigen::Ref<const policy::Action>& action) override;
 
   /**
-   * One step with a raw velocity command and the given limits (e.g. KinematicLimits::Emergency
-   * for the supervisor's maneuvers); rewards, termination and statistics exactly as Step.
+   * Step(action) with `hook` consulted before each physics substep.
+   * @throws as Step; std::invalid_argument when the hook leaves a non-finite command.
+   */
+  policy::StepResult Step(const Eigen::Ref<const policy::Action>& action, const SubstepHook& hook);
+
+  /**
+   * One decision with a raw velocity command and the given limits (e.g.
+   * KinematicLimits::Emergency for maneuvers), held for action_repeat substeps; rewards,
+   * termination and statistics exactly as Step.
    * @throws std::invalid_argument for a non-finite command or invalid limits (min > max,
    * max_accel ≤ 0 or non-finite); the state is untouched.
    * @throws std::logic_error before Reset or after the episode ended.
    */
   policy::StepResult StepVelocityCommand(const Eigen::Vector3d& velocity_command,
                                          const KinematicLimits& limits);
+  /** StepVelocityCommand with `hook` consulted before each physics substep. */
+  policy::StepResult StepVelocityCommand(const Eigen::Vector3d& velocity_command,
+                                         const KinematicLimits& limits, const SubstepHook& hook);
 
   /**
-   * Counts the step just taken as flown by the safety supervisor; `intervention_started` marks
-   * the first step of a takeover (counted in supervisor_interventions).
+   * Counts the decision just taken as (partly) flown by the safety supervisor;
+   * `interventions_started` takeovers began in it (counted in supervisor_interventions).
    */
-  void RecordSupervisedStep(bool intervention_started);
+  void RecordSupervisedStep(int interventions_started);
 
   /** The current observation (what Reset/Step last returned). */
   policy::Observation CurrentObservation() const;
@@ -128,7 +160,7 @@ class UavNavEnv : public policy::Environment {
     return VelocityToAction(config_, velocity);
   }
 
-  /** Simulated time, seconds. */
+  /** Simulated time, seconds (physics substeps · dt). */
   double time() const { return world_.time(); }
   /** UAV centre, metres. */
   const Eigen::Vector3d& position() const { return state_.position; }
@@ -164,15 +196,17 @@ class UavNavEnv : public policy::Environment {
   const RewardTerms& last_reward_terms() const { return last_terms_; }
   /** Statistics of the current (or just finished) episode. */
   const EpisodeInfo& episode_info() const { return info_; }
-  /** Steps taken in this episode. */
+  /** Decisions (env steps) taken in this episode. */
   int steps() const { return info_.steps; }
+  /** Physics substeps taken in this episode (steps() · action_repeat unless it ended early). */
+  int64_t physics_steps() const { return physics_steps_; }
   /** True after Reset and before the episode ended. */
   bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
 
  private:
   void CheckCanStep() const;
-  policy::StepResult Advance(const Eigen::Vector3d& velocity_command,
-                             const KinematicLimits& limits);
+  // One decision of action_repeat substeps of `command`, each offered to `hook` if set.
+  policy::StepResult Advance(const SubstepCommand& command, const SubstepHook* hook);
   void UpdateClearances();
   bool Hovering(const Eigen::Vector3d& p) const;
   void RememberPosition(const Eigen::Vector3d& p);
@@ -197,6 +231,7 @@ class UavNavEnv : public policy::Environment {
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;
+  int64_t physics_steps_ = 0;
 
   // Hover window: the last hover_window positions (p_0 included), a ring buffer sized once.
   std::vector<Eigen::Vector3d> recent_positions_;
