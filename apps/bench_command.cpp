@@ -16,7 +16,7 @@ void AddBenchCommand(CLI::App& app) {
       "Plot with scripts/plot_results <out>.");
   struct Args {
     std::string config = "configs/bench.yaml", out;
-    int episodes = 0, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int episodes = 0, record_episodes = 0, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -25,11 +25,19 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--episodes", a->episodes, "Override the config's episode count (> 0)");
   cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
       ->capture_default_str();
+  cmd->add_option("--record-episodes", a->record_episodes,
+                  "Record the first K episodes of every method into <out>/recordings/bench.json "
+                  "(show it with uavnav view)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     hybrid::BenchConfig config = hybrid::LoadBenchConfig(a->config);
     if (a->episodes < 0) throw geometry::ConfigError("command line", "--episodes", "must be > 0");
     if (a->episodes > 0) config.episodes = a->episodes;
+    if (a->record_episodes < 0) {
+      throw geometry::ConfigError("command line", "--record-episodes",
+                                  "must be >= 0, got " + std::to_string(a->record_episodes));
+    }
+    config.record_episodes = a->record_episodes;
     const hybrid::BenchResult result = hybrid::RunBenchmark(
         config, a->out, a->threads, [a](const std::string& method, int done, int total) {
           if (a->quiet) return;

@@ -15,6 +15,8 @@ void AddEvalCommand(CLI::App& app);
 void AddTrainCommand(CLI::App& app);
 /** `uavnav bench`: the comparison of every method on the same test episodes. */
 void AddBenchCommand(CLI::App& app);
+/** `uavnav view`: the replay viewer for a recording, as one HTML file or served locally. */
+void AddViewCommand(CLI::App& app);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/evaluation.h"
 #include "uavnav/hybrid/controller_factory.h"
+#include "uavnav/hybrid/recording.h"
 
 namespace uavnav::apps {
 namespace {
@@ -36,6 +38,8 @@ void AddEvalCommand(CLI::App& app) {
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
     std::string env = "configs/env/hybrid.yaml", supervisor = "off", supervisor_config, episodes_csv;
+    std::string record;
+    int record_episodes = 20;
     int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long long seed = 1000000;
     bool json = false, quiet = false, reference = true;
@@ -62,12 +66,18 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--episodes-csv", a->episodes_csv,
                   "Also write one row per episode (outcome, return, final position, ...) to this CSV");
+  cmd->add_option("--record", a->record,
+                  "Write the first --record-episodes episodes, step by step, to this recording "
+                  "(JSON; show it with uavnav view)");
+  auto* record_episodes = cmd->add_option(
+      "--record-episodes", a->record_episodes,
+      "How many episodes --record keeps (default: all, up to 20)");
   cmd->add_flag("--json", a->json, "Print JSON instead of a table");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("!--no-reference", a->reference,
                 "Skip the RRT* reference path (path_length_ratio becomes null)");
   controller->excludes(checkpoint);
-  cmd->callback([a, env_option] {
+  cmd->callback([a, env_option, record_episodes] {
     if (a->controller.empty() == a->checkpoint.empty()) {
       throw geometry::ConfigError("command line", "--controller",
                                   "give exactly one of --controller and --checkpoint");
@@ -82,6 +92,7 @@ void AddEvalCommand(CLI::App& app) {
                                     "no folder '" + folder.string() + "' to write into");
       }
     }
+    CheckRecordFlags(a->record, record_episodes->count() > 0, a->record_episodes);
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
     hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
@@ -97,7 +108,13 @@ void AddEvalCommand(CLI::App& app) {
       config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
     }
     config.Validate();
-    if (a->reference) config.reference_path_length_m = hybrid::ReferencePathLength(scenario, env);
+    planning::Path reference_path;
+    if (a->reference) {
+      const planning::PlanResult plan = hybrid::PlanReferencePath(scenario, env);
+      if (plan.solved()) reference_path = plan.waypoints;
+      config.reference_path_length_m = plan.solved() ? plan.length_m : 0.0;
+    }
+    if (!a->record.empty()) config.record_episodes = std::min(a->record_episodes, config.episodes);
 
     const int step = std::max(1, config.episodes / 20);
     const hybrid::EvaluationResult result = hybrid::Evaluate(
@@ -113,6 +130,14 @@ void AddEvalCommand(CLI::App& app) {
       std::string csv = hybrid::EpisodeCsvHeader();
       for (const hybrid::EpisodeInfo& e : result.episodes) csv += hybrid::EpisodeCsvRow(name, e);
       hybrid::WriteAtomically(a->episodes_csv, csv);
+    }
+    if (!a->record.empty()) {
+      hybrid::Recording recording = hybrid::MakeRecording(*scenario, env, reference_path);
+      for (const hybrid::EpisodeRecording& e : result.recordings) {
+        recording.episodes.push_back(e);
+        recording.episodes.back().method = name;
+      }
+      hybrid::SaveRecording(recording, a->record);
     }
     if (a->json) {
       Json out;

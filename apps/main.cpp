@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
 #ifdef UAVNAV_HAVE_BENCH_COMMAND
   uavnav::apps::AddBenchCommand(app);
 #endif
+#ifdef UAVNAV_HAVE_VIEW_COMMAND
+  uavnav::apps::AddViewCommand(app);
+#endif
 #ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif

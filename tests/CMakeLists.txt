@@ -33,3 +33,11 @@ add_test(NAME install/consumer_project
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DNATIVE=${UAVNAV_NATIVE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+
+# The replay viewer in headless Chromium (label browser): scripts/test installs Debian's chromium
+# and playwright-core (npm, into <build>/browser-test); skipped (exit 77) only without chromium.
+add_test(NAME browser/viewer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_viewer_test.sh $<TARGET_FILE:uavnav>
+          ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser/viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600
+  ENVIRONMENT "UAVNAV_BROWSER_MODULES=${PROJECT_BINARY_DIR}/browser-test/node_modules")

@@ -1,13 +1,16 @@
 #include "uavnav/hybrid/benchmark.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/controller_factory.h"
+#include "uavnav/hybrid/recording.h"
 #include "uavnav/planning/reference_planner.h"
 #include "yaml_fields.h"
 
@@ -43,8 +46,8 @@ void WriteAtomically(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
-                           const EnvConfig& env) {
+planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
+                                       const EnvConfig& env) {
   // Repeatable (an iteration budget, not the clock), climbing only like the UAV.
   planning::PlannerConfig pc;
   pc.planner = planning::PlannerType::kRrtStar;
@@ -53,7 +56,12 @@ double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
   pc.safety_distance_m = env.safety_distance;
   pc.uav_radius_m = env.uav_radius;
   pc.monotone_altitude = true;
-  const planning::PlanResult plan = planning::ReferencePlanner(scenario, pc).Plan();
+  return planning::ReferencePlanner(scenario, pc).Plan();
+}
+
+double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
+                           const EnvConfig& env) {
+  const planning::PlanResult plan = PlanReferencePath(std::move(scenario), env);
   return plan.solved() ? plan.length_m : 0.0;
 }
 
@@ -120,7 +128,13 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
   fs::create_directories(out_dir, ec);
   if (ec) throw ConfigError("command line", "--out", "cannot create '" + out_dir + "': " + ec.message());
 
-  const double reference = ReferencePathLength(scenario, EnvConfig{});
+  const planning::PlanResult reference_plan = PlanReferencePath(scenario, EnvConfig{});
+  const double reference = reference_plan.solved() ? reference_plan.length_m : 0.0;
+  Recording recording;
+  if (config.record_episodes > 0) {
+    recording = MakeRecording(*scenario, EnvConfig{},
+                              reference_plan.solved() ? reference_plan.waypoints : planning::Path{});
+  }
   nlohmann::ordered_json summary;
   summary["episodes"] = config.episodes;
   summary["seed"] = config.seed;
@@ -146,6 +160,7 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
     ec_config.supervisor = m.supervisor;
     ec_config.supervisor_config = supervisor;
     ec_config.reference_path_length_m = reference;
+    ec_config.record_episodes = std::min(config.record_episodes, config.episodes);
     const EvaluationResult r = Evaluate(scenario, env, *controller, ec_config,
                                         [&](int done, int total) {
                                           if (progress) progress(m.name, done, total);
@@ -156,6 +171,10 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
     if (m.supervisor) j["supervisor"] = ToJson(r.supervisor);
     summary["methods"][m.name] = j;
     for (const EpisodeInfo& e : r.episodes) episodes_csv << EpisodeCsvRow(m.name, e);
+    for (const EpisodeRecording& e : r.recordings) {
+      recording.episodes.push_back(e);
+      recording.episodes.back().method = m.name;
+    }
   }
   BenchResult result;
   result.summary = summary;
@@ -163,6 +182,10 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
   WriteAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
   WriteAtomically((fs::path(out_dir) / "summary.md").string(), result.table);
   WriteAtomically((fs::path(out_dir) / "episodes.csv").string(), episodes_csv.str());
+  if (config.record_episodes > 0) {
+    fs::create_directories(fs::path(out_dir) / "recordings");
+    SaveRecording(recording, (fs::path(out_dir) / "recordings" / "bench.json").string());
+  }
   return result;
 }
 

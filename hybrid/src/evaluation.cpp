@@ -28,6 +28,10 @@ void EvaluationConfig::Validate() const {
   if (threads < 1) {
     throw geometry::ConfigError("evaluation", "threads", "must be >= 1, got " + std::to_string(threads));
   }
+  if (record_episodes < 0) {
+    throw geometry::ConfigError("evaluation", "record_episodes",
+                                "must be >= 0, got " + std::to_string(record_episodes));
+  }
   supervisor_config.Validate("supervisor");
 }
 
@@ -37,6 +41,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   config.Validate();
   EvaluationResult result;
   result.episodes.resize(config.episodes);
+  result.recordings.resize(std::min(config.record_episodes, config.episodes));
   const int threads = std::min(config.threads, config.episodes);
   std::vector<SupervisorStats> stats(threads);
   std::vector<double> seconds(threads, 0.0);
@@ -50,16 +55,24 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
     std::unique_ptr<Controller> own = controller.Clone();
     std::unique_ptr<SafetySupervisor> supervisor;
     if (config.supervisor) supervisor = std::make_unique<SafetySupervisor>(config.supervisor_config);
+    EpisodeRecorder recorder;
     for (int i = next++; i < config.episodes; i = next++) {
       const uint64_t seed = config.seed + static_cast<uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
       policy::Observation obs = env.Reset(seed);
       own->Reset(env, seed);
       if (supervisor) supervisor->Reset();
+      // Recording costs one branch per step when off.
+      const bool record = i < static_cast<int>(result.recordings.size());
+      if (record) recorder.Begin(env, seed);
+      SupervisorDecision decision;
       while (env.running()) {
         const policy::Action action = own->Act(env, obs);
-        obs = supervisor ? supervisor->Step(env, action).observation : env.Step(action).observation;
+        obs = supervisor ? supervisor->Step(env, action, record ? &decision : nullptr).observation
+                         : env.Step(action).observation;
+        if (record) recorder.Record(env, supervisor ? &decision : nullptr);
       }
+      if (record) result.recordings[i] = recorder.Finish(env);
       seconds[w] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       steps[w] += env.episode_info().steps;
       result.episodes[i] = env.episode_info();

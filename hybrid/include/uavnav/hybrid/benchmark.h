@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavnav/hybrid/evaluation.h"
+#include "uavnav/planning/reference_planner.h"
 
 namespace uavnav::hybrid {
 
@@ -33,6 +34,8 @@ struct BenchConfig {
   uint64_t seed = 1000000;
   std::string supervisor_config;
   std::vector<BenchMethod> methods;
+  /** Record the first K episodes of every method into <out>/recordings/bench.json (0: none). */
+  int record_episodes = 0;
 };
 
 /** @throws geometry::ConfigError naming the file, key and value. */
@@ -54,7 +57,9 @@ struct BenchResult {
 
 /**
  * Runs every method on episodes seed .. seed + episodes - 1 of the scenario and writes
- * <out>/summary.json, <out>/summary.md and <out>/episodes.csv (one row per method and episode).
+ * <out>/summary.json, <out>/summary.md and <out>/episodes.csv (one row per method and episode),
+ * and with config.record_episodes > 0 <out>/recordings/bench.json (every method on the same
+ * first episodes, so the viewer can overlay them).
  * A method whose checkpoint file does not exist is skipped and listed under "skipped" with the
  * reason (a corrupt one is an error). Files are written to temporaries and renamed.
  * @throws geometry::ConfigError / policy::CheckpointError for bad input.
@@ -64,6 +69,13 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
 
 /** The Markdown results table of a summary.json object (the README's table). */
 std::string ResultsTable(const nlohmann::ordered_json& summary);
+
+/**
+ * The repeatable RRT* reference path around the static obstacles (an iteration budget, not the
+ * clock; climbing only like the UAV), whose length ReferencePathLength reports.
+ */
+planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
+                                       const EnvConfig& env);
 
 /** A repeatable RRT* reference path length around the static obstacles (0 if unsolved). */
 double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/recording.h"
 #include "uavnav/hybrid/safety_supervisor.h"
 
 namespace uavnav::hybrid {
@@ -28,8 +29,13 @@ struct EvaluationConfig {
   SupervisorConfig supervisor_config;
   /** Length of the reference path for path_length_ratio, metres; <= 0: not reported. */
   double reference_path_length_m = 0.0;
+  /** Record episodes 0 .. record_episodes - 1 step by step (EvaluationResult::recordings). */
+  int record_episodes = 0;
 
-  /** @throws geometry::ConfigError for episodes < 1, threads < 1, or a bad supervisor config. */
+  /**
+   * @throws geometry::ConfigError for episodes < 1, threads < 1, record_episodes < 0, or a bad
+   * supervisor config.
+   */
   void Validate() const;
 };
 
@@ -70,6 +76,8 @@ struct EvaluationResult {
   std::vector<EpisodeInfo> episodes;
   /** Supervisor counts summed over all threads (zero without the supervisor). */
   SupervisorStats supervisor;
+  /** The first config.record_episodes episodes, step by step (method left empty). */
+  std::vector<EpisodeRecording> recordings;
 };
 
 /** Called with (episodes done, total) from worker threads, serialised. */

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# ctest's browser/viewer: records a small bench, writes the self-contained viewer HTML and drives
+# it in headless Chromium. Exit 77 (ctest SKIP_RETURN_CODE) only when chromium is not installed.
+# usage: run_viewer_test.sh UAVNAV_CLI WORK_DIR   (env UAVNAV_BROWSER_MODULES: playwright-core)
+set -euo pipefail
+cli="$1"
+work="$2"
+here="$(cd "$(dirname "$0")" && pwd)"
+chromium="${UAVNAV_CHROMIUM:-/usr/bin/chromium}"
+if [ ! -x "$chromium" ]; then
+  echo "SKIP: no chromium at $chromium (scripts/test installs Debian's chromium)"
+  exit 77
+fi
+command -v node > /dev/null || { echo "browser test: node is not installed (scripts/test installs it)" >&2; exit 1; }
+rm -rf "$work"
+mkdir -p "$work"
+"$cli" bench --config "$here/bench_small.yaml" --out "$work/bench" --record-episodes 2 --quiet --threads 1 > /dev/null
+"$cli" view "$work/bench/recordings/bench.json" --out "$work/viewer.html"
+node "$here/viewer_test.cjs" "$work/viewer.html" "$work/bench/recordings/bench.json" "$work/viewer_screenshot.png" "$cli"
