@@ -12,7 +12,8 @@ namespace uavnav::apps {
 void AddBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "The comparison benchmark: every method on the same test episodes");
   cmd->footer("The comparison: every method of the config on the same test episodes. Writes\n"
-      "<out>/summary.json, <out>/summary.md (the table, also printed) and <out>/episodes.csv.\n"
+      "<out>/summary.json, <out>/summary.md (the table, also printed) and <out>/episodes.csv;\n"
+      "with --record-episodes K also <out>/recordings/bench.json (uavnav view shows it).\n"
       "Plot with scripts/plot_results <out>.");
   struct Args {
     std::string config = "configs/bench.yaml", out;
