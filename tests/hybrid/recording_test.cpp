@@ -205,3 +205,28 @@ TEST_CASE("Bad recordings are refused naming the key and the problem", "[recordi
 
 }  // namespace
 }  // namespace uavnav::hybrid
+
+namespace uavnav::hybrid {
+namespace {
+
+TEST_CASE("With a decision interval, one recorded step per decision at the env's time",
+          "[recording]") {
+  EnvConfig env;
+  env.action_repeat = 5;
+  EvaluationConfig config;
+  config.episodes = 1;
+  config.seed = 1000000;
+  config.supervisor = true;
+  config.record_episodes = 1;
+  StraightController controller;
+  const EvaluationResult r = Evaluate(TestScenario(), env, controller, config);
+  const EpisodeRecording& e = r.recordings.at(0);
+  REQUIRE(e.steps.size() == static_cast<size_t>(r.episodes[0].steps) + 1);
+  // Every decision but the last lasts 5 substeps of 0.1 s (the last may end early).
+  for (size_t k = 0; k + 1 < e.steps.size(); ++k) CHECK(e.steps[k].time_s == Approx(0.5 * k).margin(1e-9));
+  CHECK(e.steps.back().time_s == Approx(r.episodes[0].time_s).margin(1e-9));
+  CHECK(e.steps.back().time_s <= 0.5 * (e.steps.size() - 1) + 1e-9);
+}
+
+}  // namespace
+}  // namespace uavnav::hybrid
