@@ -35,8 +35,10 @@ async function openPage(browser, url, errors) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-  await page.goto(url);
-  await page.waitForFunction(() => window.uavnav && (window.uavnav.ready || window.uavnav.error), null, { timeout: 60000 });
+  // Generous caps, not measurements: a loaded 2-core machine renders slowly in swiftshader.
+  page.setDefaultTimeout(180000);
+  await page.goto(url, { waitUntil: 'commit' });
+  await page.waitForFunction(() => window.uavnav && (window.uavnav.ready || window.uavnav.error), null, { timeout: 180000 });
   return page;
 }
 
@@ -56,7 +58,7 @@ async function fileChecks(browser) {
 
   // Play advances time (frames, not a duration, are awaited).
   await page.evaluate(() => { window.uavnav.select(0); window.uavnav.play(); });
-  await page.waitForFunction(() => window.uavnav.time() > 0.3, null, { timeout: 30000 }).catch(() => {});
+  await page.waitForFunction(() => window.uavnav.time() > 0.3, null, { timeout: 120000 }).catch(() => {});
   const t1 = await page.evaluate(() => window.uavnav.time());
   await page.evaluate(() => window.uavnav.pause());
   const t2 = await page.evaluate(() => window.uavnav.time());
@@ -131,7 +133,7 @@ async function serveChecks(browser) {
         if (m) resolve(m[0]);
       });
       server.on('exit', (code) => reject(new Error(`uavnav view --serve exited with ${code}`)));
-      setTimeout(() => reject(new Error('uavnav view --serve printed no address')), 30000);
+      setTimeout(() => reject(new Error('uavnav view --serve printed no address')), 120000);
     });
     const errors = [];
     const page = await openPage(browser, url, errors);
