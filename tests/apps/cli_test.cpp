@@ -6,38 +6,16 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+
+#include "apps/cli_runner.h"
 #include <nlohmann/json.hpp>
 
 #include "uavnav/geometry/world.h"
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs the CLI with `args`; stdout and stderr are captured separately.
-Run Cli(const std::string& args) {
-  const std::string err_file = std::string(UAVNAV_BINARY_DIR) + "/cli_test_stderr.txt";
-  // From the repository root, as the README's commands are written.
-  const std::string command = std::string("cd ") + UAVNAV_SOURCE_DIR + " && " + UAVNAV_CLI + " " +
-                              args + " 2>" + err_file;
-  Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  FILE* err = std::fopen(err_file.c_str(), "r");
-  if (err) {
-    while ((n = fread(buffer.data(), 1, buffer.size(), err)) > 0) run.err.append(buffer.data(), n);
-    std::fclose(err);
-  }
-  return run;
-}
+using uavnav::testing::Cli;
+using uavnav::testing::Run;
 
 const std::string kTest = std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml";
 

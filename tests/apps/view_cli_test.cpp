@@ -9,35 +9,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "apps/cli_runner.h"
+
 #include "hybrid/test_files.h"
 #include "uavnav/hybrid/recording.h"
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs the CLI from the repository root with `args` (and `env` assignments before it).
-Run Cli(const std::string& args, const std::string& env = "") {
-  const std::string err_file = std::string(UAVNAV_BINARY_DIR) + "/view_cli_test_stderr.txt";
-  const std::string command = std::string("cd ") + UAVNAV_SOURCE_DIR + " && " + env + " " +
-                              UAVNAV_CLI + " " + args + " 2>" + err_file;
-  Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
-}
+using uavnav::testing::Cli;
+using uavnav::testing::Run;
 
 std::string Read(const std::string& path) {
   std::ifstream in(path);
