@@ -259,6 +259,9 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
           {"env.goal_reward", ToString(env.goal_reward)},
           {"env.dt", number(env.dt)},
           {"env.action_repeat", std::to_string(env.action_repeat)},
+          {"env.max_horizontal_speed", number(env.max_horizontal_speed)},
+          {"env.min_vertical_speed", number(env.min_vertical_speed)},
+          {"env.max_vertical_speed", number(env.max_vertical_speed)},
           {"env.max_steps", std::to_string(env.max_steps)},
           {"env.uav_radius", number(env.uav_radius)},
           {"env.safety_distance", number(env.safety_distance)},
@@ -292,6 +295,10 @@ EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
                       "must be an integer in [1, 1000], got " + std::to_string(repeat));
   }
   env.action_repeat = static_cast<int>(repeat);
+  // The action mapping too (absent in checkpoints from before it was recorded: the env's).
+  env.max_horizontal_speed = number("env.max_horizontal_speed", env.max_horizontal_speed);
+  env.min_vertical_speed = number("env.min_vertical_speed", env.min_vertical_speed);
+  env.max_vertical_speed = number("env.max_vertical_speed", env.max_vertical_speed);
   return env;
 }
 

@@ -93,7 +93,12 @@ void Train(const TrainingConfig& config, const std::string& out_dir, int64_t see
 
 /** The metadata keys a checkpoint carries for the environment. */
 policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_name);
-/** Applies a checkpoint's env metadata (profile, observation, goal_reward) onto `env`. */
+/**
+ * Applies a checkpoint's env metadata onto `env`: profile, observation, goal_reward, dt,
+ * action_repeat (1 when absent: older checkpoints) and the action mapping (max_horizontal_speed,
+ * min/max_vertical_speed; the env's own when absent).
+ * @throws geometry::ConfigError for a malformed value.
+ */
 EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata);
 
 }  // namespace uavnav::hybrid
