@@ -7,13 +7,17 @@ episodes: 2000
 seed: 1000000
 supervisor: supervisor.yaml
 methods:
-  - {name: paper/sac, checkpoint: ../models/paper_sac.ckpt, env: env/paper.yaml}
-  - {name: paper/td3, checkpoint: ../models/paper_td3.ckpt, env: env/paper.yaml}
-  - {name: paper/ddpg, checkpoint: ../models/paper_ddpg.ckpt, env: env/paper.yaml}
-  - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml}
-  - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid.yaml, supervisor: true}
-  - {name: hybrid/td3, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid.yaml}
-  - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid.yaml, supervisor: true}
+  # The paper's protocol in the reading chosen by the ablation of issue #11 (README "The paper's
+  # protocol"): 0.5 s decisions over the 0.1 s physics step, R2 as a potential difference, the z
+  # action as thrust against a constant sink. paper_literal/sac is the literal reading.
+  - {name: paper/sac, checkpoint: ../models/paper_sac.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
+  - {name: paper/td3, checkpoint: ../models/paper_td3.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
+  - {name: paper/ddpg, checkpoint: ../models/paper_ddpg.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
+  - {name: paper_literal/sac, checkpoint: ../models/paper_literal_sac.ckpt, env: env/paper.yaml}
+  - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml}
+  - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
+  - {name: hybrid/td3, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml}
+  - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
   - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
   - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}
   - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env/hybrid.yaml, supervisor: true}

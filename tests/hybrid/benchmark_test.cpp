@@ -4,12 +4,14 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/hybrid/training.h"
 #include "test_files.h"
 
 namespace uavnav::hybrid {
@@ -31,11 +33,24 @@ TEST_CASE("The shipped bench config has DESIGN's methods and matching checkpoint
     names.insert(m.name);
     CHECK(fs::exists(m.env));
     if (m.checkpoint.empty() || !fs::exists(m.checkpoint)) continue;
-    // A shipped checkpoint was trained with the profile its row names.
+    // A shipped checkpoint was trained with the profile its row's family stands for, and the
+    // env file its row names agrees with what the checkpoint records (the decision interval
+    // and the action mapping are part of the policy).
     const PolicyController policy(m.checkpoint);
-    const std::string profile = m.name.substr(0, m.name.find('/'));
-    CHECK(policy.metadata().at("env.profile") == profile);
+    const std::string family = m.name.substr(0, m.name.find('/'));
+    const std::map<std::string, std::string> profile_of = {
+        {"paper", "paper"}, {"paper_literal", "paper"}, {"hybrid", "hybrid"}, {"general", "hybrid"}};
+    REQUIRE(profile_of.count(family) == 1);
+    CHECK(policy.metadata().at("env.profile") == profile_of.at(family));
     CHECK(m.name.find(policy.agent().algorithm()) != std::string::npos);
+    const EnvConfig file = LoadEnvConfig(m.env);
+    const EnvConfig applied = ApplyEnvMetadata(file, policy.metadata());
+    CHECK(applied.dt == file.dt);
+    CHECK(applied.action_repeat == file.action_repeat);
+    CHECK(applied.min_vertical_speed == file.min_vertical_speed);
+    CHECK(applied.max_vertical_speed == file.max_vertical_speed);
+    CHECK(applied.goal_reward == file.goal_reward);
+    CHECK(applied.observation == file.observation);
   }
   for (const char* required :
        {"paper/sac", "paper/td3", "paper/ddpg", "hybrid/sac", "hybrid/sac+supervisor",
