@@ -1,6 +1,7 @@
 // BM_EnvStep: UavNavEnv::Step throughput on the test scenario (DESIGN §8: ≥ 300 000 steps/s on
 // one core). Random actions from a fixed-seed generator, drawn before timing; the env is reset
-// (next seed) whenever an episode ends.
+// (next seed) whenever an episode ends. BM_EnvStep_Rays: the same with the `rays` observation
+// (34 ray casts against the 5 static obstacles and the walls, and the 3 nearest moving ones).
 
 #include <benchmark/benchmark.h>
 
@@ -18,12 +19,11 @@ namespace {
 using uavnav::hybrid::EnvConfig;
 using uavnav::hybrid::UavNavEnv;
 
-void BM_EnvStep(benchmark::State& state) {
+// Steps the env with random actions until the benchmark stops.
+void RunEnvSteps(benchmark::State& state, const EnvConfig& config) {
   auto scenario =
       std::make_shared<const uavnav::geometry::Scenario>(uavnav::geometry::Scenario::LoadFile(
           std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
-  EnvConfig config;  // hybrid profile, paper15
-  if (state.range(0) == 1) config.observation = uavnav::hybrid::ObservationType::kExtended27;
   UavNavEnv env(scenario, config);
 
   constexpr int kActions = 4096;
@@ -49,6 +49,21 @@ void BM_EnvStep(benchmark::State& state) {
   state.counters["episodes"] = static_cast<double>(episodes);
   state.counters["obstacles"] = static_cast<double>(env.world().active().size());
 }
+
+void BM_EnvStep(benchmark::State& state) {
+  EnvConfig config;  // hybrid profile, paper15
+  if (state.range(0) == 1) config.observation = uavnav::hybrid::ObservationType::kExtended27;
+  RunEnvSteps(state, config);
+}
 BENCHMARK(BM_EnvStep)->Arg(0)->Arg(1)->ArgName("extended27");
+
+void BM_EnvStep_Rays(benchmark::State& state) {
+  EnvConfig config;  // hybrid profile
+  config.observation = uavnav::hybrid::ObservationType::kRays;
+  config.action_repeat = static_cast<int>(state.range(0));
+  RunEnvSteps(state, config);
+}
+// action_repeat 1 (an observation every physics step) and 5 (every 0.5 s, the measured lead).
+BENCHMARK(BM_EnvStep_Rays)->Arg(1)->Arg(5)->ArgName("action_repeat");
 
 }  // namespace

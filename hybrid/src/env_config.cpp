@@ -44,7 +44,7 @@ const internal::YamlFields<EnvConfig>& Fields() {
       internal::YamlFields<EnvConfig>()
           .Enum<Profile>("profile", &EnvConfig::profile, ParseProfile, "paper or hybrid")
           .Enum<ObservationType>("observation", &EnvConfig::observation, ParseObservationType,
-                                 "paper15 or extended27")
+                                 "one of paper15, extended27, rays")
           .Double("dt", &EnvConfig::dt)
           .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
@@ -61,6 +61,7 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("hover_displacement", &EnvConfig::hover_displacement)
           .Double("hover_penalty", &EnvConfig::hover_penalty)
           .Double("sensing_range", &EnvConfig::sensing_range)
+          .Double("ray_range", &EnvConfig::ray_range)
           .Double("max_horizontal_speed", &EnvConfig::max_horizontal_speed)
           .Double("min_vertical_speed", &EnvConfig::min_vertical_speed)
           .Double("max_vertical_speed", &EnvConfig::max_vertical_speed)
@@ -75,7 +76,15 @@ const internal::YamlFields<EnvConfig>& Fields() {
 std::string ToString(Profile profile) { return profile == Profile::kPaper ? "paper" : "hybrid"; }
 
 std::string ToString(ObservationType type) {
-  return type == ObservationType::kPaper15 ? "paper15" : "extended27";
+  switch (type) {
+    case ObservationType::kPaper15:
+      return "paper15";
+    case ObservationType::kExtended27:
+      return "extended27";
+    case ObservationType::kRays:
+      return "rays";
+  }
+  return "unknown";
 }
 
 std::string ToString(GoalReward goal_reward) {
@@ -97,7 +106,9 @@ Profile ParseProfile(const std::string& text) {
 ObservationType ParseObservationType(const std::string& text) {
   if (text == "paper15") return ObservationType::kPaper15;
   if (text == "extended27") return ObservationType::kExtended27;
-  throw std::invalid_argument("observation must be paper15 or extended27, got '" + text + "'");
+  if (text == "rays") return ObservationType::kRays;
+  throw std::invalid_argument("observation must be one of paper15, extended27, rays, got '" +
+                              text + "'");
 }
 
 void EnvConfig::Validate(const std::string& source) const {
@@ -128,6 +139,7 @@ void EnvConfig::Validate(const std::string& source) const {
   RequireNonNegative(source, "hover_displacement", hover_displacement);
   RequireNonPositive(source, "hover_penalty", hover_penalty);
   RequirePositive(source, "sensing_range", sensing_range);
+  RequirePositive(source, "ray_range", ray_range);
   RequirePositive(source, "max_horizontal_speed", max_horizontal_speed);
   RequireFinite(source, "min_vertical_speed", min_vertical_speed);
   RequireFinite(source, "max_vertical_speed", max_vertical_speed);

@@ -254,18 +254,22 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
     out << x;
     return out.str();
   };
-  return {{"env.profile", ToString(env.profile)},
-          {"env.observation", ToString(env.observation)},
-          {"env.goal_reward", ToString(env.goal_reward)},
-          {"env.dt", number(env.dt)},
-          {"env.action_repeat", std::to_string(env.action_repeat)},
-          {"env.max_horizontal_speed", number(env.max_horizontal_speed)},
-          {"env.min_vertical_speed", number(env.min_vertical_speed)},
-          {"env.max_vertical_speed", number(env.max_vertical_speed)},
-          {"env.max_steps", std::to_string(env.max_steps)},
-          {"env.uav_radius", number(env.uav_radius)},
-          {"env.safety_distance", number(env.safety_distance)},
-          {"train.scenario", scenario_name}};
+  policy::Metadata metadata = {{"env.profile", ToString(env.profile)},
+                               {"env.observation", ToString(env.observation)},
+                               {"env.goal_reward", ToString(env.goal_reward)},
+                               {"env.dt", number(env.dt)},
+                               {"env.action_repeat", std::to_string(env.action_repeat)},
+                               {"env.max_horizontal_speed", number(env.max_horizontal_speed)},
+                               {"env.min_vertical_speed", number(env.min_vertical_speed)},
+                               {"env.max_vertical_speed", number(env.max_vertical_speed)},
+                               {"env.max_steps", std::to_string(env.max_steps)},
+                               {"env.uav_radius", number(env.uav_radius)},
+                               {"env.safety_distance", number(env.safety_distance)},
+                               {"train.scenario", scenario_name}};
+  // The rays' scale is part of the policy's input; other observations do not use it (and their
+  // checkpoints stay as they were).
+  if (env.observation == ObservationType::kRays) metadata["env.ray_range"] = number(env.ray_range);
+  return metadata;
 }
 
 EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
@@ -299,6 +303,11 @@ EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
   env.max_horizontal_speed = number("env.max_horizontal_speed", env.max_horizontal_speed);
   env.min_vertical_speed = number("env.min_vertical_speed", env.min_vertical_speed);
   env.max_vertical_speed = number("env.max_vertical_speed", env.max_vertical_speed);
+  env.ray_range = number("env.ray_range", env.ray_range);
+  if (!(env.ray_range > 0)) {
+    throw ConfigError("checkpoint metadata", "env.ray_range",
+                      "must be > 0, got " + metadata.at("env.ray_range"));
+  }
   return env;
 }
 

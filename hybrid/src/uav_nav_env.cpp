@@ -79,12 +79,47 @@ UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConf
 }
 
 int UavNavEnv::observation_dim() const {
-  return config_.observation == ObservationType::kPaper15 ? 15 : 27;
+  switch (config_.observation) {
+    case ObservationType::kPaper15:
+      return 15;
+    case ObservationType::kExtended27:
+      return 27;
+    case ObservationType::kRays:
+      return 27 + kRayCount;
+  }
+  return 0;
+}
+
+const std::vector<Eigen::Vector3d>& UavNavEnv::RayDirections() {
+  static const std::vector<Eigen::Vector3d> directions = [] {
+    constexpr double kPi = 3.14159265358979323846;
+    std::vector<Eigen::Vector3d> d;
+    for (int k = 0; k < 16; ++k) {
+      const double azimuth = k * kPi / 8;
+      d.emplace_back(std::cos(azimuth), std::sin(azimuth), 0.0);
+    }
+    for (const double sign : {1.0, -1.0}) {
+      const double elevation = sign * kRayElevationDeg * kPi / 180;
+      for (int k = 0; k < 8; ++k) {
+        const double azimuth = k * kPi / 4;
+        d.emplace_back(std::cos(elevation) * std::cos(azimuth),
+                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+      }
+    }
+    d.emplace_back(0.0, 0.0, 1.0);
+    d.emplace_back(0.0, 0.0, -1.0);
+    return d;
+  }();
+  return directions;
 }
 
 policy::Observation UavNavEnv::Reset(uint64_t seed) {
   world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
   world_.SetTime(0.0);
+  // Static obstacles do not move: prepare their ray geometry once per episode.
+  if (config_.observation == ObservationType::kRays) {
+    static_rays_ = geometry::RayScene::FromWorld(world_, geometry::RayTargets::kStatic);
+  }
   physics_steps_ = 0;
   state_.position = scenario_->start();
   state_.velocity.setZero();
@@ -296,23 +331,65 @@ void UavNavEnv::WriteObservation(policy::Observation* out) const {
     o[i] = Clip1(scaled_position[i]);
     o[3 + i] = Clip1(v[i] / kObservationSpeedScale);
   }
+  if (config_.observation == ObservationType::kPaper15) {
+    WriteObstacles(nearest_.data(), num_nearest_, false, out);
+    return;
+  }
+  const Eigen::Vector3d to_goal = (scenario_->goal() - p) * goal_scale_;
+  for (int i = 0; i < 3; ++i) o[15 + i] = Clip1(to_goal[i]);
+  if (config_.observation == ObservationType::kExtended27) {
+    WriteObstacles(nearest_.data(), num_nearest_, true, out);
+    return;
+  }
+
+  // rays: the nearest moving obstacles (insertion into a sorted prefix, as World::NearestK).
+  const auto& obstacles = scenario_->obstacles();
+  std::array<geometry::ObstacleClearance, kNearestObstacles> moving;
+  int n = 0;
+  for (int i : world_.active()) {
+    if (!obstacles[i].dynamic) continue;
+    const geometry::ObstacleClearance c = world_.ClearanceTo(i, p);
+    int pos = n;
+    while (pos > 0 && moving[pos - 1].distance_m > c.distance_m) {
+      if (pos < kNearestObstacles) moving[pos] = moving[pos - 1];
+      --pos;
+    }
+    if (pos < kNearestObstacles) moving[pos] = c;
+    if (n < kNearestObstacles) ++n;
+  }
+  WriteObstacles(moving.data(), n, true, out);
+  WriteRays(out);
+}
+
+void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n,
+                               bool velocities, policy::Observation* out) const {
+  policy::Observation& o = *out;
+  const Eigen::Vector3d& p = state_.position;
   const double inv_range = 1.0 / config_.sensing_range;
   for (int k = 0; k < kNearestObstacles; ++k) {
     for (int i = 0; i < 3; ++i) {
-      o[6 + 3 * k + i] =
-          k < num_nearest_ ? Clip1((nearest_[k].nearest_point[i] - p[i]) * inv_range) : 1.0f;
+      o[6 + 3 * k + i] = k < n ? Clip1((nearest[k].nearest_point[i] - p[i]) * inv_range) : 1.0f;
     }
   }
-  if (config_.observation == ObservationType::kPaper15) return;
-
-  const Eigen::Vector3d to_goal = (scenario_->goal() - p) * goal_scale_;
-  for (int i = 0; i < 3; ++i) o[15 + i] = Clip1(to_goal[i]);
+  if (!velocities) return;
   for (int k = 0; k < kNearestObstacles; ++k) {
     Eigen::Vector3d relative = Eigen::Vector3d::Zero();
-    if (k < num_nearest_) relative = world_.ObstacleVelocity(nearest_[k].obstacle) - v;
+    if (k < n) relative = world_.ObstacleVelocity(nearest[k].obstacle) - state_.velocity;
     for (int i = 0; i < 3; ++i) {
-      o[18 + 3 * k + i] = k < num_nearest_ ? Clip1(relative[i] / kObservationSpeedScale) : 0.0f;
+      o[18 + 3 * k + i] = k < n ? Clip1(relative[i] / kObservationSpeedScale) : 0.0f;
     }
+  }
+}
+
+void UavNavEnv::WriteRays(policy::Observation* out) const {
+  const std::vector<Eigen::Vector3d>& directions = RayDirections();
+  const Eigen::Vector3d& p = state_.position;
+  const double range = config_.ray_range;
+  std::array<double, kRayCount> ranges;
+  static_rays_.CastMany(p, directions, range, ranges.data());
+  for (int j = 0; j < kRayCount; ++j) {
+    const double walls = geometry::RayCastBoxInterior(volume_.min, volume_.max, p, directions[j], range);
+    (*out)[27 + j] = Clip1(std::min(ranges[j], walls) / range);
   }
 }
 

@@ -30,6 +30,7 @@ void CheckSameAsDefaultsExceptProfile(const EnvConfig& c) {
   CHECK(c.hover_penalty == d.hover_penalty);
   CHECK(c.observation == d.observation);
   CHECK(c.sensing_range == d.sensing_range);
+  CHECK(c.ray_range == d.ray_range);
   CHECK(c.max_horizontal_speed == d.max_horizontal_speed);
   CHECK(c.min_vertical_speed == d.min_vertical_speed);
   CHECK(c.max_vertical_speed == d.max_vertical_speed);
@@ -129,7 +130,7 @@ TEST_CASE("out-of-range values are errors naming file, key and value", "[env_con
   CHECK_THROWS_WITH(EnvConfigFromYaml("profile: quantum\n", "t.yaml"),
                     "t.yaml: profile: must be paper or hybrid, got 'quantum'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("observation: paper16\n", "t.yaml"),
-                    "t.yaml: observation: must be paper15 or extended27, got 'paper16'");
+                    "t.yaml: observation: must be one of paper15, extended27, rays, got 'paper16'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("caution_distance: 1.5\n", "t.yaml"),
                     "t.yaml: caution_distance: must be >= safety_distance (2), got 1.5");
   CHECK_THROWS_WITH(EnvConfigFromYaml("contact_penalty: 5\n", "t.yaml"),
@@ -165,7 +166,8 @@ TEST_CASE("bad files: missing, not YAML, not a map", "[env_config][errors]") {
 
 TEST_CASE("profile and observation names round-trip", "[env_config]") {
   for (Profile p : {Profile::kPaper, Profile::kHybrid}) CHECK(ParseProfile(ToString(p)) == p);
-  for (ObservationType t : {ObservationType::kPaper15, ObservationType::kExtended27}) {
+  for (ObservationType t :
+       {ObservationType::kPaper15, ObservationType::kExtended27, ObservationType::kRays}) {
     CHECK(ParseObservationType(ToString(t)) == t);
   }
   CHECK_THROWS_AS(ParseProfile("Paper"), std::invalid_argument);

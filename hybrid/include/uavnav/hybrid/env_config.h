@@ -19,6 +19,12 @@ enum class ObservationType {
   kPaper15,
   /** 27 dims: paper15 + goal vector + the 3 obstacles' velocities relative to the UAV. */
   kExtended27,
+  /**
+   * 61 dims, for layouts the policy never saw: extended27's layout over the 3 nearest MOVING
+   * obstacles, then 34 ray-cast ranges to the static obstacles and the flight volume's walls
+   * (UavNavEnv::RayDirections, scaled by ray_range).
+   */
+  kRays,
 };
 
 /**
@@ -42,11 +48,11 @@ std::string ToString(Profile profile);
 std::string ToString(GoalReward goal_reward);
 /** Parses "per_step" / "difference". @throws std::invalid_argument for anything else. */
 GoalReward ParseGoalReward(const std::string& text);
-/** "paper15" or "extended27". */
+/** "paper15", "extended27" or "rays". */
 std::string ToString(ObservationType type);
 /** Parses "paper" / "hybrid". @throws std::invalid_argument for anything else. */
 Profile ParseProfile(const std::string& text);
-/** Parses "paper15" / "extended27". @throws std::invalid_argument for anything else. */
+/** Parses "paper15" / "extended27" / "rays". @throws std::invalid_argument for anything else. */
 ObservationType ParseObservationType(const std::string& text);
 
 /**
@@ -88,10 +94,15 @@ struct EnvConfig {
   double hover_displacement = 0.1;
   /** R4, the hovering penalty per step. */
   double hover_penalty = -10.0;
-  /** Observation layout: `paper15` (default) or `extended27`. */
+  /** Observation layout: `paper15` (default), `extended27` or `rays`. */
   ObservationType observation = ObservationType::kPaper15;
   /** Obstacle vectors in the observation are divided by this, metres. */
   double sensing_range = 10.0;
+  /**
+   * `rays` observation only: the range sensor's reach, metres; each ray reads range / ray_range
+   * (1 = nothing within reach).
+   */
+  double ray_range = 15.0;
   /** Policy's per-axis horizontal speed limit: vx, vy = max_horizontal_speed · a, m/s. */
   double max_horizontal_speed = 1.5;
   /** Policy's vertical speed at a_z = −1 (0: the paper allows no descent), m/s. */

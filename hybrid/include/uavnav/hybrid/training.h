@@ -96,7 +96,8 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
 /**
  * Applies a checkpoint's env metadata onto `env`: profile, observation, goal_reward, dt,
  * action_repeat (1 when absent: older checkpoints) and the action mapping (max_horizontal_speed,
- * min/max_vertical_speed; the env's own when absent).
+ * min/max_vertical_speed; the env's own when absent), and ray_range (the `rays` observation's
+ * scale; the env's own when absent).
  * @throws geometry::ConfigError for a malformed value.
  */
 EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata);

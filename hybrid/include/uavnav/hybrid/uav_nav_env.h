@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "uavnav/geometry/ray_cast.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/hybrid/env_config.h"
@@ -50,6 +51,15 @@ struct RewardTerms {
  *             active) reads (1, 1, 1), "beyond sensing range"
  *  - extended27 only: [15, 18) (goal − p) / max_i L_i (= /60 m by default);
  *             [18, 27) the same 3 obstacles' centre velocities minus v, / 1.5 m/s (0 if missing)
+ *  - rays (61 dims), for layouts never seen in training: [0, 27) as extended27, except that
+ *             the 3 obstacles are the nearest MOVING ones (dynamic entries of the scenario; the
+ *             static ones are seen by the rays instead); then
+ *             [27, 61) range_j / ray_range for the kRayCount world-frame directions of
+ *             RayDirections(): the distance from the UAV centre along direction j to the first
+ *             static-obstacle surface or wall of the flight volume (bounds, floor at
+ *             min_altitude), clipped to ray_range (1 = free within reach, 0 = inside or on a
+ *             surface). Static obstacles are prepared once per Reset (geometry::RayScene) from
+ *             the env's current world, so generated layouts are seen as they are.
  *
  * Reward per decision, d = |goal − p| after substep k (d_0 before the decision, d_m after the
  * last flown substep m ≤ n), c_k = min clearance after substep k:
@@ -80,6 +90,18 @@ class UavNavEnv : public policy::Environment {
   static constexpr double kObservationSpeedScale = 1.5;
   /** Obstacles in the observation. */
   static constexpr int kNearestObstacles = 3;
+  /** Rays of the `rays` observation: 16 horizontal + 2 × 8 at ±35° elevation + up + down. */
+  static constexpr int kRayCount = 34;
+  /** Elevation of the two inclined rings of rays, degrees. */
+  static constexpr double kRayElevationDeg = 35.0;
+
+  /**
+   * The `rays` observation's unit directions, world frame, in observation order: 16 horizontal
+   * at azimuth 22.5°·k from +x toward +y (k = 0..15); 8 at +35° elevation at azimuth 45°·k;
+   * 8 at −35° at azimuth 45°·k; +z; −z. World frame, not the UAV's: the UAV is a point mass
+   * without a heading, and the position, velocity and goal vector are in the world frame too.
+   */
+  static const std::vector<Eigen::Vector3d>& RayDirections();
 
   /**
    * @param scenario the obstacles, bounds, start and goal (shared, never modified).
@@ -103,7 +125,7 @@ class UavNavEnv : public policy::Environment {
    */
   using SubstepHook = std::function<void(const UavNavEnv& env, SubstepCommand* command)>;
 
-  /** 15 (paper15) or 27 (extended27). */
+  /** 15 (paper15), 27 (extended27) or 61 (rays). */
   int observation_dim() const override;
   /** 3: (a_x, a_y, a_z). */
   int action_dim() const override { return 3; }
@@ -213,6 +235,12 @@ class UavNavEnv : public policy::Environment {
   // Copies the position and goal distance into info_ (after Reset and every step).
   void RecordFinalState();
   void WriteObservation(policy::Observation* out) const;
+  // The obstacle block of the observation: vectors at [6, 15), and with `velocities` the
+  // relative velocities at [18, 27), for nearest[0..n).
+  void WriteObstacles(const geometry::ObstacleClearance* nearest, int n, bool velocities,
+                      policy::Observation* out) const;
+  // The rays part of the `rays` observation at [27, 61).
+  void WriteRays(policy::Observation* out) const;
 
   std::shared_ptr<const geometry::Scenario> scenario_;
   EnvConfig config_;
@@ -228,6 +256,8 @@ class UavNavEnv : public policy::Environment {
   double min_clearance_ = 0.0;
   int num_nearest_ = 0;
   std::array<geometry::ObstacleClearance, kNearestObstacles> nearest_{};
+  // `rays` only: the static obstacles of the current episode, prepared for ray casts.
+  geometry::RayScene static_rays_;
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;

@@ -1,0 +1,125 @@
+#pragma once
+/**
+ * @file Analytic ray casting against the obstacle shapes and the inside of the flight volume:
+ * the range sensor of the `rays` observation (hybrid::UavNavEnv).
+ *
+ * A ray is origin + t·direction, t ≥ 0, with a unit direction. Every cast returns the distance
+ * t to the first surface point hit, clipped to max_range (max_range when nothing is hit within
+ * it). Conventions, the same for every function here:
+ *  - an origin inside a shape or on its surface reads 0 (the sensor is "blinded", which is the
+ *    honest reading of a UAV centre inside an obstacle);
+ *  - a grazing ray that touches a surface in one point (a tangent, an edge, a face it runs
+ *    along) counts as a hit, at the touching point;
+ *  - distances are from the origin to the obstacle surface; the UAV radius is not subtracted.
+ * Closed forms: sphere, a quadratic; box, the slab method in the box's local frame (its fixed
+ * rotation); cylinder, the lateral quadratic in the local frame plus the two end caps.
+ */
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/world.h"
+
+namespace uavnav::geometry {
+
+/** Which of a World's active obstacles a ray sees. */
+enum class RayTargets {
+  /** Static obstacles only (Scenario entries of static_obstacles). */
+  kStatic,
+  /** Every active obstacle at the world's current time. */
+  kAll,
+};
+
+/**
+ * Distance along the ray to the surface of `obstacle` centred at `center` (its rotation kept).
+ * @param direction unit vector, world frame.
+ * @param max_range_m > 0 (may be +inf), metres.
+ * @return t ∈ [0, max_range_m]: 0 when the origin is inside or on the surface, max_range_m on a
+ * miss (+inf for an infinite range).
+ * @throws std::invalid_argument when origin or direction is not finite, |direction| differs
+ * from 1 by more than 1e-6, or max_range_m is not > 0.
+ */
+double RayCastObstacle(const Obstacle& obstacle, const Eigen::Vector3d& center,
+                       const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                       double max_range_m);
+
+/**
+ * Distance along the ray from an origin inside the axis-aligned box [lo, hi] to its walls
+ * (the flight volume seen from inside: bounds and the altitude floor).
+ * @return t ∈ [0, max_range_m]; 0 when the origin is outside or on a wall it heads out of.
+ * @throws std::invalid_argument as RayCastObstacle, or when lo > hi on an axis.
+ */
+double RayCastBoxInterior(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                          const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                          double max_range_m);
+
+/**
+ * The nearest hit among the world's active obstacles (of `targets`) at its current time.
+ * @return t ∈ [0, max_range_m] as RayCastObstacle.
+ * @throws std::invalid_argument as RayCastObstacle.
+ */
+double RayCast(const World& world, const Eigen::Vector3d& origin,
+               const Eigen::Vector3d& direction, double max_range_m,
+               RayTargets targets = RayTargets::kAll);
+
+/**
+ * Shapes frozen at fixed poses, prepared for many casts (local frames and bounding spheres
+ * precomputed): build it once per episode from the static obstacles, which do not move.
+ * Answers exactly what RayCastObstacle answers for each shape (the same arithmetic).
+ * Const methods are thread-safe.
+ */
+class RayScene {
+ public:
+  /** An empty scene: every cast misses. */
+  RayScene() = default;
+
+  /** The world's active obstacles of `targets`, at the world's current time. */
+  static RayScene FromWorld(const World& world, RayTargets targets);
+
+  /** Adds `obstacle` (shape and rotation) centred at `center`. */
+  void Add(const Obstacle& obstacle, const Eigen::Vector3d& center);
+
+  /** Number of shapes. */
+  int size() const { return static_cast<int>(shapes_.size()); }
+
+  /**
+   * The nearest hit of one ray, t ∈ [0, max_range_m].
+   * @throws std::invalid_argument as RayCastObstacle.
+   */
+  double Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              double max_range_m) const;
+
+  /**
+   * Casts directions.size() rays from one origin into ranges_out[0..n), each as Cast. Shapes
+   * whose bounding sphere lies farther than max_range_m from the origin are skipped for all
+   * rays (they cannot be hit within the range).
+   * @throws std::invalid_argument as RayCastObstacle (checked for every direction).
+   */
+  void CastMany(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3d>& directions,
+                double max_range_m, double* ranges_out) const;
+
+ private:
+  struct Prepared {
+    ShapeType type = ShapeType::kSphere;
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d world_to_local = Eigen::Matrix3d::Identity();
+    // Sphere / cylinder radius; box half sizes; cylinder half height.
+    double radius = 0.0;
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+    double bounding_radius = 0.0;
+  };
+  friend double RayCastObstacle(const Obstacle&, const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                const Eigen::Vector3d&, double);
+  friend double RayCast(const World&, const Eigen::Vector3d&, const Eigen::Vector3d&, double,
+                        RayTargets);
+  static Prepared Prepare(const Obstacle& obstacle, const Eigen::Vector3d& center);
+  // Distance to the first surface point of `shape` (0 inside), +inf on a miss; no checks.
+  static double Hit(const Prepared& shape, const Eigen::Vector3d& origin,
+                    const Eigen::Vector3d& direction);
+
+  std::vector<Prepared> shapes_;
+};
+
+}  // namespace uavnav::geometry

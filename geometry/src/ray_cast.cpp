@@ -1,0 +1,201 @@
+#include "uavnav/geometry/ray_cast.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace uavnav::geometry {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void CheckRay(const char* where, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              double max_range_m) {
+  if (!origin.allFinite()) {
+    throw std::invalid_argument(std::string(where) + ": origin must be finite");
+  }
+  if (!direction.allFinite() || std::abs(direction.squaredNorm() - 1.0) > 2e-6) {
+    throw std::invalid_argument(std::string(where) + ": direction must be a finite unit vector");
+  }
+  if (!(max_range_m > 0.0)) {
+    std::ostringstream what;
+    what << where << ": max_range must be > 0, got " << max_range_m;
+    throw std::invalid_argument(what.str());
+  }
+}
+
+}  // namespace
+
+RayScene::Prepared RayScene::Prepare(const Obstacle& obstacle, const Eigen::Vector3d& center) {
+  Prepared s;
+  s.type = obstacle.shape.type;
+  s.center = center;
+  s.world_to_local = obstacle.rotation.transpose();
+  s.bounding_radius = obstacle.shape.BoundingRadius();
+  switch (s.type) {
+    case ShapeType::kSphere:
+      s.radius = obstacle.shape.radius_m;
+      break;
+    case ShapeType::kBox:
+      s.half = 0.5 * obstacle.shape.box_size_m;
+      break;
+    case ShapeType::kCylinder:
+      s.radius = obstacle.shape.radius_m;
+      s.half = Eigen::Vector3d(0.0, 0.0, 0.5 * obstacle.shape.height_m);
+      break;
+  }
+  return s;
+}
+
+double RayScene::Hit(const Prepared& s, const Eigen::Vector3d& origin,
+                     const Eigen::Vector3d& direction) {
+  switch (s.type) {
+    case ShapeType::kSphere: {
+      // |q + t·d|² = r² with |d| = 1: t² + 2bt + c = 0.
+      const Eigen::Vector3d q = origin - s.center;
+      const double b = q.dot(direction);
+      const double c = q.squaredNorm() - s.radius * s.radius;
+      if (c <= 0.0) return 0.0;
+      const double disc = b * b - c;
+      // Outside with b > 0 both roots are negative: the sphere is behind.
+      if (disc < 0.0 || b > 0.0) return kInf;
+      return -b - std::sqrt(disc);
+    }
+    case ShapeType::kBox: {
+      const Eigen::Vector3d q = s.world_to_local * (origin - s.center);
+      const Eigen::Vector3d e = s.world_to_local * direction;
+      if ((q.cwiseAbs().array() <= s.half.array()).all()) return 0.0;
+      // Slab method: intersect the parameter intervals of the three closed slabs.
+      double t_near = -kInf;
+      double t_far = kInf;
+      for (int i = 0; i < 3; ++i) {
+        if (e[i] == 0.0) {
+          if (std::abs(q[i]) > s.half[i]) return kInf;
+          continue;
+        }
+        const double inv = 1.0 / e[i];
+        double t1 = (-s.half[i] - q[i]) * inv;
+        double t2 = (s.half[i] - q[i]) * inv;
+        if (t1 > t2) std::swap(t1, t2);
+        t_near = std::max(t_near, t1);
+        t_far = std::min(t_far, t2);
+      }
+      // From outside, a hit ahead has t_near >= 0 (the excluding slab lies ahead).
+      if (t_near > t_far || t_far < 0.0) return kInf;
+      return std::max(t_near, 0.0);
+    }
+    case ShapeType::kCylinder: {
+      const Eigen::Vector3d q = s.world_to_local * (origin - s.center);
+      const Eigen::Vector3d e = s.world_to_local * direction;
+      const double r2 = s.radius * s.radius;
+      const double hh = s.half.z();
+      const double rho2 = q.x() * q.x() + q.y() * q.y();
+      if (rho2 <= r2 && std::abs(q.z()) <= hh) return 0.0;
+      double best = kInf;
+      // Lateral surface: |q_xy + t·e_xy|² = r², entry root, within the caps' heights.
+      const double a = e.x() * e.x() + e.y() * e.y();
+      if (a > 0.0) {
+        const double b = q.x() * e.x() + q.y() * e.y();
+        const double c = rho2 - r2;
+        const double disc = b * b - a * c;
+        if (disc >= 0.0) {
+          const double t = (-b - std::sqrt(disc)) / a;
+          if (t >= 0.0 && std::abs(q.z() + t * e.z()) <= hh) best = t;
+        }
+      }
+      // The two caps z = ±hh, within the radius.
+      if (e.z() != 0.0) {
+        for (const double z : {-hh, hh}) {
+          const double t = (z - q.z()) / e.z();
+          if (t < 0.0 || t >= best) continue;
+          const double x = q.x() + t * e.x();
+          const double y = q.y() + t * e.y();
+          if (x * x + y * y <= r2) best = t;
+        }
+      }
+      return best;
+    }
+  }
+  return kInf;
+}
+
+double RayCastObstacle(const Obstacle& obstacle, const Eigen::Vector3d& center,
+                       const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                       double max_range_m) {
+  CheckRay("RayCastObstacle", origin, direction, max_range_m);
+  return std::min(RayScene::Hit(RayScene::Prepare(obstacle, center), origin, direction),
+                  max_range_m);
+}
+
+double RayCastBoxInterior(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                          const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                          double max_range_m) {
+  CheckRay("RayCastBoxInterior", origin, direction, max_range_m);
+  if (!lo.allFinite() || !hi.allFinite() || (lo.array() > hi.array()).any()) {
+    throw std::invalid_argument("RayCastBoxInterior: the box needs finite lo <= hi");
+  }
+  if ((origin.array() < lo.array()).any() || (origin.array() > hi.array()).any()) return 0.0;
+  double best = max_range_m;
+  for (int i = 0; i < 3; ++i) {
+    if (direction[i] > 0.0) {
+      best = std::min(best, (hi[i] - origin[i]) / direction[i]);
+    } else if (direction[i] < 0.0) {
+      best = std::min(best, (lo[i] - origin[i]) / direction[i]);
+    }
+  }
+  return best;
+}
+
+double RayCast(const World& world, const Eigen::Vector3d& origin,
+               const Eigen::Vector3d& direction, double max_range_m, RayTargets targets) {
+  CheckRay("RayCast", origin, direction, max_range_m);
+  const auto& obstacles = world.scenario().obstacles();
+  double best = max_range_m;
+  for (int i : world.active()) {
+    if (targets == RayTargets::kStatic && obstacles[i].dynamic) continue;
+    best = std::min(best, RayScene::Hit(RayScene::Prepare(obstacles[i], world.ObstaclePosition(i)),
+                                        origin, direction));
+  }
+  return best;
+}
+
+RayScene RayScene::FromWorld(const World& world, RayTargets targets) {
+  RayScene scene;
+  const auto& obstacles = world.scenario().obstacles();
+  for (int i : world.active()) {
+    if (targets == RayTargets::kStatic && obstacles[i].dynamic) continue;
+    scene.Add(obstacles[i], world.ObstaclePosition(i));
+  }
+  return scene;
+}
+
+void RayScene::Add(const Obstacle& obstacle, const Eigen::Vector3d& center) {
+  shapes_.push_back(Prepare(obstacle, center));
+}
+
+double RayScene::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                      double max_range_m) const {
+  CheckRay("RayScene::Cast", origin, direction, max_range_m);
+  double best = max_range_m;
+  for (const Prepared& s : shapes_) best = std::min(best, Hit(s, origin, direction));
+  return best;
+}
+
+void RayScene::CastMany(const Eigen::Vector3d& origin,
+                        const std::vector<Eigen::Vector3d>& directions, double max_range_m,
+                        double* ranges_out) const {
+  for (const Eigen::Vector3d& d : directions) CheckRay("RayScene::CastMany", origin, d, max_range_m);
+  const int n = static_cast<int>(directions.size());
+  std::fill(ranges_out, ranges_out + n, max_range_m);
+  for (const Prepared& s : shapes_) {
+    // A shape entirely beyond the range cannot be hit by any ray.
+    const double reach = max_range_m + s.bounding_radius;
+    if ((origin - s.center).squaredNorm() > reach * reach) continue;
+    for (int j = 0; j < n; ++j) ranges_out[j] = std::min(ranges_out[j], Hit(s, origin, directions[j]));
+  }
+}
+
+}  // namespace uavnav::geometry
