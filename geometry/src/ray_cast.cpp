@@ -50,13 +50,26 @@ RayScene::Prepared RayScene::Prepare(const Obstacle& obstacle, const Eigen::Vect
   return s;
 }
 
+Eigen::Vector3d RayScene::ToLocal(const Prepared& s, const Eigen::Vector3d& origin) {
+  // A sphere is symmetric: its rotation is not applied.
+  return s.type == ShapeType::kSphere ? Eigen::Vector3d(origin - s.center)
+                                      : Eigen::Vector3d(s.world_to_local * (origin - s.center));
+}
+
+Eigen::Vector3d RayScene::DirectionToLocal(const Prepared& s, const Eigen::Vector3d& direction) {
+  return s.type == ShapeType::kSphere ? direction : Eigen::Vector3d(s.world_to_local * direction);
+}
+
 double RayScene::Hit(const Prepared& s, const Eigen::Vector3d& origin,
                      const Eigen::Vector3d& direction) {
+  return HitLocal(s, ToLocal(s, origin), DirectionToLocal(s, direction));
+}
+
+double RayScene::HitLocal(const Prepared& s, const Eigen::Vector3d& q, const Eigen::Vector3d& e) {
   switch (s.type) {
     case ShapeType::kSphere: {
-      // |q + t·d|² = r² with |d| = 1: t² + 2bt + c = 0.
-      const Eigen::Vector3d q = origin - s.center;
-      const double b = q.dot(direction);
+      // |q + t·e|² = r² with |e| = 1: t² + 2bt + c = 0.
+      const double b = q.dot(e);
       const double c = q.squaredNorm() - s.radius * s.radius;
       if (c <= 0.0) return 0.0;
       const double disc = b * b - c;
@@ -65,8 +78,6 @@ double RayScene::Hit(const Prepared& s, const Eigen::Vector3d& origin,
       return -b - std::sqrt(disc);
     }
     case ShapeType::kBox: {
-      const Eigen::Vector3d q = s.world_to_local * (origin - s.center);
-      const Eigen::Vector3d e = s.world_to_local * direction;
       if ((q.cwiseAbs().array() <= s.half.array()).all()) return 0.0;
       // Slab method: intersect the parameter intervals of the three closed slabs.
       double t_near = -kInf;
@@ -88,8 +99,6 @@ double RayScene::Hit(const Prepared& s, const Eigen::Vector3d& origin,
       return std::max(t_near, 0.0);
     }
     case ShapeType::kCylinder: {
-      const Eigen::Vector3d q = s.world_to_local * (origin - s.center);
-      const Eigen::Vector3d e = s.world_to_local * direction;
       const double r2 = s.radius * s.radius;
       const double hh = s.half.z();
       const double rho2 = q.x() * q.x() + q.y() * q.y();
@@ -194,7 +203,10 @@ void RayScene::CastMany(const Eigen::Vector3d& origin,
     // A shape entirely beyond the range cannot be hit by any ray.
     const double reach = max_range_m + s.bounding_radius;
     if ((origin - s.center).squaredNorm() > reach * reach) continue;
-    for (int j = 0; j < n; ++j) ranges_out[j] = std::min(ranges_out[j], Hit(s, origin, directions[j]));
+    const Eigen::Vector3d q = ToLocal(s, origin);
+    for (int j = 0; j < n; ++j) {
+      ranges_out[j] = std::min(ranges_out[j], HitLocal(s, q, DirectionToLocal(s, directions[j])));
+    }
   }
 }
 

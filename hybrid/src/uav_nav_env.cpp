@@ -310,8 +310,37 @@ void UavNavEnv::RememberPosition(const Eigen::Vector3d& p) {
   recent_count_ = std::min(recent_count_ + 1, config_.hover_window);
 }
 
+namespace {
+
+// Inserts c into the ascending list out[0..*n) of at most k entries (World::NearestK's rule).
+void InsertNearest(const geometry::ObstacleClearance& c, int k, geometry::ObstacleClearance* out,
+                   int* n) {
+  int pos = *n;
+  while (pos > 0 && out[pos - 1].distance_m > c.distance_m) {
+    if (pos < k) out[pos] = out[pos - 1];
+    --pos;
+  }
+  if (pos < k) out[pos] = c;
+  if (*n < k) ++*n;
+}
+
+}  // namespace
+
 void UavNavEnv::UpdateClearances() {
-  num_nearest_ = world_.NearestK(state_.position, kNearestObstacles, nearest_.data());
+  if (config_.observation != ObservationType::kRays) {
+    num_nearest_ = world_.NearestK(state_.position, kNearestObstacles, nearest_.data());
+  } else {
+    // One clearance pass feeds both lists: all obstacles (reward, supervisor) and the moving
+    // ones (the observation).
+    const auto& obstacles = scenario_->obstacles();
+    num_nearest_ = 0;
+    num_moving_ = 0;
+    for (int i : world_.active()) {
+      const geometry::ObstacleClearance c = world_.ClearanceTo(i, state_.position);
+      InsertNearest(c, kNearestObstacles, nearest_.data(), &num_nearest_);
+      if (obstacles[i].dynamic) InsertNearest(c, kNearestObstacles, moving_.data(), &num_moving_);
+    }
+  }
   min_clearance_ = num_nearest_ > 0 ? nearest_[0].distance_m : kInf;
 }
 
@@ -342,22 +371,7 @@ void UavNavEnv::WriteObservation(policy::Observation* out) const {
     return;
   }
 
-  // rays: the nearest moving obstacles (insertion into a sorted prefix, as World::NearestK).
-  const auto& obstacles = scenario_->obstacles();
-  std::array<geometry::ObstacleClearance, kNearestObstacles> moving;
-  int n = 0;
-  for (int i : world_.active()) {
-    if (!obstacles[i].dynamic) continue;
-    const geometry::ObstacleClearance c = world_.ClearanceTo(i, p);
-    int pos = n;
-    while (pos > 0 && moving[pos - 1].distance_m > c.distance_m) {
-      if (pos < kNearestObstacles) moving[pos] = moving[pos - 1];
-      --pos;
-    }
-    if (pos < kNearestObstacles) moving[pos] = c;
-    if (n < kNearestObstacles) ++n;
-  }
-  WriteObstacles(moving.data(), n, true, out);
+  WriteObstacles(moving_.data(), num_moving_, true, out);
   WriteRays(out);
 }
 

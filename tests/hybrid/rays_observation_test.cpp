@@ -197,6 +197,15 @@ TEST_CASE("rays read the env's world: equal to World ray casts over a whole epis
         if (obstacles < 15.0) ++hits;
         ++checked;
       }
+      // The nearest list of the reward and the supervisor is World::NearestK's, as for the
+      // other observations (one clearance pass serves both lists here).
+      geometry::ObstacleClearance nearest[UavNavEnv::kNearestObstacles];
+      const int n = env.world().NearestK(env.position(), UavNavEnv::kNearestObstacles, nearest);
+      REQUIRE(env.num_nearest() == n);
+      for (int k = 0; k < n; ++k) {
+        CHECK(env.nearest_clearances()[k].obstacle == nearest[k].obstacle);
+        CHECK(env.nearest_clearances()[k].distance_m == nearest[k].distance_m);
+      }
       o = env.Step(A(u(rng), u(rng), u(rng))).observation;
     }
   }
@@ -211,6 +220,15 @@ TEST_CASE("rays: the config key and its errors", "[env_config][rays]") {
   CHECK(EnvConfig{}.ray_range == 15.0);
   CHECK(ToString(ObservationType::kRays) == "rays");
   CHECK(ParseObservationType("rays") == ObservationType::kRays);
+  // The shipped env file: hybrid_extended27.yaml with the rays observation.
+  const std::string env_dir = std::string(UAVNAV_SOURCE_DIR) + "/configs/env/";
+  const EnvConfig shipped = LoadEnvConfig(env_dir + "hybrid_rays.yaml");
+  const EnvConfig expected = LoadEnvConfig(env_dir + "hybrid_extended27.yaml");
+  CHECK(shipped.observation == ObservationType::kRays);
+  CHECK(shipped.ray_range == 15.0);
+  CHECK(shipped.goal_reward == expected.goal_reward);
+  CHECK(shipped.dt == expected.dt);
+  CHECK(shipped.profile == expected.profile);
   CHECK_THROWS_WITH(EnvConfigFromYaml("observation: ray\n", "t.yaml"),
                     "t.yaml: observation: must be one of paper15, extended27, rays, got 'ray'");
   CHECK_THROWS_WITH(ParseObservationType("Rays"),

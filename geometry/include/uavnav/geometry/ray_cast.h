@@ -118,6 +118,11 @@ class RayScene {
   // Distance to the first surface point of `shape` (0 inside), +inf on a miss; no checks.
   static double Hit(const Prepared& shape, const Eigen::Vector3d& origin,
                     const Eigen::Vector3d& direction);
+  // The same with the ray in the shape's local frame (ToLocal, DirectionToLocal).
+  static double HitLocal(const Prepared& shape, const Eigen::Vector3d& local_origin,
+                         const Eigen::Vector3d& local_direction);
+  static Eigen::Vector3d ToLocal(const Prepared& shape, const Eigen::Vector3d& origin);
+  static Eigen::Vector3d DirectionToLocal(const Prepared& shape, const Eigen::Vector3d& direction);
 
   std::vector<Prepared> shapes_;
 };

@@ -256,6 +256,9 @@ class UavNavEnv : public policy::Environment {
   double min_clearance_ = 0.0;
   int num_nearest_ = 0;
   std::array<geometry::ObstacleClearance, kNearestObstacles> nearest_{};
+  // `rays` only: the nearest moving obstacles at the current state, ascending clearance.
+  int num_moving_ = 0;
+  std::array<geometry::ObstacleClearance, kNearestObstacles> moving_{};
   // `rays` only: the static obstacles of the current episode, prepared for ray casts.
   geometry::RayScene static_rays_;
   RewardTerms last_terms_;
