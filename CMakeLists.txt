@@ -6,6 +6,7 @@ option(UAVNAV_BLAS "Single-precision GEMMs through OpenBLAS when it is found (ab
 option(UAVNAV_BUILD_TESTS "Build the Catch2 tests" ON)
 option(UAVNAV_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(UAVNAV_BUILD_EXAMPLES "Build the examples" ON)
+option(UAVNAV_BUILD_PYTHON "Build the Python module uavnav (pybind11; skipped when not found)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -23,6 +24,9 @@ add_subdirectory(geometry)
 add_subdirectory(planning)
 add_subdirectory(hybrid)
 add_subdirectory(apps)
+if(UAVNAV_BUILD_PYTHON AND TARGET uavnav::hybrid)
+  add_subdirectory(python)
+endif()
 
 if(UAVNAV_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -1,0 +1,104 @@
+#include "conversions.h"
+
+#include <cstring>
+
+#include "uavnav/hybrid/episode_info.h"
+
+namespace uavnav::python {
+
+void ThrowFileNotFound(const std::string& message) {
+  PyErr_SetString(PyExc_FileNotFoundError, message.c_str());
+  throw py::error_already_set();
+}
+
+std::string ShapeText(const py::array& array) {
+  std::string text = "(";
+  for (py::ssize_t i = 0; i < array.ndim(); ++i) {
+    text += std::to_string(array.shape(i));
+    if (array.ndim() == 1 || i + 1 < array.ndim()) text += array.ndim() == 1 ? "," : ", ";
+  }
+  return text + ")";
+}
+
+py::array RealArray(py::handle object, const char* what) {
+  py::array array = py::array::ensure(object);
+  if (!array) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected a real-valued array, got " +
+                          std::string(py::str(py::type::handle_of(object).attr("__name__"))));
+  }
+  const char kind = array.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u') {
+    throw py::value_error(std::string(what) +
+                          ": expected a real-valued (float or int) array, got dtype " +
+                          std::string(py::str(array.dtype())));
+  }
+  return array;
+}
+
+py::array_t<float, py::array::c_style> AsFloat32Array(py::handle object, const char* what) {
+  return py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
+      RealArray(object, what));
+}
+
+py::array_t<double, py::array::c_style> AsFloat64Array(py::handle object, const char* what) {
+  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+      RealArray(object, what));
+}
+
+void ReadVector(py::handle object, int size, const char* what, float* out) {
+  // Fast path: a 1-D float32 or float64 NumPy array (what agents produce).
+  if (py::isinstance<py::array>(object)) {
+    auto array = py::reinterpret_borrow<py::array>(object);
+    if (array.ndim() == 1 && array.shape(0) == size) {
+      const py::ssize_t stride = array.strides(0);
+      const char* data = static_cast<const char*>(array.data());
+      if (array.dtype().is(py::dtype::of<float>())) {
+        for (int i = 0; i < size; ++i) std::memcpy(out + i, data + i * stride, sizeof(float));
+        return;
+      }
+      if (array.dtype().is(py::dtype::of<double>())) {
+        for (int i = 0; i < size; ++i) {
+          double x;
+          std::memcpy(&x, data + i * stride, sizeof(double));
+          out[i] = static_cast<float>(x);
+        }
+        return;
+      }
+    }
+  }
+  const py::array_t<float, py::array::c_style> array = AsFloat32Array(object, what);
+  if (array.ndim() != 1 || array.shape(0) != size) {
+    throw py::value_error(std::string(what) + ": expected shape (" + std::to_string(size) +
+                          ",), got " + ShapeText(array));
+  }
+  std::memcpy(out, array.data(), sizeof(float) * size);
+}
+
+py::handle InternedString(const char* text) {
+  PyObject* s = PyUnicode_InternFromString(text);
+  if (!s) throw py::error_already_set();
+  return s;  // one reference leaked on purpose: lives until the process exits
+}
+
+/** The episode statistics of DESIGN §3 as a dict (for info["episode"] and episode_info()). */
+py::dict EpisodeDict(const hybrid::EpisodeInfo& e) {
+  py::dict d;
+  d["seed"] = e.seed;
+  d["outcome"] = hybrid::ToString(e.outcome);
+  d["steps"] = e.steps;
+  d["return"] = e.episode_return;
+  d["path_length"] = e.path_length_m;
+  d["time"] = e.time_s;
+  d["min_clearance"] = e.min_clearance_m;
+  d["safety_violated"] = e.safety_violated;
+  d["safety_violation_steps"] = e.safety_violation_steps;
+  d["interventions"] = e.supervisor_interventions;
+  d["supervised_steps"] = e.supervised_steps;
+  d["final_position"] =
+      py::make_tuple(e.final_position[0], e.final_position[1], e.final_position[2]);
+  d["final_goal_distance"] = e.final_goal_distance_m;
+  return d;
+}
+
+}  // namespace uavnav::python

@@ -1,0 +1,480 @@
+// _uavnav.Env and _uavnav.VectorEnv: UavNavEnv with Gymnasium's reset/step, one or n at a time.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "conversions.h"
+#include "env_slot.h"
+#include "worker_pool.h"
+
+namespace uavnav::python {
+namespace {
+
+using hybrid::EnvConfig;
+using hybrid::SupervisorConfig;
+using ScenarioPtr = std::shared_ptr<geometry::Scenario>;
+
+/** Python strings used in every info dict, created once. */
+struct Names {
+  py::handle outcome[4];
+  py::handle maneuver[hybrid::kNumManeuvers];
+  py::handle trigger[5];
+  py::handle k_outcome, k_clearance, k_supervised, k_maneuver, k_trigger, k_seed, k_episode;
+};
+
+const Names& GetNames() {
+  static const Names* names = [] {
+    auto* n = new Names;  // never freed: the handles live as long as the process
+    for (int i = 0; i < 4; ++i) {
+      n->outcome[i] = InternedString(hybrid::ToString(static_cast<hybrid::Outcome>(i)).c_str());
+    }
+    for (int i = 0; i < hybrid::kNumManeuvers; ++i) {
+      n->maneuver[i] = InternedString(hybrid::ToString(static_cast<hybrid::Maneuver>(i)).c_str());
+    }
+    for (int i = 0; i < 5; ++i) {
+      n->trigger[i] = InternedString(hybrid::ToString(static_cast<hybrid::Trigger>(i)).c_str());
+    }
+    n->k_outcome = InternedString("outcome");
+    n->k_clearance = InternedString("clearance");
+    n->k_supervised = InternedString("supervised");
+    n->k_maneuver = InternedString("maneuver");
+    n->k_trigger = InternedString("trigger");
+    n->k_seed = InternedString("seed");
+    n->k_episode = InternedString("episode");
+    return n;
+  }();
+  return *names;
+}
+
+/** A seed argument: None, or an int in [0, 2**64). */
+std::optional<uint64_t> ToSeed(py::handle object, const char* what) {
+  if (object.is_none()) return std::nullopt;
+  if (!PyLong_Check(object.ptr()) || PyBool_Check(object.ptr())) {
+    throw py::value_error(std::string(what) + ": expected None or an int, got " +
+                          std::string(py::str(py::type::handle_of(object).attr("__name__"))));
+  }
+  const unsigned long long value = PyLong_AsUnsignedLongLong(object.ptr());
+  if (PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": must be in [0, 2**64), got " +
+                          std::string(py::str(object)));
+  }
+  return static_cast<uint64_t>(value);
+}
+
+/** Gymnasium passes options=None; this env has no reset options. */
+void CheckOptions(py::handle options) {
+  if (options.is_none()) return;
+  if (!PyDict_Check(options.ptr())) throw py::value_error("options: expected None or a dict");
+  if (PyDict_Size(options.ptr()) != 0) {
+    throw py::value_error("options: UavNavEnv.reset takes no options, got " +
+                          std::string(py::str(options)));
+  }
+}
+
+py::array_t<double> Vector3(const Eigen::Vector3d& v) {
+  py::array_t<double> out(3);
+  std::memcpy(out.mutable_data(), v.data(), 3 * sizeof(double));
+  return out;
+}
+
+/** A dict item without the refcount churn of py::dict::operator[] (keys are interned). */
+void SetItem(PyObject* dict, py::handle key, PyObject* new_reference) {
+  if (!new_reference || PyDict_SetItem(dict, key.ptr(), new_reference) != 0) {
+    Py_XDECREF(new_reference);
+    throw py::error_already_set();
+  }
+  Py_DECREF(new_reference);
+}
+
+/** One env. */
+class Env {
+ public:
+  Env(const ScenarioPtr& scenario, const EnvConfig& config,
+      const std::optional<SupervisorConfig>& supervisor)
+      : slot_(scenario, config, supervisor, 1), dim_(slot_.env().observation_dim()) {}
+
+  py::tuple Reset(py::handle seed, py::handle options) {
+    const std::optional<uint64_t> s = ToSeed(seed, "seed");
+    CheckOptions(options);
+    const uint64_t used = slot_.Reset(s);
+    py::array_t<float> obs(dim_);
+    slot_.WriteObservation(obs.mutable_data());
+    py::dict info = Info(StepReport{});
+    info[GetNames().k_seed] = used;
+    return py::make_tuple(std::move(obs), std::move(info));
+  }
+
+  py::tuple Step(py::handle action) {
+    float a[3];
+    ReadVector(action, 3, "action", a);
+    py::array_t<float> obs(dim_);
+    const StepReport report = slot_.Step(a, obs.mutable_data());
+    py::dict info = Info(report);
+    if (report.terminated || report.truncated) {
+      info[GetNames().k_episode] = EpisodeDict(slot_.env().episode_info());
+    }
+    PyObject* tuple = PyTuple_New(5);
+    if (!tuple) throw py::error_already_set();
+    PyTuple_SET_ITEM(tuple, 0, obs.release().ptr());
+    PyTuple_SET_ITEM(tuple, 1, PyFloat_FromDouble(report.reward));
+    PyTuple_SET_ITEM(tuple, 2, py::bool_(report.terminated).release().ptr());
+    PyTuple_SET_ITEM(tuple, 3, py::bool_(report.truncated).release().ptr());
+    PyTuple_SET_ITEM(tuple, 4, info.release().ptr());
+    return py::reinterpret_steal<py::tuple>(tuple);
+  }
+
+  const EnvSlot& slot() const { return slot_; }
+  int observation_dim() const { return dim_; }
+
+ private:
+  py::dict Info(const StepReport& report) const {
+    const Names& n = GetNames();
+    const hybrid::UavNavEnv& env = slot_.env();
+    py::dict info;
+    PyObject* d = info.ptr();
+    SetItem(d, n.k_outcome, n.outcome[static_cast<int>(env.episode_info().outcome)].inc_ref().ptr());
+    SetItem(d, n.k_clearance, PyFloat_FromDouble(env.min_clearance()));
+    SetItem(d, n.k_supervised, py::bool_(report.supervised).release().ptr());
+    PyObject* maneuver =
+        report.supervised ? n.maneuver[static_cast<int>(report.maneuver)].ptr() : Py_None;
+    Py_INCREF(maneuver);
+    SetItem(d, n.k_maneuver, maneuver);
+    SetItem(d, n.k_trigger, n.trigger[static_cast<int>(report.trigger)].inc_ref().ptr());
+    return info;
+  }
+
+  EnvSlot slot_;
+  int dim_;
+};
+
+/** An object array of interned strings (None where `code` < 0). */
+py::array ObjectArray(const std::vector<int8_t>& codes, const py::handle* names) {
+  py::array out(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(codes.size())});
+  auto** data = static_cast<PyObject**>(out.mutable_data());
+  for (size_t i = 0; i < codes.size(); ++i) {
+    PyObject* value = codes[i] < 0 ? Py_None : names[codes[i]].ptr();
+    Py_INCREF(value);
+    Py_XDECREF(data[i]);
+    data[i] = value;
+  }
+  return out;
+}
+
+/**
+ * n envs stepped on worker threads with the GIL released, Gymnasium's vector API and its
+ * "next-step" autoreset (Gymnasium 1.x's default): the step on which env i ends returns its
+ * final observation with terminated/truncated set; the next step() ignores actions[i], resets
+ * env i and returns its first observation with reward 0, terminated = truncated = False.
+ */
+class VectorEnv {
+ public:
+  VectorEnv(int n, const ScenarioPtr& scenario, const EnvConfig& config,
+            const std::optional<SupervisorConfig>& supervisor, int threads)
+      : pool_(CheckedThreads(n, threads)) {
+    if (n < 1) throw py::value_error("num_envs: must be >= 1, got " + std::to_string(n));
+    for (int i = 0; i < n; ++i) {
+      slots_.push_back(std::make_unique<EnvSlot>(scenario, config, supervisor, n));
+    }
+    dim_ = slots_[0]->env().observation_dim();
+    autoreset_.assign(n, 0);
+    supervised_ = supervisor.has_value();
+  }
+
+  int num_envs() const { return static_cast<int>(slots_.size()); }
+  int threads() const { return pool_.threads(); }
+  int observation_dim() const { return dim_; }
+  const EnvSlot& slot(int i) const {
+    if (i < 0 || i >= num_envs()) throw py::index_error("env index out of range");
+    return *slots_[i];
+  }
+
+  py::tuple Reset(py::handle seed, py::handle options) {
+    CheckOptions(options);
+    const int n = num_envs();
+    std::vector<std::optional<uint64_t>> seeds(n);
+    if (PyList_Check(seed.ptr()) || PyTuple_Check(seed.ptr())) {
+      py::sequence list = py::reinterpret_borrow<py::sequence>(seed);
+      if (static_cast<int>(list.size()) != n) {
+        throw py::value_error("seed: expected " + std::to_string(n) + " seeds, got " +
+                              std::to_string(list.size()));
+      }
+      for (int i = 0; i < n; ++i) seeds[i] = ToSeed(list[i], "seed[i]");
+    } else if (const std::optional<uint64_t> s = ToSeed(seed, "seed")) {
+      // Gymnasium's convention for one int: env i gets seed + i.
+      for (int i = 0; i < n; ++i) seeds[i] = *s + static_cast<uint64_t>(i);
+    }
+    py::array_t<float> obs({n, dim_});
+    py::array_t<uint64_t> used(n);
+    float* obs_data = obs.mutable_data();
+    uint64_t* used_data = used.mutable_data();
+    {
+      py::gil_scoped_release release;
+      RunEach([&](int i) {
+        used_data[i] = slots_[i]->Reset(seeds[i]);
+        slots_[i]->WriteObservation(obs_data + static_cast<size_t>(i) * dim_);
+      });
+    }
+    autoreset_.assign(n, 0);
+    py::dict infos = Infos(std::vector<StepReport>(n));
+    infos[GetNames().k_seed] = used;
+    infos["_seed"] = AllTrue();
+    return py::make_tuple(std::move(obs), std::move(infos));
+  }
+
+  py::tuple Step(py::handle actions_object) {
+    const int n = num_envs();
+    if (!slots_[0]->was_reset()) throw std::logic_error("VectorEnv.step: call reset() first");
+    const py::array_t<float, py::array::c_style> actions = AsFloat32Array(actions_object, "actions");
+    if (actions.ndim() != 2 || actions.shape(0) != n || actions.shape(1) != 3) {
+      throw py::value_error("actions: expected shape (" + std::to_string(n) + ", 3), got " +
+                            ShapeText(actions));
+    }
+    const float* a = actions.data();
+    if (!supervised_) {
+      for (int i = 0; i < n; ++i) {
+        if (autoreset_[i]) continue;  // ignored this step
+        for (int k = 0; k < 3; ++k) {
+          if (!std::isfinite(a[3 * i + k])) {
+            throw py::value_error("actions[" + std::to_string(i) +
+                                  "]: UavNavEnv::Step: action has a non-finite entry");
+          }
+        }
+      }
+    }
+    py::array_t<float> obs({n, dim_});
+    py::array_t<double> rewards(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    float* obs_data = obs.mutable_data();
+    double* reward_data = rewards.mutable_data();
+    bool* term_data = terminated.mutable_data();
+    bool* trunc_data = truncated.mutable_data();
+    std::vector<StepReport> reports(n);
+    std::vector<uint8_t> was_reset(autoreset_);
+    std::vector<uint64_t> reset_seeds(n, 0);
+    {
+      py::gil_scoped_release release;
+      RunEach([&](int i) {
+        float* o = obs_data + static_cast<size_t>(i) * dim_;
+        if (autoreset_[i]) {
+          reset_seeds[i] = slots_[i]->Reset(std::nullopt);
+          slots_[i]->WriteObservation(o);
+        } else {
+          reports[i] = slots_[i]->Step(a + 3 * i, o);
+        }
+        reward_data[i] = reports[i].reward;
+        term_data[i] = reports[i].terminated;
+        trunc_data[i] = reports[i].truncated;
+      });
+    }
+    bool any_ended = false, any_reset = false;
+    for (int i = 0; i < n; ++i) {
+      autoreset_[i] = reports[i].terminated || reports[i].truncated;
+      any_ended |= autoreset_[i] != 0;
+      any_reset |= was_reset[i] != 0;
+    }
+    py::dict infos = Infos(reports);
+    if (any_reset) {
+      py::array_t<uint64_t> seeds(n);
+      py::array_t<bool> mask(n);
+      for (int i = 0; i < n; ++i) {
+        seeds.mutable_data()[i] = reset_seeds[i];
+        mask.mutable_data()[i] = was_reset[i] != 0;
+      }
+      infos[GetNames().k_seed] = seeds;
+      infos["_seed"] = mask;
+    }
+    if (any_ended) {
+      infos[GetNames().k_episode] = EpisodeInfos();
+      py::array_t<bool> mask(n);
+      for (int i = 0; i < n; ++i) mask.mutable_data()[i] = autoreset_[i] != 0;
+      infos["_episode"] = mask;
+    }
+    return py::make_tuple(std::move(obs), std::move(rewards), std::move(terminated),
+                          std::move(truncated), std::move(infos));
+  }
+
+ private:
+  static int CheckedThreads(int n, int threads) {
+    if (threads < 1) throw py::value_error("threads: must be >= 1, got " + std::to_string(threads));
+    return std::max(1, std::min(n, threads));
+  }
+
+  // Calls fn(i) for every env on the pool's threads; rethrows the first exception.
+  template <typename Fn>
+  void RunEach(Fn&& fn) {
+    std::atomic<int> next{0};
+    std::vector<std::exception_ptr> errors(slots_.size());
+    const int n = num_envs();
+    pool_.Run([&](int) {
+      for (int i = next++; i < n; i = next++) {
+        try {
+          fn(i);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    });
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+  }
+
+  py::array_t<bool> AllTrue() const {
+    py::array_t<bool> mask(num_envs());
+    std::fill(mask.mutable_data(), mask.mutable_data() + num_envs(), true);
+    return mask;
+  }
+
+  // Per-env info as Gymnasium's vector info: a batched array per key plus a "_key" mask.
+  py::dict Infos(const std::vector<StepReport>& reports) const {
+    const Names& names = GetNames();
+    const int n = num_envs();
+    std::vector<int8_t> outcome(n), maneuver(n), trigger(n);
+    py::array_t<double> clearance(n);
+    py::array_t<bool> supervised(n);
+    for (int i = 0; i < n; ++i) {
+      const hybrid::UavNavEnv& env = slots_[i]->env();
+      outcome[i] = static_cast<int8_t>(env.episode_info().outcome);
+      clearance.mutable_data()[i] = env.min_clearance();
+      supervised.mutable_data()[i] = reports[i].supervised;
+      maneuver[i] = reports[i].supervised ? static_cast<int8_t>(reports[i].maneuver) : -1;
+      trigger[i] = static_cast<int8_t>(reports[i].trigger);
+    }
+    py::array_t<bool> mask = AllTrue();
+    py::dict infos;
+    infos[names.k_outcome] = ObjectArray(outcome, names.outcome);
+    infos["_outcome"] = mask;
+    infos[names.k_clearance] = clearance;
+    infos["_clearance"] = mask;
+    infos[names.k_supervised] = supervised;
+    infos["_supervised"] = mask;
+    infos[names.k_maneuver] = ObjectArray(maneuver, names.maneuver);
+    infos["_maneuver"] = mask;
+    infos[names.k_trigger] = ObjectArray(trigger, names.trigger);
+    infos["_trigger"] = mask;
+    return infos;
+  }
+
+  // info["episode"]: each statistic batched (entries of envs that did not end are stale).
+  py::dict EpisodeInfos() const {
+    const int n = num_envs();
+    py::array_t<double> ret(n), length(n), time(n), clearance(n), goal(n);
+    py::array_t<int64_t> steps(n), interventions(n), supervised(n);
+    py::array_t<uint64_t> seed(n);
+    std::vector<int8_t> outcome(n);
+    for (int i = 0; i < n; ++i) {
+      const hybrid::EpisodeInfo& e = slots_[i]->env().episode_info();
+      ret.mutable_data()[i] = e.episode_return;
+      length.mutable_data()[i] = e.path_length_m;
+      time.mutable_data()[i] = e.time_s;
+      clearance.mutable_data()[i] = e.min_clearance_m;
+      goal.mutable_data()[i] = e.final_goal_distance_m;
+      steps.mutable_data()[i] = e.steps;
+      interventions.mutable_data()[i] = e.supervisor_interventions;
+      supervised.mutable_data()[i] = e.supervised_steps;
+      seed.mutable_data()[i] = e.seed;
+      outcome[i] = static_cast<int8_t>(e.outcome);
+    }
+    py::dict d;
+    d["seed"] = seed;
+    d["outcome"] = ObjectArray(outcome, GetNames().outcome);
+    d["steps"] = steps;
+    d["return"] = ret;
+    d["path_length"] = length;
+    d["time"] = time;
+    d["min_clearance"] = clearance;
+    d["interventions"] = interventions;
+    d["supervised_steps"] = supervised;
+    d["final_goal_distance"] = goal;
+    return d;
+  }
+
+  WorkerPool pool_;
+  std::vector<std::unique_ptr<EnvSlot>> slots_;
+  int dim_ = 0;
+  bool supervised_ = false;
+  std::vector<uint8_t> autoreset_;  // env i ended on the last step: reset it on the next
+};
+
+/** Read-only views of one env's state, shared by Env and VectorEnv.env_state(i). */
+py::dict StateDict(const EnvSlot& slot) {
+  const hybrid::UavNavEnv& env = slot.env();
+  py::dict d;
+  d["time"] = env.time();
+  d["steps"] = env.steps();
+  d["position"] = Vector3(env.position());
+  d["velocity"] = Vector3(env.velocity());
+  d["goal_distance"] = env.goal_distance();
+  d["min_clearance"] = env.min_clearance();
+  d["supervisor_active"] = slot.supervisor() ? slot.supervisor()->active() : false;
+  return d;
+}
+
+py::dict RewardTermsDict(const hybrid::RewardTerms& t) {
+  py::dict d;
+  d["progress"] = t.progress;
+  d["goal"] = t.goal;
+  d["obstacle"] = t.obstacle;
+  d["hover"] = t.hover;
+  return d;
+}
+
+}  // namespace
+
+void BindEnvs(py::module_& m) {
+  GetNames();
+  py::class_<Env>(m, "Env", "One UavNavEnv with Gymnasium's reset/step (use uavnav.UavNavEnv).")
+      .def(py::init<const ScenarioPtr&, const EnvConfig&, const std::optional<SupervisorConfig>&>(),
+           py::arg("scenario"), py::arg("config"), py::arg("supervisor") = py::none())
+      .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
+           "Starts an episode: (observation, info). seed=S flies the C++ episode S; without a "
+           "seed, the next of the env's own sequence (S+1, S+2, ...).")
+      .def("step", &Env::Step, py::arg("action"),
+           "(observation, reward, terminated, truncated, info) for an action of shape (3,).")
+      .def_property_readonly("observation_dim", &Env::observation_dim)
+      .def_property_readonly("has_supervisor", [](const Env& e) { return e.slot().supervisor() != nullptr; })
+      .def_property_readonly("goal", [](const Env& e) { return Vector3(e.slot().env().goal()); })
+      .def("state", [](const Env& e) { return StateDict(e.slot()); },
+           "Time, steps, UAV position and velocity, goal distance, min clearance.")
+      .def("episode_info", [](const Env& e) { return EpisodeDict(e.slot().env().episode_info()); },
+           "Statistics of the current (or just finished) episode.")
+      .def("reward_terms", [](const Env& e) { return RewardTermsDict(e.slot().env().last_reward_terms()); },
+           "The last step's reward terms R1..R4 (progress, goal, obstacle, hover).")
+      .def("obstacle_positions",
+           [](const Env& e) {
+             const geometry::World& world = e.slot().env().world();
+             const std::vector<int>& active = world.active();
+             py::array_t<double> out({static_cast<py::ssize_t>(active.size()), py::ssize_t{3}});
+             for (size_t k = 0; k < active.size(); ++k) {
+               const Eigen::Vector3d p = world.ObstaclePosition(active[k]);
+               for (int j = 0; j < 3; ++j) out.mutable_at(k, j) = p[j];
+             }
+             return out;
+           },
+           "Centres of the active obstacles now, shape (k, 3), metres.");
+
+  py::class_<VectorEnv>(m, "VectorEnv", "n UavNavEnvs stepped on worker threads (use uavnav.VectorEnv).")
+      .def(py::init<int, const ScenarioPtr&, const EnvConfig&, const std::optional<SupervisorConfig>&, int>(),
+           py::arg("num_envs"), py::arg("scenario"), py::arg("config"),
+           py::arg("supervisor") = py::none(), py::arg("threads") = 2)
+      .def("reset", &VectorEnv::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
+      .def("step", &VectorEnv::Step, py::arg("actions"))
+      .def_property_readonly("num_envs", &VectorEnv::num_envs)
+      .def_property_readonly("threads", &VectorEnv::threads)
+      .def_property_readonly("observation_dim", &VectorEnv::observation_dim)
+      .def("state", [](const VectorEnv& v, int i) { return StateDict(v.slot(i)); }, py::arg("index"))
+      .def("episode_info", [](const VectorEnv& v, int i) { return EpisodeDict(v.slot(i).env().episode_info()); },
+           py::arg("index"));
+}
+
+}  // namespace uavnav::python

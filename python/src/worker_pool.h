@@ -1,0 +1,44 @@
+#pragma once
+/** @file A fixed set of threads that run one job at a time (the VectorEnv's two cores). */
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace uavnav::python {
+
+/**
+ * Runs a job on `threads` workers: the calling thread is worker 0, threads − 1 others wait on a
+ * condition variable between jobs (no spinning: the machine may be shared). The job must not
+ * throw (catch inside and report). Run() is not reentrant; one caller at a time.
+ */
+class WorkerPool {
+ public:
+  /** @param threads ≥ 1. */
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /** Calls job(w) for w = 0 .. threads − 1 concurrently; returns when every call returned. */
+  void Run(const std::function<void(int worker)>& job);
+
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+
+ private:
+  void Loop(int worker);
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable finished_;
+  const std::function<void(int)>* job_ = nullptr;
+  uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace uavnav::python

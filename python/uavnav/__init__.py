@@ -1,0 +1,298 @@
+"""uavnav for Python: the navigation environment (Gymnasium API), a vectorized environment
+stepped on C++ threads, the safety supervisor, trained policies, evaluation, training, FCL
+clearances and the OMPL planner of the uavnav C++ library.
+
+    import uavnav
+    env = uavnav.UavNavEnv()                       # configs/scenarios/paper_train.yaml
+    obs, info = env.reset(seed=1000000)            # the C++ episode 1000000
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+Files (scenario, env, supervisor, checkpoints) are paths; relative ones are relative to the
+working directory. `None` picks the project's own files under DATA_DIR (the source tree in a
+build, <prefix>/share/uavnav when installed). Bad input raises ValueError, a missing file
+FileNotFoundError, each with the library's one-line message.
+"""
+
+import json
+import os
+
+import numpy as np
+
+from . import _uavnav
+from ._paths import DATA_DIR
+from ._spaces import Box as _FallbackBox
+
+try:  # Gymnasium is optional: without it the spaces are uavnav's own small Box.
+    import gymnasium as _gym
+except ImportError:  # pragma: no cover - depends on the machine
+    _gym = None
+
+__all__ = ["UavNavEnv", "VectorEnv", "Policy", "load_policy", "evaluate", "train", "bench",
+           "World", "plan", "load_scenario", "data_path", "DATA_DIR", "ENV_ID"]
+
+#: The Gymnasium id this package registers when gymnasium is importable.
+ENV_ID = "uavnav/UavNav-v0"
+_TRAIN_SCENARIO = os.path.join("configs", "scenarios", "paper_train.yaml")
+_TEST_SCENARIO = os.path.join("configs", "scenarios", "paper_test.yaml")
+_DEFAULT_ENV = os.path.join("configs", "env", "hybrid.yaml")
+_DEFAULT_SUPERVISOR = os.path.join("configs", "supervisor.yaml")
+
+
+def data_path(*parts):
+    """A path under DATA_DIR, e.g. data_path("configs", "scenarios", "paper_test.yaml")."""
+    return os.path.join(DATA_DIR, *parts)
+
+
+def load_scenario(path):
+    """Loads and validates a scenario YAML file (DESIGN §2)."""
+    return _uavnav.load_scenario(os.fspath(path))
+
+
+def _scenario(scenario, default):
+    if scenario is None:
+        scenario = data_path(default)
+    if isinstance(scenario, _uavnav.Scenario):
+        return scenario
+    return load_scenario(scenario)
+
+
+def _env_config(env, checkpoint=None):
+    """None: configs/env/hybrid.yaml; a path; a dict of EnvConfig fields (others default)."""
+    if env is None:
+        config = _uavnav.load_env_config(data_path(_DEFAULT_ENV))
+    elif isinstance(env, _uavnav.EnvConfig):
+        config = env
+    elif isinstance(env, dict):
+        config = _uavnav.env_config_from_yaml(json.dumps(env), "env")
+    else:
+        config = _uavnav.load_env_config(os.fspath(env))
+    if checkpoint is not None:
+        config = _uavnav.apply_checkpoint_env(config, os.fspath(checkpoint))
+    return config
+
+
+def _supervisor_config(supervisor):
+    """None/False: none; True: configs/supervisor.yaml; a path; a dict of fields."""
+    if supervisor is None or supervisor is False:
+        return None
+    if supervisor is True:
+        return _uavnav.load_supervisor_config(data_path(_DEFAULT_SUPERVISOR))
+    if isinstance(supervisor, _uavnav.SupervisorConfig):
+        return supervisor
+    if isinstance(supervisor, dict):
+        return _uavnav.supervisor_config_from_yaml(json.dumps(supervisor), "supervisor")
+    return _uavnav.load_supervisor_config(os.fspath(supervisor))
+
+
+def _box(shape):
+    if _gym is not None:
+        return _gym.spaces.Box(low=-1.0, high=1.0, shape=shape, dtype=np.float32)
+    return _FallbackBox(-1.0, 1.0, shape, np.float32)
+
+
+def _threads(threads, num_envs):
+    if threads is None:
+        threads = os.cpu_count() or 1
+    return max(1, min(int(threads), num_envs))
+
+
+_EnvBase = _gym.Env if _gym is not None else object
+
+
+class UavNavEnv(_uavnav.Env, _EnvBase):
+    """The navigation MDP of DESIGN §3 (hybrid::UavNavEnv) with Gymnasium's API.
+
+    Args:
+        scenario: scenario file (default: configs/scenarios/paper_train.yaml, the training
+            scenario; pass configs/scenarios/paper_test.yaml for the test episodes).
+        env: env config file, a dict of its keys (absent keys take the built-in defaults), or
+            None for configs/env/hybrid.yaml (as `uavnav eval`).
+        supervisor: None (no supervisor), True (configs/supervisor.yaml), a file or a dict:
+            every step then goes through the SafetySupervisor, which may fly an emergency
+            maneuver instead of the action (and flies one for a non-finite action).
+        checkpoint: apply the env settings this checkpoint was trained with (profile,
+            observation, goal_reward) onto `env`, so that its policy's input matches.
+
+    reset(seed=S) flies the C++ episode S (UavNavEnv::Reset(S), the CLI's episode S); a later
+    reset() without a seed continues S+1, S+2, ... (so reset(seed=1000000) and then reset()
+    walk through `uavnav eval`'s test episodes); the first reset without any seed takes one
+    from OS entropy, as Gymnasium does. info: outcome ("running", "success", "collision",
+    "timeout"), clearance (min clearance now, m), supervised (the supervisor flew this step),
+    maneuver (its name, else None), trigger, and "seed" after reset; when the episode ends,
+    info["episode"] holds its statistics. Observations are float32 arrays in [-1, 1].
+    """
+
+    metadata = {"render_modes": []}
+    render_mode = None
+    spec = None
+
+    def __init__(self, scenario=None, env=None, supervisor=None, checkpoint=None,
+                 render_mode=None):
+        if render_mode is not None:
+            raise ValueError(f"render_mode: UavNavEnv does not render, got {render_mode!r}")
+        self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
+        self.config = _env_config(env, checkpoint)
+        _uavnav.Env.__init__(self, self.scenario, self.config, _supervisor_config(supervisor))
+        self.observation_space = _box((self.observation_dim,))
+        self.action_space = _box((3,))
+
+    def reset(self, *, seed=None, options=None):
+        """(observation, info); see the class doc for seeding."""
+        if _gym is not None and seed is not None:
+            _gym.Env.reset(self, seed=seed)  # seeds self.np_random as Gymnasium envs do
+        return _uavnav.Env.reset(self, seed, options)
+
+    # step() is the C++ method itself: no Python frame per step.
+
+    def render(self):
+        """No rendering (use `uavnav eval --record` and the viewer)."""
+        return None
+
+    def close(self):
+        """Nothing to release."""
+
+    if _gym is None:
+        @property
+        def unwrapped(self):
+            return self
+
+
+_VectorBase = _gym.vector.VectorEnv if _gym is not None else object
+
+
+class VectorEnv(_uavnav.VectorEnv, _VectorBase):
+    """num_envs UavNavEnvs stepped in C++ on `threads` threads (default: every core), the GIL
+    released while they step. Gymnasium's vector API: batched observations (n, dim) float32,
+    rewards (n,), terminations and truncations (n,) bool, and infos as a dict of batched arrays
+    with "_key" masks.
+
+    Autoreset: Gymnasium 1.x's default "next-step" mode (metadata["autoreset_mode"]). The step
+    on which env i ends returns its final observation with terminated[i] or truncated[i] set
+    (and infos["episode"] / infos["_episode"]); the next step() ignores actions[i], resets env i
+    and returns its first observation with reward 0 (infos["seed"] / infos["_seed"]).
+
+    Seeding: reset(seed=S) starts env i on episode S + i; its later episodes are S + i + n,
+    S + i + 2n, ... (so the n envs never fly the same episode); a list gives each env its seed.
+    Results do not depend on the thread count. Arguments as UavNavEnv.
+    """
+
+    render_mode = None
+
+    def __init__(self, num_envs, scenario=None, env=None, supervisor=None, checkpoint=None,
+                 threads=None):
+        self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
+        self.config = _env_config(env, checkpoint)
+        _uavnav.VectorEnv.__init__(self, int(num_envs), self.scenario, self.config,
+                                   _supervisor_config(supervisor), _threads(threads, num_envs))
+        self.single_observation_space = _box((self.observation_dim,))
+        self.single_action_space = _box((3,))
+        self.observation_space = _box((self.num_envs, self.observation_dim))
+        self.action_space = _box((self.num_envs, 3))
+        mode = getattr(getattr(_gym, "vector", None), "AutoresetMode", None)
+        self.metadata = {"autoreset_mode": mode.NEXT_STEP if mode is not None else "next_step"}
+        self.closed = False
+
+    def reset(self, *, seed=None, options=None):
+        """(observations (n, dim), infos)."""
+        if _gym is not None and isinstance(seed, int):
+            self._np_random, self._np_random_seed = _gym.utils.seeding.np_random(seed)
+        return _uavnav.VectorEnv.reset(self, seed, options)
+
+    def render(self):
+        return None
+
+    def close(self, **kwargs):
+        self.closed = True
+
+    if _gym is None:
+        @property
+        def unwrapped(self):
+            return self
+
+
+class Policy(_uavnav.Policy):
+    """A trained agent (SAC, TD3, DDPG checkpoint): act(observation, deterministic=True) maps an
+    observation (dim,) or a batch (b, dim) to action(s) in [-1, 1]^3, float32. Deterministic:
+    the policy mean, as `uavnav eval` flies it. reset(seed) seeds the stochastic (SAC) samples
+    as the C++ evaluation does for episode `seed`. metadata: what the checkpoint records
+    (env.profile, env.observation, ...); make the env with checkpoint=path to match it.
+    """
+
+    def __repr__(self):
+        return (f"Policy({self.path!r}, algorithm={self.algorithm!r}, "
+                f"observation_dim={self.observation_dim})")
+
+
+def load_policy(path):
+    """Loads a checkpoint written by `uavnav train` (e.g. models/hybrid_sac.ckpt)."""
+    return Policy(os.fspath(path))
+
+
+def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes=100,
+             seed=1000000, supervisor=False, threads=None, reference=True):
+    """`uavnav eval` as a function: the same library calls and the same JSON, as a dict
+    {method, scenario, seed, reference_path_length, metrics, [supervisor]} plus "episodes",
+    one dict per episode. Give a checkpoint or a baseline controller (straight, random,
+    potential_field, rrtstar_tracker). scenario defaults to configs/scenarios/paper_test.yaml;
+    with env=None, configs/env/hybrid.yaml and the checkpoint's recorded env settings (as the
+    CLI without --env). Episode i is seeded seed + i; results do not depend on threads.
+    """
+    if (checkpoint is None) == (controller is None):
+        raise ValueError("evaluate: give exactly one of checkpoint and controller")
+    text, episode_list = _uavnav.evaluate(
+        _scenario(scenario, _TEST_SCENARIO), _env_config(env), controller or "",
+        os.fspath(checkpoint) if checkpoint is not None else "", env is None, int(episodes),
+        int(seed), _threads(threads, int(episodes)), _supervisor_config(supervisor),
+        bool(reference))
+    result = json.loads(text)
+    result["episodes"] = episode_list
+    return result
+
+
+def train(config, out, seed=None, resume=False, progress=None):
+    """`uavnav train`: trains as the config file says, writing into folder `out`
+    (train_log.csv, checkpoint.ckpt, model.ckpt, ...). progress: None or a callable that gets a
+    dict per episode (episode, episodes, env_steps, return, outcome, reward_ma50, ...). Ctrl-C
+    stops between episodes. Returns the output file paths."""
+    return _uavnav.train(os.fspath(config), os.fspath(out), -1 if seed is None else int(seed),
+                         bool(resume), progress)
+
+
+def bench(config, out, threads=None):
+    """`uavnav bench`: every method of the config on the same episodes; writes summary.json,
+    summary.md and episodes.csv into `out` and returns summary.json's content."""
+    return json.loads(_uavnav.bench(os.fspath(config), os.fspath(out),
+                                    int(threads or os.cpu_count() or 1)))
+
+
+class World(_uavnav.World):
+    """The obstacles of a scenario at time t, with exact FCL clearances (geometry::World).
+
+    World(scenario=None, seed=None): every obstacle of the file at its file phase (as
+    `uavnav clearance`), or the active subset and phases of episode `seed`.
+    clearance(point, radius=0, t=0): smallest surface-to-surface distance (m, negative depth
+    when overlapping) of a sphere at point (3,), or (n,) for points (n, 3).
+    clearances(point, radius, t): per obstacle; positions(t): centres (k, 3).
+    """
+
+    def __init__(self, scenario=None, seed=None):
+        _uavnav.World.__init__(self, _scenario(scenario, _TEST_SCENARIO), seed)
+
+
+def plan(scenario=None, planner="rrtstar", time=1.0, seed=1, max_iterations=0,
+         safety_distance=2.0, uav_radius=0.3, monotone_altitude=False):
+    """`uavnav plan`: an OMPL reference path around the static obstacles. Returns status,
+    planner, length, planning_time, first_solution_time, iterations, min_clearance and
+    waypoints (k, 3). RRT* and PRM* repeat exactly with max_iterations > 0."""
+    return _uavnav.plan(_scenario(scenario, _TEST_SCENARIO), planner, float(time), int(seed),
+                        int(max_iterations), float(safety_distance), float(uav_radius),
+                        bool(monotone_altitude))
+
+
+if _gym is not None:
+    if ENV_ID not in _gym.registry:
+        try:
+            _gym.register(id=ENV_ID, entry_point="uavnav:UavNavEnv",
+                          vector_entry_point="uavnav:VectorEnv")
+        except TypeError:  # gymnasium < 1.0 has no vector entry points
+            _gym.register(id=ENV_ID, entry_point="uavnav:UavNavEnv")
