@@ -27,6 +27,11 @@ foreach(module geometry planning policy hybrid apps)
   endif()
 endforeach()
 
+# The Python module's tests (when the module is built).
+if(TARGET uavnav_python)
+  add_subdirectory(python)
+endif()
+
 # A separate CMake project that finds the installed package and links every module.
 add_test(NAME install/consumer_project
   COMMAND ${CMAKE_COMMAND}

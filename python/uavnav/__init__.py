@@ -93,7 +93,7 @@ def _box(shape):
 def _threads(threads, num_envs):
     if threads is None:
         threads = os.cpu_count() or 1
-    return max(1, min(int(threads), num_envs))
+    return min(int(threads), max(1, int(num_envs)))  # the library refuses threads < 1
 
 
 _EnvBase = _gym.Env if _gym is not None else object

@@ -1,0 +1,14 @@
+# Python tests (python3 -m unittest), one ctest entry per file, against the module in
+# <build>/python. uavnav_env_trace is the C++ side of the step-for-step equality test.
+add_executable(uavnav_env_trace env_trace.cpp)
+target_link_libraries(uavnav_env_trace PRIVATE uavnav::hybrid uavnav_warnings)
+
+file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(test_file ${PYTHON_TESTS})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python/${name}
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v ${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python/${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;UAVNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR};UAVNAV_BINARY_DIR=${PROJECT_BINARY_DIR};UAVNAV_CLI=$<TARGET_FILE:uavnav>;UAVNAV_ENV_TRACE=$<TARGET_FILE:uavnav_env_trace>;UAVNAV_PYTHON=${Python3_EXECUTABLE}")
+endforeach()
