@@ -21,6 +21,7 @@
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/evaluation.h"
+#include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/supervisor_config.h"
 #include "uavnav/hybrid/training.h"
 #include "uavnav/planning/reference_planner.h"
@@ -191,6 +192,13 @@ py::tuple Evaluate(const ScenarioPtr& scenario, hybrid::EnvConfig env, const std
               return hybrid::MakeController(controller, checkpoint, scenario, &env,
                                             apply_checkpoint_env);
             });
+  // hybrid::Evaluate calls Controller::Reset on worker threads, where an exception (a policy
+  // whose input does not match the env) would end the process: check it here first.
+  if (auto* policy_controller = dynamic_cast<hybrid::PolicyController*>(flyer.get())) {
+    hybrid::UavNavEnv probe(scenario, env);
+    probe.Reset(seed);
+    policy_controller->Reset(probe, seed);
+  }
   hybrid::EvaluationConfig config;
   config.episodes = episodes;
   config.seed = seed;

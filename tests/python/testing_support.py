@@ -28,8 +28,11 @@ HYBRID_SAC = source("models", "hybrid_sac.ckpt")
 
 
 def run_cli(*args):
-    """Runs build/apps/uavnav with `args` plus --json and returns the parsed JSON."""
-    out = subprocess.run([CLI, *args, "--json"], check=True, capture_output=True, text=True)
+    """Runs build/apps/uavnav in the source folder (its default files are relative to it) with
+    `args` plus --json and returns the parsed JSON."""
+    out = subprocess.run([CLI, *args, "--json"], capture_output=True, text=True, cwd=SOURCE_DIR)
+    if out.returncode != 0:
+        raise AssertionError(f"{CLI} {' '.join(args)}: exit {out.returncode}: {out.stderr}")
     return json.loads(out.stdout)
 
 
