@@ -26,13 +26,14 @@ void WorkerPool::Run(const std::function<void(int)>& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &job;
-    pending_ = static_cast<int>(workers_.size());
+    open_ = true;
     ++generation_;
   }
   wake_.notify_all();
   job(0);
   std::unique_lock<std::mutex> lock(mutex_);
-  finished_.wait(lock, [this] { return pending_ == 0; });
+  open_ = false;  // late risers skip this job: its work is all taken
+  finished_.wait(lock, [this] { return running_ == 0; });
   job_ = nullptr;
 }
 
@@ -45,12 +46,14 @@ void WorkerPool::Loop(int worker) {
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
+      if (!open_) continue;
       job = job_;
+      ++running_;
     }
     (*job)(worker);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) finished_.notify_one();
+      if (--running_ == 0) finished_.notify_one();
     }
   }
 }

@@ -12,8 +12,11 @@ namespace uavnav::python {
 
 /**
  * Runs a job on `threads` workers: the calling thread is worker 0, threads − 1 others wait on a
- * condition variable between jobs (no spinning: the machine may be shared). The job must not
- * throw (catch inside and report). Run() is not reentrant; one caller at a time.
+ * condition variable between jobs (no spinning: the machine may be shared). The job must share
+ * its work out dynamically (e.g. an atomic index), because a worker that wakes only after the
+ * calling thread has finished its own call skips the job: on a busy machine, Run() then never
+ * waits for a thread the scheduler has not run yet. The job must not throw (catch inside and
+ * report). Run() is not reentrant; one caller at a time.
  */
 class WorkerPool {
  public:
@@ -23,7 +26,10 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  /** Calls job(w) for w = 0 .. threads − 1 concurrently; returns when every call returned. */
+  /**
+   * Calls job(0) on this thread and job(w) on each worker w that wakes up before job(0)
+   * returned; returns when every call that started has returned.
+   */
   void Run(const std::function<void(int worker)>& job);
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
@@ -36,7 +42,8 @@ class WorkerPool {
   std::condition_variable finished_;
   const std::function<void(int)>* job_ = nullptr;
   uint64_t generation_ = 0;
-  int pending_ = 0;
+  bool open_ = false;  // workers may still join the current job
+  int running_ = 0;    // workers inside the current job
   bool stop_ = false;
   std::vector<std::thread> workers_;
 };
