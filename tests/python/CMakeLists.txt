@@ -12,3 +12,11 @@ foreach(test_file ${PYTHON_TESTS})
   set_tests_properties(python/${name} PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;UAVNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR};UAVNAV_BINARY_DIR=${PROJECT_BINARY_DIR};UAVNAV_CLI=$<TARGET_FILE:uavnav>;UAVNAV_ENV_TRACE=$<TARGET_FILE:uavnav_env_trace>;UAVNAV_PYTHON=${Python3_EXECUTABLE}")
 endforeach()
+
+# The examples run as smoke tests (a few episodes).
+add_test(NAME python/example_random_agent
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/random_agent.py)
+add_test(NAME python/example_evaluate_policy
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/evaluate_policy.py 5)
+set_tests_properties(python/example_random_agent python/example_evaluate_policy PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
