@@ -312,6 +312,7 @@ void BindTools(py::module_& m) {
       .def_property_readonly("goal_reward", [](const hybrid::EnvConfig& c) { return hybrid::ToString(c.goal_reward); })
       .def_readonly("dt", &hybrid::EnvConfig::dt)
       .def_readonly("max_steps", &hybrid::EnvConfig::max_steps)
+      .def_readonly("action_repeat", &hybrid::EnvConfig::action_repeat)
       .def_readonly("uav_radius", &hybrid::EnvConfig::uav_radius)
       .def_readonly("safety_distance", &hybrid::EnvConfig::safety_distance);
   m.def("load_env_config", [](const std::string& path) {

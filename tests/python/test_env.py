@@ -223,6 +223,17 @@ class EqualToCpp(unittest.TestCase):
         supervised, _ = self.compare(HYBRID_ENV, SUPERVISOR, self.at_the_goal(), episodes=4)
         self.assertGreater(supervised, 0)
 
+    def test_action_repeat(self):
+        # A decision of 5 physics substeps, the supervisor deciding before each of them.
+        with tempfile.TemporaryDirectory() as tmp:
+            env_file = os.path.join(tmp, "repeat5.yaml")
+            with open(env_file, "w") as f:
+                f.write("action_repeat: 5\nmax_steps: 100\ngoal_reward: difference\n")
+            self.assertEqual(uavnav.UavNavEnv(env=env_file).config.action_repeat, 5)
+            supervised, _ = self.compare(env_file, SUPERVISOR, self.at_the_goal(), episodes=3)
+            self.assertGreater(supervised, 0)
+            self.compare(env_file, None, fixed_actions(100, 4), episodes=2)
+
 
 class BadInput(unittest.TestCase):
     def setUp(self):
