@@ -75,6 +75,24 @@ void ReadVector(py::handle object, int size, const char* what, float* out) {
   std::memcpy(out, array.data(), sizeof(float) * size);
 }
 
+std::optional<uint64_t> ToSeed(py::handle object, const char* what) {
+  if (object.is_none()) return std::nullopt;
+  // ints and NumPy integers (anything with __index__), not bools or floats.
+  if (PyBool_Check(object.ptr()) || !PyIndex_Check(object.ptr())) {
+    throw py::value_error(std::string(what) + ": expected None or an int, got " +
+                          std::string(py::str(py::type::handle_of(object).attr("__name__"))));
+  }
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(object.ptr()));
+  if (!index) throw py::error_already_set();
+  const unsigned long long value = PyLong_AsUnsignedLongLong(index.ptr());
+  if (PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": must be in [0, 2**64), got " +
+                          std::string(py::str(object)));
+  }
+  return static_cast<uint64_t>(value);
+}
+
 py::handle InternedString(const char* text) {
   PyObject* s = PyUnicode_InternFromString(text);
   if (!s) throw py::error_already_set();

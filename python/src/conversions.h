@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 
 #include <exception>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -56,6 +58,12 @@ std::string ShapeText(const py::array& array);
  * @throws py::value_error for a wrong shape or dtype.
  */
 void ReadVector(py::handle object, int size, const char* what, float* out);
+
+/**
+ * A seed argument: None, or an int (or NumPy integer) in [0, 2**64).
+ * @throws py::value_error naming `what` otherwise.
+ */
+std::optional<uint64_t> ToSeed(py::handle object, const char* what);
 
 /** A Python str kept alive for the process (interned; never released, safe at exit). */
 py::handle InternedString(const char* text);

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,22 +55,6 @@ const Names& GetNames() {
     return n;
   }();
   return *names;
-}
-
-/** A seed argument: None, or an int in [0, 2**64). */
-std::optional<uint64_t> ToSeed(py::handle object, const char* what) {
-  if (object.is_none()) return std::nullopt;
-  if (!PyLong_Check(object.ptr()) || PyBool_Check(object.ptr())) {
-    throw py::value_error(std::string(what) + ": expected None or an int, got " +
-                          std::string(py::str(py::type::handle_of(object).attr("__name__"))));
-  }
-  const unsigned long long value = PyLong_AsUnsignedLongLong(object.ptr());
-  if (PyErr_Occurred()) {
-    PyErr_Clear();
-    throw py::value_error(std::string(what) + ": must be in [0, 2**64), got " +
-                          std::string(py::str(object)));
-  }
-  return static_cast<uint64_t>(value);
 }
 
 /** Gymnasium passes options=None; this env has no reset options. */
@@ -199,10 +185,13 @@ class VectorEnv {
   }
 
   py::tuple Reset(py::handle seed, py::handle options) {
+    const std::unique_lock<std::mutex> busy = Claim();
     CheckOptions(options);
     const int n = num_envs();
     std::vector<std::optional<uint64_t>> seeds(n);
-    if (PyList_Check(seed.ptr()) || PyTuple_Check(seed.ptr())) {
+    // A list, tuple or array of seeds (NumPy arrays have __index__ too, so test that second).
+    if (!seed.is_none() && PySequence_Check(seed.ptr()) && !PyUnicode_Check(seed.ptr()) &&
+        !PyLong_Check(seed.ptr())) {
       py::sequence list = py::reinterpret_borrow<py::sequence>(seed);
       if (static_cast<int>(list.size()) != n) {
         throw py::value_error("seed: expected " + std::to_string(n) + " seeds, got " +
@@ -232,6 +221,7 @@ class VectorEnv {
   }
 
   py::tuple Step(py::handle actions_object) {
+    const std::unique_lock<std::mutex> busy = Claim();
     const int n = num_envs();
     if (!slots_[0]->was_reset()) throw std::logic_error("VectorEnv.step: call reset() first");
     const py::array_t<float, py::array::c_style> actions = AsFloat32Array(actions_object, "actions");
@@ -304,6 +294,16 @@ class VectorEnv {
   }
 
  private:
+  // The envs step with the GIL released: a second Python thread calling reset/step meanwhile
+  // is refused rather than allowed to race.
+  std::unique_lock<std::mutex> Claim() {
+    std::unique_lock<std::mutex> lock(busy_, std::try_to_lock);
+    if (!lock.owns_lock()) {
+      throw std::runtime_error("VectorEnv: reset/step called from another thread while it runs");
+    }
+    return lock;
+  }
+
   static int CheckedThreads(int n, int threads) {
     if (threads < 1) throw py::value_error("threads: must be >= 1, got " + std::to_string(threads));
     return std::max(1, std::min(n, threads));
@@ -400,6 +400,7 @@ class VectorEnv {
   }
 
   WorkerPool pool_;
+  std::mutex busy_;
   std::vector<std::unique_ptr<EnvSlot>> slots_;
   int dim_ = 0;
   bool supervised_ = false;

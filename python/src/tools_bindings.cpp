@@ -340,15 +340,7 @@ void BindTools(py::module_& m) {
   py::class_<PyWorld>(m, "World",
                       "The obstacles of a scenario at a time t, with FCL clearance queries.")
       .def(py::init([](ScenarioPtr scenario, py::object seed) {
-             std::optional<uint64_t> s;
-             if (!seed.is_none()) {
-               if (!PyLong_Check(seed.ptr()) || PyLong_AsLongLong(seed.ptr()) < 0) {
-                 PyErr_Clear();
-                 throw py::value_error("seed: expected None or an int >= 0, got " + std::string(py::str(seed)));
-               }
-               s = seed.cast<uint64_t>();
-             }
-             return PyWorld(std::move(scenario), s);
+             return PyWorld(std::move(scenario), ToSeed(seed, "seed"));
            }),
            py::arg("scenario"), py::arg("seed") = py::none())
       .def("clearance", &PyWorld::Clearance, py::arg("point"), py::arg("radius") = 0.0,

@@ -168,6 +168,9 @@ class Seeding(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, "seed"):
                 env.reset(seed=seed)
         env.reset(seed=2 ** 64 - 1)  # the largest uint64 is fine
+        self.assertEqual(env.reset(seed=np.int64(12))[1]["seed"], 12)  # NumPy integers too
+        with self.assertRaisesRegex(ValueError, "seed"):
+            env.reset(seed=True)
         with self.assertRaisesRegex(ValueError, "options"):
             env.reset(seed=1, options={"start": [0, 0, 0]})
         env.reset(seed=1, options={})

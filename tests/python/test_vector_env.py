@@ -109,6 +109,10 @@ class NextStepAutoreset(unittest.TestCase):
         # Unseeded resets continue each env's own sequence: seed + n.
         _, infos = venv.reset()
         np.testing.assert_array_equal(infos["seed"], [8, 12, 5])
+        _, infos = venv.reset(seed=np.array([1, 2, 3]))
+        np.testing.assert_array_equal(infos["seed"], [1, 2, 3])
+        _, infos = venv.reset(seed=np.uint64(7))
+        np.testing.assert_array_equal(infos["seed"], [7, 8, 9])
 
 
 class BadInput(unittest.TestCase):
