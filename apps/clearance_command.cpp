@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli_util.h"
+#include "uavnav/planning/layout_path_check.h"
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/world.h"
@@ -34,12 +35,16 @@ void AddClearanceCommand(CLI::App& app) {
     if (!std::isfinite(args->time)) {
       throw geometry::ConfigError("command line", "--time", "must be finite");
     }
-    auto scenario =
+    std::shared_ptr<const geometry::Scenario> scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(args->scenario));
-    geometry::World world(scenario, args->radius);
+    geometry::EpisodeSample sample;
     if (args->seed >= 0) {
-      world.SetEpisode(geometry::SampleEpisode(*scenario, static_cast<uint64_t>(args->seed)));
+      sample = geometry::SampleEpisode(*scenario, static_cast<uint64_t>(args->seed),
+                                       planning::MakeLayoutPathCheck());
+      if (sample.layout) scenario = sample.layout;  // a generator: the seed's layout
     }
+    geometry::World world(scenario, args->radius);
+    if (args->seed >= 0) world.SetEpisode(sample);
     world.SetTime(args->time);
     std::vector<geometry::ObstacleClearance> clearances;
     world.Clearances(p, &clearances);

@@ -75,7 +75,8 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_flag("--json", a->json, "Print JSON instead of a table");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("!--no-reference", a->reference,
-                "Skip the RRT* reference path (path_length_ratio becomes null)");
+                "Skip the RRT* reference path (path_length_ratio becomes null); with a layout: "
+                "scenario the reference is planned once per layout flown");
   controller->excludes(checkpoint);
   cmd->callback([a, env_option, record_episodes] {
     if (a->controller.empty() == a->checkpoint.empty()) {
@@ -108,8 +109,11 @@ void AddEvalCommand(CLI::App& app) {
       config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
     }
     config.Validate();
+    // A generator scenario has one reference per layout (planned as its layouts are flown).
     planning::Path reference_path;
-    if (a->reference) {
+    if (a->reference && scenario->has_layout()) {
+      config.reference_per_layout = true;
+    } else if (a->reference) {
       const planning::PlanResult plan = hybrid::PlanReferencePath(scenario, env);
       if (plan.solved()) reference_path = plan.waypoints;
       config.reference_path_length_m = plan.solved() ? plan.length_m : 0.0;
@@ -146,6 +150,7 @@ void AddEvalCommand(CLI::App& app) {
       out["seed"] = config.seed;
       out["reference_path_length"] =
           config.reference_path_length_m > 0 ? Json(config.reference_path_length_m) : Json(nullptr);
+      if (config.reference_per_layout) out["reference"] = "per_layout";
       out["metrics"] = hybrid::ToJson(result.metrics);
       if (config.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
       PrintJson(out);

@@ -1,26 +1,71 @@
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "cli_util.h"
 #include "commands.h"
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/episode_sample.h"
+#include "uavnav/geometry/layout.h"
 #include "uavnav/geometry/scene_summary.h"
+#include "uavnav/hybrid/benchmark.h"
+#include "uavnav/planning/layout_path_check.h"
 
 namespace uavnav::apps {
 
 void AddSceneCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("scene", "Validate a scenario file and summarise it");
+  cmd->footer(
+      "With --seed N, the episode N: for a scenario with a layout: section, the layout it flies\n"
+      "(layout index N / episodes_per_layout; the same layout as in eval and training), and\n"
+      "which moving obstacles are active with which phases. --export G.yaml writes that layout\n"
+      "as a fixed scenario file that loads back to the same obstacles.");
   auto scenario_path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto seed = std::make_shared<long long>(-1);
+  auto export_path = std::make_shared<std::string>();
   cmd->add_option("--scenario", *scenario_path, "Scenario YAML file")->required();
+  cmd->add_option("--seed", *seed, "Episode seed: show the layout (and episode draw) it flies");
+  cmd->add_option("--export", *export_path,
+                  "Write the layout of --seed (default 0) as a fixed scenario YAML file");
   cmd->add_flag("--json", *json, "Print JSON instead of a table");
-  cmd->callback([scenario_path, json] {
-    const geometry::Scenario scenario = geometry::Scenario::LoadFile(*scenario_path);
+  cmd->callback([scenario_path, json, seed, export_path] {
+    if (!export_path->empty() &&
+        !std::filesystem::is_directory(std::filesystem::absolute(*export_path).parent_path())) {
+      throw geometry::ConfigError("command line", "--export",
+                                  "no folder to write '" + *export_path + "' into");
+    }
+    const auto file = std::make_shared<const geometry::Scenario>(
+        geometry::Scenario::LoadFile(*scenario_path));
+    const bool draw = *seed >= 0 || !export_path->empty();
+    const uint64_t episode_seed = *seed >= 0 ? static_cast<uint64_t>(*seed) : 0;
+    geometry::EpisodeSample sample;
+    std::shared_ptr<const geometry::Scenario> shown = file;
+    if (draw) {
+      sample = geometry::SampleEpisode(*file, episode_seed, planning::MakeLayoutPathCheck());
+      if (sample.layout) shown = sample.layout;
+    }
+    const geometry::Scenario& scenario = *shown;
+    if (!export_path->empty()) {
+      hybrid::WriteAtomically(*export_path, geometry::ScenarioToYaml(scenario));
+    }
     const geometry::SceneSummary summary = geometry::Summarize(scenario);
     if (*json) {
       Json out;
       out["name"] = summary.name;
+      out["layout"] = file->has_layout() ? (draw ? Json("generated") : Json("generator"))
+                                         : Json("fixed");
+      if (draw) {
+        out["seed"] = episode_seed;
+        out["layout_index"] = sample.layout_index;
+        out["active_dynamic"] = Json::array();
+        for (int j : sample.active_dynamic) {
+          out["active_dynamic"].push_back(scenario.obstacles()[scenario.dynamic_index(j)].name);
+        }
+        out["phases"] = sample.phase_s;
+      }
       out["bounds"] = {{"min", ToJson(scenario.bounds_min())}, {"max", ToJson(scenario.bounds_max())}};
       out["min_altitude"] = scenario.min_altitude();
       out["start"] = ToJson(scenario.start());
@@ -47,6 +92,20 @@ void AddSceneCommand(CLI::App& app) {
       return;
     }
     std::printf("scenario %s (%s)\n", summary.name.c_str(), scenario.source().c_str());
+    if (file->has_layout() && !draw) {
+      std::printf("  a layout generator: the obstacles below are the file's fixed ones; give --seed N\n"
+                  "  to see the layout episode N flies\n");
+    }
+    if (draw) {
+      std::printf("  episode seed %llu: layout index %llu, active moving obstacles:",
+                  static_cast<unsigned long long>(episode_seed),
+                  static_cast<unsigned long long>(sample.layout_index));
+      for (int j : sample.active_dynamic) {
+        std::printf(" %s", scenario.obstacles()[scenario.dynamic_index(j)].name.c_str());
+      }
+      std::printf("\n");
+    }
+    if (!export_path->empty()) std::printf("  written to %s\n", export_path->c_str());
     std::printf("  bounds [%g %g %g] - [%g %g %g] m, min altitude %g m\n",
                 scenario.bounds_min().x(), scenario.bounds_min().y(), scenario.bounds_min().z(),
                 scenario.bounds_max().x(), scenario.bounds_max().y(), scenario.bounds_max().z(),

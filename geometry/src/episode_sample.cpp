@@ -22,7 +22,10 @@ double UniformUnit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 1
 
 }  // namespace
 
-EpisodeSample SampleEpisode(const Scenario& scenario, uint64_t seed) {
+namespace {
+
+// The subset and phase draw (unchanged since before layouts: existing episodes stay the same).
+EpisodeSample DrawSubsetAndPhases(const Scenario& scenario, uint64_t seed) {
   // Mix the seed so that neighbouring seeds give unrelated streams.
   std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x5eedu};
   std::mt19937_64 rng(seq);
@@ -47,6 +50,23 @@ EpisodeSample SampleEpisode(const Scenario& scenario, uint64_t seed) {
     sample.phase_s[j] = scenario.episode().random_phase ? u * trajectory.period_s()
                                                         : trajectory.params().phase_s;
   }
+  return sample;
+}
+
+}  // namespace
+
+EpisodeSample SampleEpisode(const Scenario& scenario, uint64_t seed,
+                            const LayoutPathCheck& path_check) {
+  if (!scenario.has_layout()) return DrawSubsetAndPhases(scenario, seed);
+  const uint64_t index = LayoutIndex(scenario, seed);
+  return SampleEpisodeOn(SampleLayout(scenario, index, path_check), seed, index);
+}
+
+EpisodeSample SampleEpisodeOn(const std::shared_ptr<const Scenario>& layout, uint64_t seed,
+                              uint64_t layout_index) {
+  EpisodeSample sample = DrawSubsetAndPhases(*layout, seed);
+  sample.layout = layout;
+  sample.layout_index = layout_index;
   return sample;
 }
 

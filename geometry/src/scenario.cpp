@@ -11,143 +11,16 @@
 
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/world.h"
+#include "layout_parser.h"
+#include "yaml_reader.h"
 
 namespace uavnav::geometry {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-std::string Describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  return "a map";
-}
-
-std::string FormatNumber(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
-// Reads typed values out of YAML maps, naming `source` and the key path in every error.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(source_, key, what);
-  }
-
-  void RequireMap(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsMap()) Fail(path, "expected a map, got " + Describe(node));
-  }
-
-  // Every key of `node` must be in `allowed`.
-  void CheckKeys(const YAML::Node& node, const std::string& path,
-                 const std::set<std::string>& allowed) const {
-    for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(Join(path, key), "unknown key (allowed: " + list + ")");
-      }
-    }
-  }
-
-  static std::string Join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  const YAML::Node Required(const YAML::Node& map, const std::string& path,
-                            const std::string& key) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined() || node.IsNull()) Fail(Join(path, key), "missing");
-    return node;
-  }
-
-  double Number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) Fail(key, "expected a number, got " + Describe(node));
-    double value;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(key, "expected a number, got " + Describe(node));
-    }
-    if (!std::isfinite(value)) Fail(key, "must be finite, got " + node.Scalar());
-    return value;
-  }
-
-  double Number(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    return Number(Required(map, path, key), Join(path, key));
-  }
-
-  double NumberOr(const YAML::Node& map, const std::string& path, const std::string& key,
-                  double fallback) const {
-    const YAML::Node node = map[key];
-    return node.IsDefined() ? Number(node, Join(path, key)) : fallback;
-  }
-
-  double Positive(const YAML::Node& map, const std::string& path, const std::string& key) const {
-    const double value = Number(map, path, key);
-    if (value <= 0) Fail(Join(path, key), "must be > 0, got " + FormatNumber(value));
-    return value;
-  }
-
-  int Integer(const YAML::Node& node, const std::string& key) const {
-    const double value = Number(node, key);
-    if (value != std::floor(value) || std::abs(value) > 1e9) {
-      Fail(key, "expected an integer, got " + node.Scalar());
-    }
-    return static_cast<int>(value);
-  }
-
-  int PositiveIntegerOr(const YAML::Node& map, const std::string& path, const std::string& key,
-                        int fallback) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined()) return fallback;
-    const int value = Integer(node, Join(path, key));
-    if (value < 1) Fail(Join(path, key), "must be >= 1, got " + std::to_string(value));
-    return value;
-  }
-
-  bool Bool(const YAML::Node& node, const std::string& key) const {
-    bool value;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-      Fail(key, "expected true or false, got " + Describe(node));
-    }
-    return value;
-  }
-
-  std::string String(const YAML::Node& map, const std::string& path,
-                     const std::string& key) const {
-    const YAML::Node node = Required(map, path, key);
-    if (!node.IsScalar()) Fail(Join(path, key), "expected a string, got " + Describe(node));
-    return node.Scalar();
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != N) {
-      Fail(key, "expected a list of " + std::to_string(N) + " numbers, got " + Describe(node) +
-                    (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
-    }
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = Number(node[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& path,
-                          const std::string& key) const {
-    return Vector<3>(Required(map, path, key), Join(path, key));
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-};
+using internal::Describe;
+using internal::FormatNumber;
+using internal::kDegToRad;
+using internal::Reader;
 
 Plane ParsePlane(const Reader& r, const YAML::Node& map, const std::string& path) {
   const YAML::Node node = map["plane"];
@@ -290,7 +163,8 @@ Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, const std::strin
   }
   r.CheckKeys(node, path, keys);
   if (node["rpy"].IsDefined()) {
-    const Eigen::Vector3d rpy = kDegToRad * r.Vector3(node, path, "rpy");
+    obstacle.rpy_deg = r.Vector3(node, path, "rpy");
+    const Eigen::Vector3d rpy = kDegToRad * obstacle.rpy_deg;
     obstacle.rotation = RotationFromRpy(rpy[0], rpy[1], rpy[2]);
   }
   if (dynamic) {
@@ -314,7 +188,7 @@ class ScenarioParser {
     const Reader r(source);
     r.RequireMap(root, "");
     r.CheckKeys(root, "", {"name", "bounds", "min_altitude", "start", "goal", "static_obstacles",
-                           "dynamic_obstacles", "episode"});
+                           "dynamic_obstacles", "episode", "layout"});
     Scenario s;
     s.source_ = source;
     s.name_ = root["name"].IsDefined() ? r.String(root, "", "name") : std::string("unnamed");
@@ -355,14 +229,22 @@ class ScenarioParser {
       }
     }
 
+    if (root["layout"].IsDefined()) {
+      s.layout_ = std::make_shared<const LayoutSpec>(
+          internal::ParseLayout(r, root["layout"], s.num_static_, s.num_dynamic(), s.bounds_min_,
+                              s.bounds_max_, s.min_altitude_));
+    }
+    // With a layout, the pool also holds at least the smallest generated count.
+    const int pool_min = s.num_dynamic() + (s.layout_ ? s.layout_->dynamic_count.min : 0);
+
     if (root["episode"].IsDefined()) {
       const YAML::Node e = root["episode"];
       r.RequireMap(e, "episode");
       r.CheckKeys(e, "episode", {"dynamic_count", "random_phase"});
       if (e["dynamic_count"].IsDefined()) {
         const int n = r.Integer(e["dynamic_count"], "episode.dynamic_count");
-        if (n < 0 || n > s.num_dynamic()) {
-          r.Fail("episode.dynamic_count", "must be in [0, " + std::to_string(s.num_dynamic()) +
+        if (n < 0 || n > pool_min) {
+          r.Fail("episode.dynamic_count", "must be in [0, " + std::to_string(pool_min) +
                                               "], got " + std::to_string(n));
         }
         s.episode_.dynamic_count = n;

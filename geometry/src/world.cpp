@@ -140,6 +140,11 @@ World& World::operator=(World&&) noexcept = default;
 
 void World::SetEpisode(const EpisodeSample& sample) {
   const Scenario& s = *scenario_;
+  if (sample.layout && sample.layout.get() != scenario_.get()) {
+    throw ConfigError(s.source(), "episode sample",
+                      "is for layout '" + sample.layout->name() +
+                          "'; build the World on sample.layout");
+  }
   if (static_cast<int>(sample.phase_s.size()) != s.num_dynamic()) {
     throw ConfigError(s.source(), "episode sample",
                       "has " + std::to_string(sample.phase_s.size()) + " phases for " +

@@ -21,7 +21,8 @@ RrtStarTrackerController::RrtStarTrackerController(
     : tracker_(std::move(scenario), config) {}
 
 void RrtStarTrackerController::Reset(const UavNavEnv& env, uint64_t) {
-  tracker_.Reset(env.position(), env.goal());
+  // Plans on the env's current layout (a generator scenario changes it between episodes).
+  tracker_.Reset(env.scenario_ptr(), env.position(), env.goal());
 }
 
 policy::Action RrtStarTrackerController::Act(const UavNavEnv& env, const policy::Observation&) {

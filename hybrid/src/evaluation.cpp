@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/benchmark.h"
 
 namespace uavnav::hybrid {
 namespace {
@@ -49,6 +51,10 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
+  // Reference length per layout index (deterministic, so whichever thread plans it first).
+  std::map<uint64_t, double> references;
+  std::mutex reference_mutex;
+  const bool per_layout = config.reference_per_layout && scenario->has_layout();
 
   auto worker = [&](int w) {
     UavNavEnv env(scenario, env_config);
@@ -76,6 +82,18 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       seconds[w] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       steps[w] += env.episode_info().steps;
       result.episodes[i] = env.episode_info();
+      if (per_layout) {
+        const uint64_t layout = env.layout_index();
+        std::unique_lock<std::mutex> lock(reference_mutex);
+        auto found = references.find(layout);
+        if (found == references.end()) {
+          lock.unlock();
+          const double length = ReferencePathLength(env.scenario_ptr(), env_config);
+          lock.lock();
+          found = references.emplace(layout, length).first;
+        }
+        result.episodes[i].reference_path_length_m = found->second;
+      }
       const int finished = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -112,6 +130,7 @@ Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double referenc
   int success = 0, collision = 0, timeout = 0, violated = 0, interventions = 0;
   long long steps = 0, supervised = 0;
   double returns = 0, length = 0, ratio = 0, time = 0;
+  int ratio_count = 0;
   std::vector<double> clearances;
   for (const EpisodeInfo& e : episodes) {
     success += e.outcome == Outcome::kSuccess;
@@ -126,7 +145,13 @@ Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double referenc
     if (e.outcome == Outcome::kSuccess) {
       length += e.path_length_m;
       time += e.time_s;
-      if (reference_length_m > 0) ratio += e.path_length_m / reference_length_m;
+      // The episode's own layout reference when known, else the evaluation's single one.
+      const double reference =
+          e.reference_path_length_m > 0 ? e.reference_path_length_m : reference_length_m;
+      if (reference > 0) {
+        ratio += e.path_length_m / reference;
+        ++ratio_count;
+      }
     }
   }
   const double n = static_cast<double>(episodes.size());
@@ -137,7 +162,7 @@ Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double referenc
   m.mean_return = returns / n;
   m.mean_path_length = success > 0 ? length / success : kNaN;
   m.mean_time_to_goal = success > 0 ? time / success : kNaN;
-  m.path_length_ratio = success > 0 && reference_length_m > 0 ? ratio / success : kNaN;
+  m.path_length_ratio = ratio_count > 0 ? ratio / ratio_count : kNaN;
   std::sort(clearances.begin(), clearances.end());
   double sum = 0;
   for (double c : clearances) sum += c;

@@ -11,6 +11,7 @@
 
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/episode_sample.h"
+#include "uavnav/planning/layout_path_check.h"
 
 namespace uavnav::hybrid {
 namespace {
@@ -66,6 +67,7 @@ std::string EpisodeCsvRow(const std::string& method, const EpisodeInfo& e) {
 UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config)
     : scenario_(RequireScenario(std::move(scenario))),
       config_(Validated(config)),
+      path_check_(planning::MakeLayoutPathCheck()),
       world_(scenario_, config_.uav_radius),
       policy_limits_(KinematicLimits::Policy(config_)),
       emergency_limits_(KinematicLimits::Emergency(config_)) {
@@ -114,19 +116,32 @@ const std::vector<Eigen::Vector3d>& UavNavEnv::RayDirections() {
 }
 
 policy::Observation UavNavEnv::Reset(uint64_t seed) {
-  world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
+  if (scenario_->has_layout()) {
+    // A new World only when the layout changes (consecutive seeds of a layout share it).
+    const uint64_t index = geometry::LayoutIndex(*scenario_, seed);
+    if (!layout_built_ || index != layout_index_) {
+      world_ = geometry::World(geometry::SampleLayout(*scenario_, index, path_check_),
+                               config_.uav_radius);
+      layout_index_ = index;
+      layout_built_ = true;
+    }
+    world_.SetEpisode(geometry::SampleEpisodeOn(world_.scenario_ptr(), seed, index));
+  } else {
+    world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
+  }
   world_.SetTime(0.0);
   // Static obstacles do not move: prepare their ray geometry once per episode.
   if (config_.observation == ObservationType::kRays) {
     static_rays_ = geometry::RayScene::FromWorld(world_, geometry::RayTargets::kStatic);
   }
   physics_steps_ = 0;
-  state_.position = scenario_->start();
+  state_.position = scenario().start();
   state_.velocity.setZero();
-  goal_distance_ = (scenario_->goal() - state_.position).norm();
+  goal_distance_ = (goal() - state_.position).norm();
   last_terms_ = RewardTerms{};
   info_ = EpisodeInfo{};
   info_.seed = seed;
+  info_.layout_index = layout_index_;
   recent_next_ = 0;
   recent_count_ = 0;
   RememberPosition(state_.position);
@@ -226,7 +241,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
     // Time from the step count, not a running sum, so that it does not drift.
     world_.SetTime(physics_steps_ * config_.dt);
     UpdateClearances();
-    goal_distance_ = (scenario_->goal() - state_.position).norm();
+    goal_distance_ = (goal() - state_.position).norm();
     info_.path_length_m += (state_.position - previous_position).norm();
     info_.min_clearance_m = std::min(info_.min_clearance_m, min_clearance_);
 
@@ -332,7 +347,7 @@ void UavNavEnv::UpdateClearances() {
   } else {
     // One clearance pass feeds both lists: all obstacles (reward, supervisor) and the moving
     // ones (the observation).
-    const auto& obstacles = scenario_->obstacles();
+    const auto& obstacles = scenario().obstacles();  // the current layout's
     num_nearest_ = 0;
     num_moving_ = 0;
     for (int i : world_.active()) {
@@ -364,7 +379,7 @@ void UavNavEnv::WriteObservation(policy::Observation* out) const {
     WriteObstacles(nearest_.data(), num_nearest_, false, out);
     return;
   }
-  const Eigen::Vector3d to_goal = (scenario_->goal() - p) * goal_scale_;
+  const Eigen::Vector3d to_goal = (goal() - p) * goal_scale_;
   for (int i = 0; i < 3; ++i) o[15 + i] = Clip1(to_goal[i]);
   if (config_.observation == ObservationType::kExtended27) {
     WriteObstacles(nearest_.data(), num_nearest_, true, out);

@@ -198,6 +198,19 @@ const Path& RrtStarTracker::static_path() const { return impl_->static_path; }
 const RrtStarTrackerStats& RrtStarTracker::stats() const { return impl_->stats; }
 const RrtStarTrackerConfig& RrtStarTracker::config() const { return impl_->config; }
 
+void RrtStarTracker::Reset(std::shared_ptr<const geometry::Scenario> scenario,
+                           const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  if (!scenario) throw geometry::ConfigError("RrtStarTracker", "scenario", "must not be null");
+  Impl& m = *impl_;
+  if (scenario != m.scenario) {
+    m.scenario = std::move(scenario);
+    m.initial_planner = ReferencePlanner(m.scenario, m.config.initial_planner);
+    m.replanner = ReferencePlanner(m.scenario, m.config.replan_planner);
+    m.cached_for.reset();
+  }
+  Reset(start, goal);
+}
+
 void RrtStarTracker::Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
   Impl& m = *impl_;
   if (!m.cached_for || m.cached_for->first != start || m.cached_for->second != goal) {

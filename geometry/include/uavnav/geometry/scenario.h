@@ -1,11 +1,13 @@
 #pragma once
 /** @file The immutable scenario: bounds, start, goal, obstacles, per-episode randomisation. */
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "uavnav/geometry/layout.h"
 #include "uavnav/geometry/shape.h"
 #include "uavnav/geometry/trajectory.h"
 
@@ -17,6 +19,8 @@ struct Obstacle {
   Shape shape;
   /** Fixed orientation, local to world. */
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /** The orientation as given: roll, pitch, yaw in degrees (rotation = RotationFromRpy of it). */
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
   Trajectory trajectory;
   /** True for entries of `dynamic_obstacles` (even with a static trajectory). */
   bool dynamic = false;
@@ -64,10 +68,18 @@ class Scenario {
   int active_dynamic_count() const;
   /** The file it was loaded from (or the source name). */
   const std::string& source() const { return source_; }
+  /**
+   * The `layout:` generator section, or null for a fixed scenario. With a layout, obstacles()
+   * holds only the file's fixed obstacles; SampleLayout / SampleEpisode add the generated ones.
+   */
+  const LayoutSpec* layout() const { return layout_.get(); }
+  /** True when the scenario has a `layout:` section. */
+  bool has_layout() const { return layout_ != nullptr; }
 
  private:
   Scenario() = default;
   friend class ScenarioParser;
+  friend class LayoutBuilder;
 
   std::string name_;
   std::string source_;
@@ -79,6 +91,7 @@ class Scenario {
   std::vector<Obstacle> obstacles_;
   int num_static_ = 0;
   EpisodeConfig episode_;
+  std::shared_ptr<const LayoutSpec> layout_;
 };
 
 }  // namespace uavnav::geometry

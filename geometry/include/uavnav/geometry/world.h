@@ -47,7 +47,11 @@ class World {
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  /** Activates the sample's dynamic subset with its phases and sets t = 0. */
+  /**
+   * Activates the sample's dynamic subset with its phases and sets t = 0.
+   * @throws ConfigError when the sample does not fit this scenario (phase count, indices), or
+   *   carries a layout other than this World's scenario.
+   */
   void SetEpisode(const EpisodeSample& sample);
   /** Moves every active obstacle to time t (seconds). */
   void SetTime(double t);

@@ -22,6 +22,13 @@ std::string ToString(Outcome outcome);
 struct EpisodeInfo {
   /** The seed given to Reset. */
   uint64_t seed = 0;
+  /** The layout flown (geometry::LayoutIndex of the seed; 0 for a fixed scenario). */
+  uint64_t layout_index = 0;
+  /**
+   * Length of the reference path of this episode's layout, metres (filled in by Evaluate for
+   * generator scenarios; 0 = unknown, then the evaluation's single reference applies).
+   */
+  double reference_path_length_m = 0.0;
   /** kRunning until the episode ends. */
   Outcome outcome = Outcome::kRunning;
   /** Steps taken. */

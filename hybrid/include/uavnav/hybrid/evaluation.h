@@ -29,6 +29,13 @@ struct EvaluationConfig {
   SupervisorConfig supervisor_config;
   /** Length of the reference path for path_length_ratio, metres; <= 0: not reported. */
   double reference_path_length_m = 0.0;
+  /**
+   * For a generator scenario (a `layout:` section): plan the reference path of every layout
+   * flown (ReferencePathLength on that layout, once per layout) and divide each episode's path
+   * by its own layout's reference (EpisodeInfo::reference_path_length_m). Episodes whose layout
+   * has no reference (the planner found none) are left out of path_length_ratio.
+   */
+  bool reference_per_layout = false;
   /** Record episodes 0 .. record_episodes - 1 step by step (EvaluationResult::recordings). */
   int record_episodes = 0;
 
@@ -57,7 +64,10 @@ struct Metrics {
   double mean_return = 0.0;
   /** Mean flown path length of the successful episodes, metres (NaN if none). */
   double mean_path_length = 0.0;
-  /** Mean over successful episodes of path length / reference length (NaN if not known). */
+  /**
+   * Mean over successful episodes of path length / reference length (their layout's reference
+   * for a generator scenario); NaN if not known.
+   */
   double path_length_ratio = 0.0;
   /** Mean simulated time of the successful episodes, seconds (NaN if none). */
   double mean_time_to_goal = 0.0;
@@ -93,7 +103,11 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
                           const EnvConfig& env_config, const Controller& controller,
                           const EvaluationConfig& config, const ProgressCallback& progress = {});
 
-/** Metrics of finished episodes (DESIGN §7); `reference_length_m` <= 0 leaves the ratio NaN. */
+/**
+ * Metrics of finished episodes (DESIGN §7). path_length_ratio divides each successful
+ * episode's path by its own reference_path_length_m when > 0 (per-layout references), else by
+ * `reference_length_m`; NaN when no successful episode has a reference.
+ */
 Metrics ComputeMetrics(const std::vector<EpisodeInfo>& episodes, double reference_length_m,
                        double ms_per_step);
 

@@ -104,7 +104,8 @@ class UavNavEnv : public policy::Environment {
   static const std::vector<Eigen::Vector3d>& RayDirections();
 
   /**
-   * @param scenario the obstacles, bounds, start and goal (shared, never modified).
+   * @param scenario the obstacles, bounds, start and goal (shared, never modified); with a
+   *   `layout:` section, a generator: every Reset flies the layout of its seed.
    * @param config validated here.
    * @throws geometry::ConfigError when config is invalid or scenario is null.
    * The env must be Reset before the first Step.
@@ -133,6 +134,10 @@ class UavNavEnv : public policy::Environment {
   /**
    * Starts the episode `seed`: the active dynamic subset and phases from
    * geometry::SampleEpisode(scenario, seed), UAV at the scenario start at rest, t = 0.
+   * For a generator scenario, the World is rebuilt on the seed's layout
+   * (geometry::SampleLayout with planning::MakeLayoutPathCheck) when its layout index
+   * differs from the current one; a fixed scenario keeps its World (no allocation).
+   * @throws geometry::ConfigError when a layout cannot satisfy its constraints.
    */
   policy::Observation Reset(uint64_t seed) override;
 
@@ -190,14 +195,27 @@ class UavNavEnv : public policy::Environment {
   const Eigen::Vector3d& velocity() const { return state_.velocity; }
   /** Position and velocity. */
   const UavState& state() const { return state_; }
-  /** Goal position, metres. */
-  const Eigen::Vector3d& goal() const { return scenario_->goal(); }
+  /** Goal position of the current layout, metres. */
+  const Eigen::Vector3d& goal() const { return world_.scenario().goal(); }
   /** Distance from the UAV centre to the goal, metres. */
   double goal_distance() const { return goal_distance_; }
   /** The obstacles at the current time (positions, velocities, clearance queries). */
   const geometry::World& world() const { return world_; }
-  /** The scenario. */
-  const geometry::Scenario& scenario() const { return *scenario_; }
+  /**
+   * The scenario being flown: the current episode's layout for a generator scenario (valid
+   * from the first Reset; its obstacles, start and goal), else the file's scenario. Controllers,
+   * the supervisor and observations read obstacles from here or from world(), never from the
+   * file.
+   */
+  const geometry::Scenario& scenario() const { return world_.scenario(); }
+  /** The same, shared (e.g. for a planner built per layout). */
+  const std::shared_ptr<const geometry::Scenario>& scenario_ptr() const {
+    return world_.scenario_ptr();
+  }
+  /** The scenario the env was built with (a generator when it has a layout section). */
+  const geometry::Scenario& source_scenario() const { return *scenario_; }
+  /** Layout index of the current episode (0 for a fixed scenario). */
+  uint64_t layout_index() const { return layout_index_; }
   /** The settings. */
   const EnvConfig& config() const { return config_; }
   /** Where the UAV centre may be (bounds, floor at min_altitude). */
@@ -242,9 +260,12 @@ class UavNavEnv : public policy::Environment {
   // The rays part of the `rays` observation at [27, 61).
   void WriteRays(policy::Observation* out) const;
 
-  std::shared_ptr<const geometry::Scenario> scenario_;
+  std::shared_ptr<const geometry::Scenario> scenario_;  // the file's (maybe a generator)
   EnvConfig config_;
-  geometry::World world_;
+  geometry::LayoutPathCheck path_check_;
+  geometry::World world_;  // on the current layout
+  uint64_t layout_index_ = 0;
+  bool layout_built_ = false;  // world_ holds layout layout_index_
   FlightVolume volume_;
   KinematicLimits policy_limits_;
   KinematicLimits emergency_limits_;

@@ -78,7 +78,7 @@ struct RrtStarTrackerStats {
 
 /**
  * A classic-planner baseline controller. Reset() plans once around the static obstacles
- * (cached across episodes with the same start and goal). Command() follows the current path by
+ * (cached across episodes with the same scenario, start and goal; a new layout is planned anew). Command() follows the current path by
  * pure pursuit at the speed limits and replans from the UAV's position every replan_period_s,
  * and sooner (at most every min_replan_interval_s) when a moving obstacle, frozen at its current
  * position and inflated by dynamic_margin_m, comes within the planner's safety distance of the
@@ -112,6 +112,16 @@ class RrtStarTracker {
 
   /** Starts an episode: plans (or reuses) the static path and clears timers and counters. */
   void Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& goal);
+
+  /**
+   * Starts an episode on `scenario` (e.g. the env's current layout, UavNavEnv::scenario_ptr()):
+   * when it is not the scenario planned for so far, the planners are rebuilt on its static
+   * obstacles and the cached static plan is dropped; then as Reset(start, goal). The World
+   * passed to Command() must then be built on `scenario`.
+   * @throws geometry::ConfigError for a null scenario.
+   */
+  void Reset(std::shared_ptr<const geometry::Scenario> scenario, const Eigen::Vector3d& start,
+             const Eigen::Vector3d& goal);
 
   /**
    * Velocity command (m/s, within config().limits) for a UAV at position p with velocity v at

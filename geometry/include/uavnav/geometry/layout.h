@@ -1,0 +1,207 @@
+#pragma once
+/**
+ * @file Procedural layouts (DESIGN §9): a scenario's `layout:` section, and the generator that
+ * turns (scenario, layout index) into a fixed scenario, deterministically and portably.
+ *
+ * Algorithm of SampleLayout, one attempt after another (at most max_attempts):
+ *  1. start and goal: uniform in their boxes (or the file's points);
+ *  2. the static obstacles of every kind (file order sphere, box, cylinder): count, size and
+ *     rpy uniform in their ranges; centre at a uniform fraction `along` of the start→goal
+ *     segment, offset horizontally perpendicular to it by U(−half_width, half_width) and
+ *     vertically by U(vertical) (or at an absolute altitude U(z) when the kind gives one);
+ *  3. static checks: at least `cutting_static` static obstacles come closer to the segment
+ *     than uav_radius + safety_distance (sampled every 5 cm: a sampled distance is an upper
+ *     bound of the true one, so a counted cut is a real cut); start and goal keep
+ *     endpoint_clearance from every static obstacle; then the path check (a callback, see
+ *     LayoutPathCheck) on the static obstacles alone. A failure starts a new attempt;
+ *  4. the moving obstacles: count uniform; trajectory kinds dealt from shuffled rounds of the
+ *     listed kinds (so every kind appears once before any repeats); shape by weight; motion
+ *     centred on the corridor as in 2; every parameter uniform in its range; the angular speed
+ *     set so that the trajectory's peak speed equals a uniform draw from `speed`. Each moving
+ *     obstacle is redrawn (at most max_attempts times) until, sampled at samples_per_period
+ *     points over one period, its centre comes within dynamic_line_distance of the segment
+ *     and start and goal keep endpoint_clearance from its surface. The clearance bound holds
+ *     between samples too: the sampled minimum must exceed it by v_max·period / (2·samples).
+ * Every draw comes from a SplitMix64 stream of (layout.seed, layout index) mapped to [0, 1)
+ * by its top 53 bits and to integers by rejection (no std:: distributions), so a layout is the
+ * same on every machine and thread count. What the path check accepts depends on its
+ * implementation (planning's is an OMPL RRT* run with an iteration budget and fixed seeds).
+ */
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/shape.h"
+#include "uavnav/geometry/trajectory.h"
+
+namespace uavnav::geometry {
+
+class Scenario;
+
+/** An inclusive range [min, max] of a real parameter (min == max: a fixed value). */
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/** An inclusive range [min, max] of an integer parameter. */
+struct IntRange {
+  int min = 0;
+  int max = 0;
+};
+
+/** A per-axis range: each component uniform in [min_i, max_i]. */
+struct BoxRange {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+
+/** Shape size ranges (which fields apply depends on `shape`). */
+struct ShapeRange {
+  ShapeType shape = ShapeType::kSphere;
+  /** Sphere and cylinder radius, metres. */
+  Range radius_m;
+  /** Cylinder height, metres. */
+  Range height_m;
+  /** Box full edge lengths, metres. */
+  BoxRange box_size_m;
+};
+
+/** One kind of static obstacle (`layout.static.<shape>`). */
+struct StaticKindSpec {
+  ShapeRange size;
+  /** How many per layout. */
+  IntRange count;
+  /** Orientation roll, pitch, yaw in degrees (default 0). */
+  BoxRange rpy_deg;
+  /** Absolute centre altitude, metres; absent: the corridor's vertical offset. */
+  std::optional<Range> z_m;
+};
+
+/** One shape of moving obstacle (`layout.dynamic.shapes.<shape>`). */
+struct DynamicShapeSpec {
+  ShapeRange size;
+  /** Relative frequency (> 0). */
+  double weight = 1.0;
+};
+
+/** One trajectory kind of the moving obstacles (`layout.dynamic.trajectories.<type>`). */
+struct TrajectoryKindSpec {
+  TrajectoryType type = TrajectoryType::kCircular;
+  /** Peak speed of the centre over a period, m/s. */
+  Range speed_m_s;
+  /** Circle radius (circular, helix), metres. */
+  Range radius_m;
+  /** Planes drawn from (circular, asymmetric); default xy. */
+  std::vector<Plane> planes;
+  /** Vertical amplitude (helix: vertical_amplitude; vertical: amplitude), metres. */
+  Range vertical_amplitude_m;
+  /** Vertical oscillations per revolution (helix). */
+  IntRange vertical_cycles{1, 1};
+  /** Per-axis amplitudes (lissajous), metres. */
+  BoxRange amplitude_m;
+  /** Largest per-axis frequency multiplier (lissajous), each axis uniform in 1..max. */
+  int max_multiplier = 1;
+  /** Ellipse semi-axes (asymmetric): [0] along u, [1] along v, metres. */
+  Range semi_axis_u_m;
+  Range semi_axis_v_m;
+  /** Angular-rate modulation (asymmetric), in [0, 1). */
+  Range asymmetry;
+  /** Segment length (line_wave), metres; the segment is centred on the corridor point. */
+  Range length_m;
+  /** Perpendicular fluctuation amplitude (line_wave), metres. */
+  Range wave_amplitude_m;
+  /** Fluctuations per back-and-forth (line_wave). */
+  IntRange wave_cycles{1, 1};
+};
+
+/** Where obstacle centres are placed: around the start→goal segment. */
+struct CorridorSpec {
+  /** Fraction of the segment, in [0, 1]. */
+  Range along{0.0, 1.0};
+  /** Horizontal offset perpendicular to the segment, uniform in ±half_width_m, metres. */
+  double half_width_m = 0.0;
+  /** Vertical offset from the segment point, metres. */
+  Range vertical_m;
+};
+
+/** What every generated layout satisfies (DESIGN §2 and §9). */
+struct LayoutConstraints {
+  /** At least this many static obstacles come closer to the segment than uav + safety. */
+  int cutting_static = 0;
+  /** Every moving obstacle's centre comes within this distance of the segment, metres. */
+  double dynamic_line_distance_m = 3.0;
+  /** Start and goal keep this clearance (point to surface) from every obstacle, always, m. */
+  double endpoint_clearance_m = 4.0;
+  /** The safety distance of the cut test and of the path check, metres. */
+  double safety_distance_m = 2.0;
+  /** UAV sphere radius of the cut test and of the path check, metres. */
+  double uav_radius_m = 0.3;
+  /** Require the path check (a LayoutPathCheck must then be given). */
+  bool path_check = true;
+  /** Samples per period for the moving obstacles' checks. */
+  int samples_per_period = 2000;
+};
+
+/** A scenario's `layout:` section, validated (keys in the README and configs/scenarios). */
+struct LayoutSpec {
+  /** Stream salt: two files with different seeds share no layout. */
+  uint64_t seed = 0;
+  /** Episode seed s flies layout s / episodes_per_layout. */
+  uint64_t episodes_per_layout = 1;
+  /** Attempts per layout (static set and path) and per moving obstacle. */
+  int max_attempts = 200;
+  /** Start and goal boxes; absent: the file's start / goal. */
+  std::optional<BoxRange> start;
+  std::optional<BoxRange> goal;
+  CorridorSpec corridor;
+  std::vector<StaticKindSpec> static_kinds;
+  /** Generated moving obstacles per layout (beside the file's own). */
+  IntRange dynamic_count;
+  std::vector<DynamicShapeSpec> dynamic_shapes;
+  std::vector<TrajectoryKindSpec> trajectories;
+  LayoutConstraints constraints;
+  /** The scenario file (for error messages). */
+  std::string source;
+};
+
+/**
+ * Decides whether the UAV sphere (constraints.uav_radius_m) can get from the candidate's start
+ * to its goal keeping constraints.safety_distance_m from its static obstacles (the candidate
+ * holds only those). Must be deterministic and thread-safe. planning::MakeLayoutPathCheck()
+ * is the project's (OMPL RRT*); geometry does not depend on planning, hence the callback.
+ */
+using LayoutPathCheck =
+    std::function<bool(const std::shared_ptr<const Scenario>& candidate, const LayoutConstraints&)>;
+
+/** The layout index of an episode seed: seed / episodes_per_layout (0 without a layout). */
+uint64_t LayoutIndex(const Scenario& scenario, uint64_t episode_seed);
+
+/**
+ * Generates layout `layout_index` of `scenario`: a fixed scenario (no layout section) holding
+ * the file's obstacles plus the generated ones, named "<name>[<index>]", with the file's
+ * bounds, min_altitude and episode block. Without a layout section, returns a copy.
+ * @throws ConfigError("<file>", "layout.constraints.<key>", ...) when no attempt within
+ *   max_attempts satisfies that constraint (the one that failed most often).
+ * @throws std::invalid_argument when constraints.path_check is set and `path_check` is empty.
+ */
+std::shared_ptr<const Scenario> SampleLayout(const Scenario& scenario, uint64_t layout_index,
+                                             const LayoutPathCheck& path_check);
+
+/**
+ * A fixed scenario as YAML that Scenario::FromYaml loads back to the same obstacles, start,
+ * goal and episode block (numbers printed with 17 significant digits). The layout section of
+ * a generator is not written (export a generated layout instead).
+ */
+std::string ScenarioToYaml(const Scenario& scenario);
+
+/** Peak centre speed over one period (sampled at `samples` points), m/s. */
+double PeakSpeed(const Trajectory& trajectory, int samples = 2000);
+
+}  // namespace uavnav::geometry

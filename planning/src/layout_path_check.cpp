@@ -1,0 +1,33 @@
+#include "uavnav/planning/layout_path_check.h"
+
+#include <memory>
+
+#include "uavnav/geometry/scenario.h"
+#include "uavnav/planning/reference_planner.h"
+
+namespace uavnav::planning {
+
+PlannerConfig LayoutPathCheckPlanner() {
+  PlannerConfig config;
+  config.planner = PlannerType::kRrtStar;
+  config.max_iterations = 20000;
+  config.iterations_after_first_solution = 0;
+  config.time_limit_s = 30.0;
+  config.monotone_altitude = true;
+  config.simplify = false;
+  config.seed = 7;
+  return config;
+}
+
+geometry::LayoutPathCheck MakeLayoutPathCheck(PlannerConfig config) {
+  config.Validate();
+  return [config](const std::shared_ptr<const geometry::Scenario>& candidate,
+                  const geometry::LayoutConstraints& constraints) {
+    PlannerConfig c = config;
+    c.safety_distance_m = constraints.safety_distance_m;
+    c.uav_radius_m = constraints.uav_radius_m;
+    return ReferencePlanner(candidate, c).Plan().solved();
+  };
+}
+
+}  // namespace uavnav::planning
