@@ -268,7 +268,7 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
       {"seed: 3", "seed: -1", "gen.yaml: layout.seed: must be >= 0, got -1"},
       {"episodes_per_layout: 4", "episodes_per_layout: 0",
        "gen.yaml: layout.episodes_per_layout: must be >= 1, got 0"},
-      {"max_attempts: 300", "max_attempts: 300, colour: red",
+      {"max_attempts: 300", "max_attempts: 300\n  colour: red",
        "gen.yaml: layout.colour: unknown key (allowed: constraints, corridor, dynamic, "
        "episodes_per_layout, goal, max_attempts, seed, start, static)"},
       {"along: [0.2, 0.85]", "along: [0.85, 0.2]",
@@ -299,7 +299,7 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
        "gen.yaml: layout.static.box.size_min[0]: must be > 0, got -5"},
       {"size_min: [5, 2, 10]", "size_min: [5, 2]",
        "gen.yaml: layout.static.box.size_min: expected a list of 3 numbers, got a list of 2"},
-      {"rpy_min: [0, 0, 0], ", "",
+      {"rpy_min: [0, 0, 0],", "",
        "gen.yaml: layout.static.box.rpy_min: missing"},
       {"count: [5, 6]", "count: [6, 5]",
        "gen.yaml: layout.dynamic.count: empty range: min > max, got [6, 5]"},
@@ -342,7 +342,7 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
   };
   for (const Case& c : cases) {
     INFO(c.to);
-    REQUIRE_THROWS_WITH(Scenario::FromYaml(Edit(kGenerator, c.from, c.to), "gen.yaml"), c.message);
+    CHECK_THROWS_WITH(Scenario::FromYaml(Edit(kGenerator, c.from, c.to), "gen.yaml"), c.message);
   }
   // A generator with moving obstacles needs their shapes and trajectory kinds.
   const std::string no_kinds = R"(
