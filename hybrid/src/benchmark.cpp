@@ -160,6 +160,8 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
     ec_config.supervisor = m.supervisor;
     ec_config.supervisor_config = supervisor;
     ec_config.reference_path_length_m = reference;
+    // Generated suites: each layout's own RRT* reference (planned once per layout).
+    ec_config.reference_per_layout = scenario->has_layout();
     ec_config.record_episodes = std::min(config.record_episodes, config.episodes);
     const EvaluationResult r = Evaluate(scenario, env, *controller, ec_config,
                                         [&](int done, int total) {
