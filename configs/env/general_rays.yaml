@@ -1,4 +1,4 @@
-# UavNavEnv settings of the generalist with the rays observation (configs/train/general_sac_rays.yaml, issue #10): the
+# UavNavEnv settings of the generalist with the rays observation (configs/train/general_sac.yaml, issue #10): the
 # profile (clearance < 2 m a safety violation, contact a collision; the supervisor acts at 1.6 m)
 # with the env reading that made the paper's own protocol learn on every seed (README "The
 # paper's protocol"): 0.5 s decisions over the 0.1 s physics step, R2's bands as a potential
