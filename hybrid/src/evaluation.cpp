@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -105,9 +106,24 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   if (threads == 1) {
     worker(0);
   } else {
+    // A worker's exception (bad input met on a worker thread, e.g. a checkpoint whose input size
+    // does not match the env) goes to the caller, as with one thread; the others stop early.
+    std::exception_ptr first_error;
+    std::mutex error_mutex;
     std::vector<std::thread> pool;
-    for (int w = 0; w < threads; ++w) pool.emplace_back(worker, w);
+    for (int w = 0; w < threads; ++w) {
+      pool.emplace_back([&, w] {
+        try {
+          worker(w);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!first_error) first_error = std::current_exception();
+          next = config.episodes;  // no new episodes for anyone
+        }
+      });
+    }
     for (auto& t : pool) t.join();
+    if (first_error) std::rethrow_exception(first_error);
   }
   double total_seconds = 0;
   long long total_steps = 0;

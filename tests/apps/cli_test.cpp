@@ -82,6 +82,13 @@ TEST_CASE("Bad input exits 2 with one line naming the problem", "[cli]") {
       {"eval --controller straight --episodes-csv /nonexistent/e.csv",
        "--episodes-csv: no folder '/nonexistent' to write into"},
       {"eval --checkpoint /nonexistent.ckpt --episodes 1", "/nonexistent.ckpt"},
+      // Met on a worker thread: the same one line as with --threads 1, not an abort (exit 134).
+      {"eval --checkpoint models/paper_literal_sac.ckpt --env configs/env/hybrid_extended27.yaml "
+       "--threads 2 --episodes 4 --no-reference",
+       "the agent expects 15 observations, the environment gives 27"},
+      {"eval --checkpoint models/paper_literal_sac.ckpt --env configs/env/hybrid_extended27.yaml "
+       "--threads 1 --episodes 4 --no-reference",
+       "the agent expects 15 observations, the environment gives 27"},
   };
   for (const Case& c : cases) {
     INFO(c.args);

@@ -1,5 +1,8 @@
 // Evaluation: metrics arithmetic on hand-made episodes, and thread-count invariance.
 #include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -90,4 +93,33 @@ TEST_CASE("Bad evaluation settings are refused", "[evaluation]") {
 }
 
 }  // namespace
+// A controller that fails on its first Reset in every copy (as a policy whose input size does
+// not match the env does).
+class FailingController : public Controller {
+ public:
+  std::string name() const override { return "failing"; }
+  void Reset(const UavNavEnv&, uint64_t) override {
+    throw std::invalid_argument("failing: bad input met on a worker");
+  }
+  policy::Action Act(const UavNavEnv&, const policy::Observation&) override {
+    return policy::Action::Zero(3);
+  }
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<FailingController>();
+  }
+};
+
+TEST_CASE("A worker thread's exception reaches the caller, for any thread count", "[evaluation]") {
+  auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(
+      std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
+  for (int threads : {1, 2, 4}) {
+    INFO(threads << " threads");
+    EvaluationConfig config;
+    config.episodes = 8;
+    config.threads = threads;
+    CHECK_THROWS_WITH(Evaluate(scenario, EnvConfig{}, FailingController{}, config),
+                      "failing: bad input met on a worker");
+  }
+}
+
 }  // namespace uavnav::hybrid
