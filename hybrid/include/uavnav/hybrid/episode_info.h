@@ -31,23 +31,23 @@ struct EpisodeInfo {
   double reference_path_length_m = 0.0;
   /** kRunning until the episode ends. */
   Outcome outcome = Outcome::kRunning;
-  /** Steps taken. */
+  /** Decisions (env steps) taken; with action_repeat n each is up to n physics substeps. */
   int steps = 0;
   /** Sum of the step rewards (undiscounted). */
   double episode_return = 0.0;
   /** Length of the flown polyline, metres. */
   double path_length_m = 0.0;
-  /** Simulated time, seconds (steps · dt). */
+  /** Simulated time, seconds (physics substeps · dt). */
   double time_s = 0.0;
   /** Smallest clearance seen, including the start state, metres (+inf with no obstacles). */
   double min_clearance_m = std::numeric_limits<double>::infinity();
-  /** Whether clearance was ever below the safety distance after a step. */
+  /** Whether clearance was ever below the safety distance after a physics substep. */
   bool safety_violated = false;
-  /** Steps that ended below the safety distance. */
+  /** Decisions (env steps) in which some physics substep was below the safety distance. */
   int safety_violation_steps = 0;
   /** Times the safety supervisor took over (counted by UavNavEnv::RecordSupervisedStep). */
   int supervisor_interventions = 0;
-  /** Steps flown under the supervisor's control. */
+  /** Decisions in which the supervisor flew at least one substep. */
   int supervised_steps = 0;
   /** Where the UAV is after the last step (or Reset), metres. */
   double final_position[3] = {0.0, 0.0, 0.0};
