@@ -1,10 +1,12 @@
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
 
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/bench_shard.h"
 #include "uavnav/hybrid/benchmark.h"
 
 namespace uavnav::apps {
@@ -14,9 +16,12 @@ void AddBenchCommand(CLI::App& app) {
   cmd->footer("The comparison: every method of the config on the same test episodes. Writes\n"
       "<out>/summary.json, <out>/summary.md (the table, also printed) and <out>/episodes.csv;\n"
       "with --record-episodes K also <out>/recordings/bench.json (uavnav view shows it).\n"
-      "Plot with scripts/plot_results <out>.");
+      "Plot with scripts/plot_results <out>. Across machines: `bench --shard K/N --out DIR_K` for\n"
+      "K = 0 .. N-1 writes DIR_K/shard.json, and `uavnav merge --bench DIR_0 ... --out DIR` the\n"
+      "files of the unsharded bench (timing aside). A method may list `seeds` with a checkpoint\n"
+      "pattern holding {seed}: summary.json then gives per-seed rates and bootstrap intervals.");
   struct Args {
-    std::string config = "configs/bench.yaml", out;
+    std::string config = "configs/bench.yaml", out, shard;
     int episodes = 0, record_episodes = 0, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool quiet = false;
   };
@@ -29,6 +34,9 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--record-episodes", a->record_episodes,
                   "Record the first K episodes of every method into <out>/recordings/bench.json "
                   "(show it with uavnav view)");
+  cmd->add_option("--shard", a->shard,
+                  "Run only share K/N of the episodes (0 <= K < N) into <out>/shard.json, for "
+                  "uavnav merge --bench");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     hybrid::BenchConfig config = hybrid::LoadBenchConfig(a->config);
@@ -39,21 +47,40 @@ void AddBenchCommand(CLI::App& app) {
                                   "must be >= 0, got " + std::to_string(a->record_episodes));
     }
     config.record_episodes = a->record_episodes;
-    const hybrid::BenchResult result = hybrid::RunBenchmark(
-        config, a->out, a->threads, [a](const std::string& method, int done, int total) {
-          if (a->quiet) return;
-          if (done % std::max(1, total / 20) == 0 || done == total) {
-            std::fprintf(stderr, "\rbench: %-34s %d/%d", method.c_str(), done, total);
-            if (done == total) std::fprintf(stderr, "\n");
-          }
-        });
-    std::printf("%d episodes of %s from seed %llu (reference path %.2f m)\n\n%s",
-                config.episodes, result.summary["scenario"].get<std::string>().c_str(),
-                static_cast<unsigned long long>(config.seed),
-                result.summary["reference_path_length"].is_number()
-                    ? result.summary["reference_path_length"].get<double>() : 0.0,
-                result.table.c_str());
+    const auto progress = [a](const std::string& method, int done, int total) {
+      if (a->quiet) return;
+      if (done % std::max(1, total / 20) == 0 || done == total) {
+        std::fprintf(stderr, "\rbench: %-34s %d/%d", method.c_str(), done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+      }
+    };
+    if (!a->shard.empty()) {
+      const hybrid::ShardSpec shard = hybrid::ParseShardSpec("--shard", a->shard);
+      if (config.record_episodes > 0) {
+        throw geometry::ConfigError("command line", "--record-episodes",
+                                    "not with --shard (record with an unsharded bench)");
+      }
+      std::error_code ec;
+      std::filesystem::create_directories(a->out, ec);
+      if (ec) throw geometry::ConfigError("command line", "--out", "cannot create '" + a->out + "': " + ec.message());
+      hybrid::WriteBenchShard(hybrid::RunBenchShard(config, shard, a->threads, progress), a->out);
+      std::printf("bench: wrote shard %s (episodes %d..%d of %d) to %s/shard.json\n",
+                  shard.ToString().c_str(), shard.begin(config.episodes),
+                  shard.end(config.episodes) - 1, config.episodes, a->out.c_str());
+      return;
+    }
+    PrintBenchResult(hybrid::RunBenchmark(config, a->out, a->threads, progress));
   });
+}
+
+void PrintBenchResult(const hybrid::BenchResult& result) {
+  const auto& summary = result.summary;
+  std::printf("%d episodes of %s from seed %llu (reference path %.2f m)\n\n%s",
+              summary["episodes"].get<int>(), summary["scenario"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["seed"].get<uint64_t>()),
+              summary["reference_path_length"].is_number()
+                  ? summary["reference_path_length"].get<double>() : 0.0,
+              result.table.c_str());
 }
 
 }  // namespace uavnav::apps

@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "uavnav/hybrid/benchmark.h"
+
 namespace uavnav::apps {
 
 /** `uavnav scene`: validate and summarise a scenario. */
@@ -17,6 +19,14 @@ void AddTrainCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 /** `uavnav view`: the replay viewer for a recording, as one HTML file or served locally. */
 void AddViewCommand(CLI::App& app);
+/** `uavnav merge`: shards of eval or bench → the unsharded output. */
+void AddMergeCommand(CLI::App& app);
+/** `uavnav sweep`: training configs × seeds and their evaluation, planned, on Slurm or local. */
+void AddSweepCommand(CLI::App& app);
+/** `uavnav export`: a policy-only file from a checkpoint. */
+void AddExportCommand(CLI::App& app);
+/** Prints what `uavnav bench` prints for a finished bench (also used by merge). */
+void PrintBenchResult(const hybrid::BenchResult& result);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

@@ -8,11 +8,13 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "eval_report.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/evaluation.h"
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/recording.h"
+#include "uavnav/hybrid/shard.h"
 
 namespace uavnav::apps {
 namespace {
@@ -23,22 +25,20 @@ bool ParseOnOff(const std::string& flag, const std::string& text) {
   throw geometry::ConfigError("command line", flag, "expected on or off, got '" + text + "'");
 }
 
-std::string Rate(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.2f %%", 100.0 * x);
-  return buffer;
-}
 
 }  // namespace
 
 void AddEvalCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate a baseline or a checkpoint on seeded episodes (DESIGN §7 metrics)");
   cmd->footer("Evaluate a controller on seeded episodes (episode i uses seed S + i, so every method\n"
-      "sees the same episodes) and print the metrics of DESIGN §7.");
+      "sees the same episodes) and print the metrics of DESIGN §7.\n"
+      "Across machines: run `eval ... --shard K/N --out shard_K.json` for K = 0 .. N-1 (same\n"
+      "arguments otherwise), then `uavnav merge shard_*.json [--json] [--episodes-csv F]` prints\n"
+      "and writes what the unsharded eval would (timing aside).");
   struct Args {
     std::string controller, checkpoint, scenario = "configs/scenarios/paper_test.yaml";
     std::string env = "configs/env/hybrid.yaml", supervisor = "off", supervisor_config, episodes_csv;
-    std::string record;
+    std::string record, shard, out;
     int record_episodes = 20;
     int episodes = 100, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     long long seed = 1000000;
@@ -77,6 +77,12 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_flag("!--no-reference", a->reference,
                 "Skip the RRT* reference path (path_length_ratio becomes null); with a layout: "
                 "scenario the reference is planned once per layout flown");
+  cmd->add_option("--shard", a->shard,
+                  "Run only share K/N of the episodes (0 <= K < N) and write it to --out for "
+                  "uavnav merge");
+  cmd->add_option("--out", a->out,
+                  "Write the run (or the shard) as a shard file: per-episode rows and the "
+                  "fingerprint of what determines them");
   controller->excludes(checkpoint);
   cmd->callback([a, env_option, record_episodes] {
     if (a->controller.empty() == a->checkpoint.empty()) {
@@ -84,15 +90,21 @@ void AddEvalCommand(CLI::App& app) {
                                   "give exactly one of --controller and --checkpoint");
     }
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
-    // Refuse an unwritable CSV before the evaluation, not after it.
-    if (!a->episodes_csv.empty()) {
-      const std::filesystem::path folder =
-          std::filesystem::absolute(a->episodes_csv).parent_path();
-      if (!std::filesystem::is_directory(folder)) {
-        throw geometry::ConfigError("command line", "--episodes-csv",
-                                    "no folder '" + folder.string() + "' to write into");
-      }
+    const hybrid::ShardSpec shard =
+        a->shard.empty() ? hybrid::ShardSpec{} : hybrid::ParseShardSpec("--shard", a->shard);
+    if (!a->shard.empty() && a->out.empty()) {
+      throw geometry::ConfigError("command line", "--shard", "needs --out SHARD.json to write the shard to");
     }
+    if (shard.count > 1 && !a->episodes_csv.empty()) {
+      throw geometry::ConfigError("command line", "--episodes-csv",
+                                  "not with --shard: uavnav merge writes the whole CSV");
+    }
+    if (shard.count > 1 && !a->record.empty()) {
+      throw geometry::ConfigError("command line", "--record", "not with --shard (record an unsharded eval)");
+    }
+    // Refuse an unwritable output before the evaluation, not after it.
+    if (!a->episodes_csv.empty()) RequireOutputFolder("--episodes-csv", a->episodes_csv);
+    if (!a->out.empty()) RequireOutputFolder("--out", a->out);
     CheckRecordFlags(a->record, record_episodes->count() > 0, a->record_episodes);
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
@@ -120,64 +132,38 @@ void AddEvalCommand(CLI::App& app) {
     }
     if (!a->record.empty()) config.record_episodes = std::min(a->record_episodes, config.episodes);
 
-    const int step = std::max(1, config.episodes / 20);
-    const hybrid::EvaluationResult result = hybrid::Evaluate(
-        scenario, env, *flyer, config, [a, step](int done, int total) {
+    const std::string name = hybrid::ToString(env.profile) + "/" + flyer->name() +
+                             (config.supervisor ? "+supervisor" : "");
+    nlohmann::ordered_json fingerprint;
+    if (!a->out.empty()) {
+      fingerprint = hybrid::EvalFingerprint(a->scenario, env, a->controller, a->checkpoint, config);
+    }
+    const int step = std::max(1, config.episodes / shard.count / 20);
+    const hybrid::EvalShard run = hybrid::EvaluateShard(
+        scenario, env, *flyer, config, shard, fingerprint, name, [a, step](int done, int total) {
           if (!a->quiet && (done % step == 0 || done == total)) {
             std::fprintf(stderr, "\reval: %d/%d episodes", done, total);
             if (done == total) std::fprintf(stderr, "\n");
           }
         });
-    const std::string name = hybrid::ToString(env.profile) + "/" + flyer->name() +
-                             (config.supervisor ? "+supervisor" : "");
-    if (!a->episodes_csv.empty()) {
-      std::string csv = hybrid::EpisodeCsvHeader();
-      for (const hybrid::EpisodeInfo& e : result.episodes) csv += hybrid::EpisodeCsvRow(name, e);
-      hybrid::WriteAtomically(a->episodes_csv, csv);
+    if (!a->out.empty()) hybrid::WriteEvalShard(run, a->out);
+    if (shard.count > 1) {
+      std::printf("eval: wrote shard %s (episodes %d..%d of %d) to %s\n", shard.ToString().c_str(),
+                  shard.begin(config.episodes), shard.end(config.episodes) - 1, config.episodes,
+                  a->out.c_str());
+      return;
     }
+    const hybrid::EvaluationResult result = hybrid::ToEvaluationResult(run);
+    if (!a->episodes_csv.empty()) WriteEpisodesCsv(a->episodes_csv, name, result.episodes);
     if (!a->record.empty()) {
       hybrid::Recording recording = hybrid::MakeRecording(*scenario, env, reference_path);
-      for (const hybrid::EpisodeRecording& e : result.recordings) {
+      for (const hybrid::EpisodeRecording& e : run.recordings) {
         recording.episodes.push_back(e);
         recording.episodes.back().method = name;
       }
       hybrid::SaveRecording(recording, a->record);
     }
-    if (a->json) {
-      Json out;
-      out["method"] = name;
-      out["scenario"] = scenario->name();
-      out["seed"] = config.seed;
-      out["reference_path_length"] =
-          config.reference_path_length_m > 0 ? Json(config.reference_path_length_m) : Json(nullptr);
-      if (config.reference_per_layout) out["reference"] = "per_layout";
-      out["metrics"] = hybrid::ToJson(result.metrics);
-      if (config.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
-      PrintJson(out);
-      return;
-    }
-    const hybrid::Metrics& m = result.metrics;
-    std::printf("%s on %s, %d episodes from seed %llu\n", name.c_str(), scenario->name().c_str(),
-                m.episodes, static_cast<unsigned long long>(config.seed));
-    std::printf("  success %s   collision %s   timeout %s   safety violation %s\n",
-                Rate(m.success_rate).c_str(), Rate(m.collision_rate).c_str(),
-                Rate(m.timeout_rate).c_str(), Rate(m.safety_violation_rate).c_str());
-    std::printf("  mean return %.1f   path %.1f m (ratio to reference %.3f)   time to goal %.1f s\n",
-                m.mean_return, m.mean_path_length, m.path_length_ratio, m.mean_time_to_goal);
-    std::printf("  min clearance: mean %.2f m, p5 %.2f m, min %.2f m\n", m.min_clearance.mean,
-                m.min_clearance.p5, m.min_clearance.min);
-    std::printf("  interventions/episode %.2f   supervised steps %.2f %%   %.4f ms/step\n",
-                m.interventions_per_episode, 100 * m.supervised_step_fraction, m.ms_per_step);
-    if (config.supervisor) {
-      const hybrid::SupervisorStats& s = result.supervisor;
-      std::printf("  supervisor: %d interventions, %d fallbacks; steps per maneuver:",
-                  s.interventions, s.fallbacks);
-      for (int k = 0; k < hybrid::kNumManeuvers; ++k) {
-        std::printf(" %s %d", hybrid::ToString(static_cast<hybrid::Maneuver>(k)).c_str(),
-                    s.maneuver_steps[k]);
-      }
-      std::printf("\n");
-    }
+    PrintEvaluation(run, result, a->json);
   });
 }
 

@@ -29,6 +29,15 @@ int main(int argc, char** argv) {
 #ifdef UAVNAV_HAVE_VIEW_COMMAND
   uavnav::apps::AddViewCommand(app);
 #endif
+#ifdef UAVNAV_HAVE_MERGE_COMMAND
+  uavnav::apps::AddMergeCommand(app);
+#endif
+#ifdef UAVNAV_HAVE_SWEEP_COMMAND
+  uavnav::apps::AddSweepCommand(app);
+#endif
+#ifdef UAVNAV_HAVE_EXPORT_COMMAND
+  uavnav::apps::AddExportCommand(app);
+#endif
 #ifdef UAVNAV_HAVE_PLAN_COMMAND
   uavnav::apps::AddPlanCommand(app);
 #endif

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/bench_shard.h"
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/recording.h"
 #include "uavnav/planning/reference_planner.h"
@@ -34,7 +35,48 @@ std::string Fixed(const nlohmann::ordered_json& x, int digits) {
   return b;
 }
 
+// A rate, with its bootstrap interval across seeds when the method has one: "93.7 % [91.0, 95.9]".
+std::string RateCell(const nlohmann::ordered_json& method, const std::string& rate) {
+  const std::string mean = Percent(method[rate]);
+  const auto ci = method.find(rate + "_ci95");
+  if (ci == method.end() || !ci->is_array() || ci->size() != 2) return mean;
+  char b[64];
+  std::snprintf(b, sizeof(b), " [%.1f, %.1f]", 100.0 * (*ci)[0].get<double>(), 100.0 * (*ci)[1].get<double>());
+  return mean + b;
+}
+
+// `seeds: [1, 2, 3]`: distinct non-negative integers.
+void ReadSeeds(const std::string& source, const std::string& key, const YAML::Node& node,
+               BenchMethod* method) {
+  bool ok = node.IsSequence() && node.size() > 0;
+  std::vector<int64_t> seeds;
+  for (size_t i = 0; ok && i < node.size(); ++i) {
+    try {
+      seeds.push_back(node[i].as<int64_t>());
+      ok = seeds.back() >= 0 &&
+           std::find(seeds.begin(), seeds.end() - 1, seeds.back()) == seeds.end() - 1;
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+  }
+  if (!ok) {
+    YAML::Emitter text;
+    text << YAML::Flow << node;
+    throw ConfigError(source, key, std::string("expected a list of distinct integers >= 0, got ") + text.c_str());
+  }
+  method->seeds = seeds;
+}
+
 }  // namespace
+
+std::string SeedCheckpoint(const std::string& pattern, int64_t seed) {
+  std::string path = pattern;
+  const std::string token = "{seed}", value = std::to_string(seed);
+  for (size_t at = path.find(token); at != std::string::npos; at = path.find(token, at + value.size())) {
+    path.replace(at, token.size(), value);
+  }
+  return path;
+}
 
 void WriteAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -95,6 +137,7 @@ BenchConfig LoadBenchConfig(const std::string& path) {
     throw ConfigError(path, "methods", "expected a non-empty list, got " + internal::NodeText(methods));
   }
   const auto fields = internal::YamlFields<BenchMethod>()
+                          .Custom("seeds", ReadSeeds)
                           .String("name", &BenchMethod::name)
                           .String("controller", &BenchMethod::controller)
                           .String("checkpoint", &BenchMethod::checkpoint)
@@ -112,6 +155,16 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       throw ConfigError(path, key, "needs exactly one of controller and checkpoint");
     }
     if (m.env.empty()) throw ConfigError(path, key + ".env", "missing");
+    if (!m.seeds.empty() && !m.controller.empty()) {
+      throw ConfigError(path, key + ".seeds", "only for checkpoints (a baseline has no training seed)");
+    }
+    if (!m.seeds.empty() && m.checkpoint.find("{seed}") == std::string::npos) {
+      throw ConfigError(path, key + ".checkpoint",
+                        "with seeds, must hold {seed} (one checkpoint per seed), got '" + m.checkpoint + "'");
+    }
+    if (m.seeds.empty() && m.checkpoint.find("{seed}") != std::string::npos) {
+      throw ConfigError(path, key + ".seeds", "missing: the checkpoint '" + m.checkpoint + "' holds {seed}");
+    }
     m.checkpoint = internal::ResolvePath(base, m.checkpoint);
     m.env = internal::ResolvePath(base, m.env);
     config.methods.push_back(m);
@@ -121,70 +174,22 @@ BenchConfig LoadBenchConfig(const std::string& path) {
 
 BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, int threads,
                          const std::function<void(const std::string&, int, int)>& progress) {
-  auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
-  const SupervisorConfig supervisor =
-      config.supervisor_config.empty() ? SupervisorConfig{} : LoadSupervisorConfig(config.supervisor_config);
+  // Refuse an unusable output folder before the episodes, not after them.
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw ConfigError("command line", "--out", "cannot create '" + out_dir + "': " + ec.message());
-
-  const planning::PlanResult reference_plan = PlanReferencePath(scenario, EnvConfig{});
-  const double reference = reference_plan.solved() ? reference_plan.length_m : 0.0;
-  Recording recording;
+  // The unsharded bench is the one-shard case, so that merged shards equal it by construction.
+  const BenchShard whole = RunBenchShard(config, ShardSpec{}, threads, progress);
+  BenchResult result = WriteBenchResults(whole, out_dir);
   if (config.record_episodes > 0) {
-    recording = MakeRecording(*scenario, EnvConfig{},
-                              reference_plan.solved() ? reference_plan.waypoints : planning::Path{});
-  }
-  nlohmann::ordered_json summary;
-  summary["episodes"] = config.episodes;
-  summary["seed"] = config.seed;
-  summary["scenario"] = scenario->name();
-  summary["reference_path_length"] = reference > 0 ? nlohmann::ordered_json(reference) : nlohmann::ordered_json(nullptr);
-  summary["methods"] = nlohmann::ordered_json::object();
-  summary["skipped"] = nlohmann::ordered_json::object();
-  std::ostringstream episodes_csv;
-  episodes_csv << EpisodeCsvHeader();
-
-  for (const BenchMethod& m : config.methods) {
-    EnvConfig env = LoadEnvConfig(m.env);
-    if (!m.checkpoint.empty() && !fs::exists(m.checkpoint)) {
-      summary["skipped"][m.name] = "no checkpoint at " + m.checkpoint + " (train it: see models/README.md)";
-      continue;
+    Recording recording = MakeRecording(geometry::Scenario::LoadFile(config.scenario), EnvConfig{},
+                                        whole.reference_path);
+    for (const BenchRun& run : whole.runs) {
+      for (const EpisodeRecording& e : run.eval.recordings) {
+        recording.episodes.push_back(e);
+        recording.episodes.back().method = RunRowName(run);
+      }
     }
-    const std::unique_ptr<Controller> controller =
-        MakeController(m.controller, m.checkpoint, scenario, &env);
-    EvaluationConfig ec_config;
-    ec_config.episodes = config.episodes;
-    ec_config.seed = config.seed;
-    ec_config.threads = threads;
-    ec_config.supervisor = m.supervisor;
-    ec_config.supervisor_config = supervisor;
-    ec_config.reference_path_length_m = reference;
-    // Generated suites: each layout's own RRT* reference (planned once per layout).
-    ec_config.reference_per_layout = scenario->has_layout();
-    ec_config.record_episodes = std::min(config.record_episodes, config.episodes);
-    const EvaluationResult r = Evaluate(scenario, env, *controller, ec_config,
-                                        [&](int done, int total) {
-                                          if (progress) progress(m.name, done, total);
-                                        });
-    nlohmann::ordered_json j = ToJson(r.metrics);
-    j["profile"] = ToString(env.profile);
-    j["observation"] = ToString(env.observation);
-    if (m.supervisor) j["supervisor"] = ToJson(r.supervisor);
-    summary["methods"][m.name] = j;
-    for (const EpisodeInfo& e : r.episodes) episodes_csv << EpisodeCsvRow(m.name, e);
-    for (const EpisodeRecording& e : r.recordings) {
-      recording.episodes.push_back(e);
-      recording.episodes.back().method = m.name;
-    }
-  }
-  BenchResult result;
-  result.summary = summary;
-  result.table = ResultsTable(summary);
-  WriteAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
-  WriteAtomically((fs::path(out_dir) / "summary.md").string(), result.table);
-  WriteAtomically((fs::path(out_dir) / "episodes.csv").string(), episodes_csv.str());
-  if (config.record_episodes > 0) {
     fs::create_directories(fs::path(out_dir) / "recordings");
     SaveRecording(recording, (fs::path(out_dir) / "recordings" / "bench.json").string());
   }
@@ -197,8 +202,8 @@ std::string ResultsTable(const nlohmann::ordered_json& summary) {
        "min clearance p5 (m) | interventions / episode | ms / step |\n"
     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, m] : summary.at("methods").items()) {
-    t << "| " << name << " | " << Percent(m["success_rate"]) << " | " << Percent(m["collision_rate"])
-      << " | " << Percent(m["safety_violation_rate"]) << " | " << Percent(m["timeout_rate"]) << " | "
+    t << "| " << name << " | " << RateCell(m, "success_rate") << " | " << RateCell(m, "collision_rate")
+      << " | " << Percent(m["safety_violation_rate"]) << " | " << RateCell(m, "timeout_rate") << " | "
       << Fixed(m["path_length_ratio"], 3) << " | " << Fixed(m["min_clearance"]["p5"], 2) << " | "
       << Fixed(m["interventions_per_episode"], 2) << " | " << Fixed(m["ms_per_step"], 4) << " |\n";
   }

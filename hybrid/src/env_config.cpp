@@ -42,9 +42,11 @@ void RequireNonPositive(const std::string& source, const char* key, double value
 const internal::YamlFields<EnvConfig>& Fields() {
   static const auto fields =
       internal::YamlFields<EnvConfig>()
-          .Enum<Profile>("profile", &EnvConfig::profile, ParseProfile, "paper or hybrid")
+          .Enum<Profile>("profile", &EnvConfig::profile, ParseProfile, "paper or hybrid",
+                          [](Profile p) { return ToString(p); })
           .Enum<ObservationType>("observation", &EnvConfig::observation, ParseObservationType,
-                                 "one of paper15, extended27, rays")
+                                 "one of paper15, extended27, rays",
+                                 [](ObservationType t) { return ToString(t); })
           .Double("dt", &EnvConfig::dt)
           .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
@@ -56,7 +58,8 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("success_radius", &EnvConfig::success_radius)
           .Double("success_bonus", &EnvConfig::success_bonus)
           .Enum<GoalReward>("goal_reward", &EnvConfig::goal_reward, ParseGoalReward,
-                            "per_step or difference")
+                            "per_step or difference",
+                            [](GoalReward g) { return ToString(g); })
           .Int("hover_window", &EnvConfig::hover_window)
           .Double("hover_displacement", &EnvConfig::hover_displacement)
           .Double("hover_penalty", &EnvConfig::hover_penalty)
@@ -162,6 +165,10 @@ EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& sou
   Fields().ReadText(yaml_text, source, &config);  // an empty document keeps every default
   config.Validate(source);
   return config;
+}
+
+std::map<std::string, std::string> FieldValues(const EnvConfig& config) {
+  return Fields().Values(config);
 }
 
 }  // namespace uavnav::hybrid

@@ -24,7 +24,8 @@ const internal::YamlFields<SupervisorConfig>& Fields() {
           .Double("prediction_range", &SupervisorConfig::prediction_range)
           .Double("retreat_blend", &SupervisorConfig::retreat_blend)
           .Enum<PredictionMode>("prediction", &SupervisorConfig::prediction, ParsePredictionMode,
-                                "constant_velocity or oracle");
+                                "constant_velocity or oracle",
+                                [](PredictionMode m) { return ToString(m); });
   return fields;
 }
 
@@ -67,6 +68,10 @@ SupervisorConfig SupervisorConfigFromYaml(const std::string& yaml_text, const st
 
 SupervisorConfig LoadSupervisorConfig(const std::string& path) {
   return SupervisorConfigFromYaml(internal::ReadTextFile(path), path);
+}
+
+std::map<std::string, std::string> FieldValues(const SupervisorConfig& config) {
+  return Fields().Values(config);
 }
 
 }  // namespace uavnav::hybrid

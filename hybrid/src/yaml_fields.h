@@ -4,6 +4,8 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +36,7 @@ class YamlFields {
                                     const YAML::Node& node, Config* config)>;
 
   YamlFields& Double(const std::string& key, double Config::*field) {
+    writers_[key] = [field](const Config& c) { return FormatDouble(c.*field); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       double value = 0;
@@ -54,6 +57,7 @@ class YamlFields {
     return *this;
   }
   YamlFields& Int(const std::string& key, int Config::*field) {
+    writers_[key] = [field](const Config& c) { return std::to_string(c.*field); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       try {
@@ -70,6 +74,7 @@ class YamlFields {
   /** Any integer type (int64_t, uint64_t, ...): rejects fractions and out-of-range values. */
   template <typename T>
   YamlFields& Integer(const std::string& key, T Config::*field) {
+    writers_[key] = [field](const Config& c) { return std::to_string(c.*field); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       try {
@@ -85,6 +90,13 @@ class YamlFields {
   }
   /** A list of positive integers, e.g. hidden layer sizes. */
   YamlFields& PositiveIntList(const std::string& key, std::vector<int> Config::*field) {
+    writers_[key] = [field](const Config& c) {
+      std::string text = "[";
+      for (size_t i = 0; i < (c.*field).size(); ++i) {
+        text += (i ? ", " : "") + std::to_string((c.*field)[i]);
+      }
+      return text + "]";
+    };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       std::vector<int> values;
@@ -105,6 +117,7 @@ class YamlFields {
     return *this;
   }
   YamlFields& Bool(const std::string& key, bool Config::*field) {
+    writers_[key] = [field](const Config& c) { return std::string(c.*field ? "true" : "false"); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       bool value;
@@ -116,6 +129,7 @@ class YamlFields {
     return *this;
   }
   YamlFields& String(const std::string& key, std::string Config::*field) {
+    writers_[key] = [field](const Config& c) { return c.*field; };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) {
       if (!n.IsScalar()) {
@@ -125,10 +139,17 @@ class YamlFields {
     };
     return *this;
   }
-  /** A string mapped through `parse`, which throws std::invalid_argument with the choices. */
+  /**
+   * A string mapped through `parse`, which throws std::invalid_argument with the choices;
+   * `format` gives the value's name for Values() (without it, the enumerator's number).
+   */
   template <typename T>
   YamlFields& Enum(const std::string& key, T Config::*field,
-                   std::function<T(const std::string&)> parse, const std::string& choices) {
+                   std::function<T(const std::string&)> parse, const std::string& choices,
+                   std::function<std::string(T)> format = {}) {
+    writers_[key] = [field, format](const Config& c) {
+      return format ? format(c.*field) : std::to_string(static_cast<long long>(c.*field));
+    };
     readers_[key] = [field, parse, choices](const std::string& source, const std::string& k,
                                             const YAML::Node& n, Config* c) {
       if (n.IsScalar()) {
@@ -166,6 +187,22 @@ class YamlFields {
     }
   }
 
+  /** A field read by `reader` itself (for shapes the other kinds do not cover). */
+  YamlFields& Custom(const std::string& key, Reader reader) {
+    readers_[key] = std::move(reader);
+    return *this;
+  }
+
+  /**
+   * Every registered field of `config` as key → text (numbers round-trip, in at most 17 digits), in key
+   * order: a canonical form of the config that a new field joins by being registered.
+   */
+  std::map<std::string, std::string> Values(const Config& config) const {
+    std::map<std::string, std::string> values;
+    for (const auto& [key, write] : writers_) values[key] = write(config);
+    return values;
+  }
+
   /** Parses YAML text, then Read. */
   void ReadText(const std::string& text, const std::string& source, Config* config) const {
     YAML::Node root;
@@ -180,7 +217,18 @@ class YamlFields {
   }
 
  private:
+  // The shortest of %.15g .. %.17g that reads back as the same double.
+  static std::string FormatDouble(double value) {
+    char text[40];
+    for (int digits = 15; digits <= 17; ++digits) {
+      std::snprintf(text, sizeof(text), "%.*g", digits, value);
+      if (std::strtod(text, nullptr) == value) break;
+    }
+    return text;
+  }
+
   std::map<std::string, Reader> readers_;
+  std::map<std::string, std::function<std::string(const Config&)>> writers_;
 };
 
 /** The whole file as text. @throws geometry::ConfigError when it cannot be read. */

@@ -19,8 +19,18 @@ struct BenchMethod {
   std::string name;
   /** A baseline controller name (straight, random, potential_field, rrtstar_tracker), or empty. */
   std::string controller;
-  /** A trained agent (model.ckpt), or empty. Exactly one of controller and checkpoint is set. */
+  /**
+   * A trained agent (model.ckpt, or a policy file of `uavnav export`), or empty. Exactly one of
+   * controller and checkpoint is set. With `seeds`, a pattern holding "{seed}" (one file per
+   * training seed, see SeedCheckpoint).
+   */
   std::string checkpoint;
+  /**
+   * Training seeds (YAML `seeds: [1, 2, 3]`), one checkpoint each; empty for one checkpoint or
+   * a baseline. The method's rates are then over all seeds' episodes, with bootstrap intervals
+   * across seeds in summary.json (DESIGN §11).
+   */
+  std::vector<int64_t> seeds;
   /** The env config; for checkpoints the file's profile/observation metadata override it. */
   std::string env;
   /** Wrap in the safety supervisor. */
@@ -37,6 +47,9 @@ struct BenchConfig {
   /** Record the first K episodes of every method into <out>/recordings/bench.json (0: none). */
   int record_episodes = 0;
 };
+
+/** `pattern` with every "{seed}" replaced by the seed, e.g. models/hybrid_sac_s{seed}.policy. */
+std::string SeedCheckpoint(const std::string& pattern, int64_t seed);
 
 /** @throws geometry::ConfigError naming the file, key and value. */
 BenchConfig LoadBenchConfig(const std::string& path);
@@ -67,7 +80,11 @@ struct BenchResult {
 BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, int threads,
                          const std::function<void(const std::string& method, int done, int total)>& progress = {});
 
-/** The Markdown results table of a summary.json object (the README's table). */
+/**
+ * The Markdown results table of a summary.json object (the README's table). A method evaluated
+ * over several seeds shows its success, collision and timeout rates as "mean [low, high]", the
+ * 95 % bootstrap interval across seeds.
+ */
 std::string ResultsTable(const nlohmann::ordered_json& summary);
 
 /**

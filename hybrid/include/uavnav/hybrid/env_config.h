@@ -1,6 +1,7 @@
 #pragma once
 /** @file Settings of the navigation MDP (DESIGN §3), from configs/env/{paper,hybrid}.yaml. */
 
+#include <map>
 #include <string>
 
 namespace uavnav::hybrid {
@@ -135,5 +136,12 @@ EnvConfig LoadEnvConfig(const std::string& path);
 
 /** Same as LoadEnvConfig for YAML text; `source` names it in error messages. */
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source);
+
+/**
+ * Every field of `config` as YAML key → value text (numbers with 17 significant digits, enums
+ * by name), in key order. Fields join it by being readable from YAML, so it covers the whole
+ * config: shards fingerprint the env with it (hybrid/shard.h).
+ */
+std::map<std::string, std::string> FieldValues(const EnvConfig& config);
 
 }  // namespace uavnav::hybrid

@@ -1,6 +1,7 @@
 #pragma once
 /** @file Settings of the safety supervisor (DESIGN §6), from configs/supervisor.yaml. */
 
+#include <map>
 #include <string>
 
 namespace uavnav::hybrid {
@@ -48,5 +49,8 @@ struct SupervisorConfig {
 SupervisorConfig LoadSupervisorConfig(const std::string& path);
 /** Same for YAML text; `source` names it in errors. */
 SupervisorConfig SupervisorConfigFromYaml(const std::string& yaml_text, const std::string& source);
+
+/** Every field of `config` as YAML key → value text, in key order (see the EnvConfig one). */
+std::map<std::string, std::string> FieldValues(const SupervisorConfig& config);
 
 }  // namespace uavnav::hybrid

@@ -1,0 +1,72 @@
+#include "eval_report.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_util.h"
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/benchmark.h"
+
+namespace uavnav::apps {
+namespace {
+
+std::string Rate(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f %%", 100.0 * x);
+  return buffer;
+}
+
+}  // namespace
+
+void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json) {
+  if (json) {
+    Json out;
+    out["method"] = run.method;
+    out["scenario"] = run.scenario_name;
+    out["seed"] = run.seed;
+    out["reference_path_length"] =
+        run.reference_path_length_m > 0 ? Json(run.reference_path_length_m) : Json(nullptr);
+    out["metrics"] = hybrid::ToJson(result.metrics);
+    if (run.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
+    PrintJson(out);
+    return;
+  }
+  const hybrid::Metrics& m = result.metrics;
+  std::printf("%s on %s, %d episodes from seed %llu\n", run.method.c_str(), run.scenario_name.c_str(),
+              m.episodes, static_cast<unsigned long long>(run.seed));
+  std::printf("  success %s   collision %s   timeout %s   safety violation %s\n",
+              Rate(m.success_rate).c_str(), Rate(m.collision_rate).c_str(),
+              Rate(m.timeout_rate).c_str(), Rate(m.safety_violation_rate).c_str());
+  std::printf("  mean return %.1f   path %.1f m (ratio to reference %.3f)   time to goal %.1f s\n",
+              m.mean_return, m.mean_path_length, m.path_length_ratio, m.mean_time_to_goal);
+  std::printf("  min clearance: mean %.2f m, p5 %.2f m, min %.2f m\n", m.min_clearance.mean,
+              m.min_clearance.p5, m.min_clearance.min);
+  std::printf("  interventions/episode %.2f   supervised steps %.2f %%   %.4f ms/step\n",
+              m.interventions_per_episode, 100 * m.supervised_step_fraction, m.ms_per_step);
+  if (run.supervisor) {
+    const hybrid::SupervisorStats& s = result.supervisor;
+    std::printf("  supervisor: %d interventions, %d fallbacks; steps per maneuver:", s.interventions,
+                s.fallbacks);
+    for (int k = 0; k < hybrid::kNumManeuvers; ++k) {
+      std::printf(" %s %d", hybrid::ToString(static_cast<hybrid::Maneuver>(k)).c_str(),
+                  s.maneuver_steps[k]);
+    }
+    std::printf("\n");
+  }
+}
+
+void WriteEpisodesCsv(const std::string& path, const std::string& method,
+                      const std::vector<hybrid::EpisodeInfo>& episodes) {
+  std::string csv = hybrid::EpisodeCsvHeader();
+  for (const hybrid::EpisodeInfo& e : episodes) csv += hybrid::EpisodeCsvRow(method, e);
+  hybrid::WriteAtomically(path, csv);
+}
+
+void RequireOutputFolder(const std::string& flag, const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(folder)) {
+    throw geometry::ConfigError("command line", flag, "no folder '" + folder.string() + "' to write into");
+  }
+}
+
+}  // namespace uavnav::apps

@@ -1,0 +1,26 @@
+#pragma once
+/** @file What `uavnav eval` prints and writes, shared with `uavnav merge` (same bytes). */
+
+#include <string>
+
+#include "uavnav/hybrid/shard.h"
+
+namespace uavnav::apps {
+
+/**
+ * Prints an evaluation's result, a readable table or (json) the JSON of DESIGN §7: the method,
+ * scenario, seed, reference length, metrics and, with the supervisor, its counts.
+ */
+void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json);
+
+/** Writes the per-episode CSV (EpisodeCsvHeader + one row per episode), atomically. */
+void WriteEpisodesCsv(const std::string& path, const std::string& method,
+                      const std::vector<hybrid::EpisodeInfo>& episodes);
+
+/**
+ * Refuses an output file whose folder does not exist, before any work is done.
+ * @throws geometry::ConfigError("command line", flag, ...) naming the folder.
+ */
+void RequireOutputFolder(const std::string& flag, const std::string& path);
+
+}  // namespace uavnav::apps
