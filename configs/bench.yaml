@@ -1,7 +1,10 @@
 # The comparison benchmark (DESIGN §7): every method on the same 2000 test episodes of
 # paper_test (5 static + 7 of 8 dynamic obstacles, random phases), episode i seeded 1000000 + i.
 # Paths are relative to this file. Checkpoints are models/<profile>_<algo>.ckpt; a missing one
-# is reported as skipped (models/README.md says how each was trained).
+# is reported as skipped (models/README.md says how each was trained). A method may list one
+# checkpoint per training seed (a pattern with {seed}; rates over all seeds, bootstrap
+# intervals across them in summary.json, DESIGN §11), e.g. policy files of `uavnav export`:
+#   - {name: hybrid/sac, checkpoint: ../models/seeds/hybrid_sac_seed{seed}.policy, seeds: [1, 2, 3, 4, 5], env: env/hybrid.yaml}
 scenario: scenarios/paper_test.yaml
 episodes: 2000
 seed: 1000000

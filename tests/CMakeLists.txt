@@ -46,3 +46,12 @@ add_test(NAME browser/viewer
           ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser/viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600
   ENVIRONMENT "UAVNAV_BROWSER_MODULES=${PROJECT_BINARY_DIR}/browser-test/node_modules")
+
+# A real single-node Slurm cluster on localhost runs a tiny `uavnav sweep --slurm` (label slurm;
+# skipped, exit 77, without root or the Debian packages that scripts/test installs).
+if(TARGET uavnav)
+  add_test(NAME slurm/sweep_on_a_local_cluster
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm_test.sh $<TARGET_FILE:uavnav> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm/sweep_on_a_local_cluster PROPERTIES
+    LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

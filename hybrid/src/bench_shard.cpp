@@ -40,19 +40,34 @@ std::string RunRowName(const BenchRun& run) {
   return run.training_seed < 0 ? run.method : run.method + "@seed" + std::to_string(run.training_seed);
 }
 
-BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int threads,
-                         const std::function<void(const std::string&, int, int)>& progress) {
-  auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
+namespace {
+
+// A run ready to fly: its controller loaded, env and evaluation settings fixed, fingerprinted.
+struct PreparedRun {
+  BenchRun run;
+  EnvConfig env;
+  std::unique_ptr<Controller> controller;
+  EvaluationConfig evaluation;
+};
+
+// Everything of a bench but the episodes: the shard's header, fingerprint and runs.
+struct PreparedBench {
+  std::shared_ptr<const geometry::Scenario> scenario;
+  BenchShard header;
+  std::vector<PreparedRun> runs;
+};
+
+PreparedBench Prepare(const BenchConfig& config, int threads) {
+  PreparedBench p;
+  p.scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
   const SupervisorConfig supervisor =
       config.supervisor_config.empty() ? SupervisorConfig{} : LoadSupervisorConfig(config.supervisor_config);
-  BenchShard out;
-  out.shard = shard;
+  BenchShard& out = p.header;
   out.total_episodes = config.episodes;
   out.seed = config.seed;
-  out.scenario_name = scenario->name();
-  out.reference_path_length_m = ReferencePathLength(scenario, EnvConfig{});
+  out.scenario_name = p.scenario->name();
+  out.reference_path_length_m = ReferencePathLength(p.scenario, EnvConfig{});
   Json run_fingerprints = Json::array();
-
   for (const BenchMethod& m : config.methods) {
     const std::vector<int64_t> seeds = m.seeds.empty() ? std::vector<int64_t>{-1} : m.seeds;
     std::vector<std::string> missing;
@@ -67,32 +82,26 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
       continue;
     }
     for (int64_t seed : seeds) {
-      BenchRun run;
-      run.method = m.name;
-      run.training_seed = seed;
-      run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
-      EnvConfig env = LoadEnvConfig(m.env);
-      const std::unique_ptr<Controller> controller =
-          MakeController(m.controller, run.checkpoint, scenario, &env);
-      run.profile = ToString(env.profile);
-      run.observation = ToString(env.observation);
-      EvaluationConfig ec;
-      ec.episodes = config.episodes;
-      ec.seed = config.seed;
-      ec.threads = threads;
-      ec.supervisor = m.supervisor;
-      ec.supervisor_config = supervisor;
-      ec.reference_path_length_m = out.reference_path_length_m;
-      Json fingerprint = EvalFingerprint(config.scenario, env, m.controller, run.checkpoint, ec);
+      PreparedRun r;
+      r.run.method = m.name;
+      r.run.training_seed = seed;
+      r.run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
+      r.env = LoadEnvConfig(m.env);
+      r.controller = MakeController(m.controller, r.run.checkpoint, p.scenario, &r.env);
+      r.run.profile = ToString(r.env.profile);
+      r.run.observation = ToString(r.env.observation);
+      r.evaluation.episodes = config.episodes;
+      r.evaluation.seed = config.seed;
+      r.evaluation.threads = threads;
+      r.evaluation.supervisor = m.supervisor;
+      r.evaluation.supervisor_config = supervisor;
+      r.evaluation.reference_path_length_m = out.reference_path_length_m;
+      r.run.eval.fingerprint =
+          EvalFingerprint(config.scenario, r.env, m.controller, r.run.checkpoint, r.evaluation);
       run_fingerprints.push_back({{"method", m.name},
                                   {"training_seed", seed < 0 ? Json(nullptr) : Json(seed)},
-                                  {"fingerprint", fingerprint}});
-      const std::string label = RunRowName(run);
-      run.eval = EvaluateShard(scenario, env, *controller, ec, shard, std::move(fingerprint), m.name,
-                               [&](int done, int total) {
-                                 if (progress) progress(label, done, total);
-                               });
-      out.runs.push_back(std::move(run));
+                                  {"fingerprint", r.run.eval.fingerprint}});
+      p.runs.push_back(std::move(r));
     }
   }
   out.fingerprint = {{"scenario_sha256", FileSha256(config.scenario)},
@@ -100,6 +109,29 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
                      {"seed", config.seed},
                      {"runs", run_fingerprints},
                      {"skipped", out.skipped}};
+  return p;
+}
+
+}  // namespace
+
+nlohmann::ordered_json BenchFingerprint(const BenchConfig& config) {
+  return Prepare(config, 1).header.fingerprint;
+}
+
+BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int threads,
+                         const std::function<void(const std::string&, int, int)>& progress) {
+  PreparedBench p = Prepare(config, threads);
+  BenchShard out = p.header;
+  out.shard = shard;
+  for (PreparedRun& r : p.runs) {
+    const std::string label = RunRowName(r.run);
+    BenchRun run = r.run;
+    run.eval = EvaluateShard(p.scenario, r.env, *r.controller, r.evaluation, shard,
+                             r.run.eval.fingerprint, r.run.method, [&](int done, int total) {
+                               if (progress) progress(label, done, total);
+                             });
+    out.runs.push_back(std::move(run));
+  }
   return out;
 }
 

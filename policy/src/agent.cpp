@@ -10,6 +10,11 @@
 namespace uavnav::policy {
 namespace {
 
+// The first payload byte: what the file holds.
+constexpr uint8_t kAgentOnly = 0;    // Agent::Save
+constexpr uint8_t kWithTrainer = 1;  // Trainer::SaveCheckpoint (resumable)
+constexpr uint8_t kPolicyOnly = 2;   // Agent::SavePolicy (actor only)
+
 std::string Join(const std::vector<int>& v) {
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
@@ -174,6 +179,9 @@ Action Agent::Act(const Eigen::Ref<const Observation>& observation, bool determi
 }
 
 UpdateInfo Agent::Update(const ReplayBuffer& replay, Rng& rng) {
+  if (policy_only_) {
+    throw std::logic_error(config_.algorithm + " agent from a policy file (actor only) cannot be trained");
+  }
   if (replay.observation_dim() != observation_dim_ || replay.action_dim() != action_dim_) {
     throw std::logic_error("Agent::Update: replay buffer dimensions differ from the agent's");
   }
@@ -189,6 +197,11 @@ void Agent::ThrowDiverged(const char* what, double value) const {
 }
 
 void Agent::WriteSection(BinaryWriter* out, const Metadata& metadata) const {
+  WriteHeader(out, metadata);
+  WriteState(out);
+}
+
+void Agent::WriteHeader(BinaryWriter* out, const Metadata& metadata) const {
   out->PutString("agent");
   WriteConfig(config_, out);
   out->PutI32(observation_dim_);
@@ -200,10 +213,11 @@ void Agent::WriteSection(BinaryWriter* out, const Metadata& metadata) const {
     out->PutString(key);
     out->PutString(value);
   }
-  WriteState(out);
 }
 
-Metadata Agent::ReadSection(BinaryReader* in) {
+Metadata Agent::ReadSection(BinaryReader* in) { return ReadSectionAs(in, false); }
+
+Metadata Agent::ReadSectionAs(BinaryReader* in, bool policy_only) {
   const SectionHeader h = ReadHeader(in);
   const AgentConfig& c = h.info.config;
   if (c.algorithm != config_.algorithm) {
@@ -221,24 +235,40 @@ Metadata Agent::ReadSection(BinaryReader* in) {
              Join(c.critic_hidden) + "; this agent has actor " + Join(config_.actor_hidden) +
              ", critic " + Join(config_.critic_hidden));
   }
-  ReadState(in);
+  if (policy_only) {
+    ReadPolicyState(in);
+  } else {
+    ReadState(in);
+  }
+  policy_only_ = policy_only;
   update_steps_ = h.info.update_steps;
   learning_rate_scale_ = h.learning_rate_scale;
   return h.info.metadata;
 }
 
 void Agent::Save(const std::string& path, const Metadata& metadata) const {
+  if (policy_only_) {
+    throw CheckpointError(path + ": this agent was loaded from a policy file (actor only); "
+                                 "it can only be saved with SavePolicy");
+  }
   BinaryWriter out;
-  out.PutU8(0);  // no trainer section
+  out.PutU8(kAgentOnly);
   WriteSection(&out, metadata);
+  WriteCheckpointFile(path, out.bytes());
+}
+
+void Agent::SavePolicy(const std::string& path, const Metadata& metadata) const {
+  BinaryWriter out;
+  out.PutU8(kPolicyOnly);
+  WriteHeader(&out, metadata);
+  WritePolicyState(&out);
   WriteCheckpointFile(path, out.bytes());
 }
 
 Metadata Agent::Load(const std::string& path) {
   const std::string payload = ReadCheckpointFile(path);
   BinaryReader in(&payload, path);
-  in.GetU8();
-  return ReadSection(&in);
+  return ReadSectionAs(&in, in.GetU8() == kPolicyOnly);
 }
 
 uint32_t Agent::StateChecksum() const {
@@ -261,9 +291,11 @@ namespace {
 
 CheckpointInfo ParseInfo(const std::string& payload, const std::string& path) {
   BinaryReader in(&payload, path);
-  const bool has_trainer = in.GetU8() != 0;
+  const uint8_t kind = in.GetU8();
+  if (kind > kPolicyOnly) in.Fail("corrupt checkpoint: unknown kind " + std::to_string(kind));
   CheckpointInfo info = ReadHeader(&in).info;
-  info.has_trainer_state = has_trainer;
+  info.has_trainer_state = kind == kWithTrainer;
+  info.policy_only = kind == kPolicyOnly;
   return info;
 }
 
@@ -290,7 +322,7 @@ std::unique_ptr<Agent> LoadAgent(const std::string& path, Metadata* metadata) {
   // Refuse sizes the file cannot hold before allocating the networks.
   const int o = info.observation_dim, a = info.action_dim;
   const int64_t needed = ParameterCount(o, info.config.actor_hidden, 2 * a) +
-                         ParameterCount(o + a, info.config.critic_hidden, 1);
+                         (info.policy_only ? 0 : ParameterCount(o + a, info.config.critic_hidden, 1));
   if (needed > static_cast<int64_t>(payload.size() / sizeof(float))) {
     throw CheckpointError(path + ": corrupt checkpoint: network sizes exceed the file size");
   }
@@ -298,9 +330,15 @@ std::unique_ptr<Agent> LoadAgent(const std::string& path, Metadata* metadata) {
   auto agent = MakeAgent(info.config, o, a, rng);
   BinaryReader in(&payload, path);
   in.GetU8();
-  const Metadata m = agent->ReadSection(&in);
+  const Metadata m = agent->ReadSectionAs(&in, info.policy_only);
   if (metadata != nullptr) *metadata = m;
   return agent;
+}
+
+void ExportPolicy(const std::string& checkpoint_path, const std::string& policy_path) {
+  Metadata metadata;
+  const std::unique_ptr<Agent> agent = LoadAgent(checkpoint_path, &metadata);
+  agent->SavePolicy(policy_path, metadata);
 }
 
 }  // namespace uavnav::policy

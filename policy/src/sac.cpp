@@ -82,4 +82,8 @@ void SacAgent::ReadState(BinaryReader* in) {
   ReadAdam(&l.alpha_opt, "alpha optimiser", in);
 }
 
+void SacAgent::WritePolicyState(BinaryWriter* out) const { WriteNetwork(learner_.actor, "actor", out); }
+
+void SacAgent::ReadPolicyState(BinaryReader* in) { ReadNetwork(&learner_.actor, "actor", in); }
+
 }  // namespace uavnav::policy

@@ -76,6 +76,12 @@ void DeterministicAgent::ReadState(BinaryReader* in) {
   for (auto& opt : l.critic_opt) ReadAdam(&opt, "critic optimiser", in);
 }
 
+void DeterministicAgent::WritePolicyState(BinaryWriter* out) const {
+  WriteNetwork(learner_.actor, "actor", out);
+}
+
+void DeterministicAgent::ReadPolicyState(BinaryReader* in) { ReadNetwork(&learner_.actor, "actor", in); }
+
 Td3Agent::Td3Agent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng)
     : DeterministicAgent(config, observation_dim, action_dim, rng, 2, true, config.policy_delay,
                          "td3") {}

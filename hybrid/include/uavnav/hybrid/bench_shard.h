@@ -58,6 +58,12 @@ struct BenchShard {
 BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int threads,
                          const std::function<void(const std::string& method, int done, int total)>& progress = {});
 
+/**
+ * The fingerprint RunBenchShard would give the shards of `config` (loads the checkpoints and
+ * plans the reference path, runs no episode): a finished shard with it need not run again.
+ */
+nlohmann::ordered_json BenchFingerprint(const BenchConfig& config);
+
 /** Writes <dir>/shard.json (atomically). @throws geometry::ConfigError when it cannot. */
 void WriteBenchShard(const BenchShard& shard, const std::string& dir);
 

@@ -150,10 +150,24 @@ class Agent {
    */
   Metadata Load(const std::string& path);
 
+  /**
+   * Saves only what acting needs: config, dimensions, metadata and the actor's weights — no
+   * critics, targets, optimiser moments or trainer state (about a tenth of Save()'s file for
+   * 2 x 256 networks). LoadAgent() reads it back as a policy-only agent that acts exactly as this
+   * one; such an agent cannot be trained or saved whole.
+   * @throws CheckpointError when the file cannot be written.
+   */
+  void SavePolicy(const std::string& path, const Metadata& metadata = {}) const;
+
+  /** True for an agent loaded from a SavePolicy() file: it acts, Update() and Save() refuse. */
+  bool policy_only() const { return policy_only_; }
+
   /** Appends the agent section (config, dims, metadata, all state) to a checkpoint payload. */
   void WriteSection(BinaryWriter* out, const Metadata& metadata) const;
   /** Reads an agent section into this agent and returns its metadata. @throws CheckpointError. */
   Metadata ReadSection(BinaryReader* in);
+  /** ReadSection of a SavePolicy() file when `policy_only` (the actor alone). */
+  Metadata ReadSectionAs(BinaryReader* in, bool policy_only);
 
   /** True when every network parameter (targets included) is finite. */
   virtual bool ParametersFinite() const = 0;
@@ -168,6 +182,10 @@ class Agent {
   virtual void WriteState(BinaryWriter* out) const = 0;
   /** Reads what WriteState wrote (dimensions already checked). */
   virtual void ReadState(BinaryReader* in) = 0;
+  /** Writes what acting needs (the actor network) for SavePolicy(). */
+  virtual void WritePolicyState(BinaryWriter* out) const = 0;
+  /** Reads what WritePolicyState wrote. */
+  virtual void ReadPolicyState(BinaryReader* in) = 0;
   /** Throws the divergence error for the current update step. */
   [[noreturn]] void ThrowDiverged(const char* what, double value) const;
 
@@ -176,7 +194,12 @@ class Agent {
   int action_dim_;
   int64_t update_steps_ = 0;
   double learning_rate_scale_ = 1.0;
+  bool policy_only_ = false;
   TransitionBatch<float> batch_;
+
+ private:
+  // The section's fields before the state: marker, config, dims, counters, metadata.
+  void WriteHeader(BinaryWriter* out, const Metadata& metadata) const;
 };
 
 /**
@@ -195,15 +218,23 @@ struct CheckpointInfo {
   int64_t update_steps = 0;  ///< gradient updates done
   Metadata metadata;         ///< free-form metadata
   bool has_trainer_state = false;  ///< written by Trainer::SaveCheckpoint (resumable)
+  bool policy_only = false;        ///< written by Agent::SavePolicy (actor only, not trainable)
 };
 
 /** Reads the header fields of a checkpoint. @throws CheckpointError naming the file. */
 CheckpointInfo ReadCheckpointInfo(const std::string& path);
 
 /**
- * Creates the agent a checkpoint describes and loads it; `metadata` (optional) receives its
- * metadata. @throws CheckpointError naming the file.
+ * Creates the agent a checkpoint (or a SavePolicy() file) describes and loads it; `metadata`
+ * (optional) receives its metadata. @throws CheckpointError naming the file.
  */
 std::unique_ptr<Agent> LoadAgent(const std::string& path, Metadata* metadata = nullptr);
+
+/**
+ * Writes the policy of checkpoint `checkpoint_path` (a model, best model or resumable
+ * checkpoint) with its metadata to `policy_path` (Agent::SavePolicy).
+ * @throws CheckpointError naming the file that cannot be read or written.
+ */
+void ExportPolicy(const std::string& checkpoint_path, const std::string& policy_path);
 
 }  // namespace uavnav::policy

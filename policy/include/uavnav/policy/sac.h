@@ -32,6 +32,8 @@ class SacAgent : public Agent {
  protected:
   void WriteState(BinaryWriter* out) const override;
   void ReadState(BinaryReader* in) override;
+  void WritePolicyState(BinaryWriter* out) const override;
+  void ReadPolicyState(BinaryReader* in) override;
 
  private:
   SacLearner<float> learner_;

@@ -25,6 +25,8 @@ class DeterministicAgent : public Agent {
                      int num_critics, bool smoothing, int policy_delay, const char* algorithm);
   void WriteState(BinaryWriter* out) const override;
   void ReadState(BinaryReader* in) override;
+  void WritePolicyState(BinaryWriter* out) const override;
+  void ReadPolicyState(BinaryReader* in) override;
 
  private:
   Td3Learner<float> learner_;
