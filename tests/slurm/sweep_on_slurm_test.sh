@@ -127,9 +127,11 @@ jobs=""
 cmp "$work/slurm_out/bench/episodes.csv" "$work/local_out/bench/episodes.csv"
 python3 - "$work/slurm_out/bench/summary.json" "$work/local_out/bench/summary.json" <<'PY'
 import json, sys
-def untimed(x):
+def untimed(x):  # without timing, and without the checkpoint paths (two output folders)
     if isinstance(x, dict):
-        return {k: untimed(v) for k, v in x.items() if k != "ms_per_step"}
+        return {k: untimed(v) for k, v in x.items() if k not in ("ms_per_step", "checkpoint")}
+    if isinstance(x, list):
+        return [untimed(v) for v in x]
     return x
 a, b = (untimed(json.load(open(p))) for p in sys.argv[1:3])
 assert a == b, "slurm and local summaries differ"
