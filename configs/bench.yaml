@@ -4,7 +4,7 @@
 # is reported as skipped (models/README.md says how each was trained). A method may list one
 # checkpoint per training seed (a pattern with {seed}; rates over all seeds, bootstrap
 # intervals across them in summary.json, DESIGN §11), e.g. policy files of `uavnav export`:
-#   - {name: hybrid/sac, checkpoint: ../models/seeds/hybrid_sac_seed{seed}.policy, seeds: [1, 2, 3, 4, 5], env: env/hybrid.yaml}
+#   - {name: hybrid/sac, checkpoint: "../models/seeds/hybrid_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/hybrid.yaml}
 scenario: scenarios/paper_test.yaml
 episodes: 2000
 seed: 1000000

@@ -196,7 +196,7 @@ TEST_CASE("export writes a policy-only file that eval flies identically", "[cli]
 }
 
 TEST_CASE("The new subcommands have --help", "[cli]") {
-  for (const std::string& cmd : {"merge", "sweep", "export"}) {
+  for (const std::string cmd : {"merge", "sweep", "export"}) {
     INFO(cmd);
     const Run run = Cli(cmd + " --help");
     CHECK(run.exit_code == 0);

@@ -183,9 +183,9 @@ TEST_CASE("Merged bench shards write the unsharded bench's files", "[shard][benc
       << "scenario: " << kTest << "\nepisodes: 5\nseed: 900\nsupervisor: " << kSource
       << "/configs/supervisor.yaml\nmethods:\n"
       << "  - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env.yaml, supervisor: true}\n"
-      << "  - {name: learned/sac, checkpoint: sac_s{seed}.ckpt, seeds: [1, 2, 3, 4, 5], env: env.yaml}\n"
-      << "  - {name: learned/sac+supervisor, checkpoint: sac_s{seed}.ckpt, seeds: [4, 1], env: env.yaml, supervisor: true}\n"
-      << "  - {name: learned/ghost, checkpoint: ghost_s{seed}.ckpt, seeds: [1, 2], env: env.yaml}\n";
+      << "  - {name: learned/sac, checkpoint: \"sac_s{seed}.ckpt\", seeds: [1, 2, 3, 4, 5], env: env.yaml}\n"
+      << "  - {name: learned/sac+supervisor, checkpoint: \"sac_s{seed}.ckpt\", seeds: [4, 1], env: env.yaml, supervisor: true}\n"
+      << "  - {name: learned/ghost, checkpoint: \"ghost_s{seed}.ckpt\", seeds: [1, 2], env: env.yaml}\n";
   const BenchConfig config = LoadBenchConfig(dir + "/bench.yaml");
   const BenchResult whole = RunBenchmark(config, dir + "/whole", 2);
 
@@ -262,17 +262,17 @@ TEST_CASE("Bench seeds are checked when the config loads", "[shard][bench][error
     std::ofstream(dir + "/b.yaml") << "scenario: " << kTest << "\nmethods:\n  - " << method << "\n";
     return LoadBenchConfig(dir + "/b.yaml");
   };
-  CHECK(load("{name: a, checkpoint: m{seed}.ckpt, seeds: [3, 1], env: " + env + "}").methods[0].seeds ==
+  CHECK(load("{name: a, checkpoint: \"m{seed}.ckpt\", seeds: [3, 1], env: " + env + "}").methods[0].seeds ==
         std::vector<int64_t>{3, 1});
   CHECK(SeedCheckpoint("runs/s{seed}/m{seed}.ckpt", 7) == "runs/s7/m7.ckpt");
   REQUIRE_THROWS_WITH(load("{name: a, checkpoint: m.ckpt, seeds: [1], env: " + env + "}"),
                       dir + "/b.yaml: methods[0].checkpoint: with seeds, must hold {seed} (one checkpoint "
-                            "per seed), got '" + dir + "/m.ckpt'");
-  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: m{seed}.ckpt, env: " + env + "}"),
+                            "per seed), got 'm.ckpt'");
+  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: \"m{seed}.ckpt\", env: " + env + "}"),
                       Catch::Contains("methods[0].seeds: missing: the checkpoint"));
-  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: m{seed}.ckpt, seeds: [1, 1], env: " + env + "}"),
+  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: \"m{seed}.ckpt\", seeds: [1, 1], env: " + env + "}"),
                       dir + "/b.yaml: methods[0].seeds: expected a list of distinct integers >= 0, got [1, 1]");
-  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: m{seed}.ckpt, seeds: [-2], env: " + env + "}"),
+  REQUIRE_THROWS_WITH(load("{name: a, checkpoint: \"m{seed}.ckpt\", seeds: [-2], env: " + env + "}"),
                       Catch::Contains("methods[0].seeds: expected a list of distinct integers >= 0, got [-2]"));
   REQUIRE_THROWS_WITH(load("{name: a, controller: straight, seeds: [1], env: " + env + "}"),
                       Catch::Contains("methods[0].seeds: only for checkpoints"));

@@ -81,6 +81,41 @@ TEST_CASE("Agents round-trip through a checkpoint bit for bit", "[checkpoint]") 
   }
 }
 
+TEST_CASE("A policy file holds the actor alone and acts exactly as the agent", "[checkpoint]") {
+  for (const std::string algorithm : {"sac", "td3", "ddpg"}) {
+    INFO(algorithm);
+    Rng rng(3);
+    auto agent = TrainedAgent(algorithm, rng);
+    const std::string full = TempPath(algorithm + "_full.ckpt"), policy = TempPath(algorithm + ".policy");
+    agent->Save(full, {{"env.profile", "hybrid"}});
+    ExportPolicy(full, policy);
+    const CheckpointInfo info = ReadCheckpointInfo(policy);
+    CHECK(info.policy_only);
+    CHECK_FALSE(info.has_trainer_state);
+    CHECK_FALSE(ReadCheckpointInfo(full).policy_only);
+    CHECK(ReadAll(policy).size() < ReadAll(full).size() / 2);
+
+    Metadata metadata;
+    auto loaded = LoadAgent(policy, &metadata);
+    CHECK(loaded->policy_only());
+    CHECK(metadata.at("env.profile") == "hybrid");
+    CHECK(loaded->update_steps() == 5);
+    for (int i = 0; i < 5; ++i) {
+      const Observation obs = testing::RandomMatrix(4, 1, rng).cast<float>();
+      Rng r1(9 + i), r2(9 + i);
+      CHECK(loaded->Act(obs, true, r1) == agent->Act(obs, true, r2));
+      CHECK(loaded->Act(obs, false, r1) == agent->Act(obs, false, r2));  // SAC samples alike
+    }
+    // It acts; it neither trains nor saves as a whole agent.
+    ReplayBuffer buffer(10, 4, 2);
+    buffer.Add(Observation::Zero(4), Action::Zero(2), 0.0, Observation::Zero(4), false);
+    REQUIRE_THROWS_WITH(loaded->Update(buffer, rng), algorithm + " agent from a policy file (actor only) cannot be trained");
+    REQUIRE_THROWS_WITH(loaded->Save(full), Catch::Contains("loaded from a policy file"));
+    std::remove(full.c_str());
+    std::remove(policy.c_str());
+  }
+}
+
 TEST_CASE("Corrupt, truncated or mismatched checkpoints are refused with a clear message",
           "[checkpoint]") {
   Rng rng(4);
