@@ -1,5 +1,6 @@
 #include "uavnav/hybrid/bench_shard.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -66,7 +67,9 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
   out.total_episodes = config.episodes;
   out.seed = config.seed;
   out.scenario_name = p.scenario->name();
-  out.reference_path_length_m = ReferencePathLength(p.scenario, EnvConfig{});
+  const planning::PlanResult reference = PlanReferencePath(p.scenario, EnvConfig{});
+  out.reference_path_length_m = reference.solved() ? reference.length_m : 0.0;
+  if (reference.solved()) out.reference_path = reference.waypoints;
   Json run_fingerprints = Json::array();
   for (const BenchMethod& m : config.methods) {
     const std::vector<int64_t> seeds = m.seeds.empty() ? std::vector<int64_t>{-1} : m.seeds;
@@ -125,6 +128,8 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
   out.shard = shard;
   for (PreparedRun& r : p.runs) {
     const std::string label = RunRowName(r.run);
+    // Recordings are of a whole run's first episodes (a shard's first ones are others).
+    r.evaluation.record_episodes = shard.count == 1 ? std::min(config.record_episodes, config.episodes) : 0;
     BenchRun run = r.run;
     run.eval = EvaluateShard(p.scenario, r.env, *r.controller, r.evaluation, shard,
                              r.run.eval.fingerprint, r.run.method, [&](int done, int total) {

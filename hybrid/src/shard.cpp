@@ -247,6 +247,7 @@ EvalShard EvaluateShard(std::shared_ptr<const geometry::Scenario> scenario,
   const EvaluationResult r = Evaluate(std::move(scenario), env_config, controller, part, progress);
   out.episodes = r.episodes;
   out.supervisor_stats = r.supervisor;
+  out.recordings = r.recordings;
   long long steps = 0;
   for (const EpisodeInfo& e : r.episodes) steps += e.steps;
   out.seconds = std::isfinite(r.metrics.ms_per_step) ? r.metrics.ms_per_step * steps / 1e3 : 0.0;

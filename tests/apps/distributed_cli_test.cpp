@@ -1,44 +1,23 @@
 // The CLI of DESIGN §11 as a user runs it: eval/bench shards and merge, sweeps, export.
-#include <array>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs the CLI from the repository root with `args`; stdout and stderr captured separately.
-Run Cli(const std::string& args) {
-  const std::string err_file = std::string(UAVNAV_BINARY_DIR) + "/distributed_cli_test_stderr.txt";
-  const std::string command = std::string("cd ") + UAVNAV_SOURCE_DIR + " && " + UAVNAV_CLI + " " +
-                              args + " 2>" + err_file;
-  Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::ostringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
-}
+using uavnav::testing::Cli;
+using uavnav::testing::Run;
 
 std::string Read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

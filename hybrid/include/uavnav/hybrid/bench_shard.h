@@ -44,6 +44,8 @@ struct BenchShard {
   std::string scenario_name;
   /** Reference path length, metres (<= 0: unsolved). */
   double reference_path_length_m = 0.0;
+  /** The reference path's waypoints (empty if unsolved; for recordings, not in shard files). */
+  planning::Path reference_path;
   /** Every run, in config order (a method's seeds in the order listed). */
   std::vector<BenchRun> runs;
   /** Methods left out: name → reason (a missing checkpoint). */
@@ -52,7 +54,7 @@ struct BenchShard {
 
 /**
  * Runs share `shard` of the episodes for every method of `config` (each seed of a method with
- * `seeds`). A method with a missing checkpoint (any of its seeds) is skipped with the reason.
+ * `seeds`); a whole run ({0, 1}) also records config.record_episodes episodes per run. A method with a missing checkpoint (any of its seeds) is skipped with the reason.
  * @throws geometry::ConfigError / policy::CheckpointError for bad input.
  */
 BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int threads,

@@ -92,6 +92,8 @@ struct EvalShard {
   SupervisorStats supervisor_stats;
   /** Wall time of the episodes on one core, seconds (timing; never compared). */
   double seconds = 0.0;
+  /** Episodes recorded step by step (config.record_episodes of a whole run); not in shard files. */
+  std::vector<EpisodeRecording> recordings;
 };
 
 /**
