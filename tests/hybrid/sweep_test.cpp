@@ -74,7 +74,7 @@ TEST_CASE("A sweep plans config x seed training, eval shards and a merge", "[swe
   CHECK(TaskStatus(config, dir + "/out", plan[0]) == "to do");
 }
 
-TEST_CASE("--slurm writes job arrays with the sweep's resources and afterok dependencies", "[sweep]") {
+TEST_CASE("sweep --slurm writes job arrays with the sweep's resources and afterok dependencies", "[sweep]") {
   const std::string dir = TempDir("sweep_slurm");
   const std::string file = WriteSweep(dir, "[1, 2, 3, 4]", 3);
   const SweepConfig config = LoadSweepConfig(file);
