@@ -26,6 +26,7 @@ void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResul
     out["seed"] = run.seed;
     out["reference_path_length"] =
         run.reference_path_length_m > 0 ? Json(run.reference_path_length_m) : Json(nullptr);
+    if (run.reference_per_layout) out["reference"] = "per_layout";
     out["metrics"] = hybrid::ToJson(result.metrics);
     if (run.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
     PrintJson(out);

@@ -99,6 +99,8 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.evaluation.supervisor = m.supervisor;
       r.evaluation.supervisor_config = supervisor;
       r.evaluation.reference_path_length_m = out.reference_path_length_m;
+      // Generated suites: each layout's own RRT* reference (planned once per layout).
+      r.evaluation.reference_per_layout = p.scenario->has_layout();
       r.run.eval.fingerprint =
           EvalFingerprint(config.scenario, r.env, m.controller, r.run.checkpoint, r.evaluation);
       run_fingerprints.push_back({{"method", m.name},

@@ -127,6 +127,8 @@ ShardSpec ParseShardSpec(const std::string& flag, const std::string& text) {
 Json EpisodeToJson(const EpisodeInfo& e) {
   Json j;
   j["seed"] = e.seed;
+  j["layout_index"] = e.layout_index;
+  j["reference_path_length"] = Number(e.reference_path_length_m);
   j["outcome"] = ToString(e.outcome);
   j["steps"] = e.steps;
   j["return"] = Number(e.episode_return);
@@ -146,6 +148,8 @@ Json EpisodeToJson(const EpisodeInfo& e) {
 EpisodeInfo EpisodeFromJson(const Json& j, const std::string& source, const std::string& key) {
   EpisodeInfo e;
   e.seed = Get<uint64_t>(j, "seed", source, key);
+  e.layout_index = Get<uint64_t>(j, "layout_index", source, key);
+  e.reference_path_length_m = GetNumber(j, "reference_path_length", source, key);
   e.outcome = ParseOutcome(Get<std::string>(j, "outcome", source, key), source, key + ".outcome");
   e.steps = Get<int>(j, "steps", source, key);
   e.episode_return = GetNumber(j, "return", source, key);
@@ -221,6 +225,7 @@ Json EvalFingerprint(const std::string& scenario_path, const EnvConfig& env,
   f["seed"] = config.seed;
   f["episodes"] = config.episodes;
   f["reference_path_length"] = Number(config.reference_path_length_m);
+  f["reference_per_layout"] = config.reference_per_layout;
   return f;
 }
 
@@ -239,6 +244,7 @@ EvalShard EvaluateShard(std::shared_ptr<const geometry::Scenario> scenario,
   out.scenario_name = scenario->name();
   out.supervisor = config.supervisor;
   out.reference_path_length_m = config.reference_path_length_m;
+  out.reference_per_layout = config.reference_per_layout;
   const int begin = shard.begin(config.episodes), end = shard.end(config.episodes);
   if (end == begin) return out;  // more shards than episodes: an empty share
   EvaluationConfig part = config;
@@ -267,6 +273,7 @@ Json EvalShardToJson(const EvalShard& s) {
   j["scenario"] = s.scenario_name;
   j["supervisor"] = s.supervisor;
   j["reference_path_length"] = Number(s.reference_path_length_m);
+  j["reference_per_layout"] = s.reference_per_layout;
   j["seconds"] = s.seconds;
   j["supervisor_stats"] = SupervisorStatsToJson(s.supervisor_stats);
   Json rows = Json::array();
@@ -295,6 +302,7 @@ EvalShard EvalShardFromJson(const Json& j, const std::string& path, const std::s
   s.scenario_name = Get<std::string>(j, "scenario", path, prefix);
   s.supervisor = Get<bool>(j, "supervisor", path, prefix);
   s.reference_path_length_m = GetNumber(j, "reference_path_length", path, prefix);
+  s.reference_per_layout = Get<bool>(j, "reference_per_layout", path, prefix);
   s.seconds = GetNumber(j, "seconds", path, prefix);
   s.supervisor_stats = SupervisorStatsFromJson(Get<Json>(j, "supervisor_stats", path, prefix), path,
                                                dot + "supervisor_stats");

@@ -101,6 +101,24 @@ TEST_CASE("eval shards merged print and write what the unsharded eval does", "[c
   }
 }
 
+TEST_CASE("Shards of a generated suite merge to the unsharded eval (per-layout references)", "[cli][shard]") {
+  const std::string dir = TempDir("cli_eval_layout_shards");
+  const std::string eval = "eval --controller straight --supervisor on --scenario "
+                           "configs/scenarios/generated_test.yaml --episodes 12 --quiet --json";
+  const Run whole = Cli(eval + " --episodes-csv " + dir + "/whole.csv");
+  REQUIRE(whole.exit_code == 0);
+  for (int k = 0; k < 2; ++k) {
+    REQUIRE(Cli(eval + " --shard " + std::to_string(k) + "/2 --out " + dir + "/s" + std::to_string(k) + ".json")
+                .exit_code == 0);
+  }
+  const Run merged = Cli("merge " + dir + "/s0.json " + dir + "/s1.json --json --episodes-csv " + dir + "/merged.csv");
+  REQUIRE(merged.exit_code == 0);
+  const Json a = Untimed(Json::parse(whole.out)), b = Untimed(Json::parse(merged.out));
+  CHECK(a["reference"] == "per_layout");
+  CHECK(b == a);
+  CHECK(Read(dir + "/merged.csv") == Read(dir + "/whole.csv"));
+}
+
 TEST_CASE("bench shards merged write the unsharded bench's files", "[cli][shard]") {
   const std::string dir = TempDir("cli_bench_shards");
   const std::string source = UAVNAV_SOURCE_DIR;

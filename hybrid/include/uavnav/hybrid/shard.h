@@ -7,7 +7,8 @@
  * per-episode rows (every EpisodeInfo field, numbers that round-trip), its supervisor counts,
  * its timing, and a fingerprint of everything that determines the episodes: the scenario file's
  * SHA-256, every EnvConfig field (FieldValues), the controller name or the checkpoint's SHA-256,
- * whether and how the supervisor runs, the seed, the episode count and the reference path length.
+ * whether and how the supervisor runs, the seed, the episode count and the reference path length
+ * (or that each layout has its own).
  * Merging checks that every shard has the same fingerprint and that 0 .. N−1 are each there once,
  * then concatenates the rows in episode order and recomputes the metrics with ComputeMetrics, as
  * Evaluate does for one run; only timing (ms_per_step) can differ from the unsharded run.
@@ -86,6 +87,8 @@ struct EvalShard {
   bool supervisor = false;
   /** Reference path length, metres (<= 0: not computed). */
   double reference_path_length_m = 0.0;
+  /** Each layout's own reference (a generator scenario; EpisodeInfo::reference_path_length_m). */
+  bool reference_per_layout = false;
   /** This shard's episodes, in episode order. */
   std::vector<EpisodeInfo> episodes;
   /** Supervisor counts over this shard's episodes. */
