@@ -309,18 +309,35 @@ class VectorEnv {
     return std::max(1, std::min(n, threads));
   }
 
-  // Calls fn(i) for every env on the pool's threads; rethrows the first exception.
+  // Calls fn(i) for every env on the pool's threads; rethrows the first exception. The envs are
+  // cut into one contiguous block per worker; a worker empties its own block first, then takes
+  // what is left of the others' (a worker the scheduler has not run yet never holds up a step).
+  // So while every worker runs, env i stays on one core step after step and its state stays in
+  // that core's cache: sharing out one env at a time from a single counter moved every env
+  // between the cores at each step, and two threads were slower than one (bench/python_bench.py).
   template <typename Fn>
   void RunEach(Fn&& fn) {
-    std::atomic<int> next{0};
-    std::vector<std::exception_ptr> errors(slots_.size());
     const int n = num_envs();
-    pool_.Run([&](int) {
-      for (int i = next++; i < n; i = next++) {
-        try {
-          fn(i);
-        } catch (...) {
-          errors[i] = std::current_exception();
+    const int blocks = pool_.threads();
+    struct alignas(64) Cursor {
+      std::atomic<int> next{0};
+      int end = 0;
+    };
+    std::vector<Cursor> cursors(blocks);
+    for (int b = 0; b < blocks; ++b) {
+      cursors[b].next = static_cast<int>(static_cast<int64_t>(n) * b / blocks);
+      cursors[b].end = static_cast<int>(static_cast<int64_t>(n) * (b + 1) / blocks);
+    }
+    std::vector<std::exception_ptr> errors(slots_.size());
+    pool_.Run([&](int worker) {
+      for (int k = 0; k < blocks; ++k) {
+        Cursor& cursor = cursors[(worker + k) % blocks];
+        for (int i = cursor.next++; i < cursor.end; i = cursor.next++) {
+          try {
+            fn(i);
+          } catch (...) {
+            errors[i] = std::current_exception();
+          }
         }
       }
     });
