@@ -24,6 +24,7 @@
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/supervisor_config.h"
 #include "uavnav/hybrid/training.h"
+#include "uavnav/planning/layout_path_check.h"
 #include "uavnav/planning/reference_planner.h"
 #include "uavnav/policy/agent.h"
 
@@ -66,9 +67,11 @@ void CheckFinite(double x, const char* what) {
 class PyWorld {
  public:
   PyWorld(ScenarioPtr scenario, std::optional<uint64_t> seed)
-      : scenario_(std::move(scenario)),
-        sample_(seed ? geometry::SampleEpisode(*scenario_, *seed)
-                     : geometry::AllObstaclesSample(*scenario_)) {}
+      : scenario_(std::move(scenario)), sample_(Sample(*scenario_, seed)) {
+    // A generator scenario's episode flies its generated layout: the world and the names are
+    // the layout's (as in UavNavEnv::Reset), not the file's (which holds only fixed obstacles).
+    if (sample_.layout) scenario_ = sample_.layout;
+  }
 
   py::object Clearance(py::handle point, double radius, double t) {
     bool batched = false;
@@ -119,6 +122,18 @@ class PyWorld {
   }
 
  private:
+  static geometry::EpisodeSample Sample(const geometry::Scenario& scenario,
+                                        std::optional<uint64_t> seed) {
+    if (!seed) {
+      if (scenario.has_layout()) {
+        throw py::value_error("World: scenario '" + scenario.name() +
+                              "' generates its layouts: pass seed= (an episode seed) to pick one");
+      }
+      return geometry::AllObstaclesSample(scenario);
+    }
+    return geometry::SampleEpisode(scenario, *seed, planning::MakeLayoutPathCheck());
+  }
+
   // The world for a UAV sphere of `radius` (FCL geometry is built per radius) at time t.
   geometry::World& At(double radius, double t) {
     CheckFinite(t, "t");
@@ -133,7 +148,7 @@ class PyWorld {
     return it->second;
   }
 
-  ScenarioPtr scenario_;
+  std::shared_ptr<const Scenario> scenario_;
   geometry::EpisodeSample sample_;
   std::map<double, geometry::World> worlds_;
 };

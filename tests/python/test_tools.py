@@ -81,6 +81,19 @@ class WorldClearance(unittest.TestCase):
         self.assertLess(len(uavnav.World(TEST_SCENARIO, seed=7).active),
                         len(uavnav.World(TEST_SCENARIO).active))  # 7 of the 8 moving ones
 
+    def test_generated_layout_equals_the_cli(self):
+        # A generator scenario: the episode's generated layout, as `uavnav clearance --seed`.
+        generated = source("configs", "scenarios", "generated_test.yaml")
+        cli = run_cli("clearance", "--scenario", generated, "--seed", "1000000", "--time", "3.5",
+                      "--point", "30,30,7.5", "--radius", "0.3")
+        world = uavnav.World(generated, seed=1000000)
+        self.assertEqual(world.clearance([30, 30, 7.5], 0.3, 3.5), cli["min_clearance"])
+        ours = world.clearances([30, 30, 7.5], 0.3, 3.5)
+        self.assertEqual([o["name"] for o in ours], [o["name"] for o in cli["obstacles"]])
+        self.assertEqual([o["clearance"] for o in ours], [o["clearance"] for o in cli["obstacles"]])
+        with self.assertRaisesRegex(ValueError, "generates its layouts: pass seed="):
+            uavnav.World(generated)
+
     def test_bad_input(self):
         world = uavnav.World(self.scenario)
         with self.assertRaisesRegex(ValueError, "uav_radius|radius"):
