@@ -22,8 +22,8 @@ methods:
   - {name: hybrid/td3, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml}
   - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
   # The generalist (issue #10): trained on procedural layouts only (configs/train/general_sac.yaml).
-  - {name: general/sac, checkpoint: ../models/general_sac.ckpt, env: env/general_rays.yaml}
-  - {name: general/sac+supervisor, checkpoint: ../models/general_sac.ckpt, env: env/general_rays.yaml, supervisor: true}
+  - {name: general/sac, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml}
+  - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
   - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
   - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}
   - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env/hybrid.yaml, supervisor: true}

@@ -8,8 +8,8 @@ episodes: 2000
 seed: 1000000
 supervisor: supervisor.yaml
 methods:
-  - {name: general/sac, checkpoint: ../models/general_sac.ckpt, env: env/general_rays.yaml}
-  - {name: general/sac+supervisor, checkpoint: ../models/general_sac.ckpt, env: env/general_rays.yaml, supervisor: true}
+  - {name: general/sac, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml}
+  - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
   - {name: paper/sac, checkpoint: ../models/paper_sac.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
   - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml}
   - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
