@@ -7,6 +7,8 @@ option(UAVNAV_BUILD_TESTS "Build the Catch2 tests" ON)
 option(UAVNAV_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(UAVNAV_BUILD_EXAMPLES "Build the examples" ON)
 option(UAVNAV_BUILD_PYTHON "Build the Python module uavnav (pybind11; skipped when not found)" ON)
+option(UAVNAV_SANITIZE "Build everything with ASan + UBSan, no recovery (the sanitize preset)" OFF)
+option(UAVNAV_FUZZ "Build the libFuzzer targets of tests/fuzz with clang (the fuzz preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,6 +17,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(GNUInstallDirs)
 include(cmake/uavnav_helpers.cmake)
+include(cmake/uavnav_sanitizers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -37,6 +40,10 @@ endif()
 if(UAVNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(UAVNAV_FUZZ)
+  # The fuzz preset builds the libraries and tests/fuzz only.
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Package config so that another project can find_package(uavnav).

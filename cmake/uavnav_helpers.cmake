@@ -31,6 +31,10 @@ function(uavnav_add_module name)
   if(UAVNAV_NATIVE)
     target_compile_options(uavnav_${name} PUBLIC -march=native)
   endif()
+  # A sanitized library needs the sanitizer runtime in whatever links it (also after install).
+  if(UAVNAV_SANITIZER_LINK_FLAGS)
+    target_link_options(uavnav_${name} INTERFACE ${UAVNAV_SANITIZER_LINK_FLAGS})
+  endif()
   install(TARGETS uavnav_${name} EXPORT uavnavTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

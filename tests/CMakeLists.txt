@@ -27,6 +27,9 @@ foreach(module geometry planning policy hybrid apps)
   endif()
 endforeach()
 
+# The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
+add_subdirectory(fuzz)
+
 # The Python module's tests (when the module is built).
 if(TARGET uavnav_python)
   add_subdirectory(python)

@@ -1,0 +1,27 @@
+# UavNavEnv settings, hybrid profile with the extended27 observation (DESIGN §3): paper15 plus
+# the goal vector and the 3 nearest obstacles' velocities relative to the UAV. Otherwise hybrid.yaml.
+# Keys are the fields of hybrid::EnvConfig; SI units (m, s, m/s, m/s^2).
+profile: hybrid
+observation: extended27     # paper15 | extended27: + goal vector and obstacle velocities
+dt: 0.1
+max_steps: 500
+uav_radius: 0.3
+safety_distance: 2.0
+caution_distance: 3.5       # R3 = -2/c for safety_distance <= c < caution_distance
+safety_penalty: -20
+contact_penalty: -200
+success_radius: 1.0
+success_bonus: 200
+# R2's approach bands paid every step, as in the paper: only for the experiment
+# configs/train/experiments/hybrid_sac_per_step_bands.yaml (README "Training", change 1).
+goal_reward: per_step       # the paper's Eq. (9), for the experiment in configs/train/experiments
+hover_window: 20            # R4 when within hover_displacement of each of the last 20 positions
+hover_displacement: 0.1
+hover_penalty: -10
+sensing_range: 10.0
+max_horizontal_speed: 1.5   # vx, vy = 1.5 a
+min_vertical_speed: 0.0     # vz = 0.75 (a_z + 1) in [0, 1.5]: no descent
+max_vertical_speed: 1.5
+max_accel: 4.0
+emergency_speed: 2.5        # supervisor maneuvers ("thrust reinforcement")
+emergency_accel: 8.0

@@ -1,0 +1,38 @@
+// Fuzzes the recording loader (hybrid::LoadRecording). A recording that loads must write back
+// (ToJson) to JSON that loads to the same recording: the same text again (recording.h: "writing
+// a loaded recording again gives the same text").
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "fuzz_support.h"
+#include "uavnav/hybrid/recording.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = uavnav::fuzz::WriteInput(data, size, "recording.json");
+  uavnav::hybrid::Recording recording;
+  try {
+    recording = uavnav::hybrid::LoadRecording(path);
+  } catch (const std::invalid_argument& e) {
+    uavnav::fuzz::CheckMessage(e.what());
+    return 0;
+  }
+  const std::string text = uavnav::hybrid::ToJson(recording).dump();
+  std::string again;
+  try {
+    again = uavnav::hybrid::ToJson(
+                uavnav::hybrid::RecordingFromJson(nlohmann::json::parse(text), "written"))
+                .dump();
+  } catch (const std::exception& e) {
+    uavnav::fuzz::Fail(std::string("a loaded recording, written again, does not load: ") +
+                       e.what());
+  }
+  if (again != text) {
+    uavnav::fuzz::Fail("a loaded recording, written and loaded again, differs:\n" + text + "\n" +
+                       again);
+  }
+  return 0;
+}
