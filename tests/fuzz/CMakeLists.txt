@@ -39,9 +39,12 @@ foreach(target ${FUZZ_TARGETS})
   endif()
 endforeach()
 
-# Writes the binary seeds (tiny checkpoints, a small recording) into corpus/; not a test. Run
-# it again after a format change: uavnav_fuzz_make_seeds <source>/tests/fuzz/corpus
+# The binary seeds, written by the library's own writers (not tests); run them again after a
+# format change: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint and
+# uavnav_fuzz_make_recording_seed <source> <source>/tests/fuzz/corpus/recording.
+add_executable(uavnav_fuzz_make_checkpoint_seeds make_checkpoint_seeds.cpp)
+target_link_libraries(uavnav_fuzz_make_checkpoint_seeds PRIVATE uavnav::policy uavnav_warnings)
 if(TARGET uavnav::hybrid)
-  add_executable(uavnav_fuzz_make_seeds make_seeds.cpp)
-  target_link_libraries(uavnav_fuzz_make_seeds PRIVATE uavnav::hybrid uavnav_warnings)
+  add_executable(uavnav_fuzz_make_recording_seed make_recording_seed.cpp)
+  target_link_libraries(uavnav_fuzz_make_recording_seed PRIVATE uavnav::hybrid uavnav_warnings)
 endif()

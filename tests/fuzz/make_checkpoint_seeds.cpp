@@ -1,18 +1,13 @@
-// Writes the binary seed inputs of tests/fuzz/corpus (README "Sanitizers and fuzzing"): tiny
-// checkpoints (the shipped ones are megabytes) and a small recording, each made by the library's
-// own writers so that they stay valid files of the current formats.
-// Usage: uavnav_fuzz_make_seeds <source>/tests/fuzz/corpus
+// Writes the checkpoint seeds of tests/fuzz/corpus/checkpoint (README "Sanitizers and
+// fuzzing"): tiny agent, policy and resumable files of SAC, TD3 and DDPG (the shipped checkpoints
+// are megabytes), made by the library's own writers so that they stay valid files of the current
+// format. Usage: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint
 
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <string>
 
-#include "uavnav/geometry/scenario.h"
-#include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/recording.h"
-#include "uavnav/hybrid/uav_nav_env.h"
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/trainer.h"
 
@@ -70,42 +65,13 @@ void WriteCheckpoints(const fs::path& dir) {
   }
 }
 
-void WriteRecording(const fs::path& source, const fs::path& dir) {
-  fs::create_directories(dir);
-  auto scenario = std::make_shared<const uavnav::geometry::Scenario>(
-      uavnav::geometry::Scenario::LoadFile((source / "configs/scenarios/paper_test.yaml").string()));
-  const uavnav::hybrid::EnvConfig config =
-      uavnav::hybrid::LoadEnvConfig((source / "configs/env/hybrid.yaml").string());
-  uavnav::hybrid::UavNavEnv env(scenario, config);
-  uavnav::hybrid::Recording recording = uavnav::hybrid::MakeRecording(
-      *scenario, config, {scenario->start(), Eigen::Vector3d(30, 30, 8), scenario->goal()});
-  uavnav::hybrid::EpisodeRecorder recorder;
-  for (uint64_t seed : {1000000, 1000001}) {
-    env.Reset(seed);
-    recorder.Begin(env, seed);
-    uavnav::hybrid::SupervisorDecision decision;
-    decision.trigger = uavnav::hybrid::Trigger::kClearance;
-    decision.maneuver = uavnav::hybrid::Maneuver::kClimb;
-    for (int k = 0; k < 4; ++k) {
-      env.Step(Action::Constant(env.action_dim(), 0.5f));
-      recorder.Record(env, seed == 1000001 && k == 2 ? &decision : nullptr);
-    }
-    uavnav::hybrid::EpisodeRecording episode = recorder.Finish(env);
-    episode.method = seed == 1000000 ? "hybrid/straight" : "hybrid/straight+supervisor";
-    recording.episodes.push_back(episode);
-  }
-  uavnav::hybrid::SaveRecording(recording, (dir / "two_episodes.json").string());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: uavnav_fuzz_make_seeds <source>/tests/fuzz/corpus\n";
+    std::cerr << "usage: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint\n";
     return 2;
   }
-  const fs::path corpus = argv[1];
-  WriteCheckpoints(corpus / "checkpoint");
-  WriteRecording(corpus.parent_path().parent_path().parent_path(), corpus / "recording");
+  WriteCheckpoints(argv[1]);
   return 0;
 }
