@@ -307,7 +307,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     r.RequireMap(s, "layout.static");
     // Shapes in a fixed order, whatever the file's order, so that the draw does not depend on it.
     for (const auto& item : s) {
-      const std::string name = item.first.as<std::string>();
+      const std::string name = r.Key(item.first, "layout.static");
       (void)ParseShapeName(r, "layout.static", name);
     }
     for (const char* name : {"sphere", "box", "cylinder"}) {
@@ -339,7 +339,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       const YAML::Node shapes = r.Required(d, dpath, "shapes");
       r.RequireMap(shapes, dpath + ".shapes");
       for (const auto& item : shapes) {
-        const std::string name = item.first.as<std::string>();
+        const std::string name = r.Key(item.first, dpath + ".shapes");
         const std::string spath = dpath + ".shapes." + name;
         const ShapeType shape = ParseShapeName(r, dpath + ".shapes", name);
         r.RequireMap(item.second, spath);
@@ -360,7 +360,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       const YAML::Node kinds = r.Required(d, dpath, "trajectories");
       r.RequireMap(kinds, dpath + ".trajectories");
       for (const auto& item : kinds) {
-        const std::string type = item.first.as<std::string>();
+        const std::string type = r.Key(item.first, dpath + ".trajectories");
         spec.trajectories.push_back(
             ReadTrajectoryKind(r, item.second, dpath + ".trajectories." + type, type));
       }

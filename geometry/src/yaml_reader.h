@@ -41,11 +41,18 @@ class Reader {
     if (!node.IsMap()) Fail(path, "expected a map, got " + Describe(node));
   }
 
+  // The text of a map key; a list or map as a key is bad input (yaml-cpp would throw its
+  // TypedBadConversion, not a keyed error).
+  std::string Key(const YAML::Node& key, const std::string& path) const {
+    if (!key.IsScalar()) Fail(path, "expected a name as the key, got " + Describe(key));
+    return key.Scalar();
+  }
+
   // Every key of `node` must be in `allowed`.
   void CheckKeys(const YAML::Node& node, const std::string& path,
                  const std::set<std::string>& allowed) const {
     for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = Key(item.first, path);
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

@@ -116,7 +116,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
   } top;
   YAML::Node top_node;
   for (const auto& item : root) {
-    if (item.first.as<std::string>() != "methods") top_node[item.first.as<std::string>()] = item.second;
+    const std::string key = internal::KeyText(item.first, path, "");
+    if (key != "methods") top_node[key] = item.second;
   }
   internal::YamlFields<Top>()
       .String("scenario", &Top::scenario)

@@ -168,7 +168,7 @@ SweepConfig LoadSweepConfig(const std::string& path) {
   const YAML::Node root = internal::LoadYamlMapFile(path);
   SweepConfig c;
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = internal::KeyText(item.first, path, "");
     if (key != "name" && key != "train" && key != "eval" && key != "slurm") {
       throw ConfigError(path, key, "unknown key (allowed: eval, name, slurm, train)");
     }
@@ -211,7 +211,7 @@ SweepConfig LoadSweepConfig(const std::string& path) {
     const std::map<std::string, SlurmResources*> kinds = {
         {"train", &c.train_resources}, {"eval", &c.eval_resources}, {"merge", &c.merge_resources}};
     for (const auto& item : slurm) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = internal::KeyText(item.first, path, "slurm");
       const auto it = kinds.find(key);
       if (it == kinds.end()) throw ConfigError(path, "slurm." + key, "unknown key (allowed: eval, merge, train)");
       ResourceFields().Read(item.second, path, it->second, "slurm." + key);

@@ -165,7 +165,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
   const std::set<std::string> sections = {"agent", "trainer", "exploration", "lr_schedule"};
   YAML::Node top;
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = internal::KeyText(item.first, path, "");
     if (!sections.count(key)) top[key] = item.second;
   }
   TrainingConfig config;

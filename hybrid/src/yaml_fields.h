@@ -28,6 +28,18 @@ inline std::string NodeText(const YAML::Node& node) {
   return "nothing";
 }
 
+/**
+ * The text of a map key; a list or map as a key is bad input (yaml-cpp would throw its
+ * TypedBadConversion, not a keyed error). `path` names the map in the error.
+ */
+inline std::string KeyText(const YAML::Node& key, const std::string& source,
+                           const std::string& path) {
+  if (!key.IsScalar()) {
+    throw geometry::ConfigError(source, path, "expected a name as the key, got " + NodeText(key));
+  }
+  return key.Scalar();
+}
+
 /** The fields of Config a YAML map may set: key → reader. */
 template <typename Config>
 class YamlFields {
@@ -175,7 +187,7 @@ class YamlFields {
       throw geometry::ConfigError(source, section, "expected a map, got " + NodeText(root));
     }
     for (const auto& item : root) {
-      const std::string name = item.first.as<std::string>();
+      const std::string name = KeyText(item.first, source, section);
       const std::string key = section.empty() ? name : section + "." + name;
       const auto it = readers_.find(name);
       if (it == readers_.end()) {
