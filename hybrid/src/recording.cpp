@@ -83,7 +83,27 @@ class Reader {
                 const std::string& path) const {
     const nlohmann::json& j = Get(object, name, path);
     if (!j.is_number()) Fail(Key(path, name), "expected a number, got " + Text(j));
-    return j.get<double>();
+    const double value = j.get<double>();
+    // Beyond this, writing it again (in thousandths) would not give the same text.
+    if (!(std::abs(value) <= kMaxMilli / 1000.0)) {
+      Fail(Key(path, name), "out of range (|x| <= 1e12), got " + Text(j));
+    }
+    return value;
+  }
+  // An integer number of millimetres (milliseconds), in metres (seconds).
+  double MilliValue(const nlohmann::json& object, const std::string& name,
+                    const std::string& path) const {
+    const int64_t value = Integer(object, name, path);
+    if (!InMilliRange(value)) {
+      Fail(Key(path, name), "out of range (|x| <= 1e15), got " + std::to_string(value));
+    }
+    return value / 1000.0;
+  }
+  // Integers up to 1e15 survive the round trip through metres (value / 1000.0, then
+  // llround(1000 * x)) exactly: the relative error of the two roundings stays below 0.5 / 1e15.
+  static constexpr double kMaxMilli = 1e15;
+  static bool InMilliRange(int64_t value) {
+    return value >= -static_cast<int64_t>(kMaxMilli) && value <= static_cast<int64_t>(kMaxMilli);
   }
   bool Bool(const nlohmann::json& object, const std::string& name, const std::string& path) const {
     const nlohmann::json& j = Get(object, name, path);
@@ -110,8 +130,10 @@ class Reader {
     for (size_t k = 0; k < j.size(); ++k) {
       if (null_value && j[k].is_null()) {
         out.push_back(*null_value);
-      } else if (j[k].is_number_integer()) {
+      } else if (j[k].is_number_integer() && InMilliRange(j[k].get<int64_t>())) {
         out.push_back(j[k].get<int64_t>() / 1000.0);
+      } else if (j[k].is_number_integer()) {
+        Fail(key + "[" + std::to_string(k) + "]", "out of range (|x| <= 1e15), got " + Text(j[k]));
       } else {
         Fail(key + "[" + std::to_string(k) + "]", "expected an integer, got " + Text(j[k]));
       }
@@ -346,21 +368,22 @@ Recording RecordingFromJson(const nlohmann::json& j, const std::string& source) 
                          Reader::Text(j["format"]));
   }
   Recording rec;
-  rec.version = static_cast<int>(r.Integer(j, "version", ""));
-  if (rec.version != kRecordingVersion) {
+  const int64_t version = r.Integer(j, "version", "");
+  if (version != kRecordingVersion) {
     r.Fail("version", "this build reads version " + std::to_string(kRecordingVersion) + ", got " +
-                          std::to_string(rec.version));
+                          std::to_string(version));
   }
+  rec.version = kRecordingVersion;
   const nlohmann::json& s = r.Get(j, "scenario", "");
   rec.scenario_name = r.String(s, "name", "scenario");
   rec.bounds_min_m = r.Vector(s, "bounds_min", "scenario");
   rec.bounds_max_m = r.Vector(s, "bounds_max", "scenario");
-  rec.min_altitude_m = r.Integer(s, "min_altitude", "scenario") / 1000.0;
+  rec.min_altitude_m = r.MilliValue(s, "min_altitude", "scenario");
   rec.start_m = r.Vector(s, "start", "scenario");
   rec.goal_m = r.Vector(s, "goal", "scenario");
-  rec.uav_radius_m = r.Integer(s, "uav_radius", "scenario") / 1000.0;
-  rec.safety_distance_m = r.Integer(s, "safety_distance", "scenario") / 1000.0;
-  rec.success_radius_m = r.Integer(s, "success_radius", "scenario") / 1000.0;
+  rec.uav_radius_m = r.MilliValue(s, "uav_radius", "scenario");
+  rec.safety_distance_m = r.MilliValue(s, "safety_distance", "scenario");
+  rec.success_radius_m = r.MilliValue(s, "success_radius", "scenario");
   const nlohmann::json& obstacles = r.Get(s, "obstacles", "scenario");
   if (!obstacles.is_array()) r.Fail("scenario.obstacles", "expected an array");
   for (size_t k = 0; k < obstacles.size(); ++k) {
@@ -379,7 +402,7 @@ Recording RecordingFromJson(const nlohmann::json& j, const std::string& source) 
     ro.dynamic = r.Bool(o, "dynamic", path);
     ro.trajectory = r.String(o, "trajectory", path);
     ro.position_m = r.Vector(o, "position", path);
-    ro.period_s = r.Integer(o, "period", path) / 1000.0;
+    ro.period_s = r.MilliValue(o, "period", path);
     ro.path_m = ToPoints(r.Milli(o, "path", path, -1, 3));
     rec.obstacles.push_back(std::move(ro));
   }
@@ -398,6 +421,10 @@ Recording RecordingFromJson(const nlohmann::json& j, const std::string& source) 
     er.episode_return = r.Number(e, "return", path);
     const int64_t steps = r.Integer(e, "steps", path);
     if (steps < 0) r.Fail(path + ".steps", "must be >= 0, got " + std::to_string(steps));
+    // Bounds n = steps + 1 and the array sizes 3 * m * n below (no overflow).
+    if (steps > 1000000000) {
+      r.Fail(path + ".steps", "must be <= 1000000000, got " + std::to_string(steps));
+    }
     const long long n = steps + 1;
     for (int64_t i : r.Codes(e, "moving_obstacles", path, -1, 0, num_obstacles - 1)) {
       er.moving_obstacles.push_back(static_cast<int>(i));

@@ -39,12 +39,9 @@ foreach(target ${FUZZ_TARGETS})
   endif()
 endforeach()
 
-# The binary seeds, written by the library's own writers (not tests); run them again after a
-# format change: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint and
-# uavnav_fuzz_make_recording_seed <source> <source>/tests/fuzz/corpus/recording.
+# The checkpoint seeds, written by the library's own writer (not a test); run it again after a
+# format change: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint. The
+# recording seed is the first 3 steps of `uavnav eval --controller straight --record` on
+# paper_test (the arrays cut to 3 entries a step, "steps": 2).
 add_executable(uavnav_fuzz_make_checkpoint_seeds make_checkpoint_seeds.cpp)
 target_link_libraries(uavnav_fuzz_make_checkpoint_seeds PRIVATE uavnav::policy uavnav_warnings)
-if(TARGET uavnav::hybrid)
-  add_executable(uavnav_fuzz_make_recording_seed make_recording_seed.cpp)
-  target_link_libraries(uavnav_fuzz_make_recording_seed PRIVATE uavnav::hybrid uavnav_warnings)
-endif()
