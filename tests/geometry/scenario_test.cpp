@@ -105,5 +105,18 @@ TEST_CASE("YAML syntax errors and unreadable files are ConfigErrors", "[scenario
                       Catch::Contains("list.yaml: expected a map"));
 }
 
+// Found by tests/fuzz (regressions/scenario): yaml-cpp's bad conversion escaped, and messages
+// quoting a line break spanned lines.
+TEST_CASE("A list as a key and line breaks in values give one-line ConfigErrors", "[scenario][errors]") {
+  REQUIRE_THROWS_WITH(Scenario::FromYaml("{[1, 2]: 3}\n", "k.yaml"),
+                      "k.yaml: expected a name as the key, got a list");
+  REQUIRE_THROWS_WITH(Scenario::FromYaml("start: [1, 1, 1]\ngoal: [2, 2, 2]\nlayout:\n  static:\n"
+                                         "    ? [sphere]\n    : {count: 1}\n",
+                                         "k.yaml"),
+                      "k.yaml: layout.static: expected a name as the key, got a list");
+  REQUIRE_THROWS_WITH(Scenario::FromYaml("\"na\\nme\": 1\n", "n.yaml"),
+                      Catch::StartsWith("n.yaml: na\\nme: unknown key (allowed: "));
+}
+
 }  // namespace
 }  // namespace uavnav::geometry

@@ -1,6 +1,7 @@
 // Recordings: what the evaluation loop records against the env's own statistics and the
 // obstacles' true trajectories, the JSON round trip, and every refusal of a bad file.
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 
@@ -172,6 +173,15 @@ TEST_CASE("Bad recordings are refused naming the key and the problem", "[recordi
     REQUIRE_THROWS_WITH(RecordingFromJson(j, "r.json"), message);
   };
   refuse([](auto& j) { j["version"] = 2; }, "r.json: version: this build reads version 1, got 2");
+  // Found by reading the loader beside tests/fuzz (regressions/recording).
+  refuse([](auto& j) { j["version"] = 4294967297; },
+         "r.json: version: this build reads version 1, got 4294967297");
+  refuse([](auto& j) { j["episodes"][0]["steps"] = INT64_MAX; },
+         "r.json: episodes[0].steps: must be <= 1000000000, got 9223372036854775807");
+  refuse([](auto& j) { j["scenario"]["start"][0] = 9007199254740993; },
+         "r.json: scenario.start[0]: out of range (|x| <= 1e15), got 9007199254740993");
+  refuse([](auto& j) { j["episodes"][0]["return"] = 1e306; },
+         "r.json: episodes[0].return: out of range (|x| <= 1e12), got 1e+306");
   refuse([](auto& j) { j["format"] = "mp4"; }, "r.json: format: expected 'uavnav-recording', got \"mp4\"");
   refuse([](auto& j) { j.erase("format"); }, "r.json: format: missing");
   refuse([](auto& j) { j = nlohmann::json::array(); }, "r.json: (top level): expected an object, got []");
