@@ -22,6 +22,26 @@ std::array<uint32_t, 256> MakeCrcTable() {
   return table;
 }
 
+// `text` with control characters written as backslash escapes, so that a message quoting bytes
+// of the file (e.g. a corrupt algorithm name) stays one line. The same as geometry's
+// EscapeControlCharacters, which policy cannot include (it depends on Eigen only).
+std::string OneLine(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02x", u);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 uint32_t Crc32(const void* data, size_t size) {
@@ -52,7 +72,7 @@ void BinaryWriter::PutInts(const std::vector<int>& v) {
 }
 
 void BinaryReader::Fail(const std::string& message) const {
-  throw CheckpointError(source_ + ": " + message);
+  throw CheckpointError(OneLine(source_ + ": " + message));
 }
 
 void BinaryReader::GetBytes(void* data, size_t size) {
