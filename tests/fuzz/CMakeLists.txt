@@ -31,11 +31,13 @@ foreach(target ${FUZZ_TARGETS})
     add_executable(uavnav_fuzz_${target} ${target}_fuzz.cpp)
     target_link_libraries(uavnav_fuzz_${target} PRIVATE ${FUZZ_LINK_${target}} uavnav_warnings)
     target_link_options(uavnav_fuzz_${target} PRIVATE -fsanitize=fuzzer)
-    math(EXPR timeout "${UAVNAV_FUZZ_SECONDS} + 300")
     add_test(NAME fuzz/${target}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:uavnav_fuzz_${target}>
               ${CMAKE_CURRENT_BINARY_DIR}/${target} ${UAVNAV_FUZZ_SECONDS} ${seeds} ${regressions})
-    set_tests_properties(fuzz/${target} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+    # No TIMEOUT property: libFuzzer stops itself after the fuzzing time (-max_total_time), and
+    # a fixed property would cut off longer runs asked for through the environment (ctest's
+    # default limit, 1500 s, or --timeout still applies).
+    set_tests_properties(fuzz/${target} PROPERTIES LABELS fuzz)
   endif()
 endforeach()
 
