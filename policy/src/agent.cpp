@@ -299,6 +299,10 @@ CheckpointInfo ParseInfo(const std::string& payload, const std::string& path) {
   return info;
 }
 
+// Networks plus batch workspaces LoadAgent allocates at most, in floats (64 Mi: a 2 x 256 agent
+// at batch 128 needs about 0.3 Mi).
+constexpr int64_t kMaxLoadedFloats = int64_t{1} << 26;
+
 // Parameters of an MLP with these sizes, in 64 bits (no overflow for validated configs).
 int64_t ParameterCount(int input, const std::vector<int>& hidden, int output) {
   int64_t total = 0;
@@ -325,6 +329,21 @@ std::unique_ptr<Agent> LoadAgent(const std::string& path, Metadata* metadata) {
                          (info.policy_only ? 0 : ParameterCount(o + a, info.config.critic_hidden, 1));
   if (needed > static_cast<int64_t>(payload.size() / sizeof(float))) {
     throw CheckpointError(path + ": corrupt checkpoint: network sizes exceed the file size");
+  }
+  // A policy file holds no critic, and no file holds the batch workspaces, so those sizes are
+  // not bounded by the file: bound what MakeAgent allocates (a 434-byte policy file with
+  // critic_hidden [10756] and batch_size 62980 asked for gigabytes).
+  int64_t widths = 2 * (o + a);
+  for (const auto* hidden : {&info.config.actor_hidden, &info.config.critic_hidden}) {
+    for (const int h : *hidden) widths += h;
+  }
+  const int64_t allocated = ParameterCount(o, info.config.actor_hidden, 2 * a) +
+                            ParameterCount(o + a, info.config.critic_hidden, 1) +
+                            static_cast<int64_t>(info.config.batch_size) * widths;
+  if (allocated > kMaxLoadedFloats) {
+    throw CheckpointError(path + ": corrupt checkpoint: network and batch sizes need " +
+                          std::to_string(allocated) + " floats, more than " +
+                          std::to_string(kMaxLoadedFloats));
   }
   Rng rng(0);
   auto agent = MakeAgent(info.config, o, a, rng);
