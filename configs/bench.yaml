@@ -17,8 +17,8 @@ methods:
   - {name: paper/td3, checkpoint: ../models/paper_td3.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
   - {name: paper/ddpg, checkpoint: ../models/paper_ddpg.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
   - {name: paper_literal/sac, checkpoint: ../models/paper_literal_sac.ckpt, env: env/paper.yaml}
-  - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml}
-  - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
+  - {name: hybrid/sac, checkpoint: "../models/seeds/hybrid_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/hybrid_extended27.yaml}
+  - {name: hybrid/sac+supervisor, checkpoint: "../models/seeds/hybrid_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/hybrid_extended27.yaml, supervisor: true}
   - {name: hybrid/td3, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml}
   - {name: hybrid/td3+supervisor, checkpoint: ../models/hybrid_td3.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
   # The generalist (issue #10): trained on procedural layouts only (configs/train/general_sac.yaml).

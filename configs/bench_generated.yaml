@@ -11,8 +11,8 @@ methods:
   - {name: general/sac, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml}
   - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
   - {name: paper/sac, checkpoint: ../models/paper_sac.ckpt, env: env/paper_readings/repeat5_difference_sink.yaml}
-  - {name: hybrid/sac, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml}
-  - {name: hybrid/sac+supervisor, checkpoint: ../models/hybrid_sac.ckpt, env: env/hybrid_extended27.yaml, supervisor: true}
+  - {name: hybrid/sac, checkpoint: "../models/seeds/hybrid_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/hybrid_extended27.yaml}
+  - {name: hybrid/sac+supervisor, checkpoint: "../models/seeds/hybrid_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/hybrid_extended27.yaml, supervisor: true}
   - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
   - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}
   - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env/hybrid.yaml, supervisor: true}
