@@ -1,8 +1,12 @@
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
@@ -10,6 +14,8 @@
 #include "uavnav/hybrid/benchmark.h"
 
 namespace uavnav::apps {
+
+using Clock = std::chrono::steady_clock;
 
 void AddBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "The comparison benchmark: every method on the same test episodes");
@@ -47,12 +53,20 @@ void AddBenchCommand(CLI::App& app) {
                                   "must be >= 0, got " + std::to_string(a->record_episodes));
     }
     config.record_episodes = a->record_episodes;
-    const auto progress = [a](const std::string& method, int done, int total) {
+    // Per method: episodes done, elapsed and remaining time; a line that rewrites itself on a
+    // terminal, a line per quarter in a log file.
+    const bool terminal = isatty(fileno(stderr)) != 0;
+    auto started = std::make_shared<std::pair<std::string, Clock::time_point>>();
+    const auto progress = [a, terminal, started](const std::string& method, int done, int total) {
       if (a->quiet) return;
-      if (done % std::max(1, total / 20) == 0 || done == total) {
-        std::fprintf(stderr, "\rbench: %-34s %d/%d", method.c_str(), done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-      }
+      if (started->first != method) *started = {method, Clock::now()};
+      const int every = std::max(1, total / (terminal ? 20 : 4));
+      if (done % every != 0 && done != total) return;
+      const double elapsed = std::chrono::duration<double>(Clock::now() - started->second).count();
+      const double left = done > 0 ? elapsed * (total - done) / done : 0.0;
+      std::fprintf(stderr, "%sbench: %-34s %d/%d  %.0f s, %.0f s left%s", terminal ? "\r" : "",
+                   method.c_str(), done, total, elapsed, left,
+                   terminal && done != total ? "   " : "\n");
     };
     if (!a->shard.empty()) {
       const hybrid::ShardSpec shard = hybrid::ParseShardSpec("--shard", a->shard);
