@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace uavnav::fuzz {
@@ -56,6 +57,21 @@ inline std::string WriteInput(const uint8_t* data, size_t size, const std::strin
   out.close();
   if (!out) Fail("cannot write the input file " + path);
   return path;
+}
+
+/**
+ * The body of a config harness: writes the input to `name`, calls `load(path)` and accepts a
+ * load or a one-line std::invalid_argument.
+ */
+template <typename Load>
+int LoadOrReject(const uint8_t* data, size_t size, const std::string& name, const Load& load) {
+  const std::string path = WriteInput(data, size, name);
+  try {
+    load(path);
+  } catch (const std::invalid_argument& e) {
+    CheckMessage(e.what());
+  }
+  return 0;
 }
 
 }  // namespace uavnav::fuzz
