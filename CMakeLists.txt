@@ -22,6 +22,7 @@ include(cmake/uavnav_sanitizers.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+add_subdirectory(core)
 add_subdirectory(policy)
 add_subdirectory(geometry)
 add_subdirectory(planning)

@@ -2,5 +2,5 @@ find_package(fcl 0.7 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 uavnav_module_sources(GEOMETRY_SOURCES)
 uavnav_add_module(geometry SOURCES ${GEOMETRY_SOURCES}
-  PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS fcl yaml-cpp)
+  PUBLIC_DEPS uavnav::core Eigen3::Eigen
+  PRIVATE_DEPS fcl uavnav::core_yaml)

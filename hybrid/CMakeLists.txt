@@ -4,4 +4,4 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 fingerprints of shar
 uavnav_module_sources(HYBRID_SOURCES)
 uavnav_add_module(hybrid SOURCES ${HYBRID_SOURCES}
   PUBLIC_DEPS uavnav::geometry uavnav::planning uavnav::policy nlohmann_json::nlohmann_json
-  PRIVATE_DEPS yaml-cpp Threads::Threads OpenSSL::Crypto)
+  PRIVATE_DEPS uavnav::core_yaml Threads::Threads OpenSSL::Crypto)

@@ -1,7 +1,7 @@
 # The RL library: depends on Eigen only (no geometry, planning or hybrid code), plus OpenBLAS for
 # its single-precision products when available (see uavnav/policy/gemm.h).
 uavnav_module_sources(POLICY_SOURCES)
-uavnav_add_module(policy SOURCES ${POLICY_SOURCES} PUBLIC_DEPS Eigen3::Eigen)
+uavnav_add_module(policy SOURCES ${POLICY_SOURCES} PUBLIC_DEPS uavnav::core Eigen3::Eigen)
 
 if(UAVNAV_BLAS)
   # Debian: libopenblas-pthread-dev ships OpenBLASConfig.cmake (plain variables, no target).

@@ -5,12 +5,13 @@ add_library(uavnav_catch_main OBJECT catch_main.cpp)
 target_link_libraries(uavnav_catch_main PUBLIC Catch2::Catch2)
 
 # One test binary per module folder: tests/<module>/*_test.cpp -> uavnav_<module>_tests.
+set(TEST_LINK_core uavnav::core_yaml)  # core tests link std and yaml-cpp only
 set(TEST_LINK_geometry uavnav::geometry)
 set(TEST_LINK_planning uavnav::planning)
 set(TEST_LINK_policy uavnav::policy)  # policy tests link no UAV code at all
 set(TEST_LINK_hybrid uavnav::hybrid)
 set(TEST_LINK_apps uavnav::hybrid)
-foreach(module geometry planning policy hybrid apps)
+foreach(module core geometry planning policy hybrid apps)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(TEST_SOURCES AND TARGET ${TEST_LINK_${module}})
     add_executable(uavnav_${module}_tests ${TEST_SOURCES} $<TARGET_OBJECTS:uavnav_catch_main>)

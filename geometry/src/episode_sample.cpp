@@ -4,23 +4,11 @@
 #include <numeric>
 #include <random>
 
+#include "uavnav/core/random.h"
+
 namespace uavnav::geometry {
-namespace {
-
-// Uniform integer in [0, n) from 64 random bits, by rejection (portable, unbiased).
-uint64_t UniformIndex(std::mt19937_64& rng, uint64_t n) {
-  const uint64_t limit = UINT64_MAX - UINT64_MAX % n;
-  uint64_t x;
-  do {
-    x = rng();
-  } while (x >= limit);
-  return x % n;
-}
-
-// Uniform double in [0, 1) from the top 53 bits.
-double UniformUnit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-}  // namespace
+using core::UniformIndex;
+using core::UniformUnit;
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "layout_parser.h"
+#include "uavnav/core/random.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/scene_summary.h"
@@ -70,6 +71,18 @@ Range ReadRange(const Reader& r, const YAML::Node& map, const std::string& path,
 Range ReadRangeOr(const Reader& r, const YAML::Node& map, const std::string& path,
                   const std::string& key, Bound bound, Range fallback) {
   return map[key].IsDefined() ? ReadRange(r, map, path, key, bound) : fallback;
+}
+
+// Bounds on the counts a layout may ask for: the work and memory of a layout grow with them, so
+// a typo (count: 1e9) must be an error, not an allocation or a hang.
+constexpr int kMaxLayoutObstacles = 1000;  // per static shape kind, and moving
+constexpr int kMaxLayoutAttempts = 100000;
+constexpr int kMaxSamplesPerPeriod = 1000000;
+
+void RequireAtMost(const Reader& r, const std::string& key, int value, int most) {
+  if (value > most) {
+    r.Fail(key, "must be <= " + std::to_string(most) + ", got " + std::to_string(value));
+  }
 }
 
 // An integer or a list [min, max] of integers, min >= lowest.
@@ -166,10 +179,11 @@ ShapeRange ReadShapeRange(const Reader& r, const YAML::Node& map, const std::str
 }
 
 ShapeType ParseShapeName(const Reader& r, const std::string& path, const std::string& name) {
-  if (name == "sphere") return ShapeType::kSphere;
-  if (name == "box") return ShapeType::kBox;
-  if (name == "cylinder") return ShapeType::kCylinder;
-  r.Fail(Reader::Join(path, name), "unknown shape '" + name + "' (expected sphere, box or cylinder)");
+  if (!ShapeTypeNames().Contains(name)) {
+    r.Fail(Reader::Join(path, name),
+           "unknown shape '" + name + "' (expected " + ShapeTypeNames().List() + ")");
+  }
+  return ShapeTypeNames().Parse(name);
 }
 
 std::vector<Plane> ReadPlanes(const Reader& r, const YAML::Node& map, const std::string& path) {
@@ -276,6 +290,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
   spec.episodes_per_layout =
       static_cast<uint64_t>(r.PositiveIntegerOr(node, path, "episodes_per_layout", 1));
   spec.max_attempts = r.PositiveIntegerOr(node, path, "max_attempts", 200);
+  RequireAtMost(r, Reader::Join(path, "max_attempts"), spec.max_attempts, kMaxLayoutAttempts);
   if (node["start"].IsDefined()) {
     spec.start = ReadPointBox(r, node, path, "start", bounds_min, bounds_max, min_altitude);
   }
@@ -319,6 +334,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       std::set<std::string> keys = {"count", "rpy_min", "rpy_max", "z"};
       kind.size = ReadShapeRange(r, k, kpath, ParseShapeName(r, "layout.static", name), &keys);
       kind.count = ReadIntRange(r, k, kpath, "count", 0);
+      RequireAtMost(r, kpath + ".count", kind.count.max, kMaxLayoutObstacles);
       if (k["rpy_min"].IsDefined() || k["rpy_max"].IsDefined()) {
         kind.rpy_deg = ReadBoxRange(r, k, kpath, "rpy", Bound::kAny);
       }
@@ -335,6 +351,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     r.RequireMap(d, dpath);
     r.CheckKeys(d, dpath, {"count", "shapes", "trajectories"});
     spec.dynamic_count = ReadIntRange(r, d, dpath, "count", 0);
+    RequireAtMost(r, dpath + ".count", spec.dynamic_count.max, kMaxLayoutObstacles);
     if (spec.dynamic_count.max > 0) {
       const YAML::Node shapes = r.Required(d, dpath, "shapes");
       r.RequireMap(shapes, dpath + ".shapes");
@@ -395,6 +412,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     non_negative("uav_radius", &k.uav_radius_m);
     if (c["path_check"].IsDefined()) k.path_check = r.Bool(c["path_check"], cpath + ".path_check");
     k.samples_per_period = r.PositiveIntegerOr(c, cpath, "samples_per_period", 2000);
+    RequireAtMost(r, cpath + ".samples_per_period", k.samples_per_period, kMaxSamplesPerPeriod);
     if (k.samples_per_period < 16) {
       r.Fail(cpath + ".samples_per_period",
              "must be >= 16, got " + std::to_string(k.samples_per_period));
@@ -416,12 +434,8 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Portable random draws
 
-uint64_t Mix64(uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// One SplitMix64 step from state z (core::MixSeed's first stream).
+uint64_t Mix64(uint64_t z) { return core::MixSeed(z, 0); }
 
 // SplitMix64 (Steele et al. 2014): fully specified integer arithmetic, the same everywhere.
 class LayoutRng {
@@ -430,24 +444,15 @@ class LayoutRng {
 
   uint64_t Next() {
     state_ += 0x9E3779B97F4A7C15ull;
-    uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+    return core::SplitMix64Finalize(state_);
   }
+  uint64_t operator()() { return Next(); }
   // [0, 1) from the top 53 bits.
-  double Unit() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  double Unit() { return core::UniformUnit(*this); }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Unit(); }
   double Uniform(const Range& r) { return Uniform(r.min, r.max); }
   // Uniform integer in [0, n), by rejection (unbiased).
-  uint64_t Index(uint64_t n) {
-    const uint64_t limit = UINT64_MAX - UINT64_MAX % n;
-    uint64_t x;
-    do {
-      x = Next();
-    } while (x >= limit);
-    return x % n;
-  }
+  uint64_t Index(uint64_t n) { return core::UniformIndex(*this, n); }
   int Int(const IntRange& r) {
     return r.min + static_cast<int>(Index(static_cast<uint64_t>(r.max - r.min) + 1));
   }

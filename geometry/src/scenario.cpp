@@ -122,7 +122,7 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
   } else {
     r.Fail(Reader::Join(path, "type"),
            "unknown trajectory type '" + type +
-               "' (expected static, circular, helix, lissajous, asymmetric, line_wave, vertical)");
+               "' (expected " + TrajectoryTypeNames().Joined() + ")");
   }
   r.CheckKeys(node, path, keys);
   q.phase_s = r.NumberOr(node, path, "phase", 0.0);
@@ -159,7 +159,7 @@ Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, const std::strin
     keys.insert({"radius", "height"});
   } else {
     r.Fail(Reader::Join(path, "shape"),
-           "unknown shape '" + shape + "' (expected sphere, box or cylinder)");
+           "unknown shape '" + shape + "' (expected " + ShapeTypeNames().List() + ")");
   }
   r.CheckKeys(node, path, keys);
   if (node["rpy"].IsDefined()) {
@@ -280,22 +280,11 @@ class ScenarioParser {
 };
 
 Scenario Scenario::FromYaml(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source, "", "YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                                      ": " + e.msg);
-  }
-  return ScenarioParser::Parse(root, source);
+  return ScenarioParser::Parse(core::LoadYamlText(yaml_text, source), source);
 }
 
 Scenario Scenario::LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromYaml(text.str(), path);
+  return FromYaml(core::ReadTextFile(path), path);
 }
 
 int Scenario::active_dynamic_count() const {

@@ -6,17 +6,13 @@
 
 namespace uavnav::geometry {
 
-std::string ToString(ShapeType type) {
-  switch (type) {
-    case ShapeType::kSphere:
-      return "sphere";
-    case ShapeType::kBox:
-      return "box";
-    case ShapeType::kCylinder:
-      return "cylinder";
-  }
-  return "unknown";
+const core::EnumNames<ShapeType>& ShapeTypeNames() {
+  static const core::EnumNames<ShapeType> names{
+      {ShapeType::kSphere, "sphere"}, {ShapeType::kBox, "box"}, {ShapeType::kCylinder, "cylinder"}};
+  return names;
 }
+
+std::string ToString(ShapeType type) { return ShapeTypeNames().ToString(type); }
 
 double Shape::BoundingRadius() const {
   switch (type) {

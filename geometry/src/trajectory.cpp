@@ -17,25 +17,16 @@ void PlaneAxes(Plane plane, Eigen::Vector3d* u, Eigen::Vector3d* v) {
 
 }  // namespace
 
-std::string ToString(TrajectoryType type) {
-  switch (type) {
-    case TrajectoryType::kStatic:
-      return "static";
-    case TrajectoryType::kCircular:
-      return "circular";
-    case TrajectoryType::kHelix:
-      return "helix";
-    case TrajectoryType::kLissajous:
-      return "lissajous";
-    case TrajectoryType::kAsymmetric:
-      return "asymmetric";
-    case TrajectoryType::kLineWave:
-      return "line_wave";
-    case TrajectoryType::kVertical:
-      return "vertical";
-  }
-  return "unknown";
+const core::EnumNames<TrajectoryType>& TrajectoryTypeNames() {
+  static const core::EnumNames<TrajectoryType> names{
+      {TrajectoryType::kStatic, "static"},         {TrajectoryType::kCircular, "circular"},
+      {TrajectoryType::kHelix, "helix"},           {TrajectoryType::kLissajous, "lissajous"},
+      {TrajectoryType::kAsymmetric, "asymmetric"}, {TrajectoryType::kLineWave, "line_wave"},
+      {TrajectoryType::kVertical, "vertical"}};
+  return names;
 }
+
+std::string ToString(TrajectoryType type) { return TrajectoryTypeNames().ToString(type); }
 
 Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
   if (params_.type == TrajectoryType::kLineWave) {

@@ -1,5 +1,7 @@
 #include "uavnav/hybrid/baseline_controllers.h"
 
+#include <algorithm>
+
 #include "uavnav/geometry/config_error.h"
 
 namespace uavnav::hybrid {
@@ -34,6 +36,16 @@ std::vector<std::string> BaselineControllerNames() {
   return {"straight", "random", "potential_field", "rrtstar_tracker"};
 }
 
+void RequireBaselineController(const std::string& name, const std::string& source,
+                               const std::string& key) {
+  const std::vector<std::string> names = BaselineControllerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string choices;
+  for (const auto& n : names) choices += (choices.empty() ? "" : ", ") + n;
+  throw geometry::ConfigError(source, key,
+                              "unknown controller '" + name + "' (expected " + choices + ")");
+}
+
 std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
                                                    std::shared_ptr<const geometry::Scenario> scenario,
                                                    const EnvConfig& env_config) {
@@ -45,10 +57,8 @@ std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
     config.initial_planner.uav_radius_m = config.replan_planner.uav_radius_m = env_config.uav_radius;
     return std::make_unique<RrtStarTrackerController>(std::move(scenario), config);
   }
-  std::string choices;
-  for (const auto& n : BaselineControllerNames()) choices += (choices.empty() ? "" : ", ") + n;
-  throw geometry::ConfigError("command line", "--controller",
-                              "unknown controller '" + name + "' (expected " + choices + ")");
+  RequireBaselineController(name, "command line", "--controller");
+  return nullptr;  // not reached: the name is none of the above
 }
 
 }  // namespace uavnav::hybrid

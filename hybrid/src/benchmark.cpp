@@ -8,7 +8,9 @@
 #include <sstream>
 #include <utility>
 
+#include "uavnav/core/atomic_file.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/bench_shard.h"
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/recording.h"
@@ -51,13 +53,12 @@ void ReadSeeds(const std::string& source, const std::string& key, const YAML::No
   bool ok = node.IsSequence() && node.size() > 0;
   std::vector<int64_t> seeds;
   for (size_t i = 0; ok && i < node.size(); ++i) {
-    try {
-      seeds.push_back(node[i].as<int64_t>());
-      ok = seeds.back() >= 0 &&
-           std::find(seeds.begin(), seeds.end() - 1, seeds.back()) == seeds.end() - 1;
-    } catch (const YAML::Exception&) {
-      ok = false;
-    }
+    // The one integer rule of core's YAML reader (2.0 is 2).
+    const std::optional<int64_t> seed = core::YamlInteger<int64_t>(node[i]);
+    ok = seed.has_value();
+    if (ok) seeds.push_back(*seed);
+    ok = ok && seeds.back() >= 0 &&
+         std::find(seeds.begin(), seeds.end() - 1, seeds.back()) == seeds.end() - 1;
   }
   if (!ok) {
     YAML::Emitter text;
@@ -79,13 +80,7 @@ std::string SeedCheckpoint(const std::string& pattern, int64_t seed) {
 }
 
 void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out) throw ConfigError(path, "", "cannot write");
-  }
-  fs::rename(tmp, path);
+  core::WriteFileAtomically(path, text);
 }
 
 planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
@@ -116,7 +111,7 @@ BenchConfig LoadBenchConfig(const std::string& path) {
   } top;
   YAML::Node top_node;
   for (const auto& item : root) {
-    const std::string key = internal::KeyText(item.first, path, "");
+    const std::string key = core::YamlKey(item.first, path, "");
     if (key != "methods") top_node[key] = item.second;
   }
   internal::YamlFields<Top>()
@@ -156,6 +151,7 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       throw ConfigError(path, key, "needs exactly one of controller and checkpoint");
     }
     if (m.env.empty()) throw ConfigError(path, key + ".env", "missing");
+    if (!m.controller.empty()) RequireBaselineController(m.controller, path, key + ".controller");
     if (!m.seeds.empty() && !m.controller.empty()) {
       throw ConfigError(path, key + ".seeds", "only for checkpoints (a baseline has no training seed)");
     }

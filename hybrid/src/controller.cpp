@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "uavnav/core/random.h"
+
 namespace uavnav::hybrid {
 
 policy::Action StraightController::Act(const UavNavEnv& env, const policy::Observation&) {
@@ -29,7 +31,7 @@ void RandomController::Reset(const UavNavEnv&, uint64_t seed) {
 policy::Action RandomController::Act(const UavNavEnv&, const policy::Observation&) {
   policy::Action a(3);
   for (int i = 0; i < 3; ++i) {
-    a[i] = static_cast<float>(static_cast<double>(rng_() >> 11) * 0x1.0p-53 * 2.0 - 1.0);
+    a[i] = static_cast<float>(core::UniformUnit(rng_) * 2.0 - 1.0);
   }
   return a;
 }

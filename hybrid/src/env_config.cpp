@@ -42,11 +42,8 @@ void RequireNonPositive(const std::string& source, const char* key, double value
 const internal::YamlFields<EnvConfig>& Fields() {
   static const auto fields =
       internal::YamlFields<EnvConfig>()
-          .Enum<Profile>("profile", &EnvConfig::profile, ParseProfile, "paper or hybrid",
-                          [](Profile p) { return ToString(p); })
-          .Enum<ObservationType>("observation", &EnvConfig::observation, ParseObservationType,
-                                 "one of paper15, extended27, rays",
-                                 [](ObservationType t) { return ToString(t); })
+          .Enum("profile", &EnvConfig::profile, ProfileNames())
+          .Enum("observation", &EnvConfig::observation, ObservationTypeNames())
           .Double("dt", &EnvConfig::dt)
           .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
@@ -57,9 +54,7 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("contact_penalty", &EnvConfig::contact_penalty)
           .Double("success_radius", &EnvConfig::success_radius)
           .Double("success_bonus", &EnvConfig::success_bonus)
-          .Enum<GoalReward>("goal_reward", &EnvConfig::goal_reward, ParseGoalReward,
-                            "per_step or difference",
-                            [](GoalReward g) { return ToString(g); })
+          .Enum("goal_reward", &EnvConfig::goal_reward, GoalRewardNames())
           .Int("hover_window", &EnvConfig::hover_window)
           .Double("hover_displacement", &EnvConfig::hover_displacement)
           .Double("hover_penalty", &EnvConfig::hover_penalty)
@@ -76,42 +71,32 @@ const internal::YamlFields<EnvConfig>& Fields() {
 
 }  // namespace
 
-std::string ToString(Profile profile) { return profile == Profile::kPaper ? "paper" : "hybrid"; }
-
-std::string ToString(ObservationType type) {
-  switch (type) {
-    case ObservationType::kPaper15:
-      return "paper15";
-    case ObservationType::kExtended27:
-      return "extended27";
-    case ObservationType::kRays:
-      return "rays";
-  }
-  return "unknown";
+const core::EnumNames<Profile>& ProfileNames() {
+  static const core::EnumNames<Profile> names{{Profile::kPaper, "paper"}, {Profile::kHybrid, "hybrid"}};
+  return names;
 }
 
-std::string ToString(GoalReward goal_reward) {
-  return goal_reward == GoalReward::kPerStep ? "per_step" : "difference";
+const core::EnumNames<GoalReward>& GoalRewardNames() {
+  static const core::EnumNames<GoalReward> names{{GoalReward::kPerStep, "per_step"},
+                                                 {GoalReward::kDifference, "difference"}};
+  return names;
 }
 
-GoalReward ParseGoalReward(const std::string& text) {
-  if (text == "per_step") return GoalReward::kPerStep;
-  if (text == "difference") return GoalReward::kDifference;
-  throw std::invalid_argument("goal_reward must be per_step or difference, got '" + text + "'");
+const core::EnumNames<ObservationType>& ObservationTypeNames() {
+  static const core::EnumNames<ObservationType> names{{ObservationType::kPaper15, "paper15"},
+                                                      {ObservationType::kExtended27, "extended27"},
+                                                      {ObservationType::kRays, "rays"}};
+  return names;
 }
 
-Profile ParseProfile(const std::string& text) {
-  if (text == "paper") return Profile::kPaper;
-  if (text == "hybrid") return Profile::kHybrid;
-  throw std::invalid_argument("profile must be paper or hybrid, got '" + text + "'");
-}
+std::string ToString(Profile profile) { return ProfileNames().ToString(profile); }
+std::string ToString(ObservationType type) { return ObservationTypeNames().ToString(type); }
+std::string ToString(GoalReward goal_reward) { return GoalRewardNames().ToString(goal_reward); }
 
+GoalReward ParseGoalReward(const std::string& text) { return GoalRewardNames().Parse(text, "goal_reward"); }
+Profile ParseProfile(const std::string& text) { return ProfileNames().Parse(text, "profile"); }
 ObservationType ParseObservationType(const std::string& text) {
-  if (text == "paper15") return ObservationType::kPaper15;
-  if (text == "extended27") return ObservationType::kExtended27;
-  if (text == "rays") return ObservationType::kRays;
-  throw std::invalid_argument("observation must be one of paper15, extended27, rays, got '" +
-                              text + "'");
+  return ObservationTypeNames().Parse(text, "observation");
 }
 
 void EnvConfig::Validate(const std::string& source) const {

@@ -3,12 +3,33 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+
+#include "uavnav/core/config_error.h"
 
 namespace uavnav::hybrid {
 namespace {
 
 constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
                                                 Maneuver::kDive, Maneuver::kTilt, Maneuver::kClimb};
+
+// The maneuvers' limits have one owner, the supervisor's config; an env file may still name
+// them (its keys load), but a different value there would be a second, ignored copy: refused.
+void RequireAgreeingLimits(const SupervisorConfig& supervisor, const EnvConfig& env) {
+  const std::pair<const char*, std::pair<double, double>> limits[] = {
+      {"emergency_speed", {supervisor.emergency_speed, env.emergency_speed}},
+      {"emergency_accel", {supervisor.emergency_accel, env.emergency_accel}}};
+  for (const auto& [key, values] : limits) {
+    if (values.first != values.second) {
+      throw core::ConfigError(
+          "env config", key,
+          "is " + core::FormatNumber(values.second) + " but the supervisor's is " +
+              core::FormatNumber(values.first) +
+              " (the supervisor config owns the maneuvers' limits; make them agree or drop the key "
+              "from the env file)");
+    }
+  }
+}
 
 KinematicLimits EmergencyLimits(const SupervisorConfig& c) {
   KinematicLimits limits;
@@ -24,37 +45,27 @@ bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-std::string ToString(Maneuver maneuver) {
-  switch (maneuver) {
-    case Maneuver::kLeftTurn:
-      return "left_turn";
-    case Maneuver::kRightTurn:
-      return "right_turn";
-    case Maneuver::kDive:
-      return "dive";
-    case Maneuver::kTilt:
-      return "tilt";
-    case Maneuver::kClimb:
-      return "climb";
-  }
-  return "unknown";
+const core::EnumNames<Maneuver>& ManeuverNames() {
+  static const core::EnumNames<Maneuver> names{{Maneuver::kLeftTurn, "left_turn"},
+                                               {Maneuver::kRightTurn, "right_turn"},
+                                               {Maneuver::kDive, "dive"},
+                                               {Maneuver::kTilt, "tilt"},
+                                               {Maneuver::kClimb, "climb"}};
+  return names;
 }
 
-std::string ToString(Trigger trigger) {
-  switch (trigger) {
-    case Trigger::kNone:
-      return "none";
-    case Trigger::kClearance:
-      return "clearance";
-    case Trigger::kPredicted:
-      return "predicted";
-    case Trigger::kNonFiniteAction:
-      return "non_finite_action";
-    case Trigger::kHysteresis:
-      return "hysteresis";
-  }
-  return "unknown";
+std::string ToString(Maneuver maneuver) { return ManeuverNames().ToString(maneuver); }
+
+const core::EnumNames<Trigger>& TriggerNames() {
+  static const core::EnumNames<Trigger> names{{Trigger::kNone, "none"},
+                                              {Trigger::kClearance, "clearance"},
+                                              {Trigger::kPredicted, "predicted"},
+                                              {Trigger::kNonFiniteAction, "non_finite_action"},
+                                              {Trigger::kHysteresis, "hysteresis"}};
+  return names;
 }
+
+std::string ToString(Trigger trigger) { return TriggerNames().ToString(trigger); }
 
 void SupervisorStats::Merge(const SupervisorStats& other) {
   episodes += other.episodes;
@@ -224,6 +235,7 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
 policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
                                           const Eigen::Ref<const policy::Action>& proposed,
                                           SupervisorDecision* decision_out) {
+  RequireAgreeingLimits(config_, env.config());
   // The supervisor decides before every physics substep of the decision (action_repeat).
   const policy::Action held = proposed;
   int interventions = 0;

@@ -53,8 +53,9 @@ double GetNumber(const Json& json, const char* name, const std::string& source,
 }
 
 Outcome ParseOutcome(const std::string& text, const std::string& source, const std::string& key) {
-  for (Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kTimeout}) {
-    if (ToString(o) == text) return o;
+  // A finished episode's outcome: any name of the table but "running".
+  if (OutcomeNames().Contains(text) && OutcomeNames().Parse(text) != Outcome::kRunning) {
+    return OutcomeNames().Parse(text);
   }
   throw ConfigError(source, key, "expected success, collision or timeout, got '" + text + "'");
 }

@@ -8,12 +8,6 @@
 namespace uavnav::hybrid {
 namespace {
 
-PredictionMode ParsePredictionMode(const std::string& text) {
-  if (text == "constant_velocity") return PredictionMode::kConstantVelocity;
-  if (text == "oracle") return PredictionMode::kOracle;
-  throw std::invalid_argument("unknown prediction mode '" + text + "'");
-}
-
 const internal::YamlFields<SupervisorConfig>& Fields() {
   static const auto fields =
       internal::YamlFields<SupervisorConfig>()
@@ -23,9 +17,7 @@ const internal::YamlFields<SupervisorConfig>& Fields() {
           .Double("emergency_accel", &SupervisorConfig::emergency_accel)
           .Double("prediction_range", &SupervisorConfig::prediction_range)
           .Double("retreat_blend", &SupervisorConfig::retreat_blend)
-          .Enum<PredictionMode>("prediction", &SupervisorConfig::prediction, ParsePredictionMode,
-                                "constant_velocity or oracle",
-                                [](PredictionMode m) { return ToString(m); });
+          .Enum("prediction", &SupervisorConfig::prediction, PredictionModeNames());
   return fields;
 }
 
@@ -37,9 +29,13 @@ std::string Number(double x) {
 
 }  // namespace
 
-std::string ToString(PredictionMode mode) {
-  return mode == PredictionMode::kOracle ? "oracle" : "constant_velocity";
+const core::EnumNames<PredictionMode>& PredictionModeNames() {
+  static const core::EnumNames<PredictionMode> names{
+      {PredictionMode::kConstantVelocity, "constant_velocity"}, {PredictionMode::kOracle, "oracle"}};
+  return names;
 }
+
+std::string ToString(PredictionMode mode) { return PredictionModeNames().ToString(mode); }
 
 void SupervisorConfig::Validate(const std::string& source) const {
   auto require = [&source](bool ok, const char* key, const std::string& rule, double value) {

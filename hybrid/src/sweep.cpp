@@ -54,12 +54,11 @@ internal::YamlFields<SweepConfig>::Reader SeedList() {
     bool ok = node.IsSequence() && node.size() > 0;
     std::vector<int64_t> seeds;
     for (size_t i = 0; ok && i < node.size(); ++i) {
-      try {
-        seeds.push_back(node[i].as<int64_t>());
-        ok = seeds.back() >= 0 && std::count(seeds.begin(), seeds.end(), seeds.back()) == 1;
-      } catch (const YAML::Exception&) {
-        ok = false;
-      }
+      // The one integer rule of core's YAML reader (2.0 is 2).
+      const std::optional<int64_t> seed = core::YamlInteger<int64_t>(node[i]);
+      ok = seed.has_value();
+      if (ok) seeds.push_back(*seed);
+      ok = ok && seeds.back() >= 0 && std::count(seeds.begin(), seeds.end(), seeds.back()) == 1;
     }
     if (!ok) throw ConfigError(source, key, "expected a list of distinct integers >= 0, got " + FlowText(node));
     c->seeds = seeds;
@@ -168,7 +167,7 @@ SweepConfig LoadSweepConfig(const std::string& path) {
   const YAML::Node root = internal::LoadYamlMapFile(path);
   SweepConfig c;
   for (const auto& item : root) {
-    const std::string key = internal::KeyText(item.first, path, "");
+    const std::string key = core::YamlKey(item.first, path, "");
     if (key != "name" && key != "train" && key != "eval" && key != "slurm") {
       throw ConfigError(path, key, "unknown key (allowed: eval, name, slurm, train)");
     }
@@ -211,7 +210,7 @@ SweepConfig LoadSweepConfig(const std::string& path) {
     const std::map<std::string, SlurmResources*> kinds = {
         {"train", &c.train_resources}, {"eval", &c.eval_resources}, {"merge", &c.merge_resources}};
     for (const auto& item : slurm) {
-      const std::string key = internal::KeyText(item.first, path, "slurm");
+      const std::string key = core::YamlKey(item.first, path, "slurm");
       const auto it = kinds.find(key);
       if (it == kinds.end()) throw ConfigError(path, "slurm." + key, "unknown key (allowed: eval, merge, train)");
       ResourceFields().Read(item.second, path, it->second, "slurm." + key);

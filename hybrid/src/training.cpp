@@ -1,3 +1,5 @@
+// The training loop: Train() (config loading, the CSV log and the validation rollouts are in
+// training_config.cpp, training_log.cpp and training_validation.cpp).
 #include "uavnav/hybrid/training.h"
 
 #include <algorithm>
@@ -5,240 +7,25 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "training_internal.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/uav_nav_env.h"
-#include "yaml_fields.h"
 
 namespace uavnav::hybrid {
 namespace {
 
 namespace fs = std::filesystem;
 using geometry::ConfigError;
-
-const char* kCsvHeader =
-    "episode,env_steps,return,outcome,reward_ma50,success_rate_50,epsilon,lr,alpha,wall_seconds";
-
-const char* kValidationHeader =
-    "episode,success_rate,collision_rate,timeout_rate,mean_return,mean_final_goal_distance,best";
-
-struct TopLevel {
-  std::string scenario, env, warmup_controller;
-  int64_t episodes = 0, checkpoint_every = 0, validation_episodes = 0;
-};
-
-// Deterministic validation of the current policy on `episodes` seeded episodes.
-struct Validation {
-  int64_t episode = 0;
-  double success_rate = 0, collision_rate = 0, timeout_rate = 0, mean_return = 0;
-  double mean_final_goal_distance = 0;
-  // Most successes, then fewest collisions, then the highest return.
-  bool BetterThan(const Validation& o) const {
-    if (success_rate != o.success_rate) return success_rate > o.success_rate;
-    if (collision_rate != o.collision_rate) return collision_rate < o.collision_rate;
-    return mean_return > o.mean_return;
-  }
-};
-
-Validation Validate(UavNavEnv& env, policy::Agent& agent, int64_t episodes, int64_t at_episode) {
-  Validation v;
-  v.episode = at_episode;
-  policy::Rng unused(0);  // deterministic actions draw nothing
-  policy::Action action(env.action_dim());
-  for (int64_t i = 0; i < episodes; ++i) {
-    policy::Observation obs = env.Reset(kValidationSeed + static_cast<uint64_t>(i));
-    for (;;) {
-      agent.ActInto(obs, true, unused, action);
-      policy::StepResult r = env.Step(action);
-      if (r.terminated || r.truncated) break;
-      obs = std::move(r.observation);
-    }
-    const EpisodeInfo& info = env.episode_info();
-    const double w = 1.0 / static_cast<double>(episodes);
-    v.success_rate += w * (info.outcome == Outcome::kSuccess);
-    v.collision_rate += w * (info.outcome == Outcome::kCollision);
-    v.timeout_rate += w * (info.outcome == Outcome::kTimeout);
-    v.mean_return += w * info.episode_return;
-    v.mean_final_goal_distance += w * info.final_goal_distance_m;
-  }
-  return v;
-}
-
-// Rows of validation.csv up to `last_episode` (dropping later ones, as after a resume).
-std::vector<Validation> TruncateValidation(const std::string& path, int64_t last_episode) {
-  std::vector<Validation> kept;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    Validation v;
-    long long episode = 0;
-    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf,%lf", &episode, &v.success_rate,
-                    &v.collision_rate, &v.timeout_rate, &v.mean_return,
-                    &v.mean_final_goal_distance) != 6 ||
-        episode > last_episode) {
-      break;
-    }
-    v.episode = episode;
-    kept.push_back(v);
-  }
-  return kept;
-}
-
-std::string ValidationRow(const Validation& v, bool best) {
-  char row[256];
-  std::snprintf(row, sizeof(row), "%lld,%.4f,%.4f,%.4f,%.6g,%.4f,%d\n",
-                static_cast<long long>(v.episode), v.success_rate, v.collision_rate,
-                v.timeout_rate, v.mean_return, v.mean_final_goal_distance, static_cast<int>(best));
-  return row;
-}
-
-// Reads one optional section with `fields`.
-template <typename Config>
-void ReadSection(const YAML::Node& root, const std::string& key, const std::string& source,
-                 const internal::YamlFields<Config>& fields, Config* config) {
-  const YAML::Node node = root[key];
-  if (node.IsDefined()) fields.Read(node, source, config, key);
-}
-
-// Keeps the first `rows` data rows of the log (dropping episodes after the checkpoint) and
-// returns them.
-std::vector<std::string> TruncateLog(const std::string& path, int64_t rows) {
-  std::vector<std::string> kept;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  while (static_cast<int64_t>(kept.size()) < rows && std::getline(in, line)) kept.push_back(line);
-  in.close();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << kCsvHeader << "\n";
-    for (const auto& row : kept) out << row << "\n";
-  }
-  fs::rename(tmp, path);
-  return kept;
-}
+using internal::Validation;
 
 }  // namespace
-
-void TrainingConfig::Validate(const std::string& source) const {
-  if (episodes < 1) throw ConfigError(source, "episodes", "must be >= 1, got " + std::to_string(episodes));
-  if (validation_episodes < 0) {
-    throw ConfigError(source, "validation_episodes",
-                      "must be >= 0, got " + std::to_string(validation_episodes));
-  }
-  if (checkpoint_every < 1) {
-    throw ConfigError(source, "checkpoint_every", "must be >= 1, got " + std::to_string(checkpoint_every));
-  }
-  if (!warmup_controller.empty()) {
-    const auto names = BaselineControllerNames();
-    if (std::find(names.begin(), names.end(), warmup_controller) == names.end()) {
-      std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw ConfigError(source, "warmup_controller",
-                        "unknown controller '" + warmup_controller + "' (expected " + list + ")");
-    }
-  }
-  try {
-    agent.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(source, "agent", e.what());
-  }
-  try {
-    trainer.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(source, "trainer", e.what());
-  }
-}
-
-TrainingConfig LoadTrainingConfig(const std::string& path) {
-  const YAML::Node root = internal::LoadYamlMapFile(path);
-  const std::set<std::string> sections = {"agent", "trainer", "exploration", "lr_schedule"};
-  YAML::Node top;
-  for (const auto& item : root) {
-    const std::string key = internal::KeyText(item.first, path, "");
-    if (!sections.count(key)) top[key] = item.second;
-  }
-  TrainingConfig config;
-  TopLevel t{config.scenario, config.env, config.warmup_controller, config.episodes,
-             config.checkpoint_every, config.validation_episodes};
-  internal::YamlFields<TopLevel>()
-      .String("scenario", &TopLevel::scenario)
-      .String("env", &TopLevel::env)
-      .String("warmup_controller", &TopLevel::warmup_controller)
-      .Integer("episodes", &TopLevel::episodes)
-      .Integer("checkpoint_every", &TopLevel::checkpoint_every)
-      .Integer("validation_episodes", &TopLevel::validation_episodes)
-      .Read(top, path, &t);
-  const std::string base = fs::path(path).parent_path().string();
-  config.scenario = internal::ResolvePath(base, t.scenario);
-  config.env = internal::ResolvePath(base, t.env);
-  config.episodes = t.episodes;
-  config.warmup_controller = t.warmup_controller;
-  config.checkpoint_every = t.checkpoint_every;
-  config.validation_episodes = t.validation_episodes;
-
-  using policy::AgentConfig;
-  ReadSection(root, "agent", path,
-              internal::YamlFields<AgentConfig>()
-                  .String("algorithm", &AgentConfig::algorithm)
-                  .PositiveIntList("actor_hidden", &AgentConfig::actor_hidden)
-                  .PositiveIntList("critic_hidden", &AgentConfig::critic_hidden)
-                  .Double("actor_lr", &AgentConfig::actor_lr)
-                  .Double("critic_lr", &AgentConfig::critic_lr)
-                  .Double("alpha_lr", &AgentConfig::alpha_lr)
-                  .Double("gamma", &AgentConfig::gamma)
-                  .Double("tau", &AgentConfig::tau)
-                  .Int("batch_size", &AgentConfig::batch_size)
-                  .Double("initial_alpha", &AgentConfig::initial_alpha)
-                  .Bool("auto_alpha", &AgentConfig::auto_alpha)
-                  .Double("target_entropy_per_dim", &AgentConfig::target_entropy_per_dim)
-                  .Double("log_std_min", &AgentConfig::log_std_min)
-                  .Double("log_std_max", &AgentConfig::log_std_max)
-                  .Int("policy_delay", &AgentConfig::policy_delay)
-                  .Double("target_noise", &AgentConfig::target_noise)
-                  .Double("target_noise_clip", &AgentConfig::target_noise_clip),
-              &config.agent);
-  using policy::TrainerConfig;
-  ReadSection(root, "trainer", path,
-              internal::YamlFields<TrainerConfig>()
-                  .Integer("seed", &TrainerConfig::seed)
-                  .Int("replay_capacity", &TrainerConfig::replay_capacity)
-                  .Integer("learning_starts", &TrainerConfig::learning_starts)
-                  .Bool("keep_warmup", &TrainerConfig::keep_warmup)
-                  .Int("update_threads", &TrainerConfig::update_threads)
-                  .Int("updates_per_step", &TrainerConfig::updates_per_step),
-              &config.trainer);
-  using policy::ExplorationConfig;
-  ReadSection(root, "exploration", path,
-              internal::YamlFields<ExplorationConfig>()
-                  .Double("epsilon_initial", &ExplorationConfig::epsilon_initial)
-                  .Double("epsilon_min", &ExplorationConfig::epsilon_min)
-                  .Double("epsilon_decay", &ExplorationConfig::epsilon_decay)
-                  .Double("noise_sigma0", &ExplorationConfig::noise_sigma0)
-                  .Double("noise_sigma_min", &ExplorationConfig::noise_sigma_min)
-                  .Double("noise_decay", &ExplorationConfig::noise_decay),
-              &config.trainer.exploration);
-  using policy::LrScheduleConfig;
-  ReadSection(root, "lr_schedule", path,
-              internal::YamlFields<LrScheduleConfig>()
-                  .String("type", &LrScheduleConfig::type)
-                  .Double("decay", &LrScheduleConfig::decay)
-                  .Double("floor", &LrScheduleConfig::floor)
-                  .Double("linear_episodes", &LrScheduleConfig::linear_episodes),
-              &config.trainer.lr_schedule);
-  config.Validate(path);
-  return config;
-}
 
 TrainingOutputs TrainingOutputs::In(const std::string& out_dir) {
   const fs::path dir(out_dir);
@@ -344,7 +131,7 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   std::deque<int> recent_success;
   if (resume) {
     trainer.LoadCheckpoint(files.checkpoint, agent.get());
-    for (const std::string& row : TruncateLog(files.log_csv, trainer.episode())) {
+    for (const std::string& row : internal::TruncateLog(files.log_csv, trainer.episode())) {
       std::stringstream fields(row);
       std::string episode, steps, ret, outcome;
       std::getline(fields, episode, ',');
@@ -356,10 +143,8 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
       if (recent_returns.size() > 50) recent_returns.pop_front(), recent_success.pop_front();
     }
   } else {
-    std::ofstream(files.log_csv, std::ios::trunc) << kCsvHeader << "\n";
+    WriteAtomically(files.log_csv, std::string(internal::kTrainingLogHeader) + "\n");
   }
-  std::ofstream log(files.log_csv, std::ios::app);
-  if (!log) throw ConfigError(files.log_csv, "", "cannot write the training log");
 
   auto on_episode = [&](const policy::EpisodeStats& s) {
     const std::string outcome = ToString(env.episode_info().outcome);
@@ -381,7 +166,7 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
                   static_cast<long long>(s.episode), static_cast<long long>(s.env_steps),
                   logged_return, outcome.c_str(), p.reward_ma50, p.success_rate_50, s.epsilon,
                   s.learning_rate, s.alpha, s.wall_seconds);
-    log << row << std::flush;
+    internal::AppendToFile(files.log_csv, row);
     if (progress) progress(p);
     return true;
   };
@@ -406,21 +191,21 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   if (config.validation_episodes > 0) {
     validation_env.emplace(scenario, env_config);
     // On resume, the log keeps the rows up to the checkpoint (consistent with it).
-    std::string csv = std::string(kValidationHeader) + "\n";
+    std::string csv = std::string(internal::kValidationHeader) + "\n";
     if (resume) {
-      for (const Validation& v : TruncateValidation(files.validation_csv, trainer.episode()))
-        csv += ValidationRow(v, record(v));
+      for (const Validation& v : internal::TruncateValidation(files.validation_csv, trainer.episode()))
+        csv += internal::ValidationRow(v, record(v));
     }
     WriteAtomically(files.validation_csv, csv);
   }
   auto validate = [&] {
     if (!validation_env) return;
-    const Validation v = Validate(*validation_env, *agent, config.validation_episodes, trainer.episode());
+    const Validation v = internal::Validate(*validation_env, *agent, config.validation_episodes, trainer.episode());
     const bool is_best = record(v);
     // The best model first, then the row that names it: a crash in between leaves a log
     // that does not yet claim it.
     if (is_best) agent->Save(files.best_model, metadata);
-    std::ofstream(files.validation_csv, std::ios::app) << ValidationRow(v, is_best) << std::flush;
+    internal::AppendToFile(files.validation_csv, internal::ValidationRow(v, is_best));
   };
   // Train in chunks that end on checkpoint boundaries (Train always stops between episodes).
   while (trainer.episode() < config.episodes) {

@@ -33,19 +33,15 @@ const EnvConfig& Validated(const EnvConfig& config) {
 
 }  // namespace
 
-std::string ToString(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kRunning:
-      return "running";
-    case Outcome::kSuccess:
-      return "success";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kTimeout:
-      return "timeout";
-  }
-  return "unknown";
+const core::EnumNames<Outcome>& OutcomeNames() {
+  static const core::EnumNames<Outcome> names{{Outcome::kRunning, "running"},
+                                              {Outcome::kSuccess, "success"},
+                                              {Outcome::kCollision, "collision"},
+                                              {Outcome::kTimeout, "timeout"}};
+  return names;
 }
+
+std::string ToString(Outcome outcome) { return OutcomeNames().ToString(outcome); }
 
 std::string EpisodeCsvHeader() {
   return "method,episode_seed,outcome,steps,return,path_length,time,min_clearance,"

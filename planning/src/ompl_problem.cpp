@@ -13,6 +13,8 @@
 #include <memory>
 #include <utility>
 
+#include "uavnav/core/random.h"
+
 namespace uavnav::planning::internal {
 
 namespace ob = ompl::base;
@@ -106,13 +108,8 @@ class MonotoneAltitudeMotionValidator : public ob::DiscreteMotionValidator {
 
 }  // namespace
 
-/** Mixes a seed and a stream number into a non-zero 32-bit seed (splitmix64). */
-uint32_t MixSeed(uint32_t seed, uint32_t stream) {
-  uint64_t z = (static_cast<uint64_t>(seed) << 32 | stream) + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  const auto out = static_cast<uint32_t>(z);
+uint32_t OmplSeed(uint32_t seed, uint32_t stream) {
+  const auto out = static_cast<uint32_t>(core::MixSeed(static_cast<uint64_t>(seed) << 32 | stream, 0));
   return out == 0 ? 1u : out;
 }
 
@@ -137,7 +134,7 @@ ob::PlannerPtr MakePlanner(const PlannerConfig& config, const ob::SpaceInformati
       // BIT*'s default is the k-nearest variant, which OMPL wants named "kBITstar".
       return std::make_shared<og::BITstar>(si, "kBITstar");
   }
-  UAVNAV_PLANNING_DEMAND(false, "unknown PlannerType");
+  UAVNAV_DEMAND(false, "unknown PlannerType");
   return nullptr;
 }
 
@@ -155,7 +152,7 @@ OmplProblem MakeOmplProblem(const PlannerConfig& config, const Eigen::Vector3d& 
   // Every sampler OMPL allocates gets its own stream of this query's seed, in allocation order.
   auto sampler_count = std::make_shared<uint32_t>(0);
   space->setStateSamplerAllocator([seed, sampler_count](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, MixSeed(seed, 100 + (*sampler_count)++));
+    return std::make_shared<SeededSampler>(s, OmplSeed(seed, 100 + (*sampler_count)++));
   });
 
   OmplProblem problem;

@@ -17,8 +17,11 @@ namespace uavnav::planning::internal {
 /** The 3 coordinates of an R³ state. */
 Eigen::Vector3d ToVector(const ompl::base::State* state);
 
-/** Mixes a seed and a stream number into a non-zero 32-bit seed (splitmix64). */
-uint32_t MixSeed(uint32_t seed, uint32_t stream);
+/**
+ * A non-zero 32-bit seed for OMPL from a seed and a stream number: the low 32 bits of
+ * core::MixSeed(seed << 32 | stream, 0) (zero maps to 1, which OMPL refuses).
+ */
+uint32_t OmplSeed(uint32_t seed, uint32_t stream);
 
 /** Space information and problem definition of one query. */
 struct OmplProblem {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ompl_problem.h"
+#include "uavnav/core/atomic_file.h"
 #include "uavnav/geometry/config_error.h"
 
 namespace uavnav::planning {
@@ -89,7 +90,7 @@ void WriteOmplBenchmarkLog(std::shared_ptr<const geometry::Scenario> scenario,
   for (PlannerType type : bench.planners) {
     PlannerConfig config = base;
     config.planner = type;
-    const uint32_t seed = internal::MixSeed(base.seed, 10 + planner_index++);
+    const uint32_t seed = internal::OmplSeed(base.seed, 10 + planner_index++);
     benchmark.addPlannerAllocator([config, seed](const ob::SpaceInformationPtr& si) {
       return internal::MakePlanner(config, si, seed);
     });
@@ -100,8 +101,15 @@ void WriteOmplBenchmarkLog(std::shared_ptr<const geometry::Scenario> scenario,
                                           /*saveConsoleOutput=*/false, /*simplify=*/true);
   benchmark.benchmark(request);
 
-  if (!benchmark.saveResultsToFile(temporary.c_str()) ||
-      std::rename(temporary.c_str(), log_path.c_str()) != 0) {
+  bool written = benchmark.saveResultsToFile(temporary.c_str());
+  if (written) {
+    try {
+      core::CommitTemporaryFile(temporary, log_path);
+    } catch (const core::ConfigError&) {
+      written = false;
+    }
+  }
+  if (!written) {
     std::remove(temporary.c_str());
     throw geometry::ConfigError(log_path, "", "cannot write the benchmark log");
   }

@@ -22,29 +22,22 @@ void Require(bool ok, const std::string& key, const std::string& rule, double va
 
 }  // namespace
 
-std::string ToString(PlannerType type) {
-  switch (type) {
-    case PlannerType::kRrtStar:
-      return "rrtstar";
-    case PlannerType::kInformedRrtStar:
-      return "informed_rrtstar";
-    case PlannerType::kPrmStar:
-      return "prmstar";
-    case PlannerType::kBitStar:
-      return "bitstar";
-  }
-  return "unknown";
+const core::EnumNames<PlannerType>& PlannerTypeNames() {
+  static const core::EnumNames<PlannerType> names{{PlannerType::kRrtStar, "rrtstar"},
+                                                  {PlannerType::kInformedRrtStar, "informed_rrtstar"},
+                                                  {PlannerType::kPrmStar, "prmstar"},
+                                                  {PlannerType::kBitStar, "bitstar"}};
+  return names;
 }
+
+std::string ToString(PlannerType type) { return PlannerTypeNames().ToString(type); }
 
 PlannerType ParsePlannerType(const std::string& name, const std::string& source,
                              const std::string& key) {
-  for (PlannerType type : {PlannerType::kRrtStar, PlannerType::kInformedRrtStar,
-                           PlannerType::kPrmStar, PlannerType::kBitStar}) {
-    if (name == ToString(type)) return type;
+  if (!PlannerTypeNames().Contains(name)) {
+    throw ConfigError(source, key, "must be " + PlannerTypeNames().Choices() + ", got '" + name + "'");
   }
-  throw ConfigError(
-      source, key,
-      "must be one of rrtstar, informed_rrtstar, prmstar, bitstar, got '" + name + "'");
+  return PlannerTypeNames().Parse(name);
 }
 
 void PlannerConfig::Validate() const {

@@ -2,22 +2,11 @@
 /** @file Internals shared by the planning sources (not installed). */
 
 #include <Eigen/Core>
-#include <cstdio>
-#include <cstdlib>
 #include <vector>
 
+#include "uavnav/core/demand.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/reference_planner.h"
-
-/** Always-on invariant check (STYLE tier 3): prints the message and aborts. */
-#define UAVNAV_PLANNING_DEMAND(condition, message)                                         \
-  do {                                                                                     \
-    if (!(condition)) {                                                                    \
-      std::fprintf(stderr, "%s:%d: uavnav planning invariant failed: %s (%s)\n", __FILE__, \
-                   __LINE__, #condition, message);                                         \
-      std::abort();                                                                        \
-    }                                                                                      \
-  } while (0)
 
 namespace uavnav::planning {
 

@@ -22,7 +22,7 @@ namespace uavnav::planning {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using internal::MixSeed;
+using internal::OmplSeed;
 using internal::ToVector;
 
 namespace {
@@ -222,7 +222,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
     return Clock::now() >= deadline;
   });
 
-  ob::PlannerPtr planner = internal::MakePlanner(config, problem.si, MixSeed(seed, 1));
+  ob::PlannerPtr planner = internal::MakePlanner(config, problem.si, OmplSeed(seed, 1));
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(ptc);
@@ -240,7 +240,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
 
   auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
   og::PathGeometric path(*solution);
-  if (config.simplify) internal::SimplifyPath(problem.si, MixSeed(seed, 2), &path);
+  if (config.simplify) internal::SimplifyPath(problem.si, OmplSeed(seed, 2), &path);
   result.waypoints.reserve(path.getStateCount());
   for (size_t i = 0; i < path.getStateCount(); ++i) {
     result.waypoints.push_back(ToVector(path.getState(i)));
@@ -265,21 +265,16 @@ std::vector<SphereObstacle> DynamicObstaclesAsSpheres(const geometry::World& wor
   return spheres;
 }
 
-std::string ToString(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kApproximate:
-      return "approximate";
-    case PlanStatus::kNoPath:
-      return "no_path";
-    case PlanStatus::kInvalidStart:
-      return "invalid_start";
-    case PlanStatus::kInvalidGoal:
-      return "invalid_goal";
-  }
-  return "unknown";
+const core::EnumNames<PlanStatus>& PlanStatusNames() {
+  static const core::EnumNames<PlanStatus> names{{PlanStatus::kSolved, "solved"},
+                                                 {PlanStatus::kApproximate, "approximate"},
+                                                 {PlanStatus::kNoPath, "no_path"},
+                                                 {PlanStatus::kInvalidStart, "invalid_start"},
+                                                 {PlanStatus::kInvalidGoal, "invalid_goal"}};
+  return names;
 }
+
+std::string ToString(PlanStatus status) { return PlanStatusNames().ToString(status); }
 
 void SeedOmplGlobalRng(uint32_t seed) { ompl::RNG::setSeed(seed); }
 

@@ -5,6 +5,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "uavnav/core/atomic_file.h"
+#include "uavnav/core/config_error.h"
+
 namespace uavnav::policy {
 namespace {
 
@@ -20,26 +23,6 @@ std::array<uint32_t, 256> MakeCrcTable() {
     table[i] = c;
   }
   return table;
-}
-
-// `text` with control characters written as backslash escapes, so that a message quoting bytes
-// of the file (e.g. a corrupt algorithm name) stays one line. The same as geometry's
-// EscapeControlCharacters, which policy cannot include (it depends on Eigen only).
-std::string OneLine(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof(hex), "\\x%02x", u);
-      out += hex;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -72,7 +55,7 @@ void BinaryWriter::PutInts(const std::vector<int>& v) {
 }
 
 void BinaryReader::Fail(const std::string& message) const {
-  throw CheckpointError(OneLine(source_ + ": " + message));
+  throw CheckpointError(core::EscapeControlCharacters(source_ + ": " + message));
 }
 
 void BinaryReader::GetBytes(void* data, size_t size) {
@@ -109,28 +92,20 @@ std::vector<int> BinaryReader::GetInts() {
 }
 
 void WriteCheckpointFile(const std::string& path, const std::string& payload) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CheckpointError(path + ": cannot open " + temp + " for writing");
-    const uint32_t version = kCheckpointFormatVersion;
-    const uint64_t length = payload.size();
-    const uint32_t crc = Crc32(payload.data(), payload.size());
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&version), 4);
-    out.write(reinterpret_cast<const char*>(&length), 8);
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.write(reinterpret_cast<const char*>(&crc), 4);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(temp.c_str());
-      throw CheckpointError(path + ": writing " + temp + " failed (disk full?)");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw CheckpointError(path + ": cannot rename " + temp + " over it");
+  const uint32_t version = kCheckpointFormatVersion;
+  const uint64_t length = payload.size();
+  const uint32_t crc = Crc32(payload.data(), payload.size());
+  std::string file;
+  file.reserve(kHeaderSize + payload.size() + kTrailerSize);
+  file.append(kMagic, 8);
+  file.append(reinterpret_cast<const char*>(&version), 4);
+  file.append(reinterpret_cast<const char*>(&length), 8);
+  file.append(payload);
+  file.append(reinterpret_cast<const char*>(&crc), 4);
+  try {
+    core::WriteFileAtomically(path, file);
+  } catch (const core::ConfigError& e) {
+    throw CheckpointError(e.what());
   }
 }
 

@@ -339,6 +339,13 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
        "gen.yaml: layout.constraints.path_check: expected true or false, got 'maybe'"},
       {"episode: {random_phase: true}", "episode: {random_phase: true, dynamic_count: 6}",
        "gen.yaml: episode.dynamic_count: must be in [0, 5], got 6"},
+      // Counts that drive work and memory are bounded (a typo is an error, not a hang).
+      {"cylinder: {count: [1, 2]", "cylinder: {count: [1, 1000000000]",
+       "gen.yaml: layout.static.cylinder.count: must be <= 1000, got 1000000000"},
+      {"max_attempts: 300", "max_attempts: 300000000",
+       "gen.yaml: layout.max_attempts: must be <= 100000, got 300000000"},
+      {"cylinder: {count: [1, 2]", "cylinder: {count: [1, 1e30]",
+       "gen.yaml: layout.static.cylinder.count[1]: expected an integer, got 1e30"},
   };
   for (const Case& c : cases) {
     INFO(c.to);

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "uavnav/core/random.h"
 #include "uavnav/geometry/scenario.h"
 
 namespace uavnav::test {
@@ -19,7 +20,7 @@ namespace uavnav::test {
 class Rng {
  public:
   explicit Rng(uint64_t seed) : engine_(seed) {}
-  double Uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double Uniform() { return core::UniformUnit(engine_); }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   bool Coin() { return (engine_() >> 63) != 0; }
   double Sign() { return Coin() ? 1.0 : -1.0; }

@@ -129,6 +129,15 @@ TEST_CASE("Bad bench configs name the file, key and value", "[bench][errors]") {
                       Catch::Contains("b.yaml: methods[1].name: duplicate name 'a'"));
   REQUIRE_THROWS_WITH(load("methods: [{name: a, controller: straight, env: e, speed: 3}]\n"),
                       Catch::Contains("b.yaml: methods[0].speed: unknown key"));
+  // A bad method anywhere in the list is reported with its key before anything runs.
+  REQUIRE_THROWS_WITH(load("methods: [{name: a, controller: straight, env: e},"
+                           " {name: b, controller: warp_drive, env: e}]\n"),
+                      dir + "/b.yaml: methods[1].controller: unknown controller 'warp_drive' "
+                            "(expected straight, random, potential_field, rrtstar_tracker)");
+  // One integer rule for every YAML file: 2.0 is the integer 2, 2.5 is not an integer.
+  CHECK(load("episodes: 2.0\nmethods: [{name: a, controller: straight, env: e}]\n").episodes == 2);
+  REQUIRE_THROWS_WITH(load("episodes: 2.5\nmethods: [{name: a, controller: straight, env: e}]\n"),
+                      dir + "/b.yaml: episodes: expected an integer, got '2.5'");
 }
 
 }  // namespace

@@ -250,6 +250,29 @@ TEST_CASE("A NaN or Inf action is replaced by a maneuver; the state stays finite
   CHECK(env.episode_info().supervisor_interventions == 1);  // three steps, one takeover
 }
 
+TEST_CASE("The emergency limits have one owner: an env that disagrees is refused", "[supervisor]") {
+  const auto scene = StillScene(5.0);
+  policy::Action a(3);
+  a << 0.2f, 0.0f, 0.0f;
+  EnvConfig agreeing;  // the defaults of both configs agree (2.5 m/s, 8 m/s²)
+  UavNavEnv env(scene, agreeing);
+  env.Reset(0);
+  SafetySupervisor supervisor{SupervisorConfig{}};
+  CHECK_NOTHROW(supervisor.Step(env, a));
+  EnvConfig faster;
+  faster.emergency_speed = 3.0;
+  UavNavEnv other(scene, faster);
+  other.Reset(0);
+  CHECK_THROWS_WITH(supervisor.Step(other, a),
+                    "env config: emergency_speed: is 3 but the supervisor's is 2.5 (the supervisor "
+                    "config owns the maneuvers' limits; make them agree or drop the key from the "
+                    "env file)");
+  SupervisorConfig matching;
+  matching.emergency_speed = 3.0;
+  SafetySupervisor owner(matching);
+  CHECK_NOTHROW(owner.Step(other, a));
+}
+
 TEST_CASE("A predicted violation triggers before the clearance drops below it",
           "[supervisor]") {
   // The UAV, at full speed toward a static ball, is above the trigger now but would not be

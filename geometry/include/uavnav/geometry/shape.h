@@ -5,10 +5,15 @@
 
 #include <Eigen/Core>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::geometry {
 
 /** The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md). */
 enum class ShapeType { kSphere, kBox, kCylinder };
+
+/** The names of the shape kinds in files: "sphere", "box", "cylinder". */
+const core::EnumNames<ShapeType>& ShapeTypeNames();
 
 /** "sphere", "box" or "cylinder". */
 std::string ToString(ShapeType type);

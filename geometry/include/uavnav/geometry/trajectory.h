@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::geometry {
 
 /** The motion kinds of DESIGN §2. */
@@ -17,6 +19,9 @@ enum class TrajectoryType {
   kLineWave,    ///< back and forth along a segment with a perpendicular sinusoidal fluctuation
   kVertical,    ///< up-down oscillation
 };
+
+/** The names of the motion kinds in files, in this order. */
+const core::EnumNames<TrajectoryType>& TrajectoryTypeNames();
 
 /** "static", "circular", "helix", "lissajous", "asymmetric", "line_wave", "vertical". */
 std::string ToString(TrajectoryType type);

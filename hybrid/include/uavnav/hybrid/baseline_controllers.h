@@ -50,6 +50,13 @@ class RrtStarTrackerController : public Controller {
 std::vector<std::string> BaselineControllerNames();
 
 /**
+ * Checks that `name` is one of BaselineControllerNames().
+ * @throws geometry::ConfigError "<source>: <key>: unknown controller '<name>' (expected ...)".
+ */
+void RequireBaselineController(const std::string& name, const std::string& source,
+                               const std::string& key);
+
+/**
  * A baseline controller by name: "straight", "random", "potential_field", "rrtstar_tracker".
  * @throws geometry::ConfigError naming the value and the choices for an unknown name.
  */

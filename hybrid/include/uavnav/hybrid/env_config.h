@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::hybrid {
 
 /** Which MDP variant: the only place where the two differ is below the safety distance. */
@@ -42,6 +44,13 @@ enum class GoalReward {
    */
   kDifference,
 };
+
+/** The profile names of files and flags: "paper", "hybrid". */
+const core::EnumNames<Profile>& ProfileNames();
+/** The goal reward names: "per_step", "difference". */
+const core::EnumNames<GoalReward>& GoalRewardNames();
+/** The observation names: "paper15", "extended27", "rays". */
+const core::EnumNames<ObservationType>& ObservationTypeNames();
 
 /** "paper" or "hybrid". */
 std::string ToString(Profile profile);
@@ -112,9 +121,14 @@ struct EnvConfig {
   double max_vertical_speed = 1.5;
   /** Policy's per-axis acceleration limit, m/s². */
   double max_accel = 4.0;
-  /** Per-axis speed limit of emergency maneuvers ("thrust reinforcement"), m/s. */
+  /**
+   * Per-axis speed limit of emergency maneuvers ("thrust reinforcement"), m/s: the limits of
+   * emergency_limits() for direct StepVelocityCommand calls. SupervisorConfig::emergency_speed
+   * owns the value the supervisor flies; SafetySupervisor::Step refuses an env whose value
+   * differs (so that an env file's key is never silently ignored).
+   */
   double emergency_speed = 2.5;
-  /** Per-axis acceleration limit of emergency maneuvers, m/s². */
+  /** Per-axis acceleration limit of emergency maneuvers, m/s²; owned as emergency_speed is. */
   double emergency_accel = 8.0;
 
   /**

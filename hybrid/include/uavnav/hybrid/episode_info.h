@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::hybrid {
 
 /** The result of an episode; every finished episode has exactly one of the last three. */
@@ -15,6 +17,8 @@ enum class Outcome {
   kTimeout,    ///< max_steps reached without success or collision (truncated)
 };
 
+/** The outcome names of outputs: "running", "success", "collision", "timeout". */
+const core::EnumNames<Outcome>& OutcomeNames();
 /** "running", "success", "collision", "timeout". */
 std::string ToString(Outcome outcome);
 

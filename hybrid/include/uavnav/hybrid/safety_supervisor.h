@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "uavnav/core/enum_names.h"
 #include "uavnav/hybrid/supervisor_config.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
@@ -14,6 +15,8 @@ namespace uavnav::hybrid {
 /** The preset emergency maneuvers of paper §3.2. */
 enum class Maneuver { kLeftTurn, kRightTurn, kDive, kTilt, kClimb };
 constexpr int kNumManeuvers = 5;
+/** The maneuver names of outputs: "left_turn", "right_turn", "dive", "tilt", "climb". */
+const core::EnumNames<Maneuver>& ManeuverNames();
 /** "left_turn", "right_turn", "dive", "tilt", "climb". */
 std::string ToString(Maneuver maneuver);
 
@@ -25,6 +28,8 @@ enum class Trigger {
   kNonFiniteAction,  ///< the proposed action had a NaN or Inf
   kHysteresis,       ///< still below the safety distance since an earlier trigger
 };
+/** The trigger names of outputs: "none", "clearance", "predicted", "non_finite_action", "hysteresis". */
+const core::EnumNames<Trigger>& TriggerNames();
 /** "none", "clearance", "predicted", "non_finite_action", "hysteresis". */
 std::string ToString(Trigger trigger);
 
@@ -102,6 +107,8 @@ class SafetySupervisor {
    * maneuver (emergency limits). Records the decision as supervised in the env's episode info
    * when any substep was, and updates stats() per substep.
    * @param decision the last substep decision that supervised, else the last one.
+   * @throws core::ConfigError when the env config's emergency_speed or emergency_accel differs
+   *   from this supervisor's (its config owns the maneuvers' limits).
    */
   policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
                           SupervisorDecision* decision = nullptr);

@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::hybrid {
 
 /** How the supervisor predicts obstacle motion over its horizon. */
@@ -14,6 +16,8 @@ enum class PredictionMode {
   kOracle,
 };
 
+/** The prediction names of files: "constant_velocity", "oracle". */
+const core::EnumNames<PredictionMode>& PredictionModeNames();
 /** "constant_velocity" or "oracle". */
 std::string ToString(PredictionMode mode);
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "uavnav/core/enum_names.h"
+
 namespace uavnav::planning {
 
 /** The OMPL planners ReferencePlanner can run. */
@@ -13,6 +15,9 @@ enum class PlannerType {
   kPrmStar,          ///< "prmstar": ompl::geometric::PRMstar
   kBitStar,          ///< "bitstar": ompl::geometric::BITstar
 };
+
+/** The planner names of files and flags: "rrtstar", "informed_rrtstar", "prmstar", "bitstar". */
+const core::EnumNames<PlannerType>& PlannerTypeNames();
 
 /** "rrtstar", "informed_rrtstar", "prmstar" or "bitstar". */
 std::string ToString(PlannerType type);

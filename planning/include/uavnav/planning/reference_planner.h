@@ -38,6 +38,9 @@ enum class PlanStatus {
   kInvalidGoal,   ///< "invalid_goal": the goal is out of bounds or too close to an obstacle
 };
 
+/** The status names of outputs: "solved", "approximate", "no_path", "invalid_start", "invalid_goal". */
+const core::EnumNames<PlanStatus>& PlanStatusNames();
+
 /** "solved", "approximate", "no_path", "invalid_start", "invalid_goal". */
 std::string ToString(PlanStatus status);
 

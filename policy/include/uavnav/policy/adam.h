@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "uavnav/policy/check.h"
+#include "uavnav/core/demand.h"
 #include "uavnav/policy/mlp.h"
 
 namespace uavnav::policy {
@@ -41,7 +41,7 @@ class Adam {
    */
   void StepAndTrack(const VectorX<Scalar>& grad, double learning_rate, VectorX<Scalar>* params,
                     double tau, VectorX<Scalar>* target) {
-    UAVNAV_POLICY_DEMAND(grad.size() == m_.size() && params->size() == m_.size() &&
+    UAVNAV_DEMAND(grad.size() == m_.size() && params->size() == m_.size() &&
                              (target == nullptr || target->size() == m_.size()),
                          "Adam step with a vector of the wrong size");
     ++steps_;

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "uavnav/policy/check.h"
+#include "uavnav/core/demand.h"
 #include "uavnav/policy/gemm.h"
 #include "uavnav/policy/random.h"
 
@@ -82,8 +82,8 @@ class MlpWorkspace {
    */
   void PermuteColumns(int begin, const std::vector<int>& order, MatrixX<Scalar>* scratch) {
     const int n = static_cast<int>(order.size());
-    UAVNAV_POLICY_DEMAND(begin >= 0 && begin + n <= batch_, "permutation out of range");
-    UAVNAV_POLICY_DEMAND(scratch->rows() >= max_layer_size() && scratch->cols() >= n,
+    UAVNAV_DEMAND(begin >= 0 && begin + n <= batch_, "permutation out of range");
+    UAVNAV_DEMAND(scratch->rows() >= max_layer_size() && scratch->cols() >= n,
                          "scratch too small");
     for (MatrixX<Scalar>& a : activations_) {
       for (int k = 0; k < n; ++k) scratch->col(k).head(a.rows()) = a.col(begin + order[k]);
@@ -205,9 +205,9 @@ class Mlp {
    * (all columns when `columns` < 0). No allocation.
    */
   void Forward(MlpWorkspace<Scalar>& ws, int columns = -1) const {
-    UAVNAV_POLICY_DEMAND(Fits(ws), "workspace made for another network shape");
+    UAVNAV_DEMAND(Fits(ws), "workspace made for another network shape");
     const int n = columns < 0 ? ws.batch_ : columns;
-    UAVNAV_POLICY_DEMAND(n <= ws.batch_, "more columns than the workspace holds");
+    UAVNAV_DEMAND(n <= ws.batch_, "more columns than the workspace holds");
     for (int l = 0; l < num_layers(); ++l) {
       const MatrixX<Scalar>& x = ws.activations_[l];
       MatrixX<Scalar>& z = ws.activations_[l + 1];
@@ -239,14 +239,14 @@ class Mlp {
    */
   void Backward(MlpWorkspace<Scalar>& ws, VectorX<Scalar>* param_grad, ColumnRange param_columns,
                 ColumnRange input_columns = {}) const {
-    UAVNAV_POLICY_DEMAND(Fits(ws), "workspace made for another network shape");
-    UAVNAV_POLICY_DEMAND(param_grad == nullptr || param_grad->size() == num_parameters(),
+    UAVNAV_DEMAND(Fits(ws), "workspace made for another network shape");
+    UAVNAV_DEMAND(param_grad == nullptr || param_grad->size() == num_parameters(),
                          "gradient vector of the wrong size");
     // Hidden deltas are needed on the hull of both column ranges.
     int begin = ws.batch_, end = 0;
     for (const ColumnRange& r : {param_columns, input_columns}) {
       if (r.count <= 0) continue;
-      UAVNAV_POLICY_DEMAND(r.begin >= 0 && r.begin + r.count <= ws.batch_, "column range");
+      UAVNAV_DEMAND(r.begin >= 0 && r.begin + r.count <= ws.batch_, "column range");
       begin = std::min(begin, r.begin);
       end = std::max(end, r.begin + r.count);
     }
@@ -312,7 +312,7 @@ MlpWorkspace<Scalar>::MlpWorkspace(const Mlp<Scalar>& net, int batch)
 /** Soft target update, target <- tau * source + (1 - tau) * target, over flat vectors. */
 template <typename Scalar>
 void SoftUpdate(const VectorX<Scalar>& source, double tau, VectorX<Scalar>* target) {
-  UAVNAV_POLICY_DEMAND(source.size() == target->size(), "soft update of different shapes");
+  UAVNAV_DEMAND(source.size() == target->size(), "soft update of different shapes");
   const Scalar t = static_cast<Scalar>(tau);
   target->array() = t * source.array() + (Scalar(1) - t) * target->array();
 }

@@ -123,7 +123,7 @@ class SacLearner {
    * actor_grad, critic_grad[0..1] and log_alpha_grad. Changes no parameter.
    */
   SacLosses ComputeGradients(const TransitionBatch<Scalar>& batch) {
-    UAVNAV_POLICY_DEMAND(batch.size() == batch_, "batch of the wrong size");
+    UAVNAV_DEMAND(batch.size() == batch_, "batch of the wrong size");
     const int B = batch_, O = obs_dim_, A = act_dim_;
     const Scalar a = alpha();
     const Scalar inv_b = Scalar(1) / static_cast<Scalar>(B);

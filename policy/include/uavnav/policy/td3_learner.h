@@ -83,7 +83,7 @@ class Td3Learner {
    * `with_actor`). Changes no parameter.
    */
   Td3Losses ComputeGradients(const TransitionBatch<Scalar>& batch, bool with_actor) {
-    UAVNAV_POLICY_DEMAND(batch.size() == batch_, "batch of the wrong size");
+    UAVNAV_DEMAND(batch.size() == batch_, "batch of the wrong size");
     const int B = batch_, O = obs_dim_, A = act_dim_;
     const Scalar inv_b = Scalar(1) / static_cast<Scalar>(B);
     const int nc = static_cast<int>(critic.size());

@@ -1,9 +1,9 @@
-#include "uavnav/policy/random.h"
+#include "uavnav/core/random.h"
 
 #include <sstream>
 #include <stdexcept>
 
-namespace uavnav::policy {
+namespace uavnav::core {
 
 std::string Rng::SaveState() const {
   std::ostringstream out;
@@ -19,4 +19,4 @@ void Rng::LoadState(const std::string& state) {
   engine_ = engine;
 }
 
-}  // namespace uavnav::policy
+}  // namespace uavnav::core

@@ -1,0 +1,206 @@
+#include "uavnav/core/yaml_reader.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+
+namespace uavnav::core {
+namespace {
+
+std::string Line(const YAML::Mark& mark) { return std::to_string(mark.line + 1); }
+
+struct LimitExceeded {
+  std::string what;
+};
+
+// A first pass over the events: refuses aliases and nesting deeper than kMaxYamlDepth before
+// the node tree is built (yaml-cpp resolves an alias into a shared node, so a file of a few
+// lines can stand for an exponentially large tree).
+class LimitChecker : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw LimitExceeded{"YAML aliases (*name) are not supported, found one at line " + Line(mark)};
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Enter(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Enter(mark);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void Enter(const YAML::Mark& mark) {
+    if (++depth_ > kMaxYamlDepth) {
+      throw LimitExceeded{"nesting deeper than " + std::to_string(kMaxYamlDepth) +
+                          " levels at line " + Line(mark)};
+    }
+  }
+  int depth_ = 0;
+};
+
+}  // namespace
+
+std::string DescribeYaml(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  return "a map";
+}
+
+YAML::Node LoadYamlText(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxYamlBytes) {
+    throw ConfigError(source, "", "file is " + std::to_string(text.size()) +
+                                      " bytes, more than the " + std::to_string(kMaxYamlBytes) +
+                                      " a YAML file may have");
+  }
+  if (text.find('\0') != std::string::npos) {
+    throw ConfigError(source, "", "not a YAML text file (holds a NUL byte)");
+  }
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    LimitChecker checker;
+    int documents = 0;
+    while (parser.HandleNextDocument(checker)) {
+      if (++documents > 1) throw ConfigError(source, "", "holds more than one YAML document");
+    }
+    return YAML::Load(text);
+  } catch (const LimitExceeded& e) {
+    throw ConfigError(source, "", e.what);
+  } catch (const YAML::Exception& e) {
+    std::string message = e.msg;
+    if (message.empty()) message = "unreadable";
+    throw ConfigError(source, "", "YAML syntax error at line " + Line(e.mark) + ": " + message);
+  }
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlBytes) {
+    throw ConfigError(path, "", "file is " + std::to_string(size) + " bytes, more than the " +
+                                    std::to_string(kMaxYamlBytes) + " a YAML file may have");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, "", "cannot read file: read error");
+  return text.str();
+}
+
+YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }
+
+YAML::Node LoadYamlMapFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  if (!root.IsMap()) throw ConfigError(path, "", "expected a map, got " + DescribeYaml(root));
+  return root;
+}
+
+std::string ResolvePath(const std::string& base_dir, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+std::string YamlKey(const YAML::Node& key, const std::string& source, const std::string& path) {
+  // yaml-cpp's own conversion would throw its TypedBadConversion, not a keyed error.
+  if (!key.IsScalar()) {
+    throw ConfigError(source, path, "expected a name as the key, got " + DescribeYaml(key));
+  }
+  return key.Scalar();
+}
+
+std::optional<double> YamlIntegralNumber(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  double value;
+  if (!YAML::convert<double>::decode(node, value)) return std::nullopt;
+  if (!std::isfinite(value) || value != std::floor(value)) return std::nullopt;
+  return value;
+}
+
+void YamlReader::RequireMap(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsMap()) Fail(path, "expected a map, got " + DescribeYaml(node));
+}
+
+void YamlReader::CheckKeys(const YAML::Node& node, const std::string& path,
+                           const std::set<std::string>& allowed) const {
+  for (const auto& item : node) {
+    const std::string key = Key(item.first, path);
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(Join(path, key), "unknown key (allowed: " + list + ")");
+    }
+  }
+}
+
+const YAML::Node YamlReader::Required(const YAML::Node& map, const std::string& path,
+                                      const std::string& key) const {
+  const YAML::Node node = map[key];
+  if (!node.IsDefined() || node.IsNull()) Fail(Join(path, key), "missing");
+  return node;
+}
+
+double YamlReader::Number(const YAML::Node& node, const std::string& key) const {
+  double value;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
+    Fail(key, "expected a number, got " + DescribeYaml(node));
+  }
+  if (!std::isfinite(value)) Fail(key, "must be finite, got " + node.Scalar());
+  return value;
+}
+
+double YamlReader::Positive(const YAML::Node& map, const std::string& path,
+                            const std::string& key) const {
+  const double value = Number(map, path, key);
+  if (value <= 0) Fail(Join(path, key), "must be > 0, got " + FormatNumber(value));
+  return value;
+}
+
+int YamlReader::Integer(const YAML::Node& node, const std::string& key) const {
+  const double value = Number(node, key);
+  if (value != std::floor(value) || std::abs(value) > 1e9) {
+    Fail(key, "expected an integer, got " + node.Scalar());
+  }
+  return static_cast<int>(value);
+}
+
+int YamlReader::PositiveIntegerOr(const YAML::Node& map, const std::string& path,
+                                  const std::string& key, int fallback) const {
+  const YAML::Node node = map[key];
+  if (!node.IsDefined()) return fallback;
+  const int value = Integer(node, Join(path, key));
+  if (value < 1) Fail(Join(path, key), "must be >= 1, got " + std::to_string(value));
+  return value;
+}
+
+bool YamlReader::Bool(const YAML::Node& node, const std::string& key) const {
+  bool value;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    Fail(key, "expected true or false, got " + DescribeYaml(node));
+  }
+  return value;
+}
+
+std::string YamlReader::String(const YAML::Node& map, const std::string& path,
+                               const std::string& key) const {
+  const YAML::Node node = Required(map, path, key);
+  if (!node.IsScalar()) Fail(Join(path, key), "expected a string, got " + DescribeYaml(node));
+  return node.Scalar();
+}
+
+}  // namespace uavnav::core
