@@ -10,10 +10,8 @@
 #include "commands.h"
 #include "eval_report.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/benchmark.h"
+#include "uavnav/hybrid/eval_run.h"
 #include "uavnav/hybrid/evaluation.h"
-#include "uavnav/hybrid/controller_factory.h"
-#include "uavnav/hybrid/recording.h"
 #include "uavnav/hybrid/shard.h"
 
 namespace uavnav::apps {
@@ -106,64 +104,36 @@ void AddEvalCommand(CLI::App& app) {
     if (!a->episodes_csv.empty()) RequireOutputFolder("--episodes-csv", a->episodes_csv);
     if (!a->out.empty()) RequireOutputFolder("--out", a->out);
     CheckRecordFlags(a->record, record_episodes->count() > 0, a->record_episodes);
-    auto scenario =
-        std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(a->scenario));
-    hybrid::EnvConfig env = hybrid::LoadEnvConfig(a->env);
-    // A checkpoint's env settings apply unless --env says otherwise.
-    const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
-        a->controller, a->checkpoint, scenario, &env, env_option->count() == 0);
-    hybrid::EvaluationConfig config;
-    config.episodes = a->episodes;
-    config.seed = static_cast<uint64_t>(a->seed);
-    config.threads = a->threads;
-    config.supervisor = ParseOnOff("--supervisor", a->supervisor);
-    if (config.supervisor && !a->supervisor_config.empty()) {
-      config.supervisor_config = hybrid::LoadSupervisorConfig(a->supervisor_config);
-    }
-    config.Validate();
-    // A generator scenario has one reference per layout (planned as its layouts are flown).
-    planning::Path reference_path;
-    if (a->reference && scenario->has_layout()) {
-      config.reference_per_layout = true;
-    } else if (a->reference) {
-      const planning::PlanResult plan = hybrid::PlanReferencePath(scenario, env);
-      if (plan.solved()) reference_path = plan.waypoints;
-      config.reference_path_length_m = plan.solved() ? plan.length_m : 0.0;
-    }
-    if (!a->record.empty()) config.record_episodes = std::min(a->record_episodes, config.episodes);
-
-    const std::string name = hybrid::ToString(env.profile) + "/" + flyer->name() +
-                             (config.supervisor ? "+supervisor" : "");
-    nlohmann::ordered_json fingerprint;
-    if (!a->out.empty()) {
-      fingerprint = hybrid::EvalFingerprint(a->scenario, env, a->controller, a->checkpoint, config);
-    }
-    const int step = std::max(1, config.episodes / shard.count / 20);
-    const hybrid::EvalShard run = hybrid::EvaluateShard(
-        scenario, env, *flyer, config, shard, fingerprint, name, [a, step](int done, int total) {
-          if (!a->quiet && (done % step == 0 || done == total)) {
-            std::fprintf(stderr, "\reval: %d/%d episodes", done, total);
-            if (done == total) std::fprintf(stderr, "\n");
-          }
-        });
-    if (!a->out.empty()) hybrid::WriteEvalShard(run, a->out);
+    hybrid::EvalRequest request;
+    request.controller = a->controller;
+    request.checkpoint = a->checkpoint;
+    request.scenario = a->scenario;
+    request.env = a->env;
+    request.env_given = env_option->count() > 0;
+    request.supervisor_config = a->supervisor_config;
+    request.evaluation.episodes = a->episodes;
+    request.evaluation.seed = static_cast<uint64_t>(a->seed);
+    request.evaluation.threads = a->threads;
+    request.evaluation.supervisor = ParseOnOff("--supervisor", a->supervisor);
+    if (!a->record.empty()) request.evaluation.record_episodes = std::min(a->record_episodes, a->episodes);
+    request.reference = a->reference;
+    request.shard = shard;
+    request.out = a->out;
+    request.episodes_csv = a->episodes_csv;
+    request.record = a->record;
+    const int step = std::max(1, a->episodes / shard.count / 20);
+    const hybrid::EvalRun run = hybrid::RunEval(request, [a, step](int done, int total) {
+      if (!a->quiet && (done % step == 0 || done == total)) {
+        std::fprintf(stderr, "\reval: %d/%d episodes", done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+      }
+    });
     if (shard.count > 1) {
       std::printf("eval: wrote shard %s (episodes %d..%d of %d) to %s\n", shard.ToString().c_str(),
-                  shard.begin(config.episodes), shard.end(config.episodes) - 1, config.episodes,
-                  a->out.c_str());
+                  shard.begin(a->episodes), shard.end(a->episodes) - 1, a->episodes, a->out.c_str());
       return;
     }
-    const hybrid::EvaluationResult result = hybrid::ToEvaluationResult(run);
-    if (!a->episodes_csv.empty()) WriteEpisodesCsv(a->episodes_csv, name, result.episodes);
-    if (!a->record.empty()) {
-      hybrid::Recording recording = hybrid::MakeRecording(*scenario, env, reference_path);
-      for (const hybrid::EpisodeRecording& e : run.recordings) {
-        recording.episodes.push_back(e);
-        recording.episodes.back().method = name;
-      }
-      hybrid::SaveRecording(recording, a->record);
-    }
-    PrintEvaluation(run, result, a->json);
+    PrintEvaluation(run.shard, run.result, a->json);
   });
 }
 

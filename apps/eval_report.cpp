@@ -56,13 +56,6 @@ void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResul
   }
 }
 
-void WriteEpisodesCsv(const std::string& path, const std::string& method,
-                      const std::vector<hybrid::EpisodeInfo>& episodes) {
-  std::string csv = hybrid::EpisodeCsvHeader();
-  for (const hybrid::EpisodeInfo& e : episodes) csv += hybrid::EpisodeCsvRow(method, e);
-  hybrid::WriteAtomically(path, csv);
-}
-
 void RequireOutputFolder(const std::string& flag, const std::string& path) {
   const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(folder)) {

@@ -13,10 +13,6 @@ namespace uavnav::apps {
  */
 void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json);
 
-/** Writes the per-episode CSV (EpisodeCsvHeader + one row per episode), atomically. */
-void WriteEpisodesCsv(const std::string& path, const std::string& method,
-                      const std::vector<hybrid::EpisodeInfo>& episodes);
-
 /**
  * Refuses an output file whose folder does not exist, before any work is done.
  * @throws geometry::ConfigError("command line", flag, ...) naming the folder.

@@ -7,6 +7,7 @@
 #include "eval_report.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/bench_shard.h"
+#include "uavnav/hybrid/eval_run.h"
 #include "uavnav/hybrid/shard.h"
 
 namespace uavnav::apps {
@@ -53,7 +54,7 @@ void AddMergeCommand(CLI::App& app) {
     for (const std::string& file : a->shards) shards.push_back(hybrid::ReadEvalShard(file));
     const hybrid::EvalShard run = hybrid::MergeEvalShards(shards, a->shards);
     const hybrid::EvaluationResult result = hybrid::ToEvaluationResult(run);
-    if (!a->episodes_csv.empty()) WriteEpisodesCsv(a->episodes_csv, run.method, result.episodes);
+    if (!a->episodes_csv.empty()) hybrid::WriteEpisodesCsv(a->episodes_csv, run.method, result.episodes);
     PrintEvaluation(run, result, a->json);
   });
 }

@@ -1,0 +1,64 @@
+#include "uavnav/hybrid/eval_run.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "uavnav/hybrid/benchmark.h"
+#include "uavnav/hybrid/controller_factory.h"
+#include "uavnav/hybrid/recording.h"
+
+namespace uavnav::hybrid {
+
+EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>& progress) {
+  auto scenario =
+      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(request.scenario));
+  EnvConfig env = LoadEnvConfig(request.env);
+  // A checkpoint's env settings apply unless the env file was chosen.
+  const std::unique_ptr<Controller> flyer =
+      MakeController(request.controller, request.checkpoint, scenario, &env, !request.env_given);
+  EvaluationConfig config = request.evaluation;
+  if (config.supervisor && !request.supervisor_config.empty()) {
+    config.supervisor_config = LoadSupervisorConfig(request.supervisor_config);
+  }
+  config.Validate();
+  // A generator scenario has one reference per layout (planned as its layouts are flown).
+  planning::Path reference_path;
+  if (request.reference && scenario->has_layout()) {
+    config.reference_per_layout = true;
+  } else if (request.reference) {
+    const planning::PlanResult plan = PlanReferencePath(scenario, env);
+    if (plan.solved()) reference_path = plan.waypoints;
+    config.reference_path_length_m = plan.solved() ? plan.length_m : 0.0;
+  }
+
+  EvalRun out;
+  out.name = ToString(env.profile) + "/" + flyer->name() + (config.supervisor ? "+supervisor" : "");
+  nlohmann::ordered_json fingerprint;
+  if (!request.out.empty()) {
+    fingerprint = EvalFingerprint(request.scenario, env, request.controller, request.checkpoint, config);
+  }
+  out.shard = EvaluateShard(scenario, env, *flyer, config, request.shard, fingerprint, out.name,
+                            progress);
+  if (!request.out.empty()) WriteEvalShard(out.shard, request.out);
+  if (request.shard.count > 1) return out;
+  out.result = ToEvaluationResult(out.shard);
+  if (!request.episodes_csv.empty()) WriteEpisodesCsv(request.episodes_csv, out.name, out.result.episodes);
+  if (!request.record.empty()) {
+    Recording recording = MakeRecording(*scenario, env, reference_path);
+    for (const EpisodeRecording& e : out.shard.recordings) {
+      recording.episodes.push_back(e);
+      recording.episodes.back().method = out.name;
+    }
+    SaveRecording(recording, request.record);
+  }
+  return out;
+}
+
+void WriteEpisodesCsv(const std::string& path, const std::string& method,
+                      const std::vector<EpisodeInfo>& episodes) {
+  std::string csv = EpisodeCsvHeader();
+  for (const EpisodeInfo& e : episodes) csv += EpisodeCsvRow(method, e);
+  WriteAtomically(path, csv);
+}
+
+}  // namespace uavnav::hybrid
