@@ -169,12 +169,31 @@ BenchConfig LoadBenchConfig(const std::string& path) {
   return config;
 }
 
+namespace {
+BenchResult RunBenchmarkInto(const BenchConfig& config, const std::string& out_dir, int threads,
+                             const std::function<void(const std::string&, int, int)>& progress);
+}  // namespace
+
 BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, int threads,
                          const std::function<void(const std::string&, int, int)>& progress) {
   // Refuse an unusable output folder before the episodes, not after them.
   std::error_code ec;
+  const bool existed = fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec) throw ConfigError("command line", "--out", "cannot create '" + out_dir + "': " + ec.message());
+  try {
+    return RunBenchmarkInto(config, out_dir, threads, progress);
+  } catch (...) {
+    // Nothing partial is left behind (DESIGN §7): a folder this run created goes again.
+    if (!existed) fs::remove_all(out_dir, ec);
+    throw;
+  }
+}
+
+namespace {
+
+BenchResult RunBenchmarkInto(const BenchConfig& config, const std::string& out_dir, int threads,
+                             const std::function<void(const std::string&, int, int)>& progress) {
   // The unsharded bench is the one-shard case, so that merged shards equal it by construction.
   const BenchShard whole = RunBenchShard(config, ShardSpec{}, threads, progress);
   BenchResult result = WriteBenchResults(whole, out_dir);
@@ -192,6 +211,8 @@ BenchResult RunBenchmark(const BenchConfig& config, const std::string& out_dir, 
   }
   return result;
 }
+
+}  // namespace
 
 std::string ResultsTable(const nlohmann::ordered_json& summary) {
   std::ostringstream t;

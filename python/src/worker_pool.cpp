@@ -26,15 +26,26 @@ void WorkerPool::Run(const std::function<void(int)>& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &job;
+    error_ = nullptr;
     open_ = true;
     ++generation_;
   }
   wake_.notify_all();
-  job(0);
+  std::exception_ptr mine;
+  try {
+    job(0);
+  } catch (...) {
+    mine = std::current_exception();
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   open_ = false;  // late risers skip this job: its work is all taken
+  // Even when job(0) threw: the workers still use `job`, which dies when Run returns.
   finished_.wait(lock, [this] { return running_ == 0; });
   job_ = nullptr;
+  std::exception_ptr error = mine ? mine : error_;
+  error_ = nullptr;
+  lock.unlock();
+  if (error) std::rethrow_exception(error);
 }
 
 void WorkerPool::Loop(int worker) {
@@ -50,9 +61,15 @@ void WorkerPool::Loop(int worker) {
       job = job_;
       ++running_;
     }
-    (*job)(worker);
+    std::exception_ptr error;
+    try {
+      (*job)(worker);
+    } catch (...) {
+      error = std::current_exception();
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !error_) error_ = error;
       if (--running_ == 0) finished_.notify_one();
     }
   }

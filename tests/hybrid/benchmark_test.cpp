@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/policy/agent.h"
 #include "uavnav/hybrid/training.h"
 #include "test_files.h"
 
@@ -138,6 +139,35 @@ TEST_CASE("Bad bench configs name the file, key and value", "[bench][errors]") {
   CHECK(load("episodes: 2.0\nmethods: [{name: a, controller: straight, env: e}]\n").episodes == 2);
   REQUIRE_THROWS_WITH(load("episodes: 2.5\nmethods: [{name: a, controller: straight, env: e}]\n"),
                       dir + "/b.yaml: episodes: expected an integer, got '2.5'");
+}
+
+TEST_CASE("A bench that fails leaves no output folder; a worker's exception reaches the caller",
+          "[bench][errors][threads]") {
+  const std::string dir = TempDir("bench_fails");
+  // A policy for 5 observations, saved without env settings: the bench's env gives 27, which
+  // the controller finds out in Reset, on an evaluation worker thread.
+  policy::AgentConfig agent_config;
+  agent_config.actor_hidden = {4};
+  agent_config.critic_hidden = {4};
+  policy::Rng rng(1);
+  policy::MakeAgent(agent_config, 5, 3, rng)->Save(dir + "/five.ckpt");
+  std::ofstream(dir + "/bench.yaml")
+      << "scenario: " << kSource << "/configs/scenarios/paper_test.yaml\nepisodes: 4\n"
+      << "methods:\n"
+      << "  - {name: hybrid/straight, controller: straight, env: " << kSource << "/configs/env/hybrid_extended27.yaml}\n"
+      << "  - {name: learned/five, checkpoint: five.ckpt, env: " << kSource << "/configs/env/hybrid_extended27.yaml}\n";
+  const BenchConfig config = LoadBenchConfig(dir + "/bench.yaml");
+  for (int threads : {1, 2}) {
+    INFO(threads << " threads");
+    CHECK_THROWS_WITH(RunBenchmark(config, dir + "/out", threads),
+                      dir + "/five.ckpt: the agent expects 5 observations, the environment gives 27 "
+                            "(check the env config's observation type)");
+    CHECK_FALSE(fs::exists(dir + "/out"));
+  }
+  // An output folder that existed before stays (only what the bench created is removed).
+  fs::create_directories(dir + "/kept");
+  CHECK_THROWS(RunBenchmark(config, dir + "/kept", 2));
+  CHECK(fs::is_directory(dir + "/kept"));
 }
 
 }  // namespace

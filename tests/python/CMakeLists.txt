@@ -20,3 +20,10 @@ add_test(NAME python/example_evaluate_policy
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/evaluate_policy.py 5)
 set_tests_properties(python/example_random_agent python/example_evaluate_policy PROPERTIES
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+
+# The module's thread pool is plain C++: its own Catch2 test (exceptions reach the caller).
+add_executable(uavnav_worker_pool_tests worker_pool_test.cpp ${PROJECT_SOURCE_DIR}/python/src/worker_pool.cpp
+  $<TARGET_OBJECTS:uavnav_catch_main>)
+target_include_directories(uavnav_worker_pool_tests PRIVATE ${PROJECT_SOURCE_DIR}/python/src)
+target_link_libraries(uavnav_worker_pool_tests PRIVATE Catch2::Catch2 Threads::Threads uavnav_warnings)
+catch_discover_tests(uavnav_worker_pool_tests TEST_PREFIX "python/")
