@@ -15,11 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using geometry::ConfigError;
 
-struct TopLevel {
-  std::string scenario, env, warmup_controller;
-  int64_t episodes = 0, checkpoint_every = 0, validation_episodes = 0;
-};
-
 // Reads one optional section with `fields`.
 template <typename Config>
 void ReadSection(const YAML::Node& root, const std::string& key, const std::string& source,
@@ -61,23 +56,17 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
     if (!sections.count(key)) top[key] = item.second;
   }
   TrainingConfig config;
-  TopLevel t{config.scenario, config.env, config.warmup_controller, config.episodes,
-             config.checkpoint_every, config.validation_episodes};
-  internal::YamlFields<TopLevel>()
-      .String("scenario", &TopLevel::scenario)
-      .String("env", &TopLevel::env)
-      .String("warmup_controller", &TopLevel::warmup_controller)
-      .Integer("episodes", &TopLevel::episodes)
-      .Integer("checkpoint_every", &TopLevel::checkpoint_every)
-      .Integer("validation_episodes", &TopLevel::validation_episodes)
-      .Read(top, path, &t);
+  internal::YamlFields<TrainingConfig>()
+      .String("scenario", &TrainingConfig::scenario)
+      .String("env", &TrainingConfig::env)
+      .String("warmup_controller", &TrainingConfig::warmup_controller)
+      .Integer("episodes", &TrainingConfig::episodes)
+      .Integer("checkpoint_every", &TrainingConfig::checkpoint_every)
+      .Integer("validation_episodes", &TrainingConfig::validation_episodes)
+      .Read(top, path, &config);
   const std::string base = fs::path(path).parent_path().string();
-  config.scenario = internal::ResolvePath(base, t.scenario);
-  config.env = internal::ResolvePath(base, t.env);
-  config.episodes = t.episodes;
-  config.warmup_controller = t.warmup_controller;
-  config.checkpoint_every = t.checkpoint_every;
-  config.validation_episodes = t.validation_episodes;
+  config.scenario = internal::ResolvePath(base, config.scenario);
+  config.env = internal::ResolvePath(base, config.env);
 
   using policy::AgentConfig;
   ReadSection(root, "agent", path,
