@@ -57,9 +57,14 @@ PlannerConfig DefaultTrackerInitialPlanner() {
 PlannerConfig DefaultTrackerReplanner() {
   PlannerConfig config;
   config.planner = PlannerType::kRrtStar;
-  // Ends 150 iterations after the first solution (repeatable); the clock only stops searches
-  // that find nothing.
-  config.time_limit_s = 0.2;
+  // Ends 150 iterations after the first solution, or after 60 000 iterations without one: both
+  // counts, so a replan finds the same path on a quiet and on a loaded machine. (A 0.2 s clock
+  // ended the searches that find nothing before: after 11 000 to 44 000 iterations depending on
+  // the load, so the flight differed.) The clock only guards against a pathological scene: the
+  // full budget in a scene with no way through takes 3.6 s here.
+  config.max_iterations = 60000;  // of 2941 replans (60 paper_test episodes), solved ones took
+                                  // up to 56 000 iterations
+  config.time_limit_s = 30.0;
   config.iterations_after_first_solution = 150;
   config.safety_distance_m = 2.5;
   config.monotone_altitude = true;

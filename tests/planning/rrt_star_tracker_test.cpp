@@ -92,6 +92,31 @@ dynamic_obstacles:
   }
 }
 
+TEST_CASE("a replan that finds nothing ends on its iteration budget, not the clock",
+          "[planning]") {
+  // A full-width, full-height wall between start and goal: no path exists, so the search runs
+  // until a limit. It must be the iteration count (repeatable on any machine load), with the
+  // clock far away.
+  const auto scene = SceneFromYaml(R"(
+name: walled
+bounds: {min: [0, 0, 0], max: [40, 20, 15]}
+start: [4, 10, 5]
+goal: [36, 10, 5]
+static_obstacles:
+  - {name: wall, shape: box, size: [2, 20, 15], position: [20, 10, 7.5], rpy: [0, 0, 0]}
+)");
+  REQUIRE(DefaultTrackerReplanner().max_iterations > 0);
+  PlannerConfig config = DefaultTrackerReplanner();
+  config.max_iterations = 3000;  // the default's clock guard, a budget small enough for a test
+  PlanQuery query;
+  query.start = scene->start();
+  query.goal = scene->goal();
+  const PlanResult result = ReferencePlanner(scene, config).Plan(query);
+  CHECK_FALSE(result.solved());
+  // The termination condition counts each evaluation and stops on the first one past the budget.
+  CHECK(result.iterations == config.max_iterations + 1);
+}
+
 TEST_CASE("bad tracker configs are refused with the nested field", "[planning]") {
   const auto scene = SceneFromYaml(test::kPillarScene);
   RrtStarTrackerConfig config;

@@ -22,8 +22,10 @@ namespace uavnav::planning {
 PlannerConfig DefaultTrackerInitialPlanner();
 
 /**
- * The tracker's default replanning: RRT*, stop 150 iterations after the first solution or at
- * 50 ms, climbing only, 2.5 m planned clearance.
+ * The tracker's default replanning: RRT*, stop 150 iterations after the first solution or after
+ * 60 000 iterations without one (counts, not the clock, so that a loaded machine flies the same
+ * episodes; a 30 s clock only guards against a pathological scene), climbing only, 2.5 m planned
+ * clearance.
  */
 PlannerConfig DefaultTrackerReplanner();
 
