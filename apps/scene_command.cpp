@@ -83,7 +83,7 @@ void AddSceneCommand(CLI::App& app) {
                                     {"trajectory", o.trajectory},
                                     {"bounding_radius", o.bounding_radius_m},
                                     {"period", o.period_s},
-                                    {"max_speed", o.max_speed_m_s},
+                                    {"max_speed", o.max_speed_mps},
                                     {"min_distance_to_line", o.min_distance_to_line_m},
                                     {"min_start_clearance", o.min_start_clearance_m},
                                     {"min_goal_clearance", o.min_goal_clearance_m}});
@@ -121,7 +121,7 @@ void AddSceneCommand(CLI::App& app) {
                 "period s", "v max", "to line", "start cl", "goal cl", "bound r");
     for (const auto& o : summary.obstacles) {
       std::printf("  %-12s %-8s %-10s %8.1f %8.2f %9.2f %9.2f %9.2f %9.2f\n", o.name.c_str(),
-                  o.shape.c_str(), o.trajectory.c_str(), o.period_s, o.max_speed_m_s,
+                  o.shape.c_str(), o.trajectory.c_str(), o.period_s, o.max_speed_mps,
                   o.min_distance_to_line_m, o.min_start_clearance_m, o.min_goal_clearance_m,
                   o.bounding_radius_m);
     }

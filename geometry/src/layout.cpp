@@ -215,7 +215,7 @@ TrajectoryKindSpec ReadTrajectoryKind(const Reader& r, const YAML::Node& map,
   r.RequireMap(map, path);
   TrajectoryKindSpec k;
   std::set<std::string> keys = {"speed"};
-  k.speed_m_s = ReadRange(r, map, path, "speed", Bound::kPositive);
+  k.speed_mps = ReadRange(r, map, path, "speed", Bound::kPositive);
   if (type == "circular") {
     k.type = TrajectoryType::kCircular;
     keys.insert({"radius", "planes"});
@@ -732,7 +732,7 @@ class LayoutBuilder {
       TrajectoryParams q;
       q.type = kind.type;
       q.center_m = corridor.Draw(rng, spec.corridor);
-      q.angular_speed_rad_s = 1.0;
+      q.angular_speed_radps = 1.0;
       auto plane = [&] {
         return kind.planes.empty() ? Plane::kXY : kind.planes[rng.Index(kind.planes.size())];
       };
@@ -777,10 +777,10 @@ class LayoutBuilder {
           break;
       }
       // Velocity is linear in ω: scale it so the peak speed is the drawn one; random direction.
-      const double speed = rng.Uniform(kind.speed_m_s);
+      const double speed = rng.Uniform(kind.speed_mps);
       const double direction = rng.Unit() < 0.5 ? -1.0 : 1.0;
       const double peak = PeakSpeed(Trajectory(q));
-      q.angular_speed_rad_s = direction * speed / peak;
+      q.angular_speed_radps = direction * speed / peak;
       o.trajectory = Trajectory(q);
 
       const MotionCheck m = CheckMotion(o, s.start_, s.goal_, limits.samples_per_period);
@@ -860,7 +860,7 @@ std::string ShapeFields(const Obstacle& o) {
 
 std::string TrajectoryFields(const TrajectoryParams& q) {
   std::string out = "type: " + ToString(q.type);
-  const std::string w = ", angular_speed: " + Num(q.angular_speed_rad_s);
+  const std::string w = ", angular_speed: " + Num(q.angular_speed_radps);
   switch (q.type) {
     case TrajectoryType::kStatic:
       out += ", position: " + Vec(q.center_m);

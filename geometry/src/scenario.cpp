@@ -55,14 +55,14 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     allow({"center", "radius", "angular_speed", "plane"});
     q.center_m = r.Vector3(node, path, "center");
     q.radius_m = r.Positive(node, path, "radius");
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
     q.plane = ParsePlane(r, node, path);
   } else if (type == "helix") {
     q.type = TrajectoryType::kHelix;
     allow({"center", "radius", "angular_speed", "vertical_amplitude", "vertical_cycles"});
     q.center_m = r.Vector3(node, path, "center");
     q.radius_m = r.Positive(node, path, "radius");
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
     q.vertical_amplitude_m = r.Positive(node, path, "vertical_amplitude");
     q.vertical_cycles = r.PositiveIntegerOr(node, path, "vertical_cycles", 1);
   } else if (type == "lissajous") {
@@ -73,7 +73,7 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     if ((q.amplitude_m.array() < 0).any() || q.amplitude_m.isZero()) {
       r.Fail(Reader::Join(path, "amplitude"), "must be >= 0 and not all zero");
     }
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
     if (node["multipliers"].IsDefined()) {
       const std::string key = Reader::Join(path, "multipliers");
       const Eigen::Vector3d m = r.Vector<3>(node["multipliers"], key);
@@ -95,7 +95,7 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     const std::string key = Reader::Join(path, "semi_axes");
     q.semi_axes_m = r.Vector<2>(r.Required(node, path, "semi_axes"), key);
     if ((q.semi_axes_m.array() <= 0).any()) r.Fail(key, "must be > 0");
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
     q.asymmetry = r.Number(node, path, "asymmetry");
     if (q.asymmetry < 0 || q.asymmetry >= 1) {
       r.Fail(Reader::Join(path, "asymmetry"), "must be in [0, 1), got " + FormatNumber(q.asymmetry));
@@ -109,7 +109,7 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     if ((q.segment_end_m - q.segment_start_m).norm() < 1e-6) {
       r.Fail(Reader::Join(path, "end"), "must differ from start");
     }
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
     q.wave_amplitude_m = r.NumberOr(node, path, "wave_amplitude", 0.0);
     if (q.wave_amplitude_m < 0) r.Fail(Reader::Join(path, "wave_amplitude"), "must be >= 0");
     q.wave_cycles = r.PositiveIntegerOr(node, path, "wave_cycles", 1);
@@ -118,7 +118,7 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     allow({"center", "amplitude", "angular_speed"});
     q.center_m = r.Vector3(node, path, "center");
     q.vertical_amplitude_m = r.Positive(node, path, "amplitude");
-    q.angular_speed_rad_s = angular_speed();
+    q.angular_speed_radps = angular_speed();
   } else {
     r.Fail(Reader::Join(path, "type"),
            "unknown trajectory type '" + type +

@@ -33,7 +33,7 @@ SceneSummary Summarize(const Scenario& scenario, int samples_per_period) {
     for (int k = 0; k < n; ++k) {
       const double t = s.period_s * k / n;
       const Eigen::Vector3d c = o.trajectory.Position(t);
-      s.max_speed_m_s = std::max(s.max_speed_m_s, o.trajectory.Velocity(t).norm());
+      s.max_speed_mps = std::max(s.max_speed_mps, o.trajectory.Velocity(t).norm());
       s.min_distance_to_line_m = std::min(
           s.min_distance_to_line_m, DistanceToSegment(c, scenario.start(), scenario.goal()));
       s.min_start_clearance_m = std::min(

@@ -39,8 +39,8 @@ Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
 }
 
 double Trajectory::period_s() const {
-  if (!is_dynamic() || params_.angular_speed_rad_s == 0.0) return 0.0;
-  return kTwoPi / std::abs(params_.angular_speed_rad_s);
+  if (!is_dynamic() || params_.angular_speed_radps == 0.0) return 0.0;
+  return kTwoPi / std::abs(params_.angular_speed_radps);
 }
 
 Trajectory Trajectory::WithPhase(double phase_s) const {
@@ -51,7 +51,7 @@ Trajectory Trajectory::WithPhase(double phase_s) const {
 
 Eigen::Vector3d Trajectory::Position(double t) const {
   const TrajectoryParams& q = params_;
-  const double w = q.angular_speed_rad_s;
+  const double w = q.angular_speed_radps;
   const double tau = t + q.phase_s;
   Eigen::Vector3d u, v;
   switch (q.type) {
@@ -91,7 +91,7 @@ Eigen::Vector3d Trajectory::Position(double t) const {
 
 Eigen::Vector3d Trajectory::Velocity(double t) const {
   const TrajectoryParams& q = params_;
-  const double w = q.angular_speed_rad_s;
+  const double w = q.angular_speed_radps;
   const double tau = t + q.phase_s;
   Eigen::Vector3d u, v;
   switch (q.type) {

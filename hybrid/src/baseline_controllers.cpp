@@ -49,12 +49,19 @@ void RequireBaselineController(const std::string& name, const std::string& sourc
 std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
                                                    std::shared_ptr<const geometry::Scenario> scenario,
                                                    const EnvConfig& env_config) {
+  // The planners command within the policy's velocity envelope of this env.
+  const planning::VelocityLimits limits = KinematicLimits::Policy(env_config).velocity;
   if (name == "straight") return std::make_unique<StraightController>();
   if (name == "random") return std::make_unique<RandomController>();
-  if (name == "potential_field") return std::make_unique<PotentialFieldController>();
+  if (name == "potential_field") {
+    planning::PotentialFieldConfig config;
+    config.limits = limits;
+    return std::make_unique<PotentialFieldController>(config);
+  }
   if (name == "rrtstar_tracker") {
     planning::RrtStarTrackerConfig config;
-    config.initial_planner.uav_radius_m = config.replan_planner.uav_radius_m = env_config.uav_radius;
+    config.limits = limits;
+    config.initial_planner.uav_radius_m = config.replan_planner.uav_radius_m = env_config.uav_radius_m;
     return std::make_unique<RrtStarTrackerController>(std::move(scenario), config);
   }
   RequireBaselineController(name, "command line", "--controller");

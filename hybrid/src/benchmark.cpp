@@ -90,8 +90,8 @@ planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario>
   pc.planner = planning::PlannerType::kRrtStar;
   pc.time_limit_s = 10.0;
   pc.max_iterations = 4000;
-  pc.safety_distance_m = env.safety_distance;
-  pc.uav_radius_m = env.uav_radius;
+  pc.safety_distance_m = env.safety_distance_m;
+  pc.uav_radius_m = env.uav_radius_m;
   pc.monotone_altitude = true;
   return planning::ReferencePlanner(scenario, pc).Plan();
 }

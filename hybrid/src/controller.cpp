@@ -9,18 +9,11 @@
 namespace uavnav::hybrid {
 
 policy::Action StraightController::Act(const UavNavEnv& env, const policy::Observation&) {
-  const EnvConfig& c = env.config();
-  // Toward the goal, without descending (the policy's vz is >= 0), scaled to the largest
-  // multiple inside the command box.
+  // Toward the goal, without descending (the paper's policy cannot), at the largest multiple
+  // inside the policy's velocity envelope.
   Eigen::Vector3d direction = env.goal() - env.position();
   direction.z() = std::max(direction.z(), 0.0);
-  const Eigen::Vector3d limit(c.max_horizontal_speed, c.max_horizontal_speed, c.max_vertical_speed);
-  double scale = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(direction[i]) > 1e-12) scale = std::min(scale, limit[i] / std::abs(direction[i]));
-  }
-  const Eigen::Vector3d velocity =
-      std::isfinite(scale) ? Eigen::Vector3d(scale * direction) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d velocity = env.policy_limits().velocity.FullSpeedAlong(direction);
   return env.VelocityCommandToAction(velocity);
 }
 

@@ -47,25 +47,25 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("dt", &EnvConfig::dt)
           .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
-          .Double("uav_radius", &EnvConfig::uav_radius)
-          .Double("safety_distance", &EnvConfig::safety_distance)
-          .Double("caution_distance", &EnvConfig::caution_distance)
+          .Double("uav_radius", &EnvConfig::uav_radius_m)
+          .Double("safety_distance", &EnvConfig::safety_distance_m)
+          .Double("caution_distance", &EnvConfig::caution_distance_m)
           .Double("safety_penalty", &EnvConfig::safety_penalty)
           .Double("contact_penalty", &EnvConfig::contact_penalty)
-          .Double("success_radius", &EnvConfig::success_radius)
+          .Double("success_radius", &EnvConfig::success_radius_m)
           .Double("success_bonus", &EnvConfig::success_bonus)
           .Enum("goal_reward", &EnvConfig::goal_reward, GoalRewardNames())
           .Int("hover_window", &EnvConfig::hover_window)
-          .Double("hover_displacement", &EnvConfig::hover_displacement)
+          .Double("hover_displacement", &EnvConfig::hover_displacement_m)
           .Double("hover_penalty", &EnvConfig::hover_penalty)
-          .Double("sensing_range", &EnvConfig::sensing_range)
-          .Double("ray_range", &EnvConfig::ray_range)
-          .Double("max_horizontal_speed", &EnvConfig::max_horizontal_speed)
-          .Double("min_vertical_speed", &EnvConfig::min_vertical_speed)
-          .Double("max_vertical_speed", &EnvConfig::max_vertical_speed)
-          .Double("max_accel", &EnvConfig::max_accel)
-          .Double("emergency_speed", &EnvConfig::emergency_speed)
-          .Double("emergency_accel", &EnvConfig::emergency_accel);
+          .Double("sensing_range", &EnvConfig::sensing_range_m)
+          .Double("ray_range", &EnvConfig::ray_range_m)
+          .Double("max_horizontal_speed", &EnvConfig::max_horizontal_speed_mps)
+          .Double("min_vertical_speed", &EnvConfig::min_vertical_speed_mps)
+          .Double("max_vertical_speed", &EnvConfig::max_vertical_speed_mps)
+          .Double("max_accel", &EnvConfig::max_accel_mps2)
+          .Double("emergency_speed", &EnvConfig::emergency_speed_mps)
+          .Double("emergency_accel", &EnvConfig::emergency_accel_mps2);
   return fields;
 }
 
@@ -108,37 +108,34 @@ void EnvConfig::Validate(const std::string& source) const {
   if (max_steps < 1) {
     throw ConfigError(source, "max_steps", "must be >= 1, got " + std::to_string(max_steps));
   }
-  RequireNonNegative(source, "uav_radius", uav_radius);
-  RequirePositive(source, "safety_distance", safety_distance);
-  RequireFinite(source, "caution_distance", caution_distance);
-  if (!(caution_distance >= safety_distance)) {
+  RequireNonNegative(source, "uav_radius", uav_radius_m);
+  RequirePositive(source, "safety_distance", safety_distance_m);
+  RequireFinite(source, "caution_distance", caution_distance_m);
+  if (!(caution_distance_m >= safety_distance_m)) {
     throw ConfigError(source, "caution_distance",
-                      "must be >= safety_distance (" + FormatNumber(safety_distance) + "), got " +
-                          FormatNumber(caution_distance));
+                      "must be >= safety_distance (" + FormatNumber(safety_distance_m) + "), got " +
+                          FormatNumber(caution_distance_m));
   }
   RequireNonPositive(source, "safety_penalty", safety_penalty);
   RequireNonPositive(source, "contact_penalty", contact_penalty);
-  RequirePositive(source, "success_radius", success_radius);
+  RequirePositive(source, "success_radius", success_radius_m);
   RequireNonNegative(source, "success_bonus", success_bonus);
   if (hover_window < 1 || hover_window > 10000) {
     throw ConfigError(source, "hover_window",
                       "must be in [1, 10000], got " + std::to_string(hover_window));
   }
-  RequireNonNegative(source, "hover_displacement", hover_displacement);
+  RequireNonNegative(source, "hover_displacement", hover_displacement_m);
   RequireNonPositive(source, "hover_penalty", hover_penalty);
-  RequirePositive(source, "sensing_range", sensing_range);
-  RequirePositive(source, "ray_range", ray_range);
-  RequirePositive(source, "max_horizontal_speed", max_horizontal_speed);
-  RequireFinite(source, "min_vertical_speed", min_vertical_speed);
-  RequireFinite(source, "max_vertical_speed", max_vertical_speed);
-  if (!(max_vertical_speed > min_vertical_speed)) {
-    throw ConfigError(source, "max_vertical_speed",
-                      "must be > min_vertical_speed (" + FormatNumber(min_vertical_speed) +
-                          "), got " + FormatNumber(max_vertical_speed));
-  }
-  RequirePositive(source, "max_accel", max_accel);
-  RequirePositive(source, "emergency_speed", emergency_speed);
-  RequirePositive(source, "emergency_accel", emergency_accel);
+  RequirePositive(source, "sensing_range", sensing_range_m);
+  RequirePositive(source, "ray_range", ray_range_m);
+  RequirePositive(source, "max_horizontal_speed", max_horizontal_speed_mps);
+  // The velocity envelope's rules (planning::VelocityLimits): the UAV can always climb, and
+  // a_z = -1 never pushes it up.
+  RequireNonPositive(source, "min_vertical_speed", min_vertical_speed_mps);
+  RequirePositive(source, "max_vertical_speed", max_vertical_speed_mps);
+  RequirePositive(source, "max_accel", max_accel_mps2);
+  RequirePositive(source, "emergency_speed", emergency_speed_mps);
+  RequirePositive(source, "emergency_accel", emergency_accel_mps2);
 }
 
 EnvConfig LoadEnvConfig(const std::string& path) {

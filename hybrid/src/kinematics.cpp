@@ -1,34 +1,45 @@
 #include "uavnav/hybrid/kinematics.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace uavnav::hybrid {
 
 KinematicLimits KinematicLimits::Policy(const EnvConfig& config) {
   KinematicLimits limits;
-  limits.min_velocity = Eigen::Vector3d(-config.max_horizontal_speed, -config.max_horizontal_speed,
-                                        config.min_vertical_speed);
-  limits.max_velocity = Eigen::Vector3d(config.max_horizontal_speed, config.max_horizontal_speed,
-                                        config.max_vertical_speed);
-  limits.max_accel = config.max_accel;
+  limits.velocity.max_horizontal_speed_mps = config.max_horizontal_speed_mps;
+  limits.velocity.min_vertical_speed_mps = config.min_vertical_speed_mps;
+  limits.velocity.max_vertical_speed_mps = config.max_vertical_speed_mps;
+  limits.max_accel_mps2 = config.max_accel_mps2;
   return limits;
 }
 
 KinematicLimits KinematicLimits::Emergency(const EnvConfig& config) {
   KinematicLimits limits;
-  limits.min_velocity = Eigen::Vector3d::Constant(-config.emergency_speed);
-  limits.max_velocity = Eigen::Vector3d::Constant(config.emergency_speed);
-  limits.max_accel = config.emergency_accel;
+  limits.velocity.max_horizontal_speed_mps = config.emergency_speed_mps;
+  limits.velocity.min_vertical_speed_mps = -config.emergency_speed_mps;
+  limits.velocity.max_vertical_speed_mps = config.emergency_speed_mps;
+  limits.max_accel_mps2 = config.emergency_accel_mps2;
   return limits;
+}
+
+bool KinematicLimits::valid() const {
+  const planning::VelocityLimits& v = velocity;
+  return std::isfinite(v.max_horizontal_speed_mps) && v.max_horizontal_speed_mps > 0.0 &&
+         std::isfinite(v.min_vertical_speed_mps) && v.min_vertical_speed_mps <= 0.0 &&
+         std::isfinite(v.max_vertical_speed_mps) && v.max_vertical_speed_mps > 0.0 &&
+         std::isfinite(max_accel_mps2) && max_accel_mps2 > 0.0;
 }
 
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt) {
   UavState next;
-  const double max_dv = limits.max_accel * dt;
+  const double max_dv = limits.max_accel_mps2 * dt;
+  const double h = limits.velocity.max_horizontal_speed_mps;
+  const double lo[3] = {-h, -h, limits.velocity.min_vertical_speed_mps};
+  const double hi[3] = {h, h, limits.velocity.max_vertical_speed_mps};
   for (int i = 0; i < 3; ++i) {
-    const double command =
-        std::clamp(velocity_command[i], limits.min_velocity[i], limits.max_velocity[i]);
+    const double command = std::clamp(velocity_command[i], lo[i], hi[i]);
     double v = state.velocity[i] + std::clamp(command - state.velocity[i], -max_dv, max_dv);
     double p = state.position[i] + v * dt;
     // Clamp to the volume; the component pushing outward is stopped, the inward one kept.
@@ -48,16 +59,16 @@ UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocit
 Eigen::Vector3d ActionToVelocity(const EnvConfig& config, const Eigen::Vector3f& action) {
   const Eigen::Vector3d a = action.cast<double>().cwiseMax(-1.0).cwiseMin(1.0);
   return Eigen::Vector3d(
-      config.max_horizontal_speed * a.x(), config.max_horizontal_speed * a.y(),
-      config.min_vertical_speed +
-          0.5 * (config.max_vertical_speed - config.min_vertical_speed) * (a.z() + 1.0));
+      config.max_horizontal_speed_mps * a.x(), config.max_horizontal_speed_mps * a.y(),
+      config.min_vertical_speed_mps +
+          0.5 * (config.max_vertical_speed_mps - config.min_vertical_speed_mps) * (a.z() + 1.0));
 }
 
 Eigen::Vector3f VelocityToAction(const EnvConfig& config, const Eigen::Vector3d& velocity) {
-  const double h = config.max_horizontal_speed;
-  const double span = config.max_vertical_speed - config.min_vertical_speed;
+  const double h = config.max_horizontal_speed_mps;
+  const double span = config.max_vertical_speed_mps - config.min_vertical_speed_mps;
   Eigen::Vector3d a(velocity.x() / h, velocity.y() / h,
-                    2.0 * (velocity.z() - config.min_vertical_speed) / span - 1.0);
+                    2.0 * (velocity.z() - config.min_vertical_speed_mps) / span - 1.0);
   return a.cwiseMax(-1.0).cwiseMin(1.0).cast<float>();
 }
 

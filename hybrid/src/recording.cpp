@@ -226,9 +226,9 @@ Recording MakeRecording(const geometry::Scenario& scenario, const EnvConfig& env
   rec.min_altitude_m = scenario.min_altitude();
   rec.start_m = scenario.start();
   rec.goal_m = scenario.goal();
-  rec.uav_radius_m = env.uav_radius;
-  rec.safety_distance_m = env.safety_distance;
-  rec.success_radius_m = env.success_radius;
+  rec.uav_radius_m = env.uav_radius_m;
+  rec.safety_distance_m = env.safety_distance_m;
+  rec.success_radius_m = env.success_radius_m;
   rec.reference_path_m = reference;
   for (const geometry::Obstacle& o : scenario.obstacles()) {
     RecordedObstacle r;

@@ -3,41 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
-#include "uavnav/core/config_error.h"
 
 namespace uavnav::hybrid {
 namespace {
 
 constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
                                                 Maneuver::kDive, Maneuver::kTilt, Maneuver::kClimb};
-
-// The maneuvers' limits have one owner, the supervisor's config; an env file may still name
-// them (its keys load), but a different value there would be a second, ignored copy: refused.
-void RequireAgreeingLimits(const SupervisorConfig& supervisor, const EnvConfig& env) {
-  const std::pair<const char*, std::pair<double, double>> limits[] = {
-      {"emergency_speed", {supervisor.emergency_speed, env.emergency_speed}},
-      {"emergency_accel", {supervisor.emergency_accel, env.emergency_accel}}};
-  for (const auto& [key, values] : limits) {
-    if (values.first != values.second) {
-      throw core::ConfigError(
-          "env config", key,
-          "is " + core::FormatNumber(values.second) + " but the supervisor's is " +
-              core::FormatNumber(values.first) +
-              " (the supervisor config owns the maneuvers' limits; make them agree or drop the key "
-              "from the env file)");
-    }
-  }
-}
-
-KinematicLimits EmergencyLimits(const SupervisorConfig& c) {
-  KinematicLimits limits;
-  limits.min_velocity = Eigen::Vector3d::Constant(-c.emergency_speed);
-  limits.max_velocity = Eigen::Vector3d::Constant(c.emergency_speed);
-  limits.max_accel = c.emergency_accel;
-  return limits;
-}
 
 bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
   return (p.array() >= volume.min.array()).all() && (p.array() <= volume.max.array()).all();
@@ -134,7 +106,7 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver
     const Eigen::Vector3d d = p - threat.nearest_point;
     if (d.norm() > 1e-9) {
       away = d.normalized();
-      if (threat.distance_m + env.config().uav_radius < 0) away = -away;
+      if (threat.distance_m + env.config().uav_radius_m < 0) away = -away;
     }
   }
   Eigen::Vector3d heading(env.velocity().x(), env.velocity().y(), 0.0);
@@ -163,13 +135,13 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver
       break;
   }
   if (direction.norm() < 1e-9) direction = away;
-  return config_.emergency_speed * direction.normalized();
+  return env.config().emergency_speed_mps * direction.normalized();
 }
 
 SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
                                             const Eigen::Ref<const policy::Action>& proposed) {
   SupervisorDecision decision;
-  const double safety = env.config().safety_distance;
+  const double safety = env.config().safety_distance_m;
   const double threshold = config_.trigger_ratio * safety;
   const double clearance = env.min_clearance();
   const geometry::World& world = env.world();
@@ -205,11 +177,11 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   // Only obstacles that can come near within the horizon take part in the predictions.
   nearby_.clear();
   for (int i : world.active()) {
-    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range)
+    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range_m)
       nearby_.push_back(i);
   }
   const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / env.config().dt)));
-  const KinematicLimits limits = EmergencyLimits(config_);
+  const KinematicLimits& limits = env.emergency_limits();
   int best = -1, best_any = -1;
   std::array<Eigen::Vector3d, kNumManeuvers> commands;
   for (int k = 0; k < kNumManeuvers; ++k) {
@@ -235,7 +207,6 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
 policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
                                           const Eigen::Ref<const policy::Action>& proposed,
                                           SupervisorDecision* decision_out) {
-  RequireAgreeingLimits(config_, env.config());
   // The supervisor decides before every physics substep of the decision (action_repeat).
   const policy::Action held = proposed;
   int interventions = 0;
@@ -245,7 +216,7 @@ policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
     const SupervisorDecision decision = Decide(e, held);
     if (decision.supervising()) {
       command->velocity = decision.velocity_command;
-      command->limits = EmergencyLimits(config_);
+      command->limits = e.emergency_limits();
       supervised = true;
       interventions += decision.intervention_started;
       ++stats_.supervised_steps;

@@ -21,6 +21,11 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* kEvalShardFormat = "uavnav-eval-shard";
 constexpr int kShardVersion = 1;
+// Bumped whenever the code changes which episodes a fingerprint stands for, so that a shard of
+// older code is neither taken as current (sweep resume) nor merged with newer shards.
+//   2: the RRT* tracker's replans end on an iteration budget (not a 0.2 s clock); the
+//      supervisor's maneuver limits are the env's (no longer in the supervisor fingerprint).
+constexpr int kFingerprintVersion = 2;
 
 Json Number(double x) {
   if (std::isnan(x)) return "nan";
@@ -207,6 +212,7 @@ Json EvalFingerprint(const std::string& scenario_path, const EnvConfig& env,
                      const std::string& controller, const std::string& checkpoint,
                      const EvaluationConfig& config) {
   Json f;
+  f["fingerprint_version"] = kFingerprintVersion;
   f["scenario_sha256"] = FileSha256(scenario_path);
   Json env_json = Json::object();
   for (const auto& [key, value] : FieldValues(env)) env_json[key] = value;

@@ -8,16 +8,21 @@
 namespace uavnav::hybrid {
 namespace {
 
+constexpr const char* kLimitsMoved =
+    "is set in the env config now (its emergency_speed and emergency_accel are the limits the "
+    "maneuvers fly); remove it from the supervisor file";
+
 const internal::YamlFields<SupervisorConfig>& Fields() {
   static const auto fields =
       internal::YamlFields<SupervisorConfig>()
           .Double("trigger_ratio", &SupervisorConfig::trigger_ratio)
           .Double("horizon_s", &SupervisorConfig::horizon_s)
-          .Double("emergency_speed", &SupervisorConfig::emergency_speed)
-          .Double("emergency_accel", &SupervisorConfig::emergency_accel)
-          .Double("prediction_range", &SupervisorConfig::prediction_range)
+          .Double("prediction_range", &SupervisorConfig::prediction_range_m)
           .Double("retreat_blend", &SupervisorConfig::retreat_blend)
-          .Enum("prediction", &SupervisorConfig::prediction, PredictionModeNames());
+          .Enum("prediction", &SupervisorConfig::prediction, PredictionModeNames())
+          // The maneuvers' limits have one owner, the env config (DESIGN §3).
+          .Retired("emergency_speed", kLimitsMoved)
+          .Retired("emergency_accel", kLimitsMoved);
   return fields;
 }
 
@@ -45,12 +50,8 @@ void SupervisorConfig::Validate(const std::string& source) const {
           "must be in (0, 1]", trigger_ratio);
   require(std::isfinite(horizon_s) && horizon_s > 0 && horizon_s <= 10, "horizon_s",
           "must be in (0, 10] s", horizon_s);
-  require(std::isfinite(emergency_speed) && emergency_speed > 0, "emergency_speed", "must be > 0",
-          emergency_speed);
-  require(std::isfinite(emergency_accel) && emergency_accel > 0, "emergency_accel", "must be > 0",
-          emergency_accel);
-  require(std::isfinite(prediction_range) && prediction_range > 0, "prediction_range",
-          "must be > 0", prediction_range);
+  require(std::isfinite(prediction_range_m) && prediction_range_m > 0, "prediction_range",
+          "must be > 0", prediction_range_m);
   require(std::isfinite(retreat_blend) && retreat_blend >= 0, "retreat_blend", "must be >= 0",
           retreat_blend);
 }

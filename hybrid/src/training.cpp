@@ -46,16 +46,16 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
                                {"env.goal_reward", ToString(env.goal_reward)},
                                {"env.dt", number(env.dt)},
                                {"env.action_repeat", std::to_string(env.action_repeat)},
-                               {"env.max_horizontal_speed", number(env.max_horizontal_speed)},
-                               {"env.min_vertical_speed", number(env.min_vertical_speed)},
-                               {"env.max_vertical_speed", number(env.max_vertical_speed)},
+                               {"env.max_horizontal_speed", number(env.max_horizontal_speed_mps)},
+                               {"env.min_vertical_speed", number(env.min_vertical_speed_mps)},
+                               {"env.max_vertical_speed", number(env.max_vertical_speed_mps)},
                                {"env.max_steps", std::to_string(env.max_steps)},
-                               {"env.uav_radius", number(env.uav_radius)},
-                               {"env.safety_distance", number(env.safety_distance)},
+                               {"env.uav_radius", number(env.uav_radius_m)},
+                               {"env.safety_distance", number(env.safety_distance_m)},
                                {"train.scenario", scenario_name}};
   // The rays' scale is part of the policy's input; other observations do not use it (and their
   // checkpoints stay as they were).
-  if (env.observation == ObservationType::kRays) metadata["env.ray_range"] = number(env.ray_range);
+  if (env.observation == ObservationType::kRays) metadata["env.ray_range"] = number(env.ray_range_m);
   return metadata;
 }
 
@@ -87,11 +87,11 @@ EnvConfig ApplyEnvMetadata(EnvConfig env, const policy::Metadata& metadata) {
   }
   env.action_repeat = static_cast<int>(repeat);
   // The action mapping too (absent in checkpoints from before it was recorded: the env's).
-  env.max_horizontal_speed = number("env.max_horizontal_speed", env.max_horizontal_speed);
-  env.min_vertical_speed = number("env.min_vertical_speed", env.min_vertical_speed);
-  env.max_vertical_speed = number("env.max_vertical_speed", env.max_vertical_speed);
-  env.ray_range = number("env.ray_range", env.ray_range);
-  if (!(env.ray_range > 0)) {
+  env.max_horizontal_speed_mps = number("env.max_horizontal_speed", env.max_horizontal_speed_mps);
+  env.min_vertical_speed_mps = number("env.min_vertical_speed", env.min_vertical_speed_mps);
+  env.max_vertical_speed_mps = number("env.max_vertical_speed", env.max_vertical_speed_mps);
+  env.ray_range_m = number("env.ray_range", env.ray_range_m);
+  if (!(env.ray_range_m > 0)) {
     throw ConfigError("checkpoint metadata", "env.ray_range",
                       "must be > 0, got " + metadata.at("env.ray_range"));
   }

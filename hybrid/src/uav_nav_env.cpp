@@ -64,7 +64,7 @@ UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConf
     : scenario_(RequireScenario(std::move(scenario))),
       config_(Validated(config)),
       path_check_(planning::MakeLayoutPathCheck()),
-      world_(scenario_, config_.uav_radius),
+      world_(scenario_, config_.uav_radius_m),
       policy_limits_(KinematicLimits::Policy(config_)),
       emergency_limits_(KinematicLimits::Emergency(config_)) {
   volume_.min = scenario_->bounds_min();
@@ -117,7 +117,7 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
     const uint64_t index = geometry::LayoutIndex(*scenario_, seed);
     if (!layout_built_ || index != layout_index_) {
       world_ = geometry::World(geometry::SampleLayout(*scenario_, index, path_check_),
-                               config_.uav_radius);
+                               config_.uav_radius_m);
       layout_index_ = index;
       layout_built_ = true;
     }
@@ -176,16 +176,6 @@ policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& actio
   return Advance(command, hook ? &hook : nullptr);
 }
 
-namespace {
-
-bool ValidLimits(const KinematicLimits& limits) {
-  return limits.min_velocity.allFinite() && limits.max_velocity.allFinite() &&
-         !(limits.min_velocity.array() > limits.max_velocity.array()).any() &&
-         std::isfinite(limits.max_accel) && limits.max_accel > 0.0;
-}
-
-}  // namespace
-
 policy::StepResult UavNavEnv::StepVelocityCommand(const Eigen::Vector3d& velocity_command,
                                                   const KinematicLimits& limits) {
   return StepVelocityCommand(velocity_command, limits, SubstepHook());
@@ -197,9 +187,10 @@ policy::StepResult UavNavEnv::StepVelocityCommand(const Eigen::Vector3d& velocit
   if (!velocity_command.allFinite()) {
     throw std::invalid_argument("UavNavEnv::StepVelocityCommand: non-finite velocity command");
   }
-  if (!ValidLimits(limits)) {
+  if (!limits.valid()) {
     throw std::invalid_argument(
-        "UavNavEnv::StepVelocityCommand: limits need finite min <= max and max_accel > 0");
+        "UavNavEnv::StepVelocityCommand: limits need max_horizontal_speed > 0, min_vertical_speed "
+        "<= 0 < max_vertical_speed and max_accel > 0, all finite");
   }
   CheckCanStep();
   return Advance(SubstepCommand{velocity_command, limits}, hook ? &hook : nullptr);
@@ -226,7 +217,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
     SubstepCommand substep = command;
     if (hook) {
       (*hook)(*this, &substep);
-      if (!substep.velocity.allFinite() || !ValidLimits(substep.limits)) {
+      if (!substep.velocity.allFinite() || !substep.limits.valid()) {
         throw std::invalid_argument(
             "UavNavEnv::Step: the substep hook left a non-finite command or invalid limits");
       }
@@ -245,7 +236,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
     const double c = min_clearance_;
     if (config_.goal_reward == GoalReward::kPerStep) terms.goal += rate_scale * bands(d);
     // Eq. (10), with the profile's rule below the safety distance.
-    if (c < config_.safety_distance) {
+    if (c < config_.safety_distance_m) {
       violated = true;
       if (config_.profile == Profile::kPaper) {
         terms.obstacle += config_.safety_penalty;
@@ -256,10 +247,10 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
       } else {
         terms.obstacle += rate_scale * config_.safety_penalty;
       }
-    } else if (c < config_.caution_distance) {
+    } else if (c < config_.caution_distance_m) {
       terms.obstacle += rate_scale * (-2.0 / c);
     }
-    success = !collision && d < config_.success_radius;
+    success = !collision && d < config_.success_radius_m;
   }
   ++info_.steps;
   info_.time_s = physics_steps_ * config_.dt;
@@ -302,7 +293,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
 bool UavNavEnv::Hovering(const Eigen::Vector3d& p) const {
   // At step t the ring holds p_{t-W} .. p_{t-1} once t >= W (p_0 is pushed by Reset).
   if (recent_count_ < config_.hover_window) return false;
-  const double limit_sq = config_.hover_displacement * config_.hover_displacement;
+  const double limit_sq = config_.hover_displacement_m * config_.hover_displacement_m;
   // Slots [0, recent_count_) are this episode's (filled in order after Reset).
   for (int k = 0; k < recent_count_; ++k) {
     if ((p - recent_positions_[k]).squaredNorm() >= limit_sq) return false;
@@ -390,7 +381,7 @@ void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n
                                bool velocities, policy::Observation* out) const {
   policy::Observation& o = *out;
   const Eigen::Vector3d& p = state_.position;
-  const double inv_range = 1.0 / config_.sensing_range;
+  const double inv_range = 1.0 / config_.sensing_range_m;
   for (int k = 0; k < kNearestObstacles; ++k) {
     for (int i = 0; i < 3; ++i) {
       o[6 + 3 * k + i] = k < n ? Clip1((nearest[k].nearest_point[i] - p[i]) * inv_range) : 1.0f;
@@ -409,7 +400,7 @@ void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n
 void UavNavEnv::WriteRays(policy::Observation* out) const {
   const std::vector<Eigen::Vector3d>& directions = RayDirections();
   const Eigen::Vector3d& p = state_.position;
-  const double range = config_.ray_range;
+  const double range = config_.ray_range_m;
   std::array<double, kRayCount> ranges;
   static_rays_.CastMany(p, directions, range, ranges.data());
   for (int j = 0; j < kRayCount; ++j) {

@@ -119,8 +119,8 @@ Eigen::Vector3d PotentialField::Command(double /*t*/, const Eigen::Vector3d& p,
   // No descent, and no climb past the ceiling: clamp the vertical part first, then meet each
   // closing limit inside that range.
   const double ceiling = goal_.z() + c.ceiling_above_goal_m;
-  const double vz_min = -c.limits.max_descent_mps;
-  const double vz_max = std::clamp(ceiling - p.z(), 0.0, c.limits.max_climb_mps);
+  const double vz_min = c.limits.min_vertical_speed_mps;
+  const double vz_max = std::clamp(ceiling - p.z(), 0.0, c.limits.max_vertical_speed_mps);
   command.z() = std::clamp(command.z(), vz_min, vz_max);
   if (c.approach_rate_per_s > 0.0) {
     // Cyclic projections onto the closing limits (each a half-space of velocities that

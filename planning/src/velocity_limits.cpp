@@ -22,12 +22,12 @@ void Require(bool ok, const std::string& source, const std::string& key, const s
 
 void VelocityLimits::Validate(const std::string& source, const std::string& key_prefix) const {
   const std::string prefix = key_prefix.empty() ? "" : key_prefix + ".";
-  Require(std::isfinite(max_horizontal_mps) && max_horizontal_mps > 0, source,
-          prefix + "max_horizontal_mps", "must be > 0", max_horizontal_mps);
-  Require(std::isfinite(max_climb_mps) && max_climb_mps > 0, source, prefix + "max_climb_mps",
-          "must be > 0", max_climb_mps);
-  Require(std::isfinite(max_descent_mps) && max_descent_mps >= 0, source,
-          prefix + "max_descent_mps", "must be >= 0", max_descent_mps);
+  Require(std::isfinite(max_horizontal_speed_mps) && max_horizontal_speed_mps > 0, source,
+          prefix + "max_horizontal_speed_mps", "must be > 0", max_horizontal_speed_mps);
+  Require(std::isfinite(min_vertical_speed_mps) && min_vertical_speed_mps <= 0, source,
+          prefix + "min_vertical_speed_mps", "must be <= 0", min_vertical_speed_mps);
+  Require(std::isfinite(max_vertical_speed_mps) && max_vertical_speed_mps > 0, source,
+          prefix + "max_vertical_speed_mps", "must be > 0", max_vertical_speed_mps);
 }
 
 Eigen::Vector3d VelocityLimits::Apply(const Eigen::Vector3d& v) const {
@@ -35,28 +35,28 @@ Eigen::Vector3d VelocityLimits::Apply(const Eigen::Vector3d& v) const {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(out[i])) out[i] = 0.0;
   }
-  if (out.z() < -max_descent_mps) {
+  if (out.z() < min_vertical_speed_mps) {
     // Keep what descent is allowed; the rest of the vertical wish is dropped, not scaled.
-    out.z() = -max_descent_mps;
+    out.z() = min_vertical_speed_mps;
   }
   double scale = 1.0;
-  if (std::abs(out.x()) > max_horizontal_mps)
-    scale = std::min(scale, max_horizontal_mps / std::abs(out.x()));
-  if (std::abs(out.y()) > max_horizontal_mps)
-    scale = std::min(scale, max_horizontal_mps / std::abs(out.y()));
-  if (out.z() > max_climb_mps) scale = std::min(scale, max_climb_mps / out.z());
+  if (std::abs(out.x()) > max_horizontal_speed_mps)
+    scale = std::min(scale, max_horizontal_speed_mps / std::abs(out.x()));
+  if (std::abs(out.y()) > max_horizontal_speed_mps)
+    scale = std::min(scale, max_horizontal_speed_mps / std::abs(out.y()));
+  if (out.z() > max_vertical_speed_mps) scale = std::min(scale, max_vertical_speed_mps / out.z());
   return scale * out;
 }
 
 Eigen::Vector3d VelocityLimits::FullSpeedAlong(const Eigen::Vector3d& direction) const {
   Eigen::Vector3d d = direction;
   if (!d.allFinite()) return Eigen::Vector3d::Zero();
-  if (max_descent_mps == 0.0 && d.z() < 0.0) d.z() = 0.0;
+  if (min_vertical_speed_mps == 0.0 && d.z() < 0.0) d.z() = 0.0;
   double scale = std::numeric_limits<double>::infinity();
-  if (d.x() != 0.0) scale = std::min(scale, max_horizontal_mps / std::abs(d.x()));
-  if (d.y() != 0.0) scale = std::min(scale, max_horizontal_mps / std::abs(d.y()));
-  if (d.z() > 0.0) scale = std::min(scale, max_climb_mps / d.z());
-  if (d.z() < 0.0) scale = std::min(scale, max_descent_mps / -d.z());
+  if (d.x() != 0.0) scale = std::min(scale, max_horizontal_speed_mps / std::abs(d.x()));
+  if (d.y() != 0.0) scale = std::min(scale, max_horizontal_speed_mps / std::abs(d.y()));
+  if (d.z() > 0.0) scale = std::min(scale, max_vertical_speed_mps / d.z());
+  if (d.z() < 0.0) scale = std::min(scale, min_vertical_speed_mps / d.z());
   if (!std::isfinite(scale)) return Eigen::Vector3d::Zero();
   return scale * d;
 }

@@ -328,8 +328,8 @@ void BindTools(py::module_& m) {
       .def_readonly("dt", &hybrid::EnvConfig::dt)
       .def_readonly("max_steps", &hybrid::EnvConfig::max_steps)
       .def_readonly("action_repeat", &hybrid::EnvConfig::action_repeat)
-      .def_readonly("uav_radius", &hybrid::EnvConfig::uav_radius)
-      .def_readonly("safety_distance", &hybrid::EnvConfig::safety_distance);
+      .def_readonly("uav_radius", &hybrid::EnvConfig::uav_radius_m)
+      .def_readonly("safety_distance", &hybrid::EnvConfig::safety_distance_m);
   m.def("load_env_config", [](const std::string& path) {
     return LoadingFile(path, [&] { return hybrid::LoadEnvConfig(path); });
   }, py::arg("path"));

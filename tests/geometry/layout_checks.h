@@ -26,7 +26,7 @@ struct LayoutLimits {
   double cut_distance_m = 2.3;       ///< uav_radius + safety_distance
   double line_distance_m = 3.0;      ///< every moving centre comes this close to the segment
   double endpoint_clearance_m = 4.0;
-  double min_speed_m_s = 0.4, max_speed_m_s = 1.5;  ///< peak speed range of moving obstacles
+  double min_speed_mps = 0.4, max_speed_mps = 1.5;  ///< peak speed range of moving obstacles
   double min_bounding_m = 1.0, max_bounding_m = 2.0;
 };
 
@@ -64,8 +64,8 @@ inline std::set<geometry::TrajectoryType> CheckLayoutConstraints(const geometry:
     CHECK(line <= limits.line_distance_m);
     CHECK(start >= limits.endpoint_clearance_m);
     CHECK(goal >= limits.endpoint_clearance_m);
-    CHECK(v_max >= limits.min_speed_m_s - 1e-3);
-    CHECK(v_max <= limits.max_speed_m_s + 1e-3);
+    CHECK(v_max >= limits.min_speed_mps - 1e-3);
+    CHECK(v_max <= limits.max_speed_mps + 1e-3);
     CHECK(o.shape.BoundingRadius() >= limits.min_bounding_m);
     CHECK(o.shape.BoundingRadius() <= limits.max_bounding_m);
   }

@@ -195,16 +195,16 @@ TEST_CASE("action_repeat is validated and recorded in checkpoints", "[env][repea
                     "t.yaml: action_repeat: must be in [1, 1000], got 1001");
 
   EnvConfig trained = Repeat(5, 0.1, Profile::kPaper);
-  trained.min_vertical_speed = -0.75;
-  trained.max_vertical_speed = 0.75;
+  trained.min_vertical_speed_mps = -0.75;
+  trained.max_vertical_speed_mps = 0.75;
   const policy::Metadata metadata = EnvMetadata(trained, "paper_train");
   EnvConfig applied = ApplyEnvMetadata(EnvConfig{}, metadata);
   CHECK(applied.action_repeat == 5);
   CHECK(applied.dt == 0.1);
   CHECK(applied.profile == Profile::kPaper);
-  CHECK(applied.min_vertical_speed == -0.75);
-  CHECK(applied.max_vertical_speed == 0.75);
-  CHECK(applied.max_horizontal_speed == 1.5);
+  CHECK(applied.min_vertical_speed_mps == -0.75);
+  CHECK(applied.max_vertical_speed_mps == 0.75);
+  CHECK(applied.max_horizontal_speed_mps == 1.5);
 
   // Checkpoints from before the key were trained with one substep per decision.
   policy::Metadata old = metadata;
@@ -212,7 +212,7 @@ TEST_CASE("action_repeat is validated and recorded in checkpoints", "[env][repea
   old.erase("env.min_vertical_speed");
   const EnvConfig applied_old = ApplyEnvMetadata(Repeat(5, 0.1), old);
   CHECK(applied_old.action_repeat == 1);
-  CHECK(applied_old.min_vertical_speed == 0.0);  // the env's own
+  CHECK(applied_old.min_vertical_speed_mps == 0.0);  // the env's own
 
   policy::Metadata broken = metadata;
   broken["env.action_repeat"] = "2.5";

@@ -48,8 +48,8 @@ TEST_CASE("The shipped bench config has DESIGN's methods and matching checkpoint
     const EnvConfig applied = ApplyEnvMetadata(file, policy.metadata());
     CHECK(applied.dt == file.dt);
     CHECK(applied.action_repeat == file.action_repeat);
-    CHECK(applied.min_vertical_speed == file.min_vertical_speed);
-    CHECK(applied.max_vertical_speed == file.max_vertical_speed);
+    CHECK(applied.min_vertical_speed_mps == file.min_vertical_speed_mps);
+    CHECK(applied.max_vertical_speed_mps == file.max_vertical_speed_mps);
     CHECK(applied.goal_reward == file.goal_reward);
     CHECK(applied.observation == file.observation);
   }

@@ -18,25 +18,25 @@ void CheckSameAsDefaultsExceptProfile(const EnvConfig& c) {
   const EnvConfig d;
   CHECK(c.dt == d.dt);
   CHECK(c.max_steps == d.max_steps);
-  CHECK(c.uav_radius == d.uav_radius);
-  CHECK(c.safety_distance == d.safety_distance);
-  CHECK(c.caution_distance == d.caution_distance);
+  CHECK(c.uav_radius_m == d.uav_radius_m);
+  CHECK(c.safety_distance_m == d.safety_distance_m);
+  CHECK(c.caution_distance_m == d.caution_distance_m);
   CHECK(c.safety_penalty == d.safety_penalty);
   CHECK(c.contact_penalty == d.contact_penalty);
-  CHECK(c.success_radius == d.success_radius);
+  CHECK(c.success_radius_m == d.success_radius_m);
   CHECK(c.success_bonus == d.success_bonus);
   CHECK(c.hover_window == d.hover_window);
-  CHECK(c.hover_displacement == d.hover_displacement);
+  CHECK(c.hover_displacement_m == d.hover_displacement_m);
   CHECK(c.hover_penalty == d.hover_penalty);
   CHECK(c.observation == d.observation);
-  CHECK(c.sensing_range == d.sensing_range);
-  CHECK(c.ray_range == d.ray_range);
-  CHECK(c.max_horizontal_speed == d.max_horizontal_speed);
-  CHECK(c.min_vertical_speed == d.min_vertical_speed);
-  CHECK(c.max_vertical_speed == d.max_vertical_speed);
-  CHECK(c.max_accel == d.max_accel);
-  CHECK(c.emergency_speed == d.emergency_speed);
-  CHECK(c.emergency_accel == d.emergency_accel);
+  CHECK(c.sensing_range_m == d.sensing_range_m);
+  CHECK(c.ray_range_m == d.ray_range_m);
+  CHECK(c.max_horizontal_speed_mps == d.max_horizontal_speed_mps);
+  CHECK(c.min_vertical_speed_mps == d.min_vertical_speed_mps);
+  CHECK(c.max_vertical_speed_mps == d.max_vertical_speed_mps);
+  CHECK(c.max_accel_mps2 == d.max_accel_mps2);
+  CHECK(c.emergency_speed_mps == d.emergency_speed_mps);
+  CHECK(c.emergency_accel_mps2 == d.emergency_accel_mps2);
 }
 
 }  // namespace
@@ -46,24 +46,24 @@ TEST_CASE("EnvConfig defaults are the DESIGN §3 numbers", "[env_config]") {
   CHECK(c.profile == Profile::kHybrid);
   CHECK(c.dt == 0.1);
   CHECK(c.max_steps == 500);
-  CHECK(c.uav_radius == 0.3);
-  CHECK(c.safety_distance == 2.0);
-  CHECK(c.caution_distance == 3.5);
+  CHECK(c.uav_radius_m == 0.3);
+  CHECK(c.safety_distance_m == 2.0);
+  CHECK(c.caution_distance_m == 3.5);
   CHECK(c.safety_penalty == -20.0);
   CHECK(c.contact_penalty == -200.0);
-  CHECK(c.success_radius == 1.0);
+  CHECK(c.success_radius_m == 1.0);
   CHECK(c.success_bonus == 200.0);
   CHECK(c.hover_window == 20);
-  CHECK(c.hover_displacement == 0.1);
+  CHECK(c.hover_displacement_m == 0.1);
   CHECK(c.hover_penalty == -10.0);
   CHECK(c.observation == ObservationType::kPaper15);
-  CHECK(c.sensing_range == 10.0);
-  CHECK(c.max_horizontal_speed == 1.5);
-  CHECK(c.min_vertical_speed == 0.0);
-  CHECK(c.max_vertical_speed == 1.5);
-  CHECK(c.max_accel == 4.0);
-  CHECK(c.emergency_speed == 2.5);
-  CHECK(c.emergency_accel == 8.0);
+  CHECK(c.sensing_range_m == 10.0);
+  CHECK(c.max_horizontal_speed_mps == 1.5);
+  CHECK(c.min_vertical_speed_mps == 0.0);
+  CHECK(c.max_vertical_speed_mps == 1.5);
+  CHECK(c.max_accel_mps2 == 4.0);
+  CHECK(c.emergency_speed_mps == 2.5);
+  CHECK(c.emergency_accel_mps2 == 8.0);
   CHECK_NOTHROW(c.Validate());
 }
 
@@ -91,8 +91,8 @@ TEST_CASE("keys map one-to-one onto fields; absent keys keep defaults", "[env_co
   CHECK(c.dt == 0.05);
   CHECK(c.max_steps == 1000);
   CHECK(c.hover_window == 40);
-  CHECK(c.caution_distance == 4.0);
-  CHECK(c.safety_distance == 2.0);
+  CHECK(c.caution_distance_m == 4.0);
+  CHECK(c.safety_distance_m == 2.0);
   // An empty document is all defaults.
   CHECK(EnvConfigFromYaml("", "empty.yaml").max_steps == 500);
 }
@@ -140,17 +140,20 @@ TEST_CASE("out-of-range values are errors naming file, key and value", "[env_con
   CHECK_THROWS_WITH(EnvConfigFromYaml("hover_window: 0\n", "t.yaml"),
                     "t.yaml: hover_window: must be in [1, 10000], got 0");
   CHECK_THROWS_WITH(EnvConfigFromYaml("max_vertical_speed: 0\n", "t.yaml"),
-                    "t.yaml: max_vertical_speed: must be > min_vertical_speed (0), got 0");
+                    "t.yaml: max_vertical_speed: must be > 0, got 0");
+  // vz at a_z = -1: a descent or zero, never a forced climb (the velocity envelope's rule).
+  CHECK_THROWS_WITH(EnvConfigFromYaml("min_vertical_speed: 0.25\n", "t.yaml"),
+                    "t.yaml: min_vertical_speed: must be <= 0, got 0.25");
   CHECK_THROWS_WITH(EnvConfigFromYaml("emergency_accel: .inf\n", "t.yaml"),
                     "t.yaml: emergency_accel: must be finite, got .inf");
 }
 
 TEST_CASE("Validate names the source and the field", "[env_config][errors]") {
   EnvConfig c;
-  c.max_accel = 0;
+  c.max_accel_mps2 = 0;
   CHECK_THROWS_WITH(c.Validate("mine"), "mine: max_accel: must be > 0, got 0");
   c = EnvConfig{};
-  c.sensing_range = -3;
+  c.sensing_range_m = -3;
   CHECK_THROWS_WITH(c.Validate(), "EnvConfig: sensing_range: must be > 0, got -3");
   CHECK_THROWS_AS(c.Validate(), geometry::ConfigError);
 }

@@ -723,10 +723,13 @@ TEST_CASE("invalid actions are rejected and leave the state untouched", "[env][e
   CHECK_THROWS_AS(env.StepVelocityCommand(Vector3d(nan, 0, 0), env.emergency_limits()),
                   std::invalid_argument);
   KinematicLimits broken = env.emergency_limits();
-  broken.max_accel = 0;
+  broken.max_accel_mps2 = 0;
   CHECK_THROWS_AS(env.StepVelocityCommand(Vector3d(1, 0, 0), broken), std::invalid_argument);
   broken = env.emergency_limits();
-  broken.min_velocity.x() = 5;
+  broken.velocity.min_vertical_speed_mps = 0.5;  // a_z = -1 would push the UAV up
+  CHECK_THROWS_AS(env.StepVelocityCommand(Vector3d(1, 0, 0), broken), std::invalid_argument);
+  broken = env.emergency_limits();
+  broken.velocity.max_horizontal_speed_mps = nan;
   CHECK_THROWS_AS(env.StepVelocityCommand(Vector3d(1, 0, 0), broken), std::invalid_argument);
 
   CHECK(env.state().position == before.position);

@@ -51,7 +51,7 @@ const std::string kWallScene =
 EnvConfig Rays(double ray_range = 15.0) {
   EnvConfig config;
   config.observation = ObservationType::kRays;
-  config.ray_range = ray_range;
+  config.ray_range_m = ray_range;
   return config;
 }
 
@@ -216,8 +216,8 @@ TEST_CASE("rays read the env's world: equal to World ray casts over a whole epis
 TEST_CASE("rays: the config key and its errors", "[env_config][rays]") {
   const EnvConfig c = EnvConfigFromYaml("observation: rays\nray_range: 20\n", "t.yaml");
   CHECK(c.observation == ObservationType::kRays);
-  CHECK(c.ray_range == 20.0);
-  CHECK(EnvConfig{}.ray_range == 15.0);
+  CHECK(c.ray_range_m == 20.0);
+  CHECK(EnvConfig{}.ray_range_m == 15.0);
   CHECK(ToString(ObservationType::kRays) == "rays");
   CHECK(ParseObservationType("rays") == ObservationType::kRays);
   // The shipped env file: hybrid_extended27.yaml with the rays observation.
@@ -225,7 +225,7 @@ TEST_CASE("rays: the config key and its errors", "[env_config][rays]") {
   const EnvConfig shipped = LoadEnvConfig(env_dir + "hybrid_rays.yaml");
   const EnvConfig expected = LoadEnvConfig(env_dir + "hybrid_extended27.yaml");
   CHECK(shipped.observation == ObservationType::kRays);
-  CHECK(shipped.ray_range == 15.0);
+  CHECK(shipped.ray_range_m == 15.0);
   CHECK(shipped.goal_reward == expected.goal_reward);
   CHECK(shipped.dt == expected.dt);
   CHECK(shipped.profile == expected.profile);
@@ -247,14 +247,14 @@ TEST_CASE("rays: checkpoint metadata records the observation and ray_range", "[t
   CHECK(metadata.at("env.ray_range") == "20");
   const EnvConfig applied = ApplyEnvMetadata(EnvConfig{}, metadata);
   CHECK(applied.observation == ObservationType::kRays);
-  CHECK(applied.ray_range == 20.0);
+  CHECK(applied.ray_range_m == 20.0);
   // The other observations do not use ray_range and do not record it (their checkpoints are
   // unchanged); applying such metadata keeps the caller's ray_range.
   EnvConfig extended;
   extended.observation = ObservationType::kExtended27;
   const policy::Metadata old = EnvMetadata(extended, "paper_train");
   CHECK(old.count("env.ray_range") == 0);
-  CHECK(ApplyEnvMetadata(Rays(7.0), old).ray_range == 7.0);
+  CHECK(ApplyEnvMetadata(Rays(7.0), old).ray_range_m == 7.0);
   CHECK(ApplyEnvMetadata(Rays(7.0), old).observation == ObservationType::kExtended27);
 
   policy::Metadata broken = metadata;
@@ -280,7 +280,7 @@ TEST_CASE("rays: a trained checkpoint carries the observation and flies it", "[t
   CHECK(controller.agent().observation_dim() == 61);
   const EnvConfig env_config = ApplyEnvMetadata(EnvConfig{}, controller.metadata());
   CHECK(env_config.observation == ObservationType::kRays);
-  CHECK(env_config.ray_range == 12.0);
+  CHECK(env_config.ray_range_m == 12.0);
   // The recorded settings rebuild an env the agent can fly.
   auto scenario = std::make_shared<const Scenario>(
       Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));

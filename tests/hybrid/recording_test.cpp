@@ -69,7 +69,7 @@ TEST_CASE("The evaluation loop records what the env and supervisor did", "[recor
     // Moving obstacles: the episode's draw, at their true trajectory positions.
     const geometry::EpisodeSample sample = geometry::SampleEpisode(*scenario, e.seed);
     REQUIRE(e.moving_obstacles.size() == sample.active_dynamic.size());
-    geometry::World world(scenario, env.uav_radius);
+    geometry::World world(scenario, env.uav_radius_m);
     world.SetEpisode(sample);
     for (size_t k : {size_t{0}, size_t{17}, e.steps.size() - 1}) {
       world.SetTime(e.steps[k].time_s);

@@ -155,6 +155,12 @@ TEST_CASE("Merging refuses other runs, duplicates and gaps, naming the shard", "
   longer.max_steps = 121;
   const std::string d = shard(1, 2, config, longer);
   REQUIRE_THROWS_WITH(merge({a, d}), Catch::Contains("fingerprint.env.max_steps: \"120\" vs \"121\""));
+  // A shard of older code (another fingerprint version) is not merged with current ones.
+  EvalShard old = ReadEvalShard(b);
+  old.fingerprint["fingerprint_version"] = 1;
+  const std::string b_old = dir + "/old.json";
+  WriteEvalShard(old, b_old);
+  REQUIRE_THROWS_WITH(merge({a, b_old}), Catch::Contains("(fingerprint.fingerprint_version: 2 vs 1)"));
   const std::string e = shard(1, 3, config, env);
   REQUIRE_THROWS_WITH(merge({a, e}), e + ": shards: shard 1/3 does not belong to the set of 2 of " + a);
   // Damaged files name the file and the key.

@@ -160,7 +160,7 @@ std::shared_ptr<const geometry::Scenario> StillScene(double x) {
 
 TEST_CASE("The trigger fires just below the threshold and not at it", "[supervisor]") {
   EnvConfig config;
-  config.uav_radius = 0.25;
+  config.uav_radius_m = 0.25;
   SupervisorConfig sc;
   sc.trigger_ratio = 0.8125;  // threshold 1.625 m, exactly representable
   policy::Action still(3);
@@ -186,7 +186,7 @@ TEST_CASE("The trigger fires just below the threshold and not at it", "[supervis
 
 TEST_CASE("Control is handed back only above the safety distance (hysteresis)", "[supervisor]") {
   EnvConfig config;
-  config.uav_radius = 0.25;
+  config.uav_radius_m = 0.25;
   policy::Action still(3);
   still << 0.0f, 0.0f, -1.0f;
   UavNavEnv env(StillScene(17.25), config);  // clearance 1.25 m: inside the trigger band
@@ -250,27 +250,28 @@ TEST_CASE("A NaN or Inf action is replaced by a maneuver; the state stays finite
   CHECK(env.episode_info().supervisor_interventions == 1);  // three steps, one takeover
 }
 
-TEST_CASE("The emergency limits have one owner: an env that disagrees is refused", "[supervisor]") {
-  const auto scene = StillScene(5.0);
-  policy::Action a(3);
-  a << 0.2f, 0.0f, 0.0f;
-  EnvConfig agreeing;  // the defaults of both configs agree (2.5 m/s, 8 m/s²)
-  UavNavEnv env(scene, agreeing);
-  env.Reset(0);
-  SafetySupervisor supervisor{SupervisorConfig{}};
-  CHECK_NOTHROW(supervisor.Step(env, a));
-  EnvConfig faster;
-  faster.emergency_speed = 3.0;
-  UavNavEnv other(scene, faster);
-  other.Reset(0);
-  CHECK_THROWS_WITH(supervisor.Step(other, a),
-                    "env config: emergency_speed: is 3 but the supervisor's is 2.5 (the supervisor "
-                    "config owns the maneuvers' limits; make them agree or drop the key from the "
-                    "env file)");
-  SupervisorConfig matching;
-  matching.emergency_speed = 3.0;
-  SafetySupervisor owner(matching);
-  CHECK_NOTHROW(owner.Step(other, a));
+TEST_CASE("The maneuvers fly the env's emergency limits, their one owner", "[supervisor]") {
+  policy::Action still(3);
+  still << 0.0f, 0.0f, -1.0f;  // the policy asks for nothing: any motion is the maneuver's
+  for (const double speed : {2.5, 3.0}) {
+    for (const double accel : {8.0, 12.0}) {
+      INFO("emergency_speed " << speed << ", emergency_accel " << accel);
+      EnvConfig config;
+      config.emergency_speed_mps = speed;
+      config.emergency_accel_mps2 = accel;
+      UavNavEnv env(StillScene(17.0), config);  // clearance 3 − 1.25 − 0.3 = 1.45 m < 1.6 m
+      env.Reset(0);
+      SafetySupervisor supervisor{SupervisorConfig{}};
+      supervisor.Reset();
+      SupervisorDecision d;
+      supervisor.Step(env, still, &d);
+      REQUIRE(d.supervising());
+      CHECK(d.velocity_command.norm() == Approx(speed));
+      // From rest, one 0.1 s step: each axis reaches the command, at most accel · dt.
+      const Eigen::Vector3d reached = d.velocity_command.cwiseMax(-0.1 * accel).cwiseMin(0.1 * accel);
+      CHECK((env.velocity() - reached).cwiseAbs().maxCoeff() <= 1e-12);
+    }
+  }
 }
 
 TEST_CASE("A predicted violation triggers before the clearance drops below it",
@@ -297,9 +298,7 @@ TEST_CASE("Supervisor config files are validated with keyed errors", "[superviso
   CHECK(c.prediction == PredictionMode::kConstantVelocity);
   // The shipped file holds the built-in defaults (eval uses those without --supervisor-config).
   const SupervisorConfig d;
-  CHECK(c.emergency_speed == d.emergency_speed);
-  CHECK(c.emergency_accel == d.emergency_accel);
-  CHECK(c.prediction_range == d.prediction_range);
+  CHECK(c.prediction_range_m == d.prediction_range_m);
   CHECK(c.retreat_blend == d.retreat_blend);
   CHECK(c.trigger_ratio == d.trigger_ratio);
   CHECK(c.horizon_s == d.horizon_s);
@@ -311,8 +310,15 @@ TEST_CASE("Supervisor config files are validated with keyed errors", "[superviso
                       "s.yaml: horizon_s: expected a number, got 'soon'");
   REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("prediction: psychic\n", "s.yaml"),
                       "s.yaml: prediction: must be constant_velocity or oracle, got 'psychic'");
-  REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("emergency_speed: .nan\n", "s.yaml"),
-                      "s.yaml: emergency_speed: must be finite, got .nan");
+  REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("prediction_range: .nan\n", "s.yaml"),
+                      "s.yaml: prediction_range: must be finite, got .nan");
+  // The maneuvers' limits moved to the env config: a supervisor file naming them says where.
+  REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("emergency_speed: 2.5\n", "s.yaml"),
+                      "s.yaml: emergency_speed: is set in the env config now (its emergency_speed "
+                      "and emergency_accel are the limits the maneuvers fly); remove it from the "
+                      "supervisor file");
+  REQUIRE_THROWS_WITH(SupervisorConfigFromYaml("emergency_accel: 8\n", "s.yaml"),
+                      Catch::StartsWith("s.yaml: emergency_accel: is set in the env config now"));
   REQUIRE_THROWS_WITH(LoadSupervisorConfig("/nonexistent.yaml"),
                       Catch::StartsWith("/nonexistent.yaml: cannot read file"));
 }

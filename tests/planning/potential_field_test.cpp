@@ -86,9 +86,9 @@ TEST_CASE("bad potential field configs are refused", "[planning]") {
   REQUIRE_THROWS_WITH(PotentialField(config),
                       "PotentialFieldConfig: influence_distance_m: must be > 0, got 0");
   config = PotentialFieldConfig{};
-  config.limits.max_horizontal_mps = -1;
+  config.limits.max_horizontal_speed_mps = -1;
   REQUIRE_THROWS_WITH(PotentialField(config),
-                      "PotentialFieldConfig: limits.max_horizontal_mps: must be > 0, got -1");
+                      "PotentialFieldConfig: limits.max_horizontal_speed_mps: must be > 0, got -1");
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ struct DynamicShapeSpec {
 struct TrajectoryKindSpec {
   TrajectoryType type = TrajectoryType::kCircular;
   /** Peak speed of the centre over a period, m/s. */
-  Range speed_m_s;
+  Range speed_mps;
   /** Circle radius (circular, helix), metres. */
   Range radius_m;
   /** Planes drawn from (circular, asymmetric); default xy. */

@@ -16,7 +16,7 @@ struct ObstacleSummary {
   std::string trajectory;  ///< static, circular, ...
   double bounding_radius_m = 0.0;
   double period_s = 0.0;
-  double max_speed_m_s = 0.0;
+  double max_speed_mps = 0.0;
   /** Closest approach of the centre to the straight start-goal segment, metres. */
   double min_distance_to_line_m = 0.0;
   /** Smallest distance from the start / goal point to the obstacle surface, metres. */

@@ -31,7 +31,7 @@ enum class Plane { kXY, kXZ, kYZ };
 
 /**
  * Parameters of one trajectory; only the fields of `type` are used. Time enters as
- * τ = t + phase_s everywhere. With ω = angular_speed_rad_s:
+ * τ = t + phase_s everywhere. With ω = angular_speed_radps:
  * - static:     p = center
  * - circular:   p = c + r (cos ωτ u + sin ωτ v)
  * - helix:      p = c + r (cos ωτ, sin ωτ, 0) + (0, 0, A sin(n ωτ)), n = vertical_cycles
@@ -48,7 +48,7 @@ struct TrajectoryParams {
   /** Circle radius (circular, helix), metres. */
   double radius_m = 0.0;
   /** Base angular rate ω, rad/s (all dynamic kinds). */
-  double angular_speed_rad_s = 0.0;
+  double angular_speed_radps = 0.0;
   /** Plane of circular / asymmetric motion. */
   Plane plane = Plane::kXY;
   /** Vertical amplitude A (helix, vertical), metres. */

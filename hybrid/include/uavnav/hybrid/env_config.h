@@ -67,7 +67,8 @@ ObservationType ParseObservationType(const std::string& text);
 
 /**
  * Every setting of UavNavEnv, with the DESIGN §3 values as defaults. The YAML keys of
- * configs/env/ files are exactly the field names. SI units: metres, seconds, m/s, m/s².
+ * configs/env/ files are the field names without their unit suffix (`uav_radius` for
+ * uav_radius_m, `max_accel` for max_accel_mps2). SI units: metres, seconds, m/s, m/s².
  * Rewards are in the paper's reward units (Eq. (8)–(12) of paper §3.5).
  */
 struct EnvConfig {
@@ -83,17 +84,17 @@ struct EnvConfig {
   /** Decisions (env steps) per episode before truncation (a timeout). */
   int max_steps = 500;
   /** Radius of the UAV sphere used for clearances, metres. */
-  double uav_radius = 0.3;
+  double uav_radius_m = 0.3;
   /** Safety distance: clearance below it is a collision (paper) or a violation (hybrid), metres. */
-  double safety_distance = 2.0;
+  double safety_distance_m = 2.0;
   /** Upper end of the caution band [safety_distance, caution_distance) where R3 = −2/c, metres. */
-  double caution_distance = 3.5;
+  double caution_distance_m = 3.5;
   /** R3 below the safety distance: per step (hybrid) or once, ending the episode (paper). */
   double safety_penalty = -20.0;
   /** R3 at contact, clearance ≤ 0, ending the episode (hybrid profile only). */
   double contact_penalty = -200.0;
   /** Goal distance (UAV centre to goal) below which the episode is a success, metres. */
-  double success_radius = 1.0;
+  double success_radius_m = 1.0;
   /** Reward added on success. */
   double success_bonus = 200.0;
   /** How R2's approach bands are paid (the paper: every step). */
@@ -101,38 +102,37 @@ struct EnvConfig {
   /** Hover window: number of previous positions compared with the current one (R4). */
   int hover_window = 20;
   /** R4 applies when the UAV moved less than this from each of the window's positions, metres. */
-  double hover_displacement = 0.1;
+  double hover_displacement_m = 0.1;
   /** R4, the hovering penalty per step. */
   double hover_penalty = -10.0;
   /** Observation layout: `paper15` (default), `extended27` or `rays`. */
   ObservationType observation = ObservationType::kPaper15;
   /** Obstacle vectors in the observation are divided by this, metres. */
-  double sensing_range = 10.0;
+  double sensing_range_m = 10.0;
   /**
    * `rays` observation only: the range sensor's reach, metres; each ray reads range / ray_range
    * (1 = nothing within reach).
    */
-  double ray_range = 15.0;
+  double ray_range_m = 15.0;
   /** Policy's per-axis horizontal speed limit: vx, vy = max_horizontal_speed · a, m/s. */
-  double max_horizontal_speed = 1.5;
-  /** Policy's vertical speed at a_z = −1 (0: the paper allows no descent), m/s. */
-  double min_vertical_speed = 0.0;
-  /** Policy's vertical speed at a_z = +1, m/s. */
-  double max_vertical_speed = 1.5;
+  double max_horizontal_speed_mps = 1.5;
+  /** Policy's vertical speed at a_z = −1, m/s (<= 0; 0: the paper allows no descent). */
+  double min_vertical_speed_mps = 0.0;
+  /** Policy's vertical speed at a_z = +1, m/s (> 0). */
+  double max_vertical_speed_mps = 1.5;
   /** Policy's per-axis acceleration limit, m/s². */
-  double max_accel = 4.0;
+  double max_accel_mps2 = 4.0;
   /**
-   * Per-axis speed limit of emergency maneuvers ("thrust reinforcement"), m/s: the limits of
-   * emergency_limits() for direct StepVelocityCommand calls. SupervisorConfig::emergency_speed
-   * owns the value the supervisor flies; SafetySupervisor::Step refuses an env whose value
-   * differs (so that an env file's key is never silently ignored).
+   * Per-axis speed limit of the emergency maneuvers ("thrust reinforcement"), m/s; the speed the
+   * safety supervisor flies them at. This config is its one owner (emergency_limits()).
    */
-  double emergency_speed = 2.5;
-  /** Per-axis acceleration limit of emergency maneuvers, m/s²; owned as emergency_speed is. */
-  double emergency_accel = 8.0;
+  double emergency_speed_mps = 2.5;
+  /** Per-axis acceleration limit of the emergency maneuvers, m/s². */
+  double emergency_accel_mps2 = 8.0;
 
   /**
-   * Checks every field (finite, in range, min < max, safety ≤ caution, penalties ≤ 0).
+   * Checks every field (finite, in range, min_vertical_speed ≤ 0 < max_vertical_speed,
+   * safety ≤ caution, penalties ≤ 0).
    * @param source names the origin (file) in the error message.
    * @throws geometry::ConfigError "<source>: <field>: <what>, got <value>" for the first bad field.
    */

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "uavnav/hybrid/env_config.h"
+#include "uavnav/planning/velocity_limits.h"
 
 namespace uavnav::hybrid {
 
@@ -17,22 +18,26 @@ struct UavState {
 };
 
 /**
- * Limits of a velocity command: each component of the command is clamped to
- * [min_velocity_i, max_velocity_i], and each velocity component changes by at most
- * max_accel · dt per step.
+ * Limits of a velocity command: the command is clamped into the velocity envelope per axis
+ * (|vx|, |vy| <= max_horizontal_speed_mps, vz in [min, max]_vertical_speed_mps), and each velocity
+ * component changes by at most max_accel_mps2 · dt per step.
  */
 struct KinematicLimits {
-  /** Per-axis lower command limit, m/s. */
-  Eigen::Vector3d min_velocity = Eigen::Vector3d::Zero();
-  /** Per-axis upper command limit, m/s. */
-  Eigen::Vector3d max_velocity = Eigen::Vector3d::Zero();
+  /** The velocity envelope, m/s (planning's VelocityLimits: one vocabulary for both). */
+  planning::VelocityLimits velocity;
   /** Per-axis acceleration limit, m/s² (> 0). */
-  double max_accel = 0.0;
+  double max_accel_mps2 = 0.0;
 
-  /** The policy's limits: ±max_horizontal_speed in x, y; [min, max]_vertical_speed in z. */
+  /** The policy's limits: max_horizontal_speed, [min, max]_vertical_speed and max_accel. */
   static KinematicLimits Policy(const EnvConfig& config);
-  /** Emergency maneuvers' limits: ±emergency_speed on every axis, emergency_accel. */
+  /**
+   * The emergency maneuvers' limits ("thrust reinforcement"): ±emergency_speed on every axis,
+   * emergency_accel. EnvConfig is their one owner; the safety supervisor flies them.
+   */
   static KinematicLimits Emergency(const EnvConfig& config);
+
+  /** Finite, max_horizontal_speed > 0, min_vertical_speed <= 0 < max_vertical_speed, accel > 0. */
+  bool valid() const;
 };
 
 /**
@@ -46,12 +51,13 @@ struct FlightVolume {
 };
 
 /**
- * One kinematic step (DESIGN §3), per axis i:
- *   c_i  = clamp(v_cmd_i, min_velocity_i, max_velocity_i)
+ * One kinematic step (DESIGN §3), per axis i, with the envelope as a box [lo, hi] =
+ * [−h, h] × [−h, h] × [min_vertical, max_vertical] (h = max_horizontal_speed):
+ *   c_i  = clamp(v_cmd_i, lo_i, hi_i)
  *   v'_i = v_i + clamp(c_i − v_i, −max_accel·dt, +max_accel·dt)
  *   p'_i = p_i + v'_i·dt, then clamped to [volume.min_i, volume.max_i]; when clamped, the
  *          outward component of v' is set to 0 (the inward one is kept).
- * Pure and deterministic; the caller guarantees finite inputs and max_accel, dt > 0.
+ * Pure and deterministic; the caller guarantees finite inputs, valid limits and dt > 0.
  */
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt);

@@ -86,7 +86,8 @@ struct SupervisorStats {
  * point to the UAV (away from the threat), h the horizontal heading (velocity, or the goal
  * direction when nearly still) and ℓ = ẑ × h (left):
  *   left = ℓ + b·n, right = −ℓ + b·n, dive = −ẑ + b·n, climb = ẑ + b·n, tilt = n,
- * each normalised and flown at emergency_speed (b = retreat_blend), accel emergency_accel.
+ * each normalised and flown at the env's emergency_speed (b = retreat_blend) within its
+ * emergency limits (UavNavEnv::emergency_limits(): ±emergency_speed per axis, emergency_accel).
  * A maneuver whose predicted path would leave the bounds or go below the altitude floor is
  * only chosen when every maneuver would.
  *
@@ -107,8 +108,6 @@ class SafetySupervisor {
    * maneuver (emergency limits). Records the decision as supervised in the env's episode info
    * when any substep was, and updates stats() per substep.
    * @param decision the last substep decision that supervised, else the last one.
-   * @throws core::ConfigError when the env config's emergency_speed or emergency_accel differs
-   *   from this supervisor's (its config owns the maneuvers' limits).
    */
   policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
                           SupervisorDecision* decision = nullptr);

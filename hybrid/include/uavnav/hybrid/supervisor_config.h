@@ -21,26 +21,26 @@ const core::EnumNames<PredictionMode>& PredictionModeNames();
 /** "constant_velocity" or "oracle". */
 std::string ToString(PredictionMode mode);
 
-/** Every setting of SafetySupervisor. YAML keys are the field names. SI units. */
+/**
+ * Every setting of SafetySupervisor. YAML keys are the field names without the unit suffix.
+ * The maneuvers' speed and acceleration limits are the env's (EnvConfig::emergency_speed_mps,
+ * emergency_accel_mps2): one owner, so a supervisor file naming them is refused.
+ */
 struct SupervisorConfig {
   /** Takes over below trigger_ratio × the env's safety distance (paper: 80 % of 2 m). */
   double trigger_ratio = 0.8;
   /** Maneuver prediction horizon, seconds. */
   double horizon_s = 1.0;
-  /** Speed of the emergency maneuvers on each axis, m/s ("thrust reinforcement"). */
-  double emergency_speed = 2.5;
-  /** Acceleration limit of the emergency maneuvers, m/s². */
-  double emergency_accel = 8.0;
   /** How obstacles are extrapolated over the horizon. */
   PredictionMode prediction = PredictionMode::kConstantVelocity;
   /** Obstacles with a current clearance above this are ignored in predictions, metres. */
-  double prediction_range = 12.0;
+  double prediction_range_m = 12.0;
   /** Weight of the retreat direction blended into the turn, dive and climb maneuvers. */
   double retreat_blend = 0.5;
 
   /**
    * @throws geometry::ConfigError "<source>: <field>: <what>, got <value>" for the first bad
-   * field (non-finite, trigger_ratio outside (0, 1], horizon_s ≤ 0, speeds/accel ≤ 0, ...).
+   * field (non-finite, trigger_ratio outside (0, 1], horizon_s ≤ 0, prediction_range ≤ 0, ...).
    */
   void Validate(const std::string& source = "SupervisorConfig") const;
 };

@@ -7,16 +7,19 @@
 namespace uavnav::planning {
 
 /**
- * Velocity command limits, m/s. Defaults are the policy's action limits (DESIGN §3):
- * |vx|, |vy| <= 1.5 and vz in [0, 1.5] (the UAV cannot descend).
+ * The UAV's velocity envelope, m/s: |vx|, |vy| <= max_horizontal_speed_mps and
+ * vz in [min_vertical_speed_mps, max_vertical_speed_mps]. The one vocabulary of velocity limits:
+ * the planners' commands, the env's policy and emergency limits (hybrid::EnvConfig, whose YAML
+ * keys are these names without the unit) and the kinematics use it. Defaults are the policy's
+ * action limits (DESIGN §3): |vx|, |vy| <= 1.5 and vz in [0, 1.5] (the UAV cannot descend).
  */
 struct VelocityLimits {
   /** Largest |vx| and |vy|, m/s (> 0). */
-  double max_horizontal_mps = 1.5;
-  /** Largest upward speed, m/s (> 0). */
-  double max_climb_mps = 1.5;
-  /** Largest downward speed, m/s (>= 0; 0 = no descent). */
-  double max_descent_mps = 0.0;
+  double max_horizontal_speed_mps = 1.5;
+  /** Lowest vz, m/s (<= 0; 0 = no descent, -0.75 = down at up to 0.75 m/s). */
+  double min_vertical_speed_mps = 0.0;
+  /** Largest vz (climb), m/s (> 0). */
+  double max_vertical_speed_mps = 1.5;
 
   /**
    * @throws geometry::ConfigError(source, "<key_prefix>.<field>", ...) for a bad field.

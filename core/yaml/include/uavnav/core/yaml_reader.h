@@ -250,6 +250,14 @@ class YamlFields {
     readers_[key] = std::move(reader);
     return *this;
   }
+  /**
+   * A key that no longer belongs to this file: reading it fails with "<key>: <why>" (say where
+   * the setting lives now); it is not listed among the allowed keys.
+   */
+  YamlFields& Retired(const std::string& key, std::string why) {
+    retired_[key] = std::move(why);
+    return *this;
+  }
 
   /**
    * Reads every key of `root` (a map, or empty for all defaults) into `config`; errors name
@@ -262,6 +270,9 @@ class YamlFields {
     for (const auto& item : root) {
       const std::string name = YamlKey(item.first, source, section);
       const std::string key = JoinKey(section, name);
+      if (const auto retired = retired_.find(name); retired != retired_.end()) {
+        throw ConfigError(source, key, retired->second);
+      }
       const auto it = readers_.find(name);
       if (it == readers_.end()) {
         std::string allowed;
@@ -290,6 +301,7 @@ class YamlFields {
 
  private:
   std::map<std::string, Reader> readers_;
+  std::map<std::string, std::string> retired_;
   std::map<std::string, std::function<std::string(const Config&)>> writers_;
 };
 
