@@ -1,6 +1,4 @@
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -9,13 +7,12 @@
 #include <utility>
 
 #include "commands.h"
+#include "progress.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/bench_shard.h"
 #include "uavnav/hybrid/benchmark.h"
 
 namespace uavnav::apps {
-
-using Clock = std::chrono::steady_clock;
 
 void AddBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "The comparison benchmark: every method on the same test episodes");
@@ -53,20 +50,12 @@ void AddBenchCommand(CLI::App& app) {
                                   "must be >= 0, got " + std::to_string(a->record_episodes));
     }
     config.record_episodes = a->record_episodes;
-    // Per method: episodes done, elapsed and remaining time; a line that rewrites itself on a
-    // terminal, a line per quarter in a log file.
-    const bool terminal = isatty(fileno(stderr)) != 0;
-    auto started = std::make_shared<std::pair<std::string, Clock::time_point>>();
-    const auto progress = [a, terminal, started](const std::string& method, int done, int total) {
-      if (a->quiet) return;
-      if (started->first != method) *started = {method, Clock::now()};
-      const int every = std::max(1, total / (terminal ? 20 : 4));
-      if (done % every != 0 && done != total) return;
-      const double elapsed = std::chrono::duration<double>(Clock::now() - started->second).count();
-      const double left = done > 0 ? elapsed * (total - done) / done : 0.0;
-      std::fprintf(stderr, "%sbench: %-34s %d/%d  %.0f s, %.0f s left%s", terminal ? "\r" : "",
-                   method.c_str(), done, total, elapsed, left,
-                   terminal && done != total ? "   " : "\n");
+    // Per method: episodes done, elapsed and remaining time (a line per quarter in a log file).
+    auto printer = std::make_shared<ProgressPrinter>("bench", a->quiet, 4);
+    const auto progress = [printer](const std::string& method, int done, int total) {
+      std::string label = method;
+      label.resize(std::max<size_t>(label.size(), 34), ' ');  // the methods' counts line up
+      printer->Report(label, done, total);
     };
     if (!a->shard.empty()) {
       const hybrid::ShardSpec shard = hybrid::ParseShardSpec("--shard", a->shard);

@@ -9,6 +9,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "eval_report.h"
+#include "progress.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/eval_run.h"
 #include "uavnav/hybrid/evaluation.h"
@@ -121,12 +122,10 @@ void AddEvalCommand(CLI::App& app) {
     request.out = a->out;
     request.episodes_csv = a->episodes_csv;
     request.record = a->record;
-    const int step = std::max(1, a->episodes / shard.count / 20);
-    const hybrid::EvalRun run = hybrid::RunEval(request, [a, step](int done, int total) {
-      if (!a->quiet && (done % step == 0 || done == total)) {
-        std::fprintf(stderr, "\reval: %d/%d episodes", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-      }
+    ProgressPrinter printer("eval", a->quiet, 10);
+    const std::string label = a->checkpoint.empty() ? a->controller : a->checkpoint;
+    const hybrid::EvalRun run = hybrid::RunEval(request, [&printer, &label](int done, int total) {
+      printer.Report(label + " episodes", done, total);
     });
     if (shard.count > 1) {
       std::printf("eval: wrote shard %s (episodes %d..%d of %d) to %s\n", shard.ToString().c_str(),

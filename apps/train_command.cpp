@@ -1,9 +1,9 @@
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "commands.h"
+#include "progress.h"
 #include "uavnav/hybrid/training.h"
 
 namespace uavnav::apps {
@@ -28,27 +28,15 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     const hybrid::TrainingConfig config = hybrid::LoadTrainingConfig(a->config);
-    // The ETA extrapolates this process's episodes per second (a resumed run starts afresh).
-    const auto started = std::chrono::steady_clock::now();
-    auto first_episode = std::make_shared<int64_t>(-1);
-    hybrid::Train(config, a->out, a->seed, a->resume,
-                  [a, started, first_episode](const hybrid::TrainingProgress& p) {
-      if (a->quiet) return;
-      const int64_t done = p.stats.episode + 1;
-      if (*first_episode < 0) *first_episode = p.stats.episode;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      const double eta = elapsed / static_cast<double>(done - *first_episode) *
-                         static_cast<double>(p.total_episodes - done);
-      const int width = 30;
-      const int filled = static_cast<int>(width * done / std::max<int64_t>(1, p.total_episodes));
-      std::fprintf(stderr,
-                   "\r[%-*s] %lld/%lld  steps %lld  ma50 %.1f  success50 %.0f%%  eps %.3f  %.0fs  "
-                   "ETA %.0fs ",
-                   width, std::string(filled, '#').c_str(), static_cast<long long>(done),
-                   static_cast<long long>(p.total_episodes), static_cast<long long>(p.stats.env_steps),
-                   p.reward_ma50, 100 * p.success_rate_50, p.stats.epsilon, p.stats.wall_seconds, eta);
-      if (done == p.total_episodes) std::fprintf(stderr, "\n");
+    // A line that rewrites itself on a terminal, 20 lines in a log file; the time left
+    // extrapolates this process's episodes per second (a resumed run starts the clock afresh).
+    ProgressPrinter printer("train", a->quiet, 20);
+    hybrid::Train(config, a->out, a->seed, a->resume, [&printer](const hybrid::TrainingProgress& p) {
+      char stats[160];
+      std::snprintf(stats, sizeof(stats), "steps %lld  ma50 %.1f  success50 %.0f %%  eps %.3f",
+                    static_cast<long long>(p.stats.env_steps), p.reward_ma50,
+                    100 * p.success_rate_50, p.stats.epsilon);
+      printer.Report("episode", p.stats.episode + 1, p.total_episodes, stats);
     });
     std::printf("trained %s: %s\n", config.agent.algorithm.c_str(),
                 hybrid::TrainingOutputs::In(a->out).final_model.c_str());

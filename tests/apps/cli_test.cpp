@@ -125,3 +125,22 @@ TEST_CASE("eval --json gives the DESIGN §7 fields", "[cli]") {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_CASE("Long commands report progress in plain lines when stderr is a log file", "[cli]") {
+  // stderr is a file here: ten lines, no carriage returns, the last one "done"; --quiet: none.
+  const Run run = Cli("eval --controller straight --episodes 20 --no-reference --json");
+  REQUIRE(run.exit_code == 0);
+  CHECK(run.err.find('\r') == std::string::npos);
+  CHECK(run.err.find("eval: straight episodes 2/20  ") == 0);
+  CHECK(run.err.find(" left\n") != std::string::npos);
+  CHECK(run.err.size() >= std::string("eval: straight episodes 20/20  0 s, done\n").size());
+  CHECK(run.err.substr(run.err.size() - std::string(", done\n").size()) == ", done\n");
+  size_t lines = 0;
+  for (char c : run.err) lines += c == '\n';
+  CHECK(lines == 10);
+  CHECK(Cli("eval --controller straight --episodes 20 --no-reference --json --quiet").err.empty());
+}
+
+}  // namespace
