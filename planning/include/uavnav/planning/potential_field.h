@@ -55,11 +55,11 @@ struct PotentialFieldConfig {
  * which the UAV may close in on it (approach_rate × margin), so the margin decays at most
  * exponentially instead of being crossed.
  *
- * The UAV cannot descend (vz >= 0 by default) and a climb cannot be undone, so the vertical
- * command is kept between -max_descent and a rate that stops at a ceiling just above the goal's
- * altitude; a closing limit that would need vertical motion outside that range is met by
- * horizontal motion; the circulation goes around horizontally when the obstacle is straight
- * ahead. Obstacles are seen at their current positions only (no velocity).
+ * The UAV may not descend (limits.min_vertical_speed_mps = 0 by default), so a climb cannot be
+ * undone: the vertical command is kept between min_vertical_speed and a rate that stops at a
+ * ceiling just above the goal's altitude; a closing limit that would need vertical motion
+ * outside that range is met by horizontal motion; the circulation goes around horizontally when
+ * the obstacle is straight ahead. Obstacles are seen at their current positions only (no velocity).
  * Stateless apart from the goal: Command() is const and thread-safe.
  */
 class PotentialField {
