@@ -10,6 +10,7 @@
 
 #include "layout_parser.h"
 #include "uavnav/core/random.h"
+#include "uavnav/core/yaml_reader.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/scene_summary.h"
@@ -905,7 +906,7 @@ std::string ScenarioToYaml(const Scenario& s) {
   std::string out;
   out += "# A fixed scenario written by uavnav (numbers with 17 significant digits, so that it\n";
   out += "# loads back to exactly the same obstacles).\n";
-  out += "name: " + s.name() + "\n";
+  out += "name: " + core::YamlScalar(s.name()) + "\n";
   out += "bounds: {min: " + Vec(s.bounds_min()) + ", max: " + Vec(s.bounds_max()) + "}\n";
   out += "min_altitude: " + Num(s.min_altitude()) + "\n";
   out += "start: " + Vec(s.start()) + "\n";
@@ -914,14 +915,14 @@ std::string ScenarioToYaml(const Scenario& s) {
   out += s.num_static() == 0 ? " []\n" : "\n";
   for (int i = 0; i < s.num_static(); ++i) {
     const Obstacle& o = s.obstacles()[i];
-    out += "  - {name: " + o.name + ", " + ShapeFields(o) +
+    out += "  - {name: " + core::YamlScalar(o.name) + ", " + ShapeFields(o) +
            ", position: " + Vec(o.trajectory.params().center_m) + "}\n";
   }
   out += "dynamic_obstacles:";
   out += s.num_dynamic() == 0 ? " []\n" : "\n";
   for (int j = 0; j < s.num_dynamic(); ++j) {
     const Obstacle& o = s.obstacles()[s.dynamic_index(j)];
-    out += "  - {name: " + o.name + ", " + ShapeFields(o) + ",\n     trajectory: {" +
+    out += "  - {name: " + core::YamlScalar(o.name) + ", " + ShapeFields(o) + ",\n     trajectory: {" +
            TrajectoryFields(o.trajectory.params()) + "}}\n";
   }
   out += "episode:\n";

@@ -128,7 +128,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
   config.seed = top.seed;
   if (config.scenario.empty()) throw ConfigError(path, "scenario", "missing");
   if (config.episodes < 1) throw ConfigError(path, "episodes", "must be >= 1, got " + std::to_string(config.episodes));
-  const YAML::Node methods = root["methods"];
+  const YAML::Node methods = root["methods"];  // an invalid node when absent: test IsDefined first
+  if (!methods.IsDefined()) throw ConfigError(path, "methods", "missing (the list of methods to run)");
   if (!methods.IsSequence() || methods.size() == 0) {
     throw ConfigError(path, "methods", "expected a non-empty list, got " + internal::NodeText(methods));
   }

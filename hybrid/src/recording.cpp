@@ -469,8 +469,9 @@ Recording LoadRecording(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    // Drop the library's "[json.exception.parse_error.101] " prefix.
+  } catch (const nlohmann::json::exception& e) {
+    // Syntax errors and numbers past the double range (out_of_range.406, "6e500"); drop the
+    // library's "[json.exception.parse_error.101] " prefix.
     std::string what = e.what();
     const size_t at = what.find("] ");
     if (at != std::string::npos) what = what.substr(at + 2);

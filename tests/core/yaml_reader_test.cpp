@@ -107,6 +107,34 @@ TEST_CASE("Loading refuses aliases, deep nesting, garbage and several documents"
   CHECK_THROWS_WITH(LoadYamlMapFile("/nonexistent/x.yaml"), "/nonexistent/x.yaml: cannot read file: No such file or directory");
 }
 
+TEST_CASE("Two equal keys in one map are refused with the line of the second", "[core]") {
+  CHECK_THROWS_WITH(LoadYamlText("episodes: 10\nseed: 1\nepisodes: 2000\n", "t.yaml"),
+                    "t.yaml: duplicate key 'episodes' at line 3");
+  CHECK_THROWS_WITH(LoadYamlText("m:\n  - {name: a, env: x, name: b}\n", "t.yaml"),
+                    "t.yaml: duplicate key 'name' at line 2");
+  CHECK_THROWS_WITH(LoadYamlText("a: 1\n'a': 2\n", "t.yaml"), Catch::Contains("duplicate key 'a'"));
+  // The same key in different maps, values equal to keys, and nested maps as values are fine.
+  const YAML::Node ok = LoadYamlText(
+      "a: {x: 1, y: x}\nb: {x: 2, x2: [x, x]}\nc: a\nd: {e: {a: 1}, f: {a: 2}}\n", "t.yaml");
+  CHECK(ok["b"]["x"].as<int>() == 2);
+  CHECK(ok["d"]["f"]["a"].as<int>() == 2);
+}
+
+TEST_CASE("YamlScalar writes text that loads back as the same string", "[core]") {
+  CHECK(YamlScalar("pillar_a") == "pillar_a");  // plain words stay readable
+  CHECK(YamlScalar("paper-test.v2") == "paper-test.v2");
+  for (const std::string& text : std::vector<std::string>{
+           "pillar, west (tall)", "loop: xz", "say \"hi\"", "back\\slash", "tab\tand\nline", "null",
+        "true", "~", "", " lead", "trail ", "1.5", "#hash", "[list]", "{map}", "- dash", "&x", "*y",
+        "caf\xc3\xa9", std::string("nul\x01\x7f", 5)}) {
+    INFO("text '" << text << "' written as " << YamlScalar(text));
+    const YAML::Node node = LoadYamlText("k: " + YamlScalar(text) + "\n", "t.yaml")["k"];
+    REQUIRE(node.IsScalar());
+    CHECK(node.Scalar() == text);
+    CHECK(YamlScalar(text).find('\n') == std::string::npos);
+  }
+}
+
 TEST_CASE("Values is a canonical text form of the registered fields", "[core]") {
   Config c = Read("count: 3\nrate: 0.1\nsizes: [4, 5]\n");
   const auto values = Fields().Values(c);

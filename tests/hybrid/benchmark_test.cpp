@@ -119,6 +119,11 @@ TEST_CASE("Bad bench configs name the file, key and value", "[bench][errors]") {
     return LoadBenchConfig(dir + "/b.yaml");
   };
   REQUIRE_THROWS_WITH(load("methods: []\n"), Catch::Contains("b.yaml: methods: expected a non-empty list"));
+  // Found by fuzzing: without the key, yaml-cpp's "invalid node" escaped, unkeyed (exit 1).
+  REQUIRE_THROWS_WITH(load("episodes: 20\n"),
+                      Catch::EndsWith("b.yaml: methods: missing (the list of methods to run)"));
+  REQUIRE_THROWS_WITH(load("episodes: 20\nepisodes: 30\nmethods: []\n"),
+                      Catch::EndsWith("b.yaml: duplicate key 'episodes' at line 3"));
   REQUIRE_THROWS_WITH(load("episodes: 0\nmethods: [{name: a, controller: straight, env: e}]\n"),
                       Catch::Contains("b.yaml: episodes: must be >= 1, got 0"));
   REQUIRE_THROWS_WITH(load("methods: [{name: a, controller: straight, checkpoint: c, env: e}]\n"),

@@ -1,10 +1,14 @@
 #include "uavnav/core/yaml_reader.h"
 
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -17,38 +21,58 @@ struct LimitExceeded {
   std::string what;
 };
 
-// A first pass over the events: refuses aliases and nesting deeper than kMaxYamlDepth before
-// the node tree is built (yaml-cpp resolves an alias into a shared node, so a file of a few
-// lines can stand for an exponentially large tree).
+// A first pass over the events: refuses aliases, nesting deeper than kMaxYamlDepth and
+// duplicate keys before the node tree is built (yaml-cpp resolves an alias into a shared node,
+// so a file of a few lines can stand for an exponentially large tree; and of two equal keys it
+// keeps one without a word, so `episodes: 10` ... `episodes: 2000` would silently pick one).
 class LimitChecker : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Item(mark, nullptr); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
     throw LimitExceeded{"YAML aliases (*name) are not supported, found one at line " + Line(mark)};
   }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    Item(mark, &value);
+  }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
-    Enter(mark);
+    Enter(mark, false);
   }
-  void OnSequenceEnd() override { --depth_; }
+  void OnSequenceEnd() override { frames_.pop_back(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
-    Enter(mark);
+    Enter(mark, true);
   }
-  void OnMapEnd() override { --depth_; }
+  void OnMapEnd() override { frames_.pop_back(); }
 
  private:
-  void Enter(const YAML::Mark& mark) {
-    if (++depth_ > kMaxYamlDepth) {
+  struct Frame {
+    bool is_map = false;
+    bool expect_key = true;  // a map's items alternate: key, value
+    std::set<std::string> keys;
+  };
+
+  // A node inside the current collection; `scalar` is its text when it is a scalar.
+  void Item(const YAML::Mark& mark, const std::string* scalar) {
+    if (frames_.empty() || !frames_.back().is_map) return;
+    Frame& map = frames_.back();
+    if (map.expect_key && scalar && !map.keys.insert(*scalar).second) {
+      throw LimitExceeded{"duplicate key '" + *scalar + "' at line " + Line(mark)};
+    }
+    map.expect_key = !map.expect_key;
+  }
+  void Enter(const YAML::Mark& mark, bool is_map) {
+    Item(mark, nullptr);  // a list or map as a key is refused later, with its key path
+    if (static_cast<int>(frames_.size()) >= kMaxYamlDepth) {
       throw LimitExceeded{"nesting deeper than " + std::to_string(kMaxYamlDepth) +
                           " levels at line " + Line(mark)};
     }
+    frames_.push_back(Frame{is_map, true, {}});
   }
-  int depth_ = 0;
+  std::vector<Frame> frames_;
 };
 
 }  // namespace
@@ -58,6 +82,34 @@ std::string DescribeYaml(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsSequence()) return "a list";
   return "a map";
+}
+
+std::string YamlScalar(const std::string& text) {
+  static const std::set<std::string> kReserved = {"null", "Null", "NULL", "true", "True", "TRUE",
+                                                  "false", "False", "FALSE", "yes", "Yes", "YES",
+                                                  "no", "No", "NO", "on", "On", "ON",
+                                                  "off", "Off", "OFF", "y", "Y", "n", "N"};
+  bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_') &&
+               kReserved.count(text) == 0;
+  for (char c : text) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-');
+  }
+  if (plain) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
+      out += escaped;
+    } else {
+      out += c;  // UTF-8 bytes pass through
+    }
+  }
+  return out + "\"";
 }
 
 YAML::Node LoadYamlText(const std::string& text, const std::string& source) {

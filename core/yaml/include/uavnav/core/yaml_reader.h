@@ -43,6 +43,13 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 std::string DescribeYaml(const YAML::Node& node);
 
 /**
+ * `text` as a YAML scalar that loads back as exactly `text`: as it is when it is a plain word
+ * (letters, digits, `_`, `.`, `-`, starting with a letter or `_`, and not null/true/false/...),
+ * else double-quoted with `"`, `\` and control characters escaped. For writers of YAML files.
+ */
+std::string YamlScalar(const std::string& text);
+
+/**
  * Parses YAML text within the limits above.
  * @throws ConfigError "<source>: YAML syntax error at line N: ...", or a limit's one-line error.
  */
