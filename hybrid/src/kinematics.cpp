@@ -24,11 +24,7 @@ KinematicLimits KinematicLimits::Emergency(const EnvConfig& config) {
 }
 
 bool KinematicLimits::valid() const {
-  const planning::VelocityLimits& v = velocity;
-  return std::isfinite(v.max_horizontal_speed_mps) && v.max_horizontal_speed_mps > 0.0 &&
-         std::isfinite(v.min_vertical_speed_mps) && v.min_vertical_speed_mps <= 0.0 &&
-         std::isfinite(v.max_vertical_speed_mps) && v.max_vertical_speed_mps > 0.0 &&
-         std::isfinite(max_accel_mps2) && max_accel_mps2 > 0.0;
+  return velocity.valid() && std::isfinite(max_accel_mps2) && max_accel_mps2 > 0.0;
 }
 
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,

@@ -20,6 +20,12 @@ void Require(bool ok, const std::string& source, const std::string& key, const s
 
 }  // namespace
 
+bool VelocityLimits::valid() const {
+  return std::isfinite(max_horizontal_speed_mps) && max_horizontal_speed_mps > 0 &&
+         std::isfinite(min_vertical_speed_mps) && min_vertical_speed_mps <= 0 &&
+         std::isfinite(max_vertical_speed_mps) && max_vertical_speed_mps > 0;
+}
+
 void VelocityLimits::Validate(const std::string& source, const std::string& key_prefix) const {
   const std::string prefix = key_prefix.empty() ? "" : key_prefix + ".";
   Require(std::isfinite(max_horizontal_speed_mps) && max_horizontal_speed_mps > 0, source,

@@ -21,6 +21,9 @@ struct VelocityLimits {
   /** Largest vz (climb), m/s (> 0). */
   double max_vertical_speed_mps = 1.5;
 
+  /** Whether Validate() would pass: all finite, horizontal > 0, min_vertical <= 0 < max_vertical. */
+  bool valid() const;
+
   /**
    * @throws geometry::ConfigError(source, "<key_prefix>.<field>", ...) for a bad field.
    */
