@@ -6,6 +6,7 @@
 #include "cli_util.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/benchmark.h"
+#include "uavnav/hybrid/eval_run.h"
 
 namespace uavnav::apps {
 namespace {
@@ -20,16 +21,7 @@ std::string Rate(double x) {
 
 void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json) {
   if (json) {
-    Json out;
-    out["method"] = run.method;
-    out["scenario"] = run.scenario_name;
-    out["seed"] = run.seed;
-    out["reference_path_length"] =
-        run.reference_path_length_m > 0 ? Json(run.reference_path_length_m) : Json(nullptr);
-    if (run.reference_per_layout) out["reference"] = "per_layout";
-    out["metrics"] = hybrid::ToJson(result.metrics);
-    if (run.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
-    PrintJson(out);
+    PrintJson(hybrid::EvalSummaryJson(run, result));
     return;
   }
   const hybrid::Metrics& m = result.metrics;

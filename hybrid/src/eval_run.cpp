@@ -54,6 +54,20 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   return out;
 }
 
+nlohmann::ordered_json EvalSummaryJson(const EvalShard& run, const EvaluationResult& result) {
+  nlohmann::ordered_json out;
+  out["method"] = run.method;
+  out["scenario"] = run.scenario_name;
+  out["seed"] = run.seed;
+  out["reference_path_length"] = run.reference_path_length_m > 0
+                                     ? nlohmann::ordered_json(run.reference_path_length_m)
+                                     : nlohmann::ordered_json(nullptr);
+  if (run.reference_per_layout) out["reference"] = "per_layout";
+  out["metrics"] = ToJson(result.metrics);
+  if (run.supervisor) out["supervisor"] = ToJson(result.supervisor);
+  return out;
+}
+
 void WriteEpisodesCsv(const std::string& path, const std::string& method,
                       const std::vector<EpisodeInfo>& episodes) {
   std::string csv = EpisodeCsvHeader();

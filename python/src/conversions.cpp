@@ -1,6 +1,7 @@
 #include "conversions.h"
 
 #include <cstring>
+#include <filesystem>
 
 #include "uavnav/hybrid/episode_info.h"
 
@@ -9,6 +10,13 @@ namespace uavnav::python {
 void ThrowFileNotFound(const std::string& message) {
   PyErr_SetString(PyExc_FileNotFoundError, message.c_str());
   throw py::error_already_set();
+}
+
+void ThrowIfAnyMissing(std::initializer_list<std::string> paths, const std::exception& error) {
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    if (!path.empty() && !std::filesystem::exists(path, ec)) ThrowFileNotFound(error.what());
+  }
 }
 
 std::string ShapeText(const py::array& array) {

@@ -4,9 +4,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include <exception>
 #include <cstdint>
-#include <filesystem>
+#include <exception>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -23,6 +23,12 @@ namespace py = pybind11;
 [[noreturn]] void ThrowFileNotFound(const std::string& message);
 
 /**
+ * Call inside a catch block for `error`: raises FileNotFoundError with its message when one of
+ * `paths` (the non-empty ones) does not exist, and returns otherwise.
+ */
+void ThrowIfAnyMissing(std::initializer_list<std::string> paths, const std::exception& error);
+
+/**
  * Runs `load` (a library call that reads `path`) and turns its exceptions into Python ones with
  * the library's one-line message: FileNotFoundError when `path` does not exist, ValueError for
  * any other bad input (config errors, corrupt or mismatched checkpoints).
@@ -34,8 +40,7 @@ auto LoadingFile(const std::string& path, Load&& load) -> decltype(load()) {
   } catch (const py::error_already_set&) {
     throw;
   } catch (const std::exception& e) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) ThrowFileNotFound(e.what());
+    ThrowIfAnyMissing({path}, e);
     throw py::value_error(e.what());
   }
 }

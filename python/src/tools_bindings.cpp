@@ -18,10 +18,9 @@
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/hybrid/benchmark.h"
-#include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/eval_run.h"
 #include "uavnav/hybrid/evaluation.h"
-#include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/supervisor_config.h"
 #include "uavnav/hybrid/training.h"
 #include "uavnav/planning/layout_path_check.h"
@@ -189,57 +188,41 @@ py::dict Plan(const ScenarioPtr& scenario, const std::string& planner, double ti
 }
 
 /**
- * What `uavnav eval` does (apps/eval_command.cpp), minus printing: the controller or checkpoint
- * (whose env settings apply when apply_checkpoint_env), hybrid::Evaluate, the same JSON.
- * Returns (json text, per-episode dicts).
+ * `uavnav eval` minus printing: the EvalRequest apps/eval_command.cpp builds from the CLI's
+ * flags (files as paths; env_given as --env given; an empty supervisor_config is the built-in
+ * one), run by hybrid::RunEval with the GIL released. Returns (the JSON `uavnav eval --json`
+ * prints, per-episode dicts).
  */
-py::tuple Evaluate(const ScenarioPtr& scenario, hybrid::EnvConfig env, const std::string& controller,
-                   const std::string& checkpoint, bool apply_checkpoint_env, int episodes,
-                   uint64_t seed, int threads, const std::optional<hybrid::SupervisorConfig>& supervisor,
-                   bool reference) {
+py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
+                   const std::string& scenario, const std::string& env, bool env_given,
+                   bool supervisor, const std::string& supervisor_config, int episodes,
+                   uint64_t seed, int threads, bool reference) {
   if (controller.empty() == checkpoint.empty()) {
     throw py::value_error("evaluate: give exactly one of controller and checkpoint");
   }
-  const std::unique_ptr<hybrid::Controller> flyer =
-      checkpoint.empty()
-          ? hybrid::MakeController(controller, checkpoint, scenario, &env, apply_checkpoint_env)
-          : LoadingFile(checkpoint, [&] {
-              return hybrid::MakeController(controller, checkpoint, scenario, &env,
-                                            apply_checkpoint_env);
-            });
-  // hybrid::Evaluate calls Controller::Reset on worker threads, where an exception (a policy
-  // whose input does not match the env) would end the process: check it here first.
-  if (auto* policy_controller = dynamic_cast<hybrid::PolicyController*>(flyer.get())) {
-    hybrid::UavNavEnv probe(scenario, env);
-    probe.Reset(seed);
-    policy_controller->Reset(probe, seed);
-  }
-  hybrid::EvaluationConfig config;
-  config.episodes = episodes;
-  config.seed = seed;
-  config.threads = threads;
-  config.supervisor = supervisor.has_value();
-  if (supervisor) config.supervisor_config = *supervisor;
-  config.Validate();
-  hybrid::EvaluationResult result;
-  {
+  hybrid::EvalRequest request;
+  request.controller = controller;
+  request.checkpoint = checkpoint;
+  request.scenario = scenario;
+  request.env = env;
+  request.env_given = env_given;
+  request.supervisor_config = supervisor_config;
+  request.evaluation.episodes = episodes;
+  request.evaluation.seed = seed;
+  request.evaluation.threads = threads;
+  request.evaluation.supervisor = supervisor;
+  request.reference = reference;
+  hybrid::EvalRun run;
+  try {
     py::gil_scoped_release release;
-    if (reference) config.reference_path_length_m = hybrid::ReferencePathLength(scenario, env);
-    result = hybrid::Evaluate(scenario, env, *flyer, config);
+    run = hybrid::RunEval(request);
+  } catch (const std::exception& e) {
+    ThrowIfAnyMissing({checkpoint, scenario, env, supervisor_config}, e);
+    throw;
   }
-  nlohmann::ordered_json out;
-  out["method"] = hybrid::ToString(env.profile) + "/" + flyer->name() +
-                  (config.supervisor ? "+supervisor" : "");
-  out["scenario"] = scenario->name();
-  out["seed"] = config.seed;
-  out["reference_path_length"] = config.reference_path_length_m > 0
-                                     ? nlohmann::ordered_json(config.reference_path_length_m)
-                                     : nlohmann::ordered_json(nullptr);
-  out["metrics"] = hybrid::ToJson(result.metrics);
-  if (config.supervisor) out["supervisor"] = hybrid::ToJson(result.supervisor);
   py::list list;
-  for (const hybrid::EpisodeInfo& e : result.episodes) list.append(EpisodeDict(e));
-  return py::make_tuple(out.dump(), list);
+  for (const hybrid::EpisodeInfo& e : run.result.episodes) list.append(EpisodeDict(e));
+  return py::make_tuple(hybrid::EvalSummaryJson(run.shard, run.result).dump(), list);
 }
 
 py::dict OutputsDict(const hybrid::TrainingOutputs& files) {
@@ -372,9 +355,9 @@ void BindTools(py::module_& m) {
   m.def("plan", &Plan, py::arg("scenario"), py::arg("planner") = "rrtstar", py::arg("time") = 1.0,
         py::arg("seed") = 1, py::arg("max_iterations") = 0, py::arg("safety_distance") = 2.0,
         py::arg("uav_radius") = 0.3, py::arg("monotone_altitude") = false);
-  m.def("evaluate", &Evaluate, py::arg("scenario"), py::arg("env"), py::arg("controller"),
-        py::arg("checkpoint"), py::arg("apply_checkpoint_env"), py::arg("episodes"),
-        py::arg("seed"), py::arg("threads"), py::arg("supervisor"), py::arg("reference"));
+  m.def("evaluate", &Evaluate, py::arg("controller"), py::arg("checkpoint"), py::arg("scenario"),
+        py::arg("env"), py::arg("env_given"), py::arg("supervisor"), py::arg("supervisor_config"),
+        py::arg("episodes"), py::arg("seed"), py::arg("threads"), py::arg("reference"));
   m.def("train", &Train, py::arg("config"), py::arg("out"), py::arg("seed"), py::arg("resume"),
         py::arg("progress"));
   m.def("bench", &Bench, py::arg("config"), py::arg("out"), py::arg("threads"));

@@ -228,22 +228,43 @@ def load_policy(path):
     return Policy(os.fspath(path))
 
 
+def _eval_file(name, value, default=None):
+    """A path argument of evaluate(): as `uavnav eval`, which reads files, not objects."""
+    if value is None:
+        return data_path(default) if default is not None else ""
+    if isinstance(value, (str, bytes, os.PathLike)):
+        return os.fsdecode(value)
+    raise ValueError(f"evaluate: {name}: expected a file path (as uavnav eval reads), got "
+                     f"{type(value).__name__}")
+
+
 def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes=100,
              seed=1000000, supervisor=False, threads=None, reference=True):
-    """`uavnav eval` as a function: the same library calls and the same JSON, as a dict
-    {method, scenario, seed, reference_path_length, metrics, [supervisor]} plus "episodes",
-    one dict per episode. Give a checkpoint or a baseline controller (straight, random,
-    potential_field, rrtstar_tracker). scenario defaults to configs/scenarios/paper_test.yaml;
-    with env=None, configs/env/hybrid.yaml and the checkpoint's recorded env settings (as the
-    CLI without --env). Episode i is seeded seed + i; results do not depend on threads.
+    """`uavnav eval` as a function: the same library call (hybrid::RunEval) and the same JSON,
+    as a dict {method, scenario, seed, reference_path_length, [reference], metrics,
+    [supervisor]} plus "episodes", one dict per episode. Give a checkpoint or a baseline
+    controller (straight, random, potential_field, rrtstar_tracker). Files are paths, as the
+    CLI's flags: scenario (default configs/scenarios/paper_test.yaml), env (default
+    configs/env/hybrid.yaml with the checkpoint's recorded env settings, as the CLI without
+    --env; a given env file is used as it is, as --env), supervisor: False/None (off), True
+    (on, the built-in configs/supervisor.yaml values, as --supervisor on) or a supervisor
+    config file (--supervisor-config). Episode i is seeded seed + i; results do not depend on
+    threads.
     """
     if (checkpoint is None) == (controller is None):
         raise ValueError("evaluate: give exactly one of checkpoint and controller")
+    supervised = supervisor is not None and supervisor is not False
+    # True: the built-in supervisor config, as `uavnav eval --supervisor on` without a file.
+    supervisor_file = ""
+    if supervised and supervisor is not True:
+        supervisor_file = _eval_file("supervisor", supervisor)
     text, episode_list = _uavnav.evaluate(
-        _scenario(scenario, _TEST_SCENARIO), _env_config(env), controller or "",
-        os.fspath(checkpoint) if checkpoint is not None else "", env is None, int(episodes),
-        int(seed), _threads(threads, int(episodes)), _supervisor_config(supervisor),
-        bool(reference))
+        controller=controller or "", checkpoint=_eval_file("checkpoint", checkpoint),
+        scenario=_eval_file("scenario", scenario, _TEST_SCENARIO),
+        env=_eval_file("env", env, _DEFAULT_ENV), env_given=env is not None,
+        supervisor=supervised, supervisor_config=supervisor_file,
+        episodes=int(episodes), seed=int(seed), threads=_threads(threads, int(episodes)),
+        reference=bool(reference))
     result = json.loads(text)
     result["episodes"] = episode_list
     return result

@@ -101,6 +101,31 @@ class ReproducesCliEval(unittest.TestCase):
         self.assertEqual(a["method"], "hybrid/straight")
         self.assertIsNone(a["reference_path_length"])
 
+    def test_evaluate_prints_the_cli_json(self):
+        # The whole JSON of `uavnav eval --json`, key for key (timing aside): on the generated
+        # suite (general_sac.ckpt, a reference per layout) and with a supervisor config file.
+        generated = source("configs", "scenarios", "generated_test.yaml")
+        general = source("models", "general_sac.ckpt")
+        runs = (
+            (["--checkpoint", general, "--scenario", generated],
+             dict(checkpoint=general, scenario=generated)),
+            (["--checkpoint", HYBRID_SAC, "--supervisor", "on", "--supervisor-config", SUPERVISOR],
+             dict(checkpoint=HYBRID_SAC, supervisor=SUPERVISOR)),
+        )
+        for cli_args, kwargs in runs:
+            cli = run_cli("eval", *cli_args, "--episodes", "4", "--seed", str(SEED), "--quiet")
+            ours = uavnav.evaluate(episodes=4, seed=SEED, **kwargs)
+            episodes = ours.pop("episodes")
+            for result in (cli, ours):
+                self.assertGreater(result["metrics"].pop("ms_per_step"), 0)
+            self.assertEqual(ours, cli)
+            self.assertEqual([e["seed"] for e in episodes], list(range(SEED, SEED + 4)))
+            self.assertEqual(sum(e["outcome"] == "success" for e in episodes) / 4,
+                             cli["metrics"]["success_rate"])
+        self.assertEqual(cli["method"], "hybrid/sac+supervisor")
+        self.assertEqual(run_cli("eval", *runs[0][0], "--episodes", "1", "--quiet")["reference"],
+                         "per_layout")
+
 
 class Act(unittest.TestCase):
     @classmethod
@@ -156,6 +181,14 @@ class BadCheckpoints(unittest.TestCase):
                 uavnav.load_policy(missing)
             with self.assertRaises(FileNotFoundError):
                 uavnav.evaluate(checkpoint=missing, episodes=1, reference=False)
+            missing_yaml = os.path.join(tmp, "missing.yaml")
+            for files in (dict(scenario=missing_yaml), dict(env=missing_yaml),
+                          dict(supervisor=missing_yaml)):
+                with self.assertRaisesRegex(FileNotFoundError, f"^{missing_yaml}: ", msg=files):
+                    uavnav.evaluate(controller="straight", episodes=1, reference=False, **files)
+            # evaluate() reads files, as `uavnav eval` does: a dict is refused by name.
+            with self.assertRaisesRegex(ValueError, "^evaluate: env: expected a file path .* got dict$"):
+                uavnav.evaluate(controller="straight", env={"max_steps": 3}, episodes=1)
             truncated = os.path.join(tmp, "truncated.ckpt")
             with open(HYBRID_SAC, "rb") as f:
                 data = f.read()

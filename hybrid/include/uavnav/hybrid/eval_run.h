@@ -61,6 +61,13 @@ struct EvalRun {
  */
 EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>& progress = {});
 
+/**
+ * The JSON of DESIGN §7 that `uavnav eval --json` (and `uavnav merge --json`) prints for a whole
+ * run: method, scenario, seed, reference_path_length (null when not planned), "reference":
+ * "per_layout" on a generated suite, metrics and, with the supervisor, its counts.
+ */
+nlohmann::ordered_json EvalSummaryJson(const EvalShard& run, const EvaluationResult& result);
+
 /** Writes the per-episode CSV (EpisodeCsvHeader + one row per episode), atomically. */
 void WriteEpisodesCsv(const std::string& path, const std::string& method,
                       const std::vector<EpisodeInfo>& episodes);
