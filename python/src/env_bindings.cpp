@@ -30,7 +30,11 @@ struct Names {
   py::handle outcome[4];
   py::handle maneuver[hybrid::kNumManeuvers];
   py::handle trigger[5];
+  py::handle object_dtype;  // NumPy's dtype("O")
   py::handle k_outcome, k_clearance, k_supervised, k_maneuver, k_trigger, k_seed, k_episode;
+  // Gymnasium's vector-info masks: "_outcome", ...
+  py::handle k_outcome_mask, k_clearance_mask, k_supervised_mask, k_maneuver_mask, k_trigger_mask,
+      k_seed_mask, k_episode_mask;
 };
 
 const Names& GetNames() {
@@ -45,6 +49,7 @@ const Names& GetNames() {
     for (int i = 0; i < 5; ++i) {
       n->trigger[i] = InternedString(hybrid::ToString(static_cast<hybrid::Trigger>(i)).c_str());
     }
+    n->object_dtype = py::dtype("O").release();
     n->k_outcome = InternedString("outcome");
     n->k_clearance = InternedString("clearance");
     n->k_supervised = InternedString("supervised");
@@ -52,6 +57,13 @@ const Names& GetNames() {
     n->k_trigger = InternedString("trigger");
     n->k_seed = InternedString("seed");
     n->k_episode = InternedString("episode");
+    n->k_outcome_mask = InternedString("_outcome");
+    n->k_clearance_mask = InternedString("_clearance");
+    n->k_supervised_mask = InternedString("_supervised");
+    n->k_maneuver_mask = InternedString("_maneuver");
+    n->k_trigger_mask = InternedString("_trigger");
+    n->k_seed_mask = InternedString("_seed");
+    n->k_episode_mask = InternedString("_episode");
     return n;
   }();
   return *names;
@@ -145,7 +157,8 @@ class Env {
 
 /** An object array of interned strings (None where `code` < 0). */
 py::array ObjectArray(const std::vector<int8_t>& codes, const py::handle* names) {
-  py::array out(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(codes.size())});
+  py::array out(py::reinterpret_borrow<py::dtype>(GetNames().object_dtype),
+                std::vector<py::ssize_t>{static_cast<py::ssize_t>(codes.size())});
   auto** data = static_cast<PyObject**>(out.mutable_data());
   for (size_t i = 0; i < codes.size(); ++i) {
     PyObject* value = codes[i] < 0 ? Py_None : names[codes[i]].ptr();
@@ -172,7 +185,8 @@ class VectorEnv {
       slots_.push_back(std::make_unique<EnvSlot>(scenario, config, supervisor, n));
     }
     dim_ = slots_[0]->env().observation_dim();
-    autoreset_.assign(n, 0);
+    results_.resize(n);
+    errors_.resize(n);
     supervised_ = supervisor.has_value();
   }
 
@@ -203,20 +217,24 @@ class VectorEnv {
       for (int i = 0; i < n; ++i) seeds[i] = *s + static_cast<uint64_t>(i);
     }
     py::array_t<float> obs({n, dim_});
-    py::array_t<uint64_t> used(n);
     float* obs_data = obs.mutable_data();
-    uint64_t* used_data = used.mutable_data();
     {
       py::gil_scoped_release release;
       RunEach([&](int i) {
-        used_data[i] = slots_[i]->Reset(seeds[i]);
+        EnvResult& r = results_[i];
+        r = EnvResult{};
+        r.reset_seed = slots_[i]->Reset(seeds[i]);
         slots_[i]->WriteObservation(obs_data + static_cast<size_t>(i) * dim_);
+        Record(i, StepReport{});
       });
     }
-    autoreset_.assign(n, 0);
-    py::dict infos = Infos(std::vector<StepReport>(n));
-    infos[GetNames().k_seed] = used;
-    infos["_seed"] = AllTrue();
+    py::array_t<uint64_t> used(n);
+    for (int i = 0; i < n; ++i) used.mutable_data()[i] = results_[i].reset_seed;
+    const py::array_t<bool> all = Mask([](const EnvResult&) { return true; });
+    py::dict infos = Infos(all);
+    const Names& names = GetNames();
+    SetItem(infos.ptr(), names.k_seed, used.release().ptr());
+    SetItem(infos.ptr(), names.k_seed_mask, all.inc_ref().ptr());
     return py::make_tuple(std::move(obs), std::move(infos));
   }
 
@@ -232,7 +250,7 @@ class VectorEnv {
     const float* a = actions.data();
     if (!supervised_) {
       for (int i = 0; i < n; ++i) {
-        if (autoreset_[i]) continue;  // ignored this step
+        if (results_[i].ended) continue;  // ignored this step
         for (int k = 0; k < 3; ++k) {
           if (!std::isfinite(a[3 * i + k])) {
             throw py::value_error("actions[" + std::to_string(i) +
@@ -242,58 +260,78 @@ class VectorEnv {
       }
     }
     py::array_t<float> obs({n, dim_});
-    py::array_t<double> rewards(n);
-    py::array_t<bool> terminated(n), truncated(n);
     float* obs_data = obs.mutable_data();
-    double* reward_data = rewards.mutable_data();
-    bool* term_data = terminated.mutable_data();
-    bool* trunc_data = truncated.mutable_data();
-    std::vector<StepReport> reports(n);
-    std::vector<uint8_t> was_reset(autoreset_);
-    std::vector<uint64_t> reset_seeds(n, 0);
     {
       py::gil_scoped_release release;
       RunEach([&](int i) {
         float* o = obs_data + static_cast<size_t>(i) * dim_;
-        if (autoreset_[i]) {
-          reset_seeds[i] = slots_[i]->Reset(std::nullopt);
+        EnvResult& r = results_[i];
+        StepReport report;
+        r.reset = r.ended;
+        if (r.reset) {
+          r.reset_seed = slots_[i]->Reset(std::nullopt);
           slots_[i]->WriteObservation(o);
         } else {
-          reports[i] = slots_[i]->Step(a + 3 * i, o);
+          report = slots_[i]->Step(a + 3 * i, o);
         }
-        reward_data[i] = reports[i].reward;
-        term_data[i] = reports[i].terminated;
-        trunc_data[i] = reports[i].truncated;
+        Record(i, report);
       });
     }
     bool any_ended = false, any_reset = false;
+    py::array_t<double> rewards(n);
     for (int i = 0; i < n; ++i) {
-      autoreset_[i] = reports[i].terminated || reports[i].truncated;
-      any_ended |= autoreset_[i] != 0;
-      any_reset |= was_reset[i] != 0;
+      const EnvResult& r = results_[i];
+      rewards.mutable_data()[i] = r.reward;
+      any_ended |= r.ended;
+      any_reset |= r.reset;
     }
-    py::dict infos = Infos(reports);
+    const Names& names = GetNames();
+    py::dict infos = Infos(Mask([](const EnvResult&) { return true; }));
     if (any_reset) {
       py::array_t<uint64_t> seeds(n);
-      py::array_t<bool> mask(n);
-      for (int i = 0; i < n; ++i) {
-        seeds.mutable_data()[i] = reset_seeds[i];
-        mask.mutable_data()[i] = was_reset[i] != 0;
-      }
-      infos[GetNames().k_seed] = seeds;
-      infos["_seed"] = mask;
+      for (int i = 0; i < n; ++i)
+        seeds.mutable_data()[i] = results_[i].reset ? results_[i].reset_seed : 0;
+      SetItem(infos.ptr(), names.k_seed, seeds.release().ptr());
+      SetItem(infos.ptr(), names.k_seed_mask,
+              Mask([](const EnvResult& r) { return r.reset; }).release().ptr());
     }
     if (any_ended) {
-      infos[GetNames().k_episode] = EpisodeInfos();
-      py::array_t<bool> mask(n);
-      for (int i = 0; i < n; ++i) mask.mutable_data()[i] = autoreset_[i] != 0;
-      infos["_episode"] = mask;
+      SetItem(infos.ptr(), names.k_episode, EpisodeInfos().release().ptr());
+      SetItem(infos.ptr(), names.k_episode_mask,
+              Mask([](const EnvResult& r) { return r.ended; }).release().ptr());
     }
-    return py::make_tuple(std::move(obs), std::move(rewards), std::move(terminated),
-                          std::move(truncated), std::move(infos));
+    PyObject* tuple = PyTuple_New(5);
+    if (!tuple) throw py::error_already_set();
+    PyTuple_SET_ITEM(tuple, 0, obs.release().ptr());
+    PyTuple_SET_ITEM(tuple, 1, rewards.release().ptr());
+    PyTuple_SET_ITEM(tuple, 2,
+                     Mask([](const EnvResult& r) { return r.terminated; }).release().ptr());
+    PyTuple_SET_ITEM(tuple, 3,
+                     Mask([](const EnvResult& r) { return r.truncated; }).release().ptr());
+    PyTuple_SET_ITEM(tuple, 4, infos.release().ptr());
+    return py::reinterpret_steal<py::tuple>(tuple);
   }
 
  private:
+  // What env i's reset or step produced besides its observation, written by the thread that
+  // ran it and read with the GIL afterwards: the calling thread then reads these records, not
+  // every env's state (the info entries used to be read from the envs after the step, which
+  // pulled the other core's envs across at every step). 32 bytes per env, so neighbouring envs
+  // share a cache line only across a block boundary.
+  struct alignas(32) EnvResult {
+    double reward = 0.0;
+    double clearance = 0.0;   // the env's min clearance now, metres
+    uint64_t reset_seed = 0;  // the seed of the reset this call did
+    int8_t outcome = 0;       // hybrid::Outcome
+    int8_t maneuver = -1;     // hybrid::Maneuver flown, −1 when not supervised
+    int8_t trigger = 0;       // hybrid::Trigger
+    bool terminated = false;
+    bool truncated = false;
+    bool supervised = false;
+    bool reset = false;  // this step reset the env (next-step autoreset)
+    bool ended = false;  // terminated or truncated: the next step resets the env
+  };
+
   // The envs step with the GIL released: a second Python thread calling reset/step meanwhile
   // is refused rather than allowed to race.
   std::unique_lock<std::mutex> Claim() {
@@ -310,75 +348,95 @@ class VectorEnv {
   }
 
   // Calls fn(i) for every env on the pool's threads; rethrows the first exception. The envs are
-  // cut into one contiguous block per worker; a worker empties its own block first, then takes
-  // what is left of the others' (a worker the scheduler has not run yet never holds up a step).
-  // So while every worker runs, env i stays on one core step after step and its state stays in
+  // cut into one contiguous block per worker; a worker empties its own block from the front,
+  // then takes what is left of the others' from their back (a worker the scheduler has not run
+  // yet never holds up a step). So env i stays on one core step after step and its state in
   // that core's cache: sharing out one env at a time from a single counter moved every env
-  // between the cores at each step, and two threads were slower than one (bench/python_bench.py).
+  // between the cores at each step, and two threads were slower than one; taking from the
+  // front of another's block too interleaved the two workers there (a few % fewer steps/s).
   template <typename Fn>
   void RunEach(Fn&& fn) {
     const int n = num_envs();
     const int blocks = pool_.threads();
-    struct alignas(64) Cursor {
-      std::atomic<int> next{0};
-      int end = 0;
-    };
-    std::vector<Cursor> cursors(blocks);
+    Block* block = blocks_.get();
     for (int b = 0; b < blocks; ++b) {
-      cursors[b].next = static_cast<int>(static_cast<int64_t>(n) * b / blocks);
-      cursors[b].end = static_cast<int>(static_cast<int64_t>(n) * (b + 1) / blocks);
+      block[b].Assign(static_cast<uint32_t>(static_cast<int64_t>(n) * b / blocks),
+                      static_cast<uint32_t>(static_cast<int64_t>(n) * (b + 1) / blocks));
     }
-    std::vector<std::exception_ptr> errors(slots_.size());
+    std::atomic<bool> failed{false};
     pool_.Run([&](int worker) {
       for (int k = 0; k < blocks; ++k) {
-        Cursor& cursor = cursors[(worker + k) % blocks];
-        for (int i = cursor.next++; i < cursor.end; i = cursor.next++) {
+        Block& from = block[(worker + k) % blocks];
+        for (int i; (i = from.Take(/*front=*/k == 0)) >= 0;) {
           try {
             fn(i);
           } catch (...) {
-            errors[i] = std::current_exception();
+            errors_[i] = std::current_exception();
+            failed = true;
           }
         }
       }
     });
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
+    if (!failed) return;
+    for (std::exception_ptr& e : errors_) {
+      if (e) {
+        const std::exception_ptr first = e;
+        std::fill(errors_.begin(), errors_.end(), nullptr);
+        std::rethrow_exception(first);
+      }
     }
   }
 
-  py::array_t<bool> AllTrue() const {
-    py::array_t<bool> mask(num_envs());
-    std::fill(mask.mutable_data(), mask.mutable_data() + num_envs(), true);
-    return mask;
+  // Env i's result after a step (or a reset, with an empty report); no Python calls.
+  void Record(int i, const StepReport& report) {
+    const hybrid::UavNavEnv& env = slots_[i]->env();
+    EnvResult& r = results_[i];
+    r.reward = report.reward;
+    r.terminated = report.terminated;
+    r.truncated = report.truncated;
+    r.ended = report.terminated || report.truncated;
+    r.supervised = report.supervised;
+    r.maneuver = report.supervised ? static_cast<int8_t>(report.maneuver) : -1;
+    r.trigger = static_cast<int8_t>(report.trigger);
+    r.outcome = static_cast<int8_t>(env.episode_info().outcome);
+    r.clearance = env.min_clearance();
   }
 
-  // Per-env info as Gymnasium's vector info: a batched array per key plus a "_key" mask.
-  py::dict Infos(const std::vector<StepReport>& reports) const {
+  // A bool array of flag(results_[i]) over the envs.
+  template <typename Flag>
+  py::array_t<bool> Mask(Flag&& flag) const {
+    py::array_t<bool> out(num_envs());
+    for (int i = 0; i < num_envs(); ++i) out.mutable_data()[i] = flag(results_[i]);
+    return out;
+  }
+
+  // Per-env info as Gymnasium's vector info: a batched array per key plus a "_key" mask
+  // (`all`: every env reports every key).
+  py::dict Infos(const py::array_t<bool>& all) const {
     const Names& names = GetNames();
     const int n = num_envs();
     std::vector<int8_t> outcome(n), maneuver(n), trigger(n);
     py::array_t<double> clearance(n);
-    py::array_t<bool> supervised(n);
     for (int i = 0; i < n; ++i) {
-      const hybrid::UavNavEnv& env = slots_[i]->env();
-      outcome[i] = static_cast<int8_t>(env.episode_info().outcome);
-      clearance.mutable_data()[i] = env.min_clearance();
-      supervised.mutable_data()[i] = reports[i].supervised;
-      maneuver[i] = reports[i].supervised ? static_cast<int8_t>(reports[i].maneuver) : -1;
-      trigger[i] = static_cast<int8_t>(reports[i].trigger);
+      const EnvResult& r = results_[i];
+      outcome[i] = r.outcome;
+      maneuver[i] = r.maneuver;
+      trigger[i] = r.trigger;
+      clearance.mutable_data()[i] = r.clearance;
     }
-    py::array_t<bool> mask = AllTrue();
     py::dict infos;
-    infos[names.k_outcome] = ObjectArray(outcome, names.outcome);
-    infos["_outcome"] = mask;
-    infos[names.k_clearance] = clearance;
-    infos["_clearance"] = mask;
-    infos[names.k_supervised] = supervised;
-    infos["_supervised"] = mask;
-    infos[names.k_maneuver] = ObjectArray(maneuver, names.maneuver);
-    infos["_maneuver"] = mask;
-    infos[names.k_trigger] = ObjectArray(trigger, names.trigger);
-    infos["_trigger"] = mask;
+    PyObject* d = infos.ptr();
+    SetItem(d, names.k_outcome, ObjectArray(outcome, names.outcome).release().ptr());
+    SetItem(d, names.k_outcome_mask, all.inc_ref().ptr());
+    SetItem(d, names.k_clearance, clearance.release().ptr());
+    SetItem(d, names.k_clearance_mask, all.inc_ref().ptr());
+    SetItem(d, names.k_supervised,
+            Mask([](const EnvResult& r) { return r.supervised; }).release().ptr());
+    SetItem(d, names.k_supervised_mask, all.inc_ref().ptr());
+    SetItem(d, names.k_maneuver, ObjectArray(maneuver, names.maneuver).release().ptr());
+    SetItem(d, names.k_maneuver_mask, all.inc_ref().ptr());
+    SetItem(d, names.k_trigger, ObjectArray(trigger, names.trigger).release().ptr());
+    SetItem(d, names.k_trigger_mask, all.inc_ref().ptr());
     return infos;
   }
 
@@ -416,12 +474,37 @@ class VectorEnv {
     return d;
   }
 
+  // One worker's block of envs in RunEach: the range [front, back) in one atomic word, so that
+  // its worker (from the front) and the others (from the back) take each env once. A cache
+  // line each.
+  class alignas(64) Block {
+   public:
+    void Assign(uint32_t front, uint32_t back) { range_ = uint64_t{front} << 32 | back; }
+    // The next env from the front (or the back); −1 when the block is empty.
+    int Take(bool front) {
+      uint64_t range = range_.load();
+      for (;;) {
+        const uint32_t first = static_cast<uint32_t>(range >> 32);
+        const uint32_t end = static_cast<uint32_t>(range);
+        if (first >= end) return -1;
+        const uint64_t rest = front ? range + (uint64_t{1} << 32) : range - 1;
+        if (range_.compare_exchange_weak(range, rest))
+          return static_cast<int>(front ? first : end - 1);
+      }
+    }
+
+   private:
+    std::atomic<uint64_t> range_{0};
+  };
+
   WorkerPool pool_;
+  std::unique_ptr<Block[]> blocks_ = std::make_unique<Block[]>(pool_.threads());
   std::mutex busy_;
   std::vector<std::unique_ptr<EnvSlot>> slots_;
   int dim_ = 0;
   bool supervised_ = false;
-  std::vector<uint8_t> autoreset_;  // env i ended on the last step: reset it on the next
+  std::vector<EnvResult> results_;          // env i's by the thread that ran it, read with the GIL
+  std::vector<std::exception_ptr> errors_;  // what env i's call threw in this RunEach
 };
 
 /** Read-only views of one env's state, shared by Env and VectorEnv.env_state(i). */
