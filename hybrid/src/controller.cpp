@@ -1,8 +1,6 @@
 #include "uavnav/hybrid/controller.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "uavnav/core/random.h"
 
