@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstring>
 #include <exception>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -85,6 +86,27 @@ py::array_t<double> Vector3(const Eigen::Vector3d& v) {
   return out;
 }
 
+/**
+ * A new C-contiguous array of `shape` for the arrays a step returns (entries uninitialised;
+ * NULL, read as None, for objects), made with NumPy's C API directly: pybind11's array_t
+ * constructor first builds its shape and strides on the heap, which showed in a VectorEnv
+ * step's time with the GIL held. `descr` is stolen.
+ */
+py::array NewArray(PyObject* descr, std::initializer_list<Py_intptr_t> shape) {
+  const auto& api = py::detail::npy_api::get();
+  PyObject* array = api.PyArray_NewFromDescr_(
+      api.PyArray_Type_, descr, static_cast<int>(shape.size()),
+      const_cast<Py_intptr_t*>(shape.begin()), nullptr, nullptr, 0, nullptr);
+  if (!array) throw py::error_already_set();
+  return py::reinterpret_steal<py::array>(array);
+}
+
+template <typename T>
+py::array_t<T> NewArray(std::initializer_list<Py_intptr_t> shape) {
+  return py::reinterpret_steal<py::array_t<T>>(
+      NewArray(py::dtype::of<T>().release().ptr(), shape).release());
+}
+
 /** A dict item without the refcount churn of py::dict::operator[] (keys are interned). */
 void SetItem(PyObject* dict, py::handle key, PyObject* new_reference) {
   if (!new_reference || PyDict_SetItem(dict, key.ptr(), new_reference) != 0) {
@@ -105,7 +127,7 @@ class Env {
     const std::optional<uint64_t> s = ToSeed(seed, "seed");
     CheckOptions(options);
     const uint64_t used = slot_.Reset(s);
-    py::array_t<float> obs(dim_);
+    py::array_t<float> obs = NewArray<float>({dim_});
     slot_.WriteObservation(obs.mutable_data());
     py::dict info = Info(StepReport{});
     info[GetNames().k_seed] = used;
@@ -115,7 +137,7 @@ class Env {
   py::tuple Step(py::handle action) {
     float a[3];
     ReadVector(action, 3, "action", a);
-    py::array_t<float> obs(dim_);
+    py::array_t<float> obs = NewArray<float>({dim_});
     const StepReport report = slot_.Step(a, obs.mutable_data());
     py::dict info = Info(report);
     if (report.terminated || report.truncated) {
@@ -157,8 +179,8 @@ class Env {
 
 /** An object array of interned strings (None where `code` < 0). */
 py::array ObjectArray(const std::vector<int8_t>& codes, const py::handle* names) {
-  py::array out(py::reinterpret_borrow<py::dtype>(GetNames().object_dtype),
-                std::vector<py::ssize_t>{static_cast<py::ssize_t>(codes.size())});
+  py::array out =
+      NewArray(GetNames().object_dtype.inc_ref().ptr(), {static_cast<Py_intptr_t>(codes.size())});
   auto** data = static_cast<PyObject**>(out.mutable_data());
   for (size_t i = 0; i < codes.size(); ++i) {
     PyObject* value = codes[i] < 0 ? Py_None : names[codes[i]].ptr();
@@ -216,7 +238,7 @@ class VectorEnv {
       // Gymnasium's convention for one int: env i gets seed + i.
       for (int i = 0; i < n; ++i) seeds[i] = *s + static_cast<uint64_t>(i);
     }
-    py::array_t<float> obs({n, dim_});
+    py::array_t<float> obs = NewArray<float>({n, dim_});
     float* obs_data = obs.mutable_data();
     {
       py::gil_scoped_release release;
@@ -228,7 +250,7 @@ class VectorEnv {
         Record(i, StepReport{});
       });
     }
-    py::array_t<uint64_t> used(n);
+    py::array_t<uint64_t> used = NewArray<uint64_t>({n});
     for (int i = 0; i < n; ++i) used.mutable_data()[i] = results_[i].reset_seed;
     const py::array_t<bool> all = Mask([](const EnvResult&) { return true; });
     py::dict infos = Infos(all);
@@ -259,7 +281,7 @@ class VectorEnv {
         }
       }
     }
-    py::array_t<float> obs({n, dim_});
+    py::array_t<float> obs = NewArray<float>({n, dim_});
     float* obs_data = obs.mutable_data();
     {
       py::gil_scoped_release release;
@@ -278,7 +300,7 @@ class VectorEnv {
       });
     }
     bool any_ended = false, any_reset = false;
-    py::array_t<double> rewards(n);
+    py::array_t<double> rewards = NewArray<double>({n});
     for (int i = 0; i < n; ++i) {
       const EnvResult& r = results_[i];
       rewards.mutable_data()[i] = r.reward;
@@ -288,7 +310,7 @@ class VectorEnv {
     const Names& names = GetNames();
     py::dict infos = Infos(Mask([](const EnvResult&) { return true; }));
     if (any_reset) {
-      py::array_t<uint64_t> seeds(n);
+      py::array_t<uint64_t> seeds = NewArray<uint64_t>({n});
       for (int i = 0; i < n; ++i)
         seeds.mutable_data()[i] = results_[i].reset ? results_[i].reset_seed : 0;
       SetItem(infos.ptr(), names.k_seed, seeds.release().ptr());
@@ -405,7 +427,7 @@ class VectorEnv {
   // A bool array of flag(results_[i]) over the envs.
   template <typename Flag>
   py::array_t<bool> Mask(Flag&& flag) const {
-    py::array_t<bool> out(num_envs());
+    py::array_t<bool> out = NewArray<bool>({num_envs()});
     for (int i = 0; i < num_envs(); ++i) out.mutable_data()[i] = flag(results_[i]);
     return out;
   }
@@ -416,7 +438,7 @@ class VectorEnv {
     const Names& names = GetNames();
     const int n = num_envs();
     std::vector<int8_t> outcome(n), maneuver(n), trigger(n);
-    py::array_t<double> clearance(n);
+    py::array_t<double> clearance = NewArray<double>({n});
     for (int i = 0; i < n; ++i) {
       const EnvResult& r = results_[i];
       outcome[i] = r.outcome;
