@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <exception>
@@ -208,6 +209,7 @@ class VectorEnv {
     }
     dim_ = slots_[0]->env().observation_dim();
     results_.resize(n);
+    episodes_.resize(n);
     errors_.resize(n);
     supervised_ = supervisor.has_value();
   }
@@ -240,24 +242,18 @@ class VectorEnv {
     }
     py::array_t<float> obs = NewArray<float>({n, dim_});
     float* obs_data = obs.mutable_data();
-    {
-      py::gil_scoped_release release;
-      RunEach([&](int i) {
-        EnvResult& r = results_[i];
-        r = EnvResult{};
-        r.reset_seed = slots_[i]->Reset(seeds[i]);
-        slots_[i]->WriteObservation(obs_data + static_cast<size_t>(i) * dim_);
-        Record(i, StepReport{});
-      });
-    }
-    py::array_t<uint64_t> used = NewArray<uint64_t>({n});
-    for (int i = 0; i < n; ++i) used.mutable_data()[i] = results_[i].reset_seed;
-    const py::array_t<bool> all = Mask([](const EnvResult&) { return true; });
-    py::dict infos = Infos(all);
-    const Names& names = GetNames();
-    SetItem(infos.ptr(), names.k_seed, used.release().ptr());
-    SetItem(infos.ptr(), names.k_seed_mask, all.inc_ref().ptr());
-    return py::make_tuple(std::move(obs), std::move(infos));
+    std::optional<Outputs> out;
+    RunEach([&] { out.emplace(n, /*resets=*/true); },
+            [&](int i) {
+              EnvResult& r = results_[i];
+              r = EnvResult{};
+              r.reset_seed = slots_[i]->Reset(seeds[i]);
+              r.reset = true;
+              slots_[i]->WriteObservation(obs_data + static_cast<size_t>(i) * dim_);
+              Record(i, StepReport{});
+            });
+    out->Fill(results_);
+    return py::make_tuple(std::move(obs), std::move(out->infos));
   }
 
   py::tuple Step(py::handle actions_object) {
@@ -270,6 +266,8 @@ class VectorEnv {
                             ShapeText(actions));
     }
     const float* a = actions.data();
+    bool any_reset = false;  // an env that ended last step resets in this one
+    for (int i = 0; i < n; ++i) any_reset |= results_[i].ended;
     if (!supervised_) {
       for (int i = 0; i < n; ++i) {
         if (results_[i].ended) continue;  // ignored this step
@@ -283,54 +281,37 @@ class VectorEnv {
     }
     py::array_t<float> obs = NewArray<float>({n, dim_});
     float* obs_data = obs.mutable_data();
-    {
-      py::gil_scoped_release release;
-      RunEach([&](int i) {
-        float* o = obs_data + static_cast<size_t>(i) * dim_;
-        EnvResult& r = results_[i];
-        StepReport report;
-        r.reset = r.ended;
-        if (r.reset) {
-          r.reset_seed = slots_[i]->Reset(std::nullopt);
-          slots_[i]->WriteObservation(o);
-        } else {
-          report = slots_[i]->Step(a + 3 * i, o);
-        }
-        Record(i, report);
-      });
-    }
-    bool any_ended = false, any_reset = false;
-    py::array_t<double> rewards = NewArray<double>({n});
-    for (int i = 0; i < n; ++i) {
-      const EnvResult& r = results_[i];
-      rewards.mutable_data()[i] = r.reward;
-      any_ended |= r.ended;
-      any_reset |= r.reset;
-    }
-    const Names& names = GetNames();
-    py::dict infos = Infos(Mask([](const EnvResult&) { return true; }));
-    if (any_reset) {
-      py::array_t<uint64_t> seeds = NewArray<uint64_t>({n});
-      for (int i = 0; i < n; ++i)
-        seeds.mutable_data()[i] = results_[i].reset ? results_[i].reset_seed : 0;
-      SetItem(infos.ptr(), names.k_seed, seeds.release().ptr());
-      SetItem(infos.ptr(), names.k_seed_mask,
-              Mask([](const EnvResult& r) { return r.reset; }).release().ptr());
-    }
+    std::optional<Outputs> out;
+    RunEach([&] { out.emplace(n, any_reset); },
+            [&](int i) {
+              float* o = obs_data + static_cast<size_t>(i) * dim_;
+              EnvResult& r = results_[i];
+              StepReport report;
+              r.reset = r.ended;
+              if (r.reset) {
+                r.reset_seed = slots_[i]->Reset(std::nullopt);
+                slots_[i]->WriteObservation(o);
+              } else {
+                report = slots_[i]->Step(a + 3 * i, o);
+              }
+              Record(i, report);
+            });
+    out->Fill(results_);
+    bool any_ended = false;
+    for (int i = 0; i < n; ++i) any_ended |= results_[i].ended;
     if (any_ended) {
-      SetItem(infos.ptr(), names.k_episode, EpisodeInfos().release().ptr());
-      SetItem(infos.ptr(), names.k_episode_mask,
+      const Names& names = GetNames();
+      SetItem(out->infos.ptr(), names.k_episode, EpisodeInfos().release().ptr());
+      SetItem(out->infos.ptr(), names.k_episode_mask,
               Mask([](const EnvResult& r) { return r.ended; }).release().ptr());
     }
     PyObject* tuple = PyTuple_New(5);
     if (!tuple) throw py::error_already_set();
     PyTuple_SET_ITEM(tuple, 0, obs.release().ptr());
-    PyTuple_SET_ITEM(tuple, 1, rewards.release().ptr());
-    PyTuple_SET_ITEM(tuple, 2,
-                     Mask([](const EnvResult& r) { return r.terminated; }).release().ptr());
-    PyTuple_SET_ITEM(tuple, 3,
-                     Mask([](const EnvResult& r) { return r.truncated; }).release().ptr());
-    PyTuple_SET_ITEM(tuple, 4, infos.release().ptr());
+    PyTuple_SET_ITEM(tuple, 1, out->rewards.release().ptr());
+    PyTuple_SET_ITEM(tuple, 2, out->terminated.release().ptr());
+    PyTuple_SET_ITEM(tuple, 3, out->truncated.release().ptr());
+    PyTuple_SET_ITEM(tuple, 4, out->infos.release().ptr());
     return py::reinterpret_steal<py::tuple>(tuple);
   }
 
@@ -350,8 +331,86 @@ class VectorEnv {
     bool terminated = false;
     bool truncated = false;
     bool supervised = false;
-    bool reset = false;  // this step reset the env (next-step autoreset)
+    bool reset = false;  // this call reset the env (Reset, or the next-step autoreset)
     bool ended = false;  // terminated or truncated: the next step resets the env
+  };
+
+  /**
+   * The arrays and the info dict a reset or step returns: made (with the GIL) while the other
+   * workers already step, so that a step's Python objects cost the calling thread's share of
+   * the envs rather than time with every other core idle; filled from the results afterwards.
+   * Gymnasium's vector info: a batched array per key plus a "_key" mask (`all` for the keys
+   * every env reports; "seed" and "_seed" for the envs this call reset).
+   */
+  struct Outputs {
+    Outputs(int n, bool resets)
+        : rewards(NewArray<double>({n})),
+          terminated(NewArray<bool>({n})),
+          truncated(NewArray<bool>({n})),
+          clearance(NewArray<double>({n})),
+          supervised(NewArray<bool>({n})),
+          all(NewArray<bool>({n})),
+          outcome(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})),
+          maneuver(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})),
+          trigger(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})) {
+      std::fill_n(all.mutable_data(), n, true);
+      const Names& names = GetNames();
+      PyObject* d = infos.ptr();
+      SetItem(d, names.k_outcome, outcome.inc_ref().ptr());
+      SetItem(d, names.k_outcome_mask, all.inc_ref().ptr());
+      SetItem(d, names.k_clearance, clearance.inc_ref().ptr());
+      SetItem(d, names.k_clearance_mask, all.inc_ref().ptr());
+      SetItem(d, names.k_supervised, supervised.inc_ref().ptr());
+      SetItem(d, names.k_supervised_mask, all.inc_ref().ptr());
+      SetItem(d, names.k_maneuver, maneuver.inc_ref().ptr());
+      SetItem(d, names.k_maneuver_mask, all.inc_ref().ptr());
+      SetItem(d, names.k_trigger, trigger.inc_ref().ptr());
+      SetItem(d, names.k_trigger_mask, all.inc_ref().ptr());
+      if (resets) {
+        seeds = NewArray<uint64_t>({n});
+        seed_mask = NewArray<bool>({n});
+        SetItem(d, names.k_seed, seeds->inc_ref().ptr());
+        SetItem(d, names.k_seed_mask, seed_mask->inc_ref().ptr());
+      }
+    }
+
+    // With the GIL (the object arrays take references).
+    void Fill(const std::vector<EnvResult>& results) {
+      const Names& names = GetNames();
+      auto** outcomes = static_cast<PyObject**>(outcome.mutable_data());
+      auto** maneuvers = static_cast<PyObject**>(maneuver.mutable_data());
+      auto** triggers = static_cast<PyObject**>(trigger.mutable_data());
+      for (size_t i = 0; i < results.size(); ++i) {
+        const EnvResult& r = results[i];
+        rewards.mutable_data()[i] = r.reward;
+        terminated.mutable_data()[i] = r.terminated;
+        truncated.mutable_data()[i] = r.truncated;
+        clearance.mutable_data()[i] = r.clearance;
+        supervised.mutable_data()[i] = r.supervised;
+        SetObject(&outcomes[i], names.outcome[r.outcome].ptr());
+        SetObject(&maneuvers[i], r.maneuver < 0 ? Py_None : names.maneuver[r.maneuver].ptr());
+        SetObject(&triggers[i], names.trigger[r.trigger].ptr());
+        if (seeds) {
+          seeds->mutable_data()[i] = r.reset ? r.reset_seed : 0;
+          seed_mask->mutable_data()[i] = r.reset;
+        }
+      }
+    }
+
+    static void SetObject(PyObject** slot, PyObject* value) {
+      Py_INCREF(value);
+      Py_XDECREF(*slot);  // NULL in a new object array
+      *slot = value;
+    }
+
+    py::array_t<double> rewards;
+    py::array_t<bool> terminated, truncated;
+    py::array_t<double> clearance;
+    py::array_t<bool> supervised, all;
+    py::array outcome, maneuver, trigger;  // of interned strings (maneuver: None unsupervised)
+    std::optional<py::array_t<uint64_t>> seeds;  // only when the call resets an env
+    std::optional<py::array_t<bool>> seed_mask;
+    py::dict infos;
   };
 
   // The envs step with the GIL released: a second Python thread calling reset/step meanwhile
@@ -369,15 +428,19 @@ class VectorEnv {
     return std::max(1, std::min(n, threads));
   }
 
-  // Calls fn(i) for every env on the pool's threads; rethrows the first exception. The envs are
-  // cut into one contiguous block per worker; a worker empties its own block from the front,
-  // then takes what is left of the others' from their back (a worker the scheduler has not run
-  // yet never holds up a step). So env i stays on one core step after step and its state in
-  // that core's cache: sharing out one env at a time from a single counter moved every env
-  // between the cores at each step, and two threads were slower than one; taking from the
-  // front of another's block too interleaved the two workers there (a few % fewer steps/s).
-  template <typename Fn>
-  void RunEach(Fn&& fn) {
+  // Called with the GIL held: runs first() on this thread (with the GIL: it makes the Python
+  // outputs) while the other workers already step, then fn(i) for every env on the pool's
+  // threads with the GIL released; rethrows the first exception. The envs are cut into one
+  // contiguous block per worker; a worker empties its own block from the front, then takes
+  // what is left of the others' from their back (a worker the scheduler has not run yet never
+  // holds up a step, and this thread's time in first() is made up by the others). So env i
+  // stays on one core step after step and its state in that core's cache: sharing out one env
+  // at a time from a single counter moved every env between the cores at each step, and two
+  // threads were slower than one; taking from the front of another's block too interleaved the
+  // two workers there (a few % fewer steps/s). If first() throws (MemoryError), the envs the
+  // other workers took have stepped.
+  template <typename First, typename Fn>
+  void RunEach(First&& first, Fn&& fn) {
     const int n = num_envs();
     const int blocks = pool_.threads();
     Block* block = blocks_.get();
@@ -386,7 +449,12 @@ class VectorEnv {
                       static_cast<uint32_t>(static_cast<int64_t>(n) * (b + 1) / blocks));
     }
     std::atomic<bool> failed{false};
+    std::optional<py::gil_scoped_release> released;  // this thread's, until the pool is done
     pool_.Run([&](int worker) {
+      if (worker == 0) {
+        first();
+        released.emplace();
+      }
       for (int k = 0; k < blocks; ++k) {
         Block& from = block[(worker + k) % blocks];
         for (int i; (i = from.Take(/*front=*/k == 0)) >= 0;) {
@@ -399,12 +467,13 @@ class VectorEnv {
         }
       }
     });
+    released.reset();
     if (!failed) return;
     for (std::exception_ptr& e : errors_) {
       if (e) {
-        const std::exception_ptr first = e;
+        const std::exception_ptr first_error = e;
         std::fill(errors_.begin(), errors_.end(), nullptr);
-        std::rethrow_exception(first);
+        std::rethrow_exception(first_error);
       }
     }
   }
@@ -422,6 +491,7 @@ class VectorEnv {
     r.trigger = static_cast<int8_t>(report.trigger);
     r.outcome = static_cast<int8_t>(env.episode_info().outcome);
     r.clearance = env.min_clearance();
+    if (r.ended) episodes_[i] = env.episode_info();
   }
 
   // A bool array of flag(results_[i]) over the envs.
@@ -432,45 +502,19 @@ class VectorEnv {
     return out;
   }
 
-  // Per-env info as Gymnasium's vector info: a batched array per key plus a "_key" mask
-  // (`all`: every env reports every key).
-  py::dict Infos(const py::array_t<bool>& all) const {
-    const Names& names = GetNames();
-    const int n = num_envs();
-    std::vector<int8_t> outcome(n), maneuver(n), trigger(n);
-    py::array_t<double> clearance = NewArray<double>({n});
-    for (int i = 0; i < n; ++i) {
-      const EnvResult& r = results_[i];
-      outcome[i] = r.outcome;
-      maneuver[i] = r.maneuver;
-      trigger[i] = r.trigger;
-      clearance.mutable_data()[i] = r.clearance;
-    }
-    py::dict infos;
-    PyObject* d = infos.ptr();
-    SetItem(d, names.k_outcome, ObjectArray(outcome, names.outcome).release().ptr());
-    SetItem(d, names.k_outcome_mask, all.inc_ref().ptr());
-    SetItem(d, names.k_clearance, clearance.release().ptr());
-    SetItem(d, names.k_clearance_mask, all.inc_ref().ptr());
-    SetItem(d, names.k_supervised,
-            Mask([](const EnvResult& r) { return r.supervised; }).release().ptr());
-    SetItem(d, names.k_supervised_mask, all.inc_ref().ptr());
-    SetItem(d, names.k_maneuver, ObjectArray(maneuver, names.maneuver).release().ptr());
-    SetItem(d, names.k_maneuver_mask, all.inc_ref().ptr());
-    SetItem(d, names.k_trigger, ObjectArray(trigger, names.trigger).release().ptr());
-    SetItem(d, names.k_trigger_mask, all.inc_ref().ptr());
-    return infos;
-  }
-
-  // info["episode"]: each statistic batched (entries of envs that did not end are stale).
+  // info["episode"]: each statistic batched (entries of envs that did not end are stale), from
+  // episodes_.
   py::dict EpisodeInfos() const {
     const int n = num_envs();
-    py::array_t<double> ret(n), length(n), time(n), clearance(n), goal(n);
-    py::array_t<int64_t> steps(n), interventions(n), supervised(n);
-    py::array_t<uint64_t> seed(n);
+    py::array_t<double> ret = NewArray<double>({n}), length = NewArray<double>({n}),
+                        time = NewArray<double>({n}), clearance = NewArray<double>({n}),
+                        goal = NewArray<double>({n});
+    py::array_t<int64_t> steps = NewArray<int64_t>({n}), interventions = NewArray<int64_t>({n}),
+                         supervised = NewArray<int64_t>({n});
+    py::array_t<uint64_t> seed = NewArray<uint64_t>({n});
     std::vector<int8_t> outcome(n);
     for (int i = 0; i < n; ++i) {
-      const hybrid::EpisodeInfo& e = slots_[i]->env().episode_info();
+      const hybrid::EpisodeInfo& e = episodes_[i];
       ret.mutable_data()[i] = e.episode_return;
       length.mutable_data()[i] = e.path_length_m;
       time.mutable_data()[i] = e.time_s;
@@ -526,6 +570,7 @@ class VectorEnv {
   int dim_ = 0;
   bool supervised_ = false;
   std::vector<EnvResult> results_;          // env i's by the thread that ran it, read with the GIL
+  std::vector<hybrid::EpisodeInfo> episodes_;  // env i's last ended episode, by its thread
   std::vector<std::exception_ptr> errors_;  // what env i's call threw in this RunEach
 };
 
