@@ -1,5 +1,5 @@
 // BM_EnvStep: UavNavEnv::Step throughput on the test scenario (DESIGN §8: ≥ 300 000 steps/s on
-// one core). Random actions from a fixed-seed generator, drawn before timing; the env is reset
+// one core). BM_EnvStepInTurn: 64 of them in turn, on one thread and on two. Random actions from a fixed-seed generator, drawn before timing; the env is reset
 // (next seed) whenever an episode ends. BM_EnvStep_Rays: the same with the `rays` observation
 // (34 ray casts against the 5 static obstacles and the walls, and the 3 nearest moving ones).
 // BM_EnvReset: UavNavEnv::Reset on a fixed scenario (paper_test: subset and phases only, the
@@ -23,12 +23,19 @@ namespace {
 using uavnav::hybrid::EnvConfig;
 using uavnav::hybrid::UavNavEnv;
 
-// Steps the env with random actions until the benchmark stops.
-void RunEnvSteps(benchmark::State& state, const EnvConfig& config) {
+// Steps `envs` envs in turn with random actions until the benchmark stops (each thread of a
+// multi-threaded run its own envs, seeds apart).
+void RunEnvSteps(benchmark::State& state, const EnvConfig& config, int envs = 1) {
   auto scenario =
       std::make_shared<const uavnav::geometry::Scenario>(uavnav::geometry::Scenario::LoadFile(
           std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
-  UavNavEnv env(scenario, config);
+  std::vector<std::unique_ptr<UavNavEnv>> env;
+  uint64_t seed = static_cast<uint64_t>(state.thread_index()) * 1000000;
+  for (int i = 0; i < envs; ++i) {
+    env.push_back(std::make_unique<UavNavEnv>(scenario, config));
+    env.back()->Reset(seed + static_cast<uint64_t>(i));
+  }
+  seed += static_cast<uint64_t>(envs) - 1;  // the last seed used
 
   constexpr int kActions = 4096;
   std::mt19937_64 rng(20240601);
@@ -36,22 +43,24 @@ void RunEnvSteps(benchmark::State& state, const EnvConfig& config) {
   std::vector<uavnav::policy::Action> actions(kActions, uavnav::policy::Action(3));
   for (auto& a : actions) a << uniform(rng), uniform(rng), uniform(rng);
 
-  uint64_t seed = 0;
-  env.Reset(seed);
   int next = 0;
+  int turn = 0;
   int64_t episodes = 0;
   for (auto _ : state) {
-    uavnav::policy::StepResult r = env.Step(actions[next]);
+    UavNavEnv& e = *env[turn];
+    uavnav::policy::StepResult r = e.Step(actions[next]);
     benchmark::DoNotOptimize(r.reward);
     next = (next + 1) & (kActions - 1);
     if (r.terminated || r.truncated) {
-      env.Reset(++seed);
+      e.Reset(++seed);
       ++episodes;
     }
+    if (++turn == envs) turn = 0;
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["episodes"] = static_cast<double>(episodes);
-  state.counters["obstacles"] = static_cast<double>(env.world().active().size());
+  state.counters["episodes"] = static_cast<double>(episodes);  // summed over the threads
+  state.counters["obstacles"] = benchmark::Counter(
+      static_cast<double>(env[0]->world().active().size()), benchmark::Counter::kAvgThreads);
 }
 
 void BM_EnvStep(benchmark::State& state) {
@@ -60,6 +69,15 @@ void BM_EnvStep(benchmark::State& state) {
   RunEnvSteps(state, config);
 }
 BENCHMARK(BM_EnvStep)->Arg(0)->Arg(1)->ArgName("extended27");
+
+// A VectorEnv's work without Python: 64 envs stepped in turn, on one thread and shared out
+// between two (each its 32; items_per_second counts both). What the Python VectorEnv(64) can
+// reach at best on this machine; against BM_EnvStep, what stepping many envs (more memory than
+// the caches) and two busy cores cost.
+void BM_EnvStepInTurn(benchmark::State& state) {
+  RunEnvSteps(state, EnvConfig{}, static_cast<int>(state.range(0)) / state.threads());
+}
+BENCHMARK(BM_EnvStepInTurn)->Arg(64)->ArgName("envs")->Threads(1)->Threads(2)->UseRealTime();
 
 void BM_EnvStep_Rays(benchmark::State& state) {
   EnvConfig config;  // hybrid profile

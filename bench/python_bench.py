@@ -4,10 +4,15 @@
   1. one Python env.step <= 3 x the C++ BM_EnvStep (binding overhead bounded);
   2. VectorEnv(64) on both cores >= 1.5 x the single-core C++ step rate (env-steps/s).
 
-Each repetition runs the C++ benchmark (build/bench/uavnav_bench, BM_EnvStep/extended27:0: the
-test scenario, built-in EnvConfig, random actions, reset when an episode ends) and then the same
-workload from Python, back to back, so that both see the same machine load. Reports every
-repetition and the median/min/max of the ratios, wall and CPU time.
+Each repetition runs, on each core in turn (pinned), the C++ benchmark (build/bench/uavnav_bench,
+BM_EnvStep/extended27:0: the test scenario, built-in EnvConfig, random actions, reset when an
+episode ends) and then the same workload from Python, back to back, so that both see the same
+core and load; then VectorEnv on every core. The cores of a shared virtual machine need not be
+equally fast (here one vCPU has run 40 % slower than the other for minutes), so:
+  - env.step's ratio is taken on each core against that core's C++ time; the worse core's counts;
+  - VectorEnv's rate is divided by the faster core's C++ rate (the best one core does), never by
+    a slow core's, so a slow core can only lower the ratio.
+Reports every repetition and the median/min/max of the ratios.
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--repeats 5] [--seconds 0.5]
 """
@@ -25,14 +30,20 @@ import numpy as np
 import uavnav
 
 SCENARIO = uavnav.data_path("configs", "scenarios", "paper_test.yaml")
+ENVS = 64  # the VectorEnv target's size (and BM_EnvStepInTurn's)
 
 
-def cpp_env_step(bench, seconds):
-    """(wall ns, cpu ns) per step of BM_EnvStep/extended27:0."""
-    out = subprocess.run([bench, "--benchmark_filter=BM_EnvStep/extended27:0$",
-                          f"--benchmark_min_time={seconds}", "--benchmark_format=json"],
-                         check=True, capture_output=True, text=True)
-    run = json.loads(out.stdout)["benchmarks"][0]
+def cpp_bench(bench, name, seconds, cpus):
+    """The JSON record of one uavnav_bench benchmark, run on `cpus`."""
+    out = subprocess.run([bench, f"--benchmark_filter={name}$", f"--benchmark_min_time={seconds}",
+                          "--benchmark_format=json"], check=True, capture_output=True, text=True,
+                         preexec_fn=lambda: os.sched_setaffinity(0, cpus))
+    return json.loads(out.stdout)["benchmarks"][0]
+
+
+def cpp_env_step(bench, seconds, cpu):
+    """(wall ns, cpu ns) per step of BM_EnvStep/extended27:0, pinned to `cpu`."""
+    run = cpp_bench(bench, "BM_EnvStep/extended27:0", seconds, {cpu})
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[run["time_unit"]]
     return run["real_time"] * scale, run["cpu_time"] * scale
 
@@ -83,32 +94,47 @@ def main():
     # In a build tree the package is <build>/python/uavnav, the benchmark <build>/bench.
     build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(uavnav.__file__))))
     parser.add_argument("--bench", default=os.path.join(build, "bench", "uavnav_bench"))
-    parser.add_argument("--envs", type=int, default=64)
     args = parser.parse_args()
     if not os.path.exists(args.bench):
         sys.exit(f"python_bench: {args.bench}: no such benchmark binary (pass --bench)")
-    print(f"load average before: {os.getloadavg()}, cores: {os.cpu_count()}")
-    step_wall, step_cpu, vec_wall, vec1_wall = [], [], [], []
+    cpus = sorted(os.sched_getaffinity(0))
+    print(f"load average before: {os.getloadavg()}, cores: {cpus}")
+    step_wall, step_cpu, vec_wall, vec1_wall, vec_ceiling = [], [], [], [], []
     for r in range(args.repeats):
-        cpp_wall, cpp_cpu = cpp_env_step(args.bench, args.seconds)
-        py_wall, py_cpu = python_env_step(args.seconds)
-        rate2, cpu2 = vector_env_rate(args.envs, 2, args.seconds)
-        rate1, cpu1 = vector_env_rate(args.envs, 1, args.seconds)
-        cpp_rate = 1e9 / cpp_wall
-        step_wall.append(py_wall / cpp_wall)
-        step_cpu.append(py_cpu / cpp_cpu)
+        per_core = {}  # cpu -> (C++ wall, C++ cpu, Python wall, Python cpu) ns per step
+        for cpu in cpus:
+            os.sched_setaffinity(0, {cpu})
+            try:
+                per_core[cpu] = (*cpp_env_step(args.bench, args.seconds, cpu),
+                                 *python_env_step(args.seconds))
+            finally:
+                os.sched_setaffinity(0, cpus)  # the VectorEnv's threads inherit this
+        rate2, cpu2 = vector_env_rate(ENVS, 2, args.seconds)
+        # The same 64 envs in turn in C++ alone, 32 on each core: what the binding can reach.
+        ceiling = cpp_bench(args.bench, f"BM_EnvStepInTurn/envs:{ENVS}/real_time/threads:2",
+                            args.seconds, set(cpus))["items_per_second"]
+        rate1, cpu1 = vector_env_rate(ENVS, 1, args.seconds)
+        cpp_rate = max(1e9 / t[0] for t in per_core.values())  # the faster core
+        step_wall.append(max(t[2] / t[0] for t in per_core.values()))
+        step_cpu.append(max(t[3] / t[1] for t in per_core.values()))
         vec_wall.append(rate2 / cpp_rate)
         vec1_wall.append(rate1 / cpp_rate)
-        print(f"[{r}] C++ BM_EnvStep {cpp_wall:.0f} ns wall / {cpp_cpu:.0f} ns cpu; "
-              f"Python env.step {py_wall:.0f} / {py_cpu:.0f} ns; "
-              f"VectorEnv({args.envs}) 2 threads {rate2:,.0f} steps/s ({cpu2:.0f} cpu ns/step), "
-              f"1 thread {rate1:,.0f} steps/s ({cpu1:.0f}); C++ {cpp_rate:,.0f} steps/s")
+        vec_ceiling.append(rate2 / ceiling)
+        cores = "; ".join(f"core {cpu}: C++ BM_EnvStep {t[0]:.0f} ns, Python env.step {t[2]:.0f} ns"
+                          for cpu, t in per_core.items())
+        print(f"[{r}] {cores}; VectorEnv({ENVS}) 2 threads {rate2:,.0f} steps/s "
+              f"({cpu2:.0f} cpu ns/step), 1 thread {rate1:,.0f} steps/s ({cpu1:.0f}); "
+              f"C++ on the faster core {cpp_rate:,.0f} steps/s, 64 envs on 2 threads "
+              f"{ceiling:,.0f} steps/s")
     print(f"load average after: {os.getloadavg()}")
-    print(f"Python env.step / C++ BM_EnvStep, wall: {spread(step_wall)}   (target <= 3)")
-    print(f"Python env.step / C++ BM_EnvStep, cpu:  {spread(step_cpu)}")
-    print(f"VectorEnv({args.envs}) 2 threads / C++ single-core rate, wall: {spread(vec_wall)}"
-          "   (target >= 1.5)")
-    print(f"VectorEnv({args.envs}) 1 thread / C++ single-core rate, wall: {spread(vec1_wall)}")
+    print(f"Python env.step / C++ BM_EnvStep on the same core, worse core, wall: "
+          f"{spread(step_wall)}   (target <= 3)")
+    print(f"Python env.step / C++ BM_EnvStep on the same core, worse core, cpu:  {spread(step_cpu)}")
+    print(f"VectorEnv({ENVS}) 2 threads / C++ rate of the faster core, wall: "
+          f"{spread(vec_wall)}   (target >= 1.5)")
+    print(f"VectorEnv({ENVS}) 1 thread / C++ rate of the faster core, wall: {spread(vec1_wall)}")
+    print(f"VectorEnv({ENVS}) 2 threads / BM_EnvStepInTurn/envs:64/threads:2 (C++ alone), "
+          f"wall: {spread(vec_ceiling)}")
 
 
 if __name__ == "__main__":
