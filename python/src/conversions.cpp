@@ -45,6 +45,11 @@ py::array RealArray(py::handle object, const char* what) {
 }
 
 py::array_t<float, py::array::c_style> AsFloat32Array(py::handle object, const char* what) {
+  // Fast path: already a C-contiguous float32 array (what a policy hands a VectorEnv at every
+  // step), without NumPy's conversion machinery.
+  if (py::array_t<float, py::array::c_style>::check_(object)) {
+    return py::reinterpret_borrow<py::array_t<float, py::array::c_style>>(object);
+  }
   return py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(
       RealArray(object, what));
 }

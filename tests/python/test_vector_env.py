@@ -114,6 +114,23 @@ class NextStepAutoreset(unittest.TestCase):
         _, infos = venv.reset(seed=np.uint64(7))
         np.testing.assert_array_equal(infos["seed"], [7, 8, 9])
 
+    def test_actions_in_any_layout_or_dtype_step_alike(self):
+        # float32 C-order arrays take a fast path; everything else goes through NumPy's
+        # conversion: both must fly the same actions.
+        actions = np.random.default_rng(4).uniform(-1, 1, (3, 3)).astype(np.float32)
+        wide = np.zeros((3, 6), np.float32)
+        wide[:, ::2] = actions
+        forms = (actions, actions.astype(np.float64), np.asfortranarray(actions), wide[:, ::2],
+                 actions.tolist(), actions.astype(actions.dtype.newbyteorder()))
+        results = []
+        for form in forms:
+            venv = uavnav.VectorEnv(3, scenario=TEST_SCENARIO)
+            venv.reset(seed=11)
+            results.append(venv.step(form))
+        for r in results[1:]:
+            np.testing.assert_array_equal(r[0], results[0][0])
+            np.testing.assert_array_equal(r[1], results[0][1])
+
 
 class BadInput(unittest.TestCase):
     def setUp(self):
