@@ -502,8 +502,8 @@ class VectorEnv {
     return out;
   }
 
-  // info["episode"]: each statistic batched (entries of envs that did not end are stale), from
-  // episodes_.
+  // info["episode"]: each statistic batched, from episodes_ (the entries of envs that did not
+  // end this step hold their last ended episode, or zeros: "_episode" says which are real).
   py::dict EpisodeInfos() const {
     const int n = num_envs();
     py::array_t<double> ret = NewArray<double>({n}), length = NewArray<double>({n}),
