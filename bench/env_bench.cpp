@@ -1,7 +1,8 @@
 // BM_EnvStep: UavNavEnv::Step throughput on the test scenario (DESIGN §8: ≥ 300 000 steps/s on
-// one core). BM_EnvStepInTurn: 64 of them in turn, on one thread and on two. Random actions from a fixed-seed generator, drawn before timing; the env is reset
+// one core). Random actions from a fixed-seed generator, drawn before timing; the env is reset
 // (next seed) whenever an episode ends. BM_EnvStep_Rays: the same with the `rays` observation
 // (34 ray casts against the 5 static obstacles and the walls, and the 3 nearest moving ones).
+// BM_EnvStepInTurn: 64 of BM_EnvStep's envs stepped in turn, on one thread and on two.
 // BM_EnvReset: UavNavEnv::Reset on a fixed scenario (paper_test: subset and phases only, the
 // World kept) and on the generator generated_test.yaml, where a new layout (seed +=
 // episodes_per_layout) builds a new World: sampling, constraint checks and the OMPL path check;

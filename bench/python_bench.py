@@ -7,7 +7,8 @@
 Each repetition runs, on each core in turn (pinned), the C++ benchmark (build/bench/uavnav_bench,
 BM_EnvStep/extended27:0: the test scenario, built-in EnvConfig, random actions, reset when an
 episode ends) and then the same workload from Python, back to back, so that both see the same
-core and load; then VectorEnv on every core. The cores of a shared virtual machine need not be
+core and load; then VectorEnv(64) on both cores and on one (unpinned), and the same 64 envs
+in C++ alone on both (BM_EnvStepInTurn). The cores of a shared virtual machine need not be
 equally fast (here one vCPU has run 40 % slower than the other for minutes), so:
   - env.step's ratio is taken on each core against that core's C++ time; the worse core's counts;
   - VectorEnv's rate is divided by the faster core's C++ rate (the best one core does), never by
@@ -110,7 +111,7 @@ def main():
             finally:
                 os.sched_setaffinity(0, cpus)  # the VectorEnv's threads inherit this
         rate2, cpu2 = vector_env_rate(ENVS, 2, args.seconds)
-        # The same 64 envs in turn in C++ alone, 32 on each core: what the binding can reach.
+        # The same envs in turn in C++ alone, half on each core: what the binding can reach.
         ceiling = cpp_bench(args.bench, f"BM_EnvStepInTurn/envs:{ENVS}/real_time/threads:2",
                             args.seconds, set(cpus))["items_per_second"]
         rate1, cpu1 = vector_env_rate(ENVS, 1, args.seconds)
@@ -124,7 +125,7 @@ def main():
                           for cpu, t in per_core.items())
         print(f"[{r}] {cores}; VectorEnv({ENVS}) 2 threads {rate2:,.0f} steps/s "
               f"({cpu2:.0f} cpu ns/step), 1 thread {rate1:,.0f} steps/s ({cpu1:.0f}); "
-              f"C++ on the faster core {cpp_rate:,.0f} steps/s, 64 envs on 2 threads "
+              f"C++ on the faster core {cpp_rate:,.0f} steps/s, {ENVS} envs in C++ on 2 threads "
               f"{ceiling:,.0f} steps/s")
     print(f"load average after: {os.getloadavg()}")
     print(f"Python env.step / C++ BM_EnvStep on the same core, worse core, wall: "
@@ -133,7 +134,7 @@ def main():
     print(f"VectorEnv({ENVS}) 2 threads / C++ rate of the faster core, wall: "
           f"{spread(vec_wall)}   (target >= 1.5)")
     print(f"VectorEnv({ENVS}) 1 thread / C++ rate of the faster core, wall: {spread(vec1_wall)}")
-    print(f"VectorEnv({ENVS}) 2 threads / BM_EnvStepInTurn/envs:64/threads:2 (C++ alone), "
+    print(f"VectorEnv({ENVS}) 2 threads / BM_EnvStepInTurn/envs:{ENVS}/threads:2 (C++ alone), "
           f"wall: {spread(vec_ceiling)}")
 
 
