@@ -93,13 +93,16 @@ py::array_t<double> Vector3(const Eigen::Vector3d& v) {
  * constructor first builds its shape and strides on the heap, which showed in a VectorEnv
  * step's time with the GIL held. `descr` is stolen.
  */
-py::array NewArray(PyObject* descr, std::initializer_list<Py_intptr_t> shape) {
+py::array NewArray(PyObject* descr, int ndim, const Py_intptr_t* shape) {
   const auto& api = py::detail::npy_api::get();
-  PyObject* array = api.PyArray_NewFromDescr_(
-      api.PyArray_Type_, descr, static_cast<int>(shape.size()),
-      const_cast<Py_intptr_t*>(shape.begin()), nullptr, nullptr, 0, nullptr);
+  PyObject* array = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, ndim, shape, nullptr,
+                                              nullptr, 0, nullptr);
   if (!array) throw py::error_already_set();
   return py::reinterpret_steal<py::array>(array);
+}
+
+py::array NewArray(PyObject* descr, std::initializer_list<Py_intptr_t> shape) {
+  return NewArray(descr, static_cast<int>(shape.size()), shape.begin());
 }
 
 template <typename T>
@@ -107,6 +110,51 @@ py::array_t<T> NewArray(std::initializer_list<Py_intptr_t> shape) {
   return py::reinterpret_steal<py::array_t<T>>(
       NewArray(py::dtype::of<T>().release().ptr(), shape).release());
 }
+
+/**
+ * An output array handed out at every call, recycled: when nothing but its owner holds the last
+ * call's any more (the caller dropped it) and it is still the array it was made as (a caller may
+ * reshape, retype or freeze an array in place), Next() hands out that array again instead of
+ * freeing it and making a new one; otherwise a new array. An array anybody else can still see
+ * is never reused. Contents are stale: the caller overwrites every entry. With the GIL.
+ */
+class RecycledArray {
+ public:
+  RecycledArray(py::dtype dtype, std::vector<Py_intptr_t> shape)
+      : dtype_(std::move(dtype)), shape_(std::move(shape)) {}
+
+  /** A new reference to an array of the shape and dtype. */
+  py::array Next() {
+    if (!kept_ || !Reusable()) {
+      kept_ = NewArray(dtype_.inc_ref().ptr(), static_cast<int>(shape_.size()), shape_.data());
+    }
+    return kept_;  // a copy: one more reference
+  }
+
+  /** Next() as the array_t it is (no conversion: the dtype is T's). */
+  template <typename T>
+  py::array_t<T> NextAs() {
+    return py::reinterpret_steal<py::array_t<T>>(Next().release());
+  }
+
+ private:
+  bool Reusable() const {
+    constexpr int kFlags = py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ |
+                           py::detail::npy_api::NPY_ARRAY_OWNDATA_ |
+                           py::detail::npy_api::NPY_ARRAY_ALIGNED_ |
+                           py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    const auto* a = py::detail::array_proxy(kept_.ptr());
+    if (Py_REFCNT(kept_.ptr()) != 1 || a->descr != dtype_.ptr() || (a->flags & kFlags) != kFlags ||
+        a->nd != static_cast<int>(shape_.size())) {
+      return false;
+    }
+    return std::equal(shape_.begin(), shape_.end(), a->dimensions);
+  }
+
+  py::dtype dtype_;
+  std::vector<Py_intptr_t> shape_;
+  py::array kept_;
+};
 
 /** A dict item without the refcount churn of py::dict::operator[] (keys are interned). */
 void SetItem(PyObject* dict, py::handle key, PyObject* new_reference) {
@@ -208,6 +256,7 @@ class VectorEnv {
       slots_.push_back(std::make_unique<EnvSlot>(scenario, config, supervisor, n));
     }
     dim_ = slots_[0]->env().observation_dim();
+    recycled_ = std::make_unique<Recycled>(n, dim_);
     results_.resize(n);
     episodes_.resize(n);
     errors_.resize(n);
@@ -240,10 +289,10 @@ class VectorEnv {
       // Gymnasium's convention for one int: env i gets seed + i.
       for (int i = 0; i < n; ++i) seeds[i] = *s + static_cast<uint64_t>(i);
     }
-    py::array_t<float> obs = NewArray<float>({n, dim_});
+    py::array_t<float> obs = recycled_->obs.NextAs<float>();
     float* obs_data = obs.mutable_data();
     std::optional<Outputs> out;
-    RunEach([&] { out.emplace(n, /*resets=*/true); },
+    RunEach([&] { out.emplace(n, /*resets=*/true, *recycled_); },
             [&](int i) {
               EnvResult& r = results_[i];
               r = EnvResult{};
@@ -279,10 +328,10 @@ class VectorEnv {
         }
       }
     }
-    py::array_t<float> obs = NewArray<float>({n, dim_});
+    py::array_t<float> obs = recycled_->obs.NextAs<float>();
     float* obs_data = obs.mutable_data();
     std::optional<Outputs> out;
-    RunEach([&] { out.emplace(n, any_reset); },
+    RunEach([&] { out.emplace(n, any_reset, *recycled_); },
             [&](int i) {
               float* o = obs_data + static_cast<size_t>(i) * dim_;
               EnvResult& r = results_[i];
@@ -335,24 +384,44 @@ class VectorEnv {
     bool ended = false;  // terminated or truncated: the next step resets the env
   };
 
+  // The arrays a reset or step hands out, recycled from call to call (see RecycledArray).
+  struct Recycled {
+    Recycled(int n, int dim)
+        : obs(py::dtype::of<float>(), {n, dim}),
+          rewards(py::dtype::of<double>(), {n}),
+          terminated(py::dtype::of<bool>(), {n}),
+          truncated(py::dtype::of<bool>(), {n}),
+          clearance(py::dtype::of<double>(), {n}),
+          supervised(py::dtype::of<bool>(), {n}),
+          all(py::dtype::of<bool>(), {n}),
+          outcome(py::reinterpret_borrow<py::dtype>(GetNames().object_dtype), {n}),
+          maneuver(py::reinterpret_borrow<py::dtype>(GetNames().object_dtype), {n}),
+          trigger(py::reinterpret_borrow<py::dtype>(GetNames().object_dtype), {n}),
+          seeds(py::dtype::of<uint64_t>(), {n}),
+          seed_mask(py::dtype::of<bool>(), {n}) {}
+    RecycledArray obs, rewards, terminated, truncated, clearance, supervised, all, outcome,
+        maneuver, trigger, seeds, seed_mask;
+  };
+
   /**
-   * The arrays and the info dict a reset or step returns: made (with the GIL) while the other
-   * workers already step, so that a step's Python objects cost the calling thread's share of
-   * the envs rather than time with every other core idle; filled from the results afterwards.
+   * The arrays (recycled) and the info dict a reset or step returns: taken (with the GIL)
+   * while the other workers already step, so that a step's Python objects cost the calling
+   * thread's share of the envs rather than time with every other core idle; filled from the
+   * results afterwards.
    * Gymnasium's vector info: a batched array per key plus a "_key" mask (`all` for the keys
    * every env reports; "seed" and "_seed" for the envs this call reset).
    */
   struct Outputs {
-    Outputs(int n, bool resets)
-        : rewards(NewArray<double>({n})),
-          terminated(NewArray<bool>({n})),
-          truncated(NewArray<bool>({n})),
-          clearance(NewArray<double>({n})),
-          supervised(NewArray<bool>({n})),
-          all(NewArray<bool>({n})),
-          outcome(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})),
-          maneuver(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})),
-          trigger(NewArray(GetNames().object_dtype.inc_ref().ptr(), {n})) {
+    Outputs(int n, bool resets, Recycled& r)
+        : rewards(r.rewards.NextAs<double>()),
+          terminated(r.terminated.NextAs<bool>()),
+          truncated(r.truncated.NextAs<bool>()),
+          clearance(r.clearance.NextAs<double>()),
+          supervised(r.supervised.NextAs<bool>()),
+          all(r.all.NextAs<bool>()),
+          outcome(r.outcome.Next()),
+          maneuver(r.maneuver.Next()),
+          trigger(r.trigger.Next()) {
       std::fill_n(all.mutable_data(), n, true);
       const Names& names = GetNames();
       PyObject* d = infos.ptr();
@@ -367,8 +436,8 @@ class VectorEnv {
       SetItem(d, names.k_trigger, trigger.inc_ref().ptr());
       SetItem(d, names.k_trigger_mask, all.inc_ref().ptr());
       if (resets) {
-        seeds = NewArray<uint64_t>({n});
-        seed_mask = NewArray<bool>({n});
+        seeds = r.seeds.NextAs<uint64_t>();
+        seed_mask = r.seed_mask.NextAs<bool>();
         SetItem(d, names.k_seed, seeds->inc_ref().ptr());
         SetItem(d, names.k_seed_mask, seed_mask->inc_ref().ptr());
       }
@@ -569,6 +638,7 @@ class VectorEnv {
   std::vector<std::unique_ptr<EnvSlot>> slots_;
   int dim_ = 0;
   bool supervised_ = false;
+  std::unique_ptr<Recycled> recycled_;      // made with the GIL in the constructor
   std::vector<EnvResult> results_;          // env i's by the thread that ran it, read with the GIL
   std::vector<hybrid::EpisodeInfo> episodes_;  // env i's last ended episode, by its thread
   std::vector<std::exception_ptr> errors_;  // what env i's call threw in this RunEach

@@ -132,6 +132,64 @@ class NextStepAutoreset(unittest.TestCase):
             np.testing.assert_array_equal(r[1], results[0][1])
 
 
+class RecycledOutputs(unittest.TestCase):
+    """A step's arrays are reused at the next step only when the caller dropped them."""
+
+    ACTIONS = np.random.default_rng(8).uniform(-1, 1, (40, 4, 3)).astype(np.float32)
+
+    def reference(self):
+        venv = uavnav.VectorEnv(4, scenario=TEST_SCENARIO, env={"max_steps": 15})
+        venv.reset(seed=21)
+        return [copy_step(venv.step(a)) for a in self.ACTIONS]
+
+    def test_outputs_the_caller_holds_never_change(self):
+        venv = uavnav.VectorEnv(4, scenario=TEST_SCENARIO, env={"max_steps": 15})
+        venv.reset(seed=21)
+        held = [venv.step(a) for a in self.ACTIONS]  # every step's tuple kept
+        for got, want in zip(held, self.reference()):
+            assert_steps_equal(self, got, want)
+
+    def test_dropped_outputs_are_reused_and_refilled(self):
+        venv = uavnav.VectorEnv(4, scenario=TEST_SCENARIO, env={"max_steps": 15})
+        venv.reset(seed=21)
+        ids = set()
+        for k, (a, want) in enumerate(zip(self.ACTIONS, self.reference())):
+            step = venv.step(a)
+            assert_steps_equal(self, step, want)
+            ids.add(id(step[0]))
+            obs, rew, term, _, infos = step
+            # What a caller may do to arrays it then drops: none of it may reach a later step.
+            if k % 4 == 0:
+                obs.shape = (obs.size,)
+            if k % 4 == 1:
+                rew.flags.writeable = False
+            if k % 4 == 2:
+                infos["_outcome"][:] = False
+                term.dtype = np.uint8
+            del step, obs, rew, term, infos
+        self.assertLess(len(ids), len(self.ACTIONS) // 2)  # obs mostly the same array again
+
+
+def copy_step(step):
+    obs, rew, term, trunc, infos = step
+    return (obs.copy(), rew.copy(), term.copy(), trunc.copy(),
+            {k: (v.copy() if isinstance(v, np.ndarray) else
+                 {kk: vv.copy() for kk, vv in v.items()}) for k, v in infos.items()})
+
+
+def assert_steps_equal(test, got, want):
+    for k in range(4):
+        np.testing.assert_array_equal(got[k], want[k])
+        test.assertEqual(got[k].dtype, want[k].dtype)
+    test.assertEqual(sorted(got[4]), sorted(want[4]))
+    for key, value in want[4].items():
+        if isinstance(value, dict):
+            for kk, vv in value.items():
+                np.testing.assert_array_equal(got[4][key][kk], vv)
+        else:
+            np.testing.assert_array_equal(got[4][key], value)
+
+
 class BadInput(unittest.TestCase):
     def setUp(self):
         self.venv = uavnav.VectorEnv(2, scenario=TEST_SCENARIO)
