@@ -467,6 +467,7 @@ class VectorEnv {
     }
 
     static void SetObject(PyObject** slot, PyObject* value) {
+      if (*slot == value) return;  // a recycled array's entry, unchanged since the last call
       Py_INCREF(value);
       Py_XDECREF(*slot);  // NULL in a new object array
       *slot = value;
