@@ -251,7 +251,10 @@ class VectorEnv {
   VectorEnv(int n, const ScenarioPtr& scenario, const EnvConfig& config,
             const std::optional<SupervisorConfig>& supervisor, int threads)
       : pool_(CheckedThreads(n, threads)) {
-    if (n < 1) throw py::value_error("num_envs: must be >= 1, got " + std::to_string(n));
+    if (n < 1 || n > static_cast<int>(Block::kMaxEnvs)) {
+      throw py::value_error("num_envs: must be in [1, " + std::to_string(Block::kMaxEnvs) +
+                            "], got " + std::to_string(n));
+    }
     for (int i = 0; i < n; ++i) {
       slots_.push_back(std::make_unique<EnvSlot>(scenario, config, supervisor, n));
     }
@@ -514,10 +517,8 @@ class VectorEnv {
     const int n = num_envs();
     const int blocks = pool_.threads();
     Block* block = blocks_.get();
-    for (int b = 0; b < blocks; ++b) {
-      block[b].Assign(static_cast<uint32_t>(static_cast<int64_t>(n) * b / blocks),
-                      static_cast<uint32_t>(static_cast<int64_t>(n) * (b + 1) / blocks));
-    }
+    const uint32_t call = ++calls_;  // 0 is no call's: a new Block's word
+    auto begin = [&](int b) { return static_cast<uint32_t>(static_cast<int64_t>(n) * b / blocks); };
     std::atomic<bool> failed{false};
     std::optional<py::gil_scoped_release> released;  // this thread's, until the pool is done
     pool_.Run([&](int worker) {
@@ -526,8 +527,8 @@ class VectorEnv {
         released.emplace();
       }
       for (int k = 0; k < blocks; ++k) {
-        Block& from = block[(worker + k) % blocks];
-        for (int i; (i = from.Take(/*front=*/k == 0)) >= 0;) {
+        const int b = (worker + k) % blocks;
+        for (int i; (i = block[b].Take(call, begin(b), begin(b + 1), /*front=*/k == 0)) >= 0;) {
           try {
             fn(i);
           } catch (...) {
@@ -610,31 +611,42 @@ class VectorEnv {
     return d;
   }
 
-  // One worker's block of envs in RunEach: the range [front, back) in one atomic word, so that
-  // its worker (from the front) and the others (from the back) take each env once. A cache
-  // line each.
+  // One worker's block of envs in RunEach: what is left of it in this call, [first, last), and
+  // the call's number in one atomic word, so that its worker (from the front) and the others
+  // (from the back) take each env once. The first Take of a call, by whichever thread, starts the
+  // block over: the calling thread no longer writes every block before a call (the other
+  // worker's block sat in the other core's cache, and writing it cost a transfer each way). Every
+  // call takes every env, so a block's word is never left from 2^32 calls before. A cache line
+  // each.
   class alignas(64) Block {
    public:
-    void Assign(uint32_t front, uint32_t back) { range_ = uint64_t{front} << 32 | back; }
-    // The next env from the front (or the back); −1 when the block is empty.
-    int Take(bool front) {
-      uint64_t range = range_.load();
+    static constexpr uint32_t kMaxEnvs = 0xFFFF;
+
+    // The next env of call `call`'s block [begin, end) from the front (or the back); −1 when the
+    // block is empty.
+    int Take(uint32_t call, uint32_t begin, uint32_t end, bool front) {
+      uint64_t word = word_.load();
       for (;;) {
-        const uint32_t first = static_cast<uint32_t>(range >> 32);
-        const uint32_t end = static_cast<uint32_t>(range);
-        if (first >= end) return -1;
-        const uint64_t rest = front ? range + (uint64_t{1} << 32) : range - 1;
-        if (range_.compare_exchange_weak(range, rest))
-          return static_cast<int>(front ? first : end - 1);
+        uint32_t first = begin, last = end;
+        if (static_cast<uint32_t>(word >> 32) == call) {
+          first = static_cast<uint32_t>(word >> 16) & kMaxEnvs;
+          last = static_cast<uint32_t>(word) & kMaxEnvs;
+        }
+        if (first >= last) return -1;
+        const uint32_t taken = front ? first : last - 1;
+        const uint64_t rest = uint64_t{call} << 32 | uint64_t{front ? first + 1 : first} << 16 |
+                              (front ? last : last - 1);
+        if (word_.compare_exchange_weak(word, rest)) return static_cast<int>(taken);
       }
     }
 
    private:
-    std::atomic<uint64_t> range_{0};
+    std::atomic<uint64_t> word_{0};  // call << 32 | first << 16 | last
   };
 
   WorkerPool pool_;
   std::unique_ptr<Block[]> blocks_ = std::make_unique<Block[]>(pool_.threads());
+  uint32_t calls_ = 0;  // RunEach calls so far (wraps)
   std::mutex busy_;
   std::vector<std::unique_ptr<EnvSlot>> slots_;
   int dim_ = 0;

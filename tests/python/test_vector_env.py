@@ -213,8 +213,9 @@ class BadInput(unittest.TestCase):
         for seed in ([1], [1, 2, 3], -1, [1, -2]):
             with self.assertRaisesRegex(ValueError, "seed"):
                 self.venv.reset(seed=seed)
-        with self.assertRaisesRegex(ValueError, "num_envs"):
-            uavnav.VectorEnv(0)
+        for n in (0, 65536):
+            with self.assertRaisesRegex(ValueError, r"num_envs: must be in \[1, 65535\]"):
+                uavnav.VectorEnv(n)
         with self.assertRaisesRegex(ValueError, "threads"):
             uavnav.VectorEnv(2, threads=0)
 
