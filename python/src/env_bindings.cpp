@@ -517,7 +517,8 @@ class VectorEnv {
     const int n = num_envs();
     const int blocks = pool_.threads();
     Block* block = blocks_.get();
-    const uint32_t call = ++calls_;  // 0 is no call's: a new Block's word
+    if (++calls_ == 0) ++calls_;  // 0 is no call's: a new Block's word
+    const uint32_t call = calls_;
     auto begin = [&](int b) { return static_cast<uint32_t>(static_cast<int64_t>(n) * b / blocks); };
     std::atomic<bool> failed{false};
     std::optional<py::gil_scoped_release> released;  // this thread's, until the pool is done
