@@ -319,16 +319,13 @@ class VectorEnv {
     }
     const float* a = actions.data();
     bool any_reset = false;  // an env that ended last step resets in this one
-    for (int i = 0; i < n; ++i) any_reset |= results_[i].ended;
-    if (!supervised_) {
-      for (int i = 0; i < n; ++i) {
-        if (results_[i].ended) continue;  // ignored this step
-        for (int k = 0; k < 3; ++k) {
-          if (!std::isfinite(a[3 * i + k])) {
-            throw py::value_error("actions[" + std::to_string(i) +
-                                  "]: UavNavEnv::Step: action has a non-finite entry");
-          }
-        }
+    for (int i = 0; i < n; ++i) {
+      if (results_[i].ended) {
+        any_reset = true;  // and its action is ignored
+      } else if (!supervised_ && !(std::isfinite(a[3 * i]) && std::isfinite(a[3 * i + 1]) &&
+                                   std::isfinite(a[3 * i + 2]))) {
+        throw py::value_error("actions[" + std::to_string(i) +
+                              "]: UavNavEnv::Step: action has a non-finite entry");
       }
     }
     py::array_t<float> obs = recycled_->obs.NextAs<float>();
@@ -348,14 +345,10 @@ class VectorEnv {
               }
               Record(i, report);
             });
-    out->Fill(results_);
-    bool any_ended = false;
-    for (int i = 0; i < n; ++i) any_ended |= results_[i].ended;
-    if (any_ended) {
+    if (out->Fill(results_)) {  // an env ended
       const Names& names = GetNames();
       SetItem(out->infos.ptr(), names.k_episode, EpisodeInfos().release().ptr());
-      SetItem(out->infos.ptr(), names.k_episode_mask,
-              Mask([](const EnvResult& r) { return r.ended; }).release().ptr());
+      SetItem(out->infos.ptr(), names.k_episode_mask, out->EndedMask(results_).release().ptr());
     }
     PyObject* tuple = PyTuple_New(5);
     if (!tuple) throw py::error_already_set();
@@ -446,27 +439,44 @@ class VectorEnv {
       }
     }
 
-    // With the GIL (the object arrays take references).
-    void Fill(const std::vector<EnvResult>& results) {
+    // With the GIL (the object arrays take references). Returns whether an env ended.
+    bool Fill(const std::vector<EnvResult>& results) {
       const Names& names = GetNames();
       auto** outcomes = static_cast<PyObject**>(outcome.mutable_data());
       auto** maneuvers = static_cast<PyObject**>(maneuver.mutable_data());
       auto** triggers = static_cast<PyObject**>(trigger.mutable_data());
+      double* reward = rewards.mutable_data();
+      bool* terminal = terminated.mutable_data();
+      bool* truncation = truncated.mutable_data();
+      double* distance = clearance.mutable_data();
+      bool* flown = supervised.mutable_data();
+      uint64_t* seed = seeds ? seeds->mutable_data() : nullptr;
+      bool* reset = seed_mask ? seed_mask->mutable_data() : nullptr;
+      bool any_ended = false;
       for (size_t i = 0; i < results.size(); ++i) {
         const EnvResult& r = results[i];
-        rewards.mutable_data()[i] = r.reward;
-        terminated.mutable_data()[i] = r.terminated;
-        truncated.mutable_data()[i] = r.truncated;
-        clearance.mutable_data()[i] = r.clearance;
-        supervised.mutable_data()[i] = r.supervised;
+        reward[i] = r.reward;
+        terminal[i] = r.terminated;
+        truncation[i] = r.truncated;
+        distance[i] = r.clearance;
+        flown[i] = r.supervised;
         SetObject(&outcomes[i], names.outcome[r.outcome].ptr());
         SetObject(&maneuvers[i], r.maneuver < 0 ? Py_None : names.maneuver[r.maneuver].ptr());
         SetObject(&triggers[i], names.trigger[r.trigger].ptr());
-        if (seeds) {
-          seeds->mutable_data()[i] = r.reset ? r.reset_seed : 0;
-          seed_mask->mutable_data()[i] = r.reset;
+        if (seed) {
+          seed[i] = r.reset ? r.reset_seed : 0;
+          reset[i] = r.reset;
         }
+        any_ended |= r.ended;
       }
+      return any_ended;
+    }
+
+    // info["_episode"]: which envs ended this step.
+    static py::array_t<bool> EndedMask(const std::vector<EnvResult>& results) {
+      py::array_t<bool> out = NewArray<bool>({static_cast<Py_intptr_t>(results.size())});
+      for (size_t i = 0; i < results.size(); ++i) out.mutable_data()[i] = results[i].ended;
+      return out;
     }
 
     static void SetObject(PyObject** slot, PyObject* value) {
@@ -564,14 +574,6 @@ class VectorEnv {
     r.outcome = static_cast<int8_t>(env.episode_info().outcome);
     r.clearance = env.min_clearance();
     if (r.ended) episodes_[i] = env.episode_info();
-  }
-
-  // A bool array of flag(results_[i]) over the envs.
-  template <typename Flag>
-  py::array_t<bool> Mask(Flag&& flag) const {
-    py::array_t<bool> out = NewArray<bool>({num_envs()});
-    for (int i = 0; i < num_envs(); ++i) out.mutable_data()[i] = flag(results_[i]);
-    return out;
   }
 
   // info["episode"]: each statistic batched, from episodes_ (the entries of envs that did not
