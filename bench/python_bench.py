@@ -13,7 +13,8 @@ equally fast (here one vCPU has run 40 % slower than the other for minutes), so:
   - env.step's ratio is taken on each core against that core's C++ time; the worse core's counts;
   - VectorEnv's rate is divided by the faster core's C++ rate (the best one core does), never by
     a slow core's, so a slow core can only lower the ratio.
-Reports every repetition and the median/min/max of the ratios.
+Reports every repetition and the median/min/max of the ratios, and VectorEnv's ratio again over
+the repetitions in which both cores ran alike (BM_EnvStep within 8 %).
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [--repeats 5] [--seconds 0.5]
 """
@@ -32,6 +33,7 @@ import uavnav
 
 SCENARIO = uavnav.data_path("configs", "scenarios", "paper_test.yaml")
 ENVS = 64  # the VectorEnv target's size (and BM_EnvStepInTurn's)
+ALIKE = 1.08  # cores whose BM_EnvStep times are within 8 % count as running alike
 
 
 def cpp_bench(bench, name, seconds, cpus):
@@ -100,7 +102,7 @@ def main():
         sys.exit(f"python_bench: {args.bench}: no such benchmark binary (pass --bench)")
     cpus = sorted(os.sched_getaffinity(0))
     print(f"load average before: {os.getloadavg()}, cores: {cpus}")
-    step_wall, step_cpu, vec_wall, vec1_wall, vec_ceiling = [], [], [], [], []
+    step_wall, step_cpu, vec_wall, vec1_wall, vec_ceiling, vec_alike = [], [], [], [], [], []
     for r in range(args.repeats):
         per_core = {}  # cpu -> (C++ wall, C++ cpu, Python wall, Python cpu) ns per step
         for cpu in cpus:
@@ -121,6 +123,9 @@ def main():
         vec_wall.append(rate2 / cpp_rate)
         vec1_wall.append(rate1 / cpp_rate)
         vec_ceiling.append(rate2 / ceiling)
+        walls = [t[0] for t in per_core.values()]
+        if max(walls) / min(walls) < ALIKE:
+            vec_alike.append(rate2 / cpp_rate)
         cores = "; ".join(f"core {cpu}: C++ BM_EnvStep {t[0]:.0f} ns, Python env.step {t[2]:.0f} ns"
                           for cpu, t in per_core.items())
         print(f"[{r}] {cores}; VectorEnv({ENVS}) 2 threads {rate2:,.0f} steps/s "
@@ -133,6 +138,9 @@ def main():
     print(f"Python env.step / C++ BM_EnvStep on the same core, worse core, cpu:  {spread(step_cpu)}")
     print(f"VectorEnv({ENVS}) 2 threads / C++ rate of the faster core, wall: "
           f"{spread(vec_wall)}   (target >= 1.5)")
+    alike = spread(vec_alike) if vec_alike else "none"
+    print(f"  of those, the {len(vec_alike)} repetitions whose cores ran within "
+          f"{100 * (ALIKE - 1):.0f} % of each other: {alike}")
     print(f"VectorEnv({ENVS}) 1 thread / C++ rate of the faster core, wall: {spread(vec1_wall)}")
     print(f"VectorEnv({ENVS}) 2 threads / BM_EnvStepInTurn/envs:{ENVS}/threads:2 (C++ alone), "
           f"wall: {spread(vec_ceiling)}")
