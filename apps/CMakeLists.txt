@@ -7,7 +7,7 @@ endif()
 add_executable(uavnav ${APP_SOURCES})
 target_link_libraries(uavnav PRIVATE uavnav::geometry CLI11::CLI11 nlohmann_json::nlohmann_json
                                      uavnav_warnings)
-foreach(module planning policy hybrid)
+foreach(module planning policy hybrid experiments)
   if(TARGET uavnav::${module})
     target_link_libraries(uavnav PRIVATE uavnav::${module})
     string(TOUPPER ${module} upper)

@@ -8,9 +8,9 @@
 
 #include "commands.h"
 #include "progress.h"
+#include "uavnav/experiments/bench_shard.h"
+#include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/bench_shard.h"
-#include "uavnav/hybrid/benchmark.h"
 
 namespace uavnav::apps {
 
@@ -42,7 +42,7 @@ void AddBenchCommand(CLI::App& app) {
                   "uavnav merge --bench");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
-    hybrid::BenchConfig config = hybrid::LoadBenchConfig(a->config);
+    experiments::BenchConfig config = experiments::LoadBenchConfig(a->config);
     if (a->episodes < 0) throw geometry::ConfigError("command line", "--episodes", "must be > 0");
     if (a->episodes > 0) config.episodes = a->episodes;
     if (a->record_episodes < 0) {
@@ -58,25 +58,28 @@ void AddBenchCommand(CLI::App& app) {
       printer->Report(label, done, total);
     };
     if (!a->shard.empty()) {
-      const hybrid::ShardSpec shard = hybrid::ParseShardSpec("--shard", a->shard);
+      const experiments::ShardSpec shard = experiments::ParseShardSpec("--shard", a->shard);
       if (config.record_episodes > 0) {
         throw geometry::ConfigError("command line", "--record-episodes",
                                     "not with --shard (record with an unsharded bench)");
       }
       std::error_code ec;
       std::filesystem::create_directories(a->out, ec);
-      if (ec) throw geometry::ConfigError("command line", "--out", "cannot create '" + a->out + "': " + ec.message());
-      hybrid::WriteBenchShard(hybrid::RunBenchShard(config, shard, a->threads, progress), a->out);
+      if (ec)
+        throw geometry::ConfigError("command line", "--out",
+                                    "cannot create '" + a->out + "': " + ec.message());
+      experiments::WriteBenchShard(experiments::RunBenchShard(config, shard, a->threads, progress),
+                                   a->out);
       std::printf("bench: wrote shard %s (episodes %d..%d of %d) to %s/shard.json\n",
                   shard.ToString().c_str(), shard.begin(config.episodes),
                   shard.end(config.episodes) - 1, config.episodes, a->out.c_str());
       return;
     }
-    PrintBenchResult(hybrid::RunBenchmark(config, a->out, a->threads, progress));
+    PrintBenchResult(experiments::RunBenchmark(config, a->out, a->threads, progress));
   });
 }
 
-void PrintBenchResult(const hybrid::BenchResult& result) {
+void PrintBenchResult(const experiments::BenchResult& result) {
   const auto& summary = result.summary;
   std::printf("%d episodes of %s from seed %llu (reference path %.2f m)\n\n%s",
               summary["episodes"].get<int>(), summary["scenario"].get<std::string>().c_str(),

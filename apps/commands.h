@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "uavnav/hybrid/benchmark.h"
+#include "uavnav/experiments/benchmark.h"
 
 namespace uavnav::apps {
 
@@ -26,7 +26,7 @@ void AddSweepCommand(CLI::App& app);
 /** `uavnav export`: a policy-only file from a checkpoint. */
 void AddExportCommand(CLI::App& app);
 /** Prints what `uavnav bench` prints for a finished bench (also used by merge). */
-void PrintBenchResult(const hybrid::BenchResult& result);
+void PrintBenchResult(const experiments::BenchResult& result);
 /** `uavnav plan`: an OMPL reference path. */
 void AddPlanCommand(CLI::App& app);
 

@@ -10,10 +10,10 @@
 #include "commands.h"
 #include "eval_report.h"
 #include "progress.h"
+#include "uavnav/experiments/eval_run.h"
+#include "uavnav/experiments/evaluation.h"
+#include "uavnav/experiments/shard.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/eval_run.h"
-#include "uavnav/hybrid/evaluation.h"
-#include "uavnav/hybrid/shard.h"
 
 namespace uavnav::apps {
 namespace {
@@ -89,8 +89,9 @@ void AddEvalCommand(CLI::App& app) {
                                   "give exactly one of --controller and --checkpoint");
     }
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
-    const hybrid::ShardSpec shard =
-        a->shard.empty() ? hybrid::ShardSpec{} : hybrid::ParseShardSpec("--shard", a->shard);
+    const experiments::ShardSpec shard = a->shard.empty()
+                                             ? experiments::ShardSpec{}
+                                             : experiments::ParseShardSpec("--shard", a->shard);
     if (!a->shard.empty() && a->out.empty()) {
       throw geometry::ConfigError("command line", "--shard", "needs --out SHARD.json to write the shard to");
     }
@@ -105,7 +106,7 @@ void AddEvalCommand(CLI::App& app) {
     if (!a->episodes_csv.empty()) RequireOutputFolder("--episodes-csv", a->episodes_csv);
     if (!a->out.empty()) RequireOutputFolder("--out", a->out);
     CheckRecordFlags(a->record, record_episodes->count() > 0, a->record_episodes);
-    hybrid::EvalRequest request;
+    experiments::EvalRequest request;
     request.controller = a->controller;
     request.checkpoint = a->checkpoint;
     request.scenario = a->scenario;
@@ -124,9 +125,10 @@ void AddEvalCommand(CLI::App& app) {
     request.record = a->record;
     ProgressPrinter printer("eval", a->quiet, 10);
     const std::string label = a->checkpoint.empty() ? a->controller : a->checkpoint;
-    const hybrid::EvalRun run = hybrid::RunEval(request, [&printer, &label](int done, int total) {
-      printer.Report(label + " episodes", done, total);
-    });
+    const experiments::EvalRun run =
+        experiments::RunEval(request, [&printer, &label](int done, int total) {
+          printer.Report(label + " episodes", done, total);
+        });
     if (shard.count > 1) {
       std::printf("eval: wrote shard %s (episodes %d..%d of %d) to %s\n", shard.ToString().c_str(),
                   shard.begin(a->episodes), shard.end(a->episodes) - 1, a->episodes, a->out.c_str());

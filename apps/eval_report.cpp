@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "cli_util.h"
+#include "uavnav/experiments/benchmark.h"
+#include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/benchmark.h"
-#include "uavnav/hybrid/eval_run.h"
 
 namespace uavnav::apps {
 namespace {
@@ -19,12 +19,13 @@ std::string Rate(double x) {
 
 }  // namespace
 
-void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json) {
+void PrintEvaluation(const experiments::EvalShard& run, const experiments::EvaluationResult& result,
+                     bool json) {
   if (json) {
-    PrintJson(hybrid::EvalSummaryJson(run, result));
+    PrintJson(experiments::EvalSummaryJson(run, result));
     return;
   }
-  const hybrid::Metrics& m = result.metrics;
+  const experiments::Metrics& m = result.metrics;
   std::printf("%s on %s, %d episodes from seed %llu\n", run.method.c_str(), run.scenario_name.c_str(),
               m.episodes, static_cast<unsigned long long>(run.seed));
   std::printf("  success %s   collision %s   timeout %s   safety violation %s\n",

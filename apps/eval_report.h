@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "uavnav/hybrid/shard.h"
+#include "uavnav/experiments/shard.h"
 
 namespace uavnav::apps {
 
@@ -11,7 +11,8 @@ namespace uavnav::apps {
  * Prints an evaluation's result, a readable table or (json) the JSON of DESIGN §7: the method,
  * scenario, seed, reference length, metrics and, with the supervisor, its counts.
  */
-void PrintEvaluation(const hybrid::EvalShard& run, const hybrid::EvaluationResult& result, bool json);
+void PrintEvaluation(const experiments::EvalShard& run, const experiments::EvaluationResult& result,
+                     bool json);
 
 /**
  * Refuses an output file whose folder does not exist, before any work is done.

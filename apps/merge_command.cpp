@@ -5,10 +5,10 @@
 
 #include "commands.h"
 #include "eval_report.h"
+#include "uavnav/experiments/bench_shard.h"
+#include "uavnav/experiments/eval_run.h"
+#include "uavnav/experiments/shard.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/bench_shard.h"
-#include "uavnav/hybrid/eval_run.h"
-#include "uavnav/hybrid/shard.h"
 
 namespace uavnav::apps {
 
@@ -41,20 +41,22 @@ void AddMergeCommand(CLI::App& app) {
         throw geometry::ConfigError("command line", a->json ? "--json" : "--episodes-csv",
                                     "not with --bench (the bench writes <out>/summary.json and episodes.csv)");
       }
-      std::vector<hybrid::BenchShard> shards;
-      for (const std::string& dir : a->shards) shards.push_back(hybrid::ReadBenchShard(dir));
-      PrintBenchResult(hybrid::WriteBenchResults(hybrid::MergeBenchShards(shards, a->shards), a->out));
+      std::vector<experiments::BenchShard> shards;
+      for (const std::string& dir : a->shards) shards.push_back(experiments::ReadBenchShard(dir));
+      PrintBenchResult(
+          experiments::WriteBenchResults(experiments::MergeBenchShards(shards, a->shards), a->out));
       return;
     }
     if (!a->out.empty()) {
       throw geometry::ConfigError("command line", "--out", "only with --bench (eval shards: --episodes-csv)");
     }
     if (!a->episodes_csv.empty()) RequireOutputFolder("--episodes-csv", a->episodes_csv);
-    std::vector<hybrid::EvalShard> shards;
-    for (const std::string& file : a->shards) shards.push_back(hybrid::ReadEvalShard(file));
-    const hybrid::EvalShard run = hybrid::MergeEvalShards(shards, a->shards);
-    const hybrid::EvaluationResult result = hybrid::ToEvaluationResult(run);
-    if (!a->episodes_csv.empty()) hybrid::WriteEpisodesCsv(a->episodes_csv, run.method, result.episodes);
+    std::vector<experiments::EvalShard> shards;
+    for (const std::string& file : a->shards) shards.push_back(experiments::ReadEvalShard(file));
+    const experiments::EvalShard run = experiments::MergeEvalShards(shards, a->shards);
+    const experiments::EvaluationResult result = experiments::ToEvaluationResult(run);
+    if (!a->episodes_csv.empty())
+      experiments::WriteEpisodesCsv(a->episodes_csv, run.method, result.episodes);
     PrintEvaluation(run, result, a->json);
   });
 }

@@ -6,11 +6,12 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "uavnav/core/atomic_file.h"
+#include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/layout.h"
 #include "uavnav/geometry/scene_summary.h"
-#include "uavnav/hybrid/benchmark.h"
 #include "uavnav/planning/layout_path_check.h"
 
 namespace uavnav::apps {
@@ -49,7 +50,7 @@ void AddSceneCommand(CLI::App& app) {
     }
     const geometry::Scenario& scenario = *shown;
     if (!export_path->empty()) {
-      hybrid::WriteAtomically(*export_path, geometry::ScenarioToYaml(scenario));
+      core::WriteFileAtomically(*export_path, geometry::ScenarioToYaml(scenario));
     }
     const geometry::SceneSummary summary = geometry::Summarize(scenario);
     if (*json) {

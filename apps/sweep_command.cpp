@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "commands.h"
+#include "uavnav/experiments/sweep.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/sweep.h"
 
 namespace uavnav::apps {
 namespace {
@@ -57,38 +57,43 @@ void AddSweepCommand(CLI::App& app) {
   slurm->excludes(local)->excludes(run_task);
   local->excludes(run_task);
   cmd->callback([a] {
-    const hybrid::SweepConfig config = hybrid::LoadSweepConfig(a->config);
-    const std::vector<hybrid::SweepTask> tasks = hybrid::PlanSweep(config, a->out);
+    const experiments::SweepConfig config = experiments::LoadSweepConfig(a->config);
+    const std::vector<experiments::SweepTask> tasks = experiments::PlanSweep(config, a->out);
     if (!a->run_task.empty()) {
       if (a->threads < 1) throw geometry::ConfigError("command line", "--threads", "must be >= 1");
-      hybrid::RunSweepTask(config, a->out, hybrid::FindTask(tasks, a->run_task), a->threads);
+      experiments::RunSweepTask(config, a->out, experiments::FindTask(tasks, a->run_task),
+                                a->threads);
       return;
     }
     if (a->slurm) {
-      std::printf("%s\n", hybrid::WriteSlurmScripts(config, a->config, a->out, SelfPath("uavnav")).c_str());
+      std::printf(
+          "%s\n",
+          experiments::WriteSlurmScripts(config, a->config, a->out, SelfPath("uavnav")).c_str());
       return;
     }
     if (a->local != 0) {
-      if (a->local < 1) throw geometry::ConfigError("command line", "--local", "must be >= 1, got " + std::to_string(a->local));
-      hybrid::RunSweepLocally(config, a->config, a->out, a->local, SelfPath("uavnav"));
+      if (a->local < 1)
+        throw geometry::ConfigError("command line", "--local",
+                                    "must be >= 1, got " + std::to_string(a->local));
+      experiments::RunSweepLocally(config, a->config, a->out, a->local, SelfPath("uavnav"));
       std::printf("sweep: done; merged bench in %s/bench (summary.json, summary.md, episodes.csv)\n", a->out.c_str());
       return;
     }
     if (!a->plan) {
       throw geometry::ConfigError("command line", "--plan", "give one of --plan, --slurm, --local J, --run-task ID");
     }
-    for (const hybrid::SweepTask& t : tasks) {
+    for (const experiments::SweepTask& t : tasks) {
       std::string what;
-      if (t.kind == hybrid::SweepTask::Kind::kTrain) {
+      if (t.kind == experiments::SweepTask::Kind::kTrain) {
         what = std::filesystem::path(t.train_config).filename().string() + " seed " + std::to_string(t.train_seed);
-      } else if (t.kind == hybrid::SweepTask::Kind::kEval) {
+      } else if (t.kind == experiments::SweepTask::Kind::kEval) {
         what = "bench shard " + std::to_string(t.index) + "/" + std::to_string(config.shards) + ", " +
                std::to_string(config.episodes) + " episodes per model";
       } else {
         what = "merge the " + std::to_string(config.shards) + " shards";
       }
       std::printf("%-9s %-44s -> %s  [%s]\n", t.id().c_str(), what.c_str(), t.out_dir.c_str(),
-                  hybrid::TaskStatus(config, a->out, t).c_str());
+                  experiments::TaskStatus(config, a->out, t).c_str());
     }
   });
 }

@@ -4,7 +4,7 @@
 
 #include "commands.h"
 #include "progress.h"
-#include "uavnav/hybrid/training.h"
+#include "uavnav/experiments/training.h"
 
 namespace uavnav::apps {
 
@@ -27,19 +27,20 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--resume", a->resume, "Continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
-    const hybrid::TrainingConfig config = hybrid::LoadTrainingConfig(a->config);
+    const experiments::TrainingConfig config = experiments::LoadTrainingConfig(a->config);
     // A line that rewrites itself on a terminal, 20 lines in a log file; the time left
     // extrapolates this process's episodes per second (a resumed run starts the clock afresh).
     ProgressPrinter printer("train", a->quiet, 20);
-    hybrid::Train(config, a->out, a->seed, a->resume, [&printer](const hybrid::TrainingProgress& p) {
-      char stats[160];
-      std::snprintf(stats, sizeof(stats), "steps %lld  ma50 %.1f  success50 %.0f %%  eps %.3f",
-                    static_cast<long long>(p.stats.env_steps), p.reward_ma50,
-                    100 * p.success_rate_50, p.stats.epsilon);
-      printer.Report("episode", p.stats.episode + 1, p.total_episodes, stats);
-    });
+    experiments::Train(
+        config, a->out, a->seed, a->resume, [&printer](const experiments::TrainingProgress& p) {
+          char stats[160];
+          std::snprintf(stats, sizeof(stats), "steps %lld  ma50 %.1f  success50 %.0f %%  eps %.3f",
+                        static_cast<long long>(p.stats.env_steps), p.reward_ma50,
+                        100 * p.success_rate_50, p.stats.epsilon);
+          printer.Report("episode", p.stats.episode + 1, p.total_episodes, stats);
+        });
     std::printf("trained %s: %s\n", config.agent.algorithm.c_str(),
-                hybrid::TrainingOutputs::In(a->out).final_model.c_str());
+                experiments::TrainingOutputs::In(a->out).final_model.c_str());
   });
 }
 

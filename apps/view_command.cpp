@@ -3,9 +3,10 @@
 #include <string>
 
 #include "commands.h"
+#include "uavnav/core/atomic_file.h"
+#include "uavnav/experiments/benchmark.h"
+#include "uavnav/experiments/recording.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/hybrid/benchmark.h"
-#include "uavnav/hybrid/recording.h"
 #include "viewer_page.h"
 
 namespace uavnav::apps {
@@ -42,8 +43,8 @@ void AddViewCommand(CLI::App& app) {
                                   "expected a port in [0, 65535], got " + std::to_string(a->port));
     }
     // Validates the whole file (format, version, array lengths) before anything is written.
-    const hybrid::Recording recording = hybrid::LoadRecording(a->recording);
-    const std::string json = hybrid::ToJson(recording).dump();
+    const experiments::Recording recording = experiments::LoadRecording(a->recording);
+    const std::string json = experiments::ToJson(recording).dump();
     const std::string bundle = ReadTextFile(FindViewerBundle(a->bundle));
     const std::string title = recording.scenario_name + " (" +
                               std::to_string(recording.episodes.size()) + " episodes)";
@@ -60,7 +61,7 @@ void AddViewCommand(CLI::App& app) {
                                   std::string(size) + "; serve it instead: uavnav view " +
                                       a->recording + " --serve 8000");
     }
-    hybrid::WriteAtomically(a->out, InlineViewerHtml(title, json, bundle));
+    core::WriteFileAtomically(a->out, InlineViewerHtml(title, json, bundle));
     std::fprintf(stderr, "view: wrote %s (%zu episodes, %.1f MB)\n", a->out.c_str(),
                  recording.episodes.size(), (json.size() + bundle.size()) / 1e6);
   });

@@ -1,7 +1,6 @@
+# The hybrid navigation system: the env (the paper's MDP), kinematics, controllers, the supervisor.
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 fingerprints of shards
 uavnav_module_sources(HYBRID_SOURCES)
 uavnav_add_module(hybrid SOURCES ${HYBRID_SOURCES}
-  PUBLIC_DEPS uavnav::geometry uavnav::planning uavnav::policy nlohmann_json::nlohmann_json
-  PRIVATE_DEPS uavnav::core_yaml Threads::Threads OpenSSL::Crypto)
+  PUBLIC_DEPS uavnav::geometry uavnav::planning uavnav::policy
+  PRIVATE_DEPS uavnav::core_yaml)

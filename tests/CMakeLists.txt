@@ -9,9 +9,10 @@ set(TEST_LINK_core uavnav::core_yaml)  # core tests link std and yaml-cpp only
 set(TEST_LINK_geometry uavnav::geometry)
 set(TEST_LINK_planning uavnav::planning)
 set(TEST_LINK_policy uavnav::policy)  # policy tests link no UAV code at all
-set(TEST_LINK_hybrid uavnav::hybrid)
-set(TEST_LINK_apps uavnav::hybrid)
-foreach(module core geometry planning policy hybrid apps)
+set(TEST_LINK_hybrid uavnav::hybrid)  # the navigation system alone
+set(TEST_LINK_experiments uavnav::experiments)
+set(TEST_LINK_apps uavnav::experiments)
+foreach(module core geometry planning policy hybrid experiments apps)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(TEST_SOURCES AND TARGET ${TEST_LINK_${module}})
     add_executable(uavnav_${module}_tests ${TEST_SOURCES} $<TARGET_OBJECTS:uavnav_catch_main>)

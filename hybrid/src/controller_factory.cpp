@@ -1,8 +1,8 @@
 #include "uavnav/hybrid/controller_factory.h"
 
 #include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/policy_controller.h"
-#include "uavnav/hybrid/training.h"
 
 namespace uavnav::hybrid {
 

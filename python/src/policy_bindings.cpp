@@ -9,8 +9,8 @@
 
 #include "bindings.h"
 #include "conversions.h"
+#include "uavnav/experiments/training.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/training.h"
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/random.h"
 

@@ -13,16 +13,16 @@
 
 #include "bindings.h"
 #include "conversions.h"
+#include "uavnav/experiments/benchmark.h"
+#include "uavnav/experiments/eval_run.h"
+#include "uavnav/experiments/evaluation.h"
+#include "uavnav/experiments/training.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
-#include "uavnav/hybrid/benchmark.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/eval_run.h"
-#include "uavnav/hybrid/evaluation.h"
 #include "uavnav/hybrid/supervisor_config.h"
-#include "uavnav/hybrid/training.h"
 #include "uavnav/planning/layout_path_check.h"
 #include "uavnav/planning/reference_planner.h"
 #include "uavnav/policy/agent.h"
@@ -190,7 +190,7 @@ py::dict Plan(const ScenarioPtr& scenario, const std::string& planner, double ti
 /**
  * `uavnav eval` minus printing: the EvalRequest apps/eval_command.cpp builds from the CLI's
  * flags (files as paths; env_given as --env given; an empty supervisor_config is the built-in
- * one), run by hybrid::RunEval with the GIL released. Returns (the JSON `uavnav eval --json`
+ * one), run by experiments::RunEval with the GIL released. Returns (the JSON `uavnav eval --json`
  * prints, per-episode dicts).
  */
 py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
@@ -200,7 +200,7 @@ py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
   if (controller.empty() == checkpoint.empty()) {
     throw py::value_error("evaluate: give exactly one of controller and checkpoint");
   }
-  hybrid::EvalRequest request;
+  experiments::EvalRequest request;
   request.controller = controller;
   request.checkpoint = checkpoint;
   request.scenario = scenario;
@@ -212,20 +212,20 @@ py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
   request.evaluation.threads = threads;
   request.evaluation.supervisor = supervisor;
   request.reference = reference;
-  hybrid::EvalRun run;
+  experiments::EvalRun run;
   try {
     py::gil_scoped_release release;
-    run = hybrid::RunEval(request);
+    run = experiments::RunEval(request);
   } catch (const std::exception& e) {
     ThrowIfAnyMissing({checkpoint, scenario, env, supervisor_config}, e);
     throw;
   }
   py::list list;
   for (const hybrid::EpisodeInfo& e : run.result.episodes) list.append(EpisodeDict(e));
-  return py::make_tuple(hybrid::EvalSummaryJson(run.shard, run.result).dump(), list);
+  return py::make_tuple(experiments::EvalSummaryJson(run.shard, run.result).dump(), list);
 }
 
-py::dict OutputsDict(const hybrid::TrainingOutputs& files) {
+py::dict OutputsDict(const experiments::TrainingOutputs& files) {
   py::dict d;
   d["log_csv"] = files.log_csv;
   d["checkpoint"] = files.checkpoint;
@@ -238,9 +238,9 @@ py::dict OutputsDict(const hybrid::TrainingOutputs& files) {
 /** `uavnav train`: LoadTrainingConfig + Train, the GIL released; progress(dict) per episode. */
 py::dict Train(const std::string& config_path, const std::string& out, int64_t seed, bool resume,
                py::object progress) {
-  const hybrid::TrainingConfig config =
-      LoadingFile(config_path, [&] { return hybrid::LoadTrainingConfig(config_path); });
-  auto on_episode = [&progress](const hybrid::TrainingProgress& p) {
+  const experiments::TrainingConfig config =
+      LoadingFile(config_path, [&] { return experiments::LoadTrainingConfig(config_path); });
+  auto on_episode = [&progress](const experiments::TrainingProgress& p) {
     py::gil_scoped_acquire acquire;
     // Ctrl-C stops the run between episodes (checkpoints so far stay intact).
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -261,19 +261,19 @@ py::dict Train(const std::string& config_path, const std::string& out, int64_t s
   };
   {
     py::gil_scoped_release release;
-    hybrid::Train(config, out, seed, resume, on_episode);
+    experiments::Train(config, out, seed, resume, on_episode);
   }
-  return OutputsDict(hybrid::TrainingOutputs::In(out));
+  return OutputsDict(experiments::TrainingOutputs::In(out));
 }
 
 /** `uavnav bench`: LoadBenchConfig + RunBenchmark; returns summary.json's text. */
 std::string Bench(const std::string& config_path, const std::string& out, int threads) {
-  const hybrid::BenchConfig config =
-      LoadingFile(config_path, [&] { return hybrid::LoadBenchConfig(config_path); });
-  hybrid::BenchResult result;
+  const experiments::BenchConfig config =
+      LoadingFile(config_path, [&] { return experiments::LoadBenchConfig(config_path); });
+  experiments::BenchResult result;
   {
     py::gil_scoped_release release;
-    result = hybrid::RunBenchmark(config, out, threads);
+    result = experiments::RunBenchmark(config, out, threads);
   }
   return result.summary.dump();
 }

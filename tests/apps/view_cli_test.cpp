@@ -1,18 +1,17 @@
 // uavnav eval --record, bench --record-episodes and view as a user runs them: files written,
 // exit codes and the one-line refusals.
+#include <sys/wait.h>
+
 #include <array>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-
-#include <catch2/catch.hpp>
 
 #include "apps/cli_runner.h"
-
-#include "hybrid/test_files.h"
-#include "uavnav/hybrid/recording.h"
+#include "test_files.h"
+#include "uavnav/experiments/recording.h"
 
 namespace {
 
@@ -40,11 +39,11 @@ std::string FakeBundle(const std::string& dir) {
 }
 
 TEST_CASE("eval --record writes a recording of the first episodes", "[cli][recording]") {
-  const std::string dir = uavnav::hybrid::testing::TempDir("view_cli_record");
+  const std::string dir = uavnav::testing::TempDir("view_cli_record");
   const Run run = Cli("eval --controller straight --supervisor on --episodes 3 --no-reference --quiet --record " +
                       dir + "/rec.json --json");
   REQUIRE(run.exit_code == 0);
-  const uavnav::hybrid::Recording rec = uavnav::hybrid::LoadRecording(dir + "/rec.json");
+  const uavnav::experiments::Recording rec = uavnav::experiments::LoadRecording(dir + "/rec.json");
   REQUIRE(rec.episodes.size() == 3);  // default: all, up to 20
   CHECK(rec.episodes[0].method == "hybrid/straight+supervisor");
   CHECK(rec.episodes[2].seed == 1000002);
@@ -53,7 +52,7 @@ TEST_CASE("eval --record writes a recording of the first episodes", "[cli][recor
 
   REQUIRE(Cli("eval --controller straight --episodes 3 --no-reference --quiet --record " + dir +
               "/two.json --record-episodes 2").exit_code == 0);
-  CHECK(uavnav::hybrid::LoadRecording(dir + "/two.json").episodes.size() == 2);
+  CHECK(uavnav::experiments::LoadRecording(dir + "/two.json").episodes.size() == 2);
 }
 
 TEST_CASE("Bad recording flags are refused before any work", "[cli][recording]") {
@@ -72,14 +71,15 @@ TEST_CASE("Bad recording flags are refused before any work", "[cli][recording]")
 }
 
 TEST_CASE("view --out writes one self-contained HTML file", "[cli][view]") {
-  const std::string dir = uavnav::hybrid::testing::TempDir("view_cli_out");
+  const std::string dir = uavnav::testing::TempDir("view_cli_out");
   REQUIRE(Cli("eval --controller straight --episodes 2 --no-reference --quiet --record " + dir +
               "/rec.json").exit_code == 0);
   const Run run = Cli("view " + dir + "/rec.json --out " + dir + "/v.html --bundle " + FakeBundle(dir));
   REQUIRE(run.exit_code == 0);
   const std::string html = Read(dir + "/v.html");
   // The data and the bundle inline, as classic scripts: nothing to fetch from file://.
-  const std::string data = uavnav::hybrid::ToJson(uavnav::hybrid::LoadRecording(dir + "/rec.json")).dump();
+  const std::string data =
+      uavnav::experiments::ToJson(uavnav::experiments::LoadRecording(dir + "/rec.json")).dump();
   CHECK(html.find("<script>window.UAVNAV_RECORDING = " + data + ";</script>") != std::string::npos);
   CHECK(html.find("window.uavnavFake = 1;") != std::string::npos);
   CHECK(html.find("type=\"module\"") == std::string::npos);
@@ -87,7 +87,7 @@ TEST_CASE("view --out writes one self-contained HTML file", "[cli][view]") {
 }
 
 TEST_CASE("view refuses bad recordings in one line naming the file", "[cli][view]") {
-  const std::string dir = uavnav::hybrid::testing::TempDir("view_cli_bad");
+  const std::string dir = uavnav::testing::TempDir("view_cli_bad");
   const std::string bundle = " --bundle " + FakeBundle(dir);
   std::ofstream(dir + "/cut.json") << "{\"format\": \"uavnav-recording\", \"vers";
   Run run = Cli("view " + dir + "/cut.json --out " + dir + "/v.html" + bundle);
@@ -113,7 +113,7 @@ TEST_CASE("view refuses bad recordings in one line naming the file", "[cli][view
 
 TEST_CASE("view says when a recording is too big to inline, and when the viewer is not built",
           "[cli][view]") {
-  const std::string dir = uavnav::hybrid::testing::TempDir("view_cli_big");
+  const std::string dir = uavnav::testing::TempDir("view_cli_big");
   REQUIRE(Cli("eval --controller straight --episodes 1 --no-reference --quiet --record " + dir +
               "/rec.json").exit_code == 0);
   Run run = Cli("view " + dir + "/rec.json --out " + dir + "/v.html --max-inline-mb 0.001 --bundle " +

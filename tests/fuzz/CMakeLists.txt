@@ -12,9 +12,11 @@ set(FUZZ_TARGETS scenario env_config supervisor_config training_config bench_con
                  checkpoint recording)
 set(FUZZ_LINK_scenario uavnav::planning)  # the layout generator's path check is OMPL's
 set(FUZZ_LINK_checkpoint uavnav::policy)
+set(FUZZ_LINK_env_config uavnav::hybrid)
+set(FUZZ_LINK_supervisor_config uavnav::hybrid)
 foreach(target ${FUZZ_TARGETS})
   if(NOT DEFINED FUZZ_LINK_${target})
-    set(FUZZ_LINK_${target} uavnav::hybrid)
+    set(FUZZ_LINK_${target} uavnav::experiments)
   endif()
   if(NOT TARGET ${FUZZ_LINK_${target}})
     continue()

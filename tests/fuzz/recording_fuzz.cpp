@@ -1,30 +1,29 @@
-// Fuzzes the recording loader (hybrid::LoadRecording). A recording that loads must write back
+// Fuzzes the recording loader (experiments::LoadRecording). A recording that loads must write back
 // (ToJson) to JSON that loads to the same recording: the same text again (recording.h: "writing
 // a loaded recording again gives the same text").
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "fuzz_support.h"
-#include "uavnav/hybrid/recording.h"
+#include "uavnav/experiments/recording.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = uavnav::fuzz::WriteInput(data, size, "recording.json");
-  uavnav::hybrid::Recording recording;
+  uavnav::experiments::Recording recording;
   try {
-    recording = uavnav::hybrid::LoadRecording(path);
+    recording = uavnav::experiments::LoadRecording(path);
   } catch (const std::invalid_argument& e) {
     uavnav::fuzz::CheckMessage(e.what());
     return 0;
   }
-  const std::string text = uavnav::hybrid::ToJson(recording).dump();
+  const std::string text = uavnav::experiments::ToJson(recording).dump();
   std::string again;
   try {
-    again = uavnav::hybrid::ToJson(
-                uavnav::hybrid::RecordingFromJson(nlohmann::json::parse(text), "written"))
+    again = uavnav::experiments::ToJson(
+                uavnav::experiments::RecordingFromJson(nlohmann::json::parse(text), "written"))
                 .dump();
   } catch (const std::exception& e) {
     uavnav::fuzz::Fail(std::string("a loaded recording, written again, does not load: ") +

@@ -1,13 +1,13 @@
-// Fuzzes the training config loader (hybrid::LoadTrainingConfig).
+// Fuzzes the training config loader (experiments::LoadTrainingConfig).
 
 #include <cstdint>
 #include <string>
 
 #include "fuzz_support.h"
-#include "uavnav/hybrid/training.h"
+#include "uavnav/experiments/training.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return uavnav::fuzz::LoadOrReject(data, size, "train.yaml", [](const std::string& path) {
-    uavnav::hybrid::LoadTrainingConfig(path).Validate(path);
+    uavnav::experiments::LoadTrainingConfig(path).Validate(path);
   });
 }

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/kinematics.h"
 #include "uavnav/hybrid/safety_supervisor.h"
-#include "uavnav/hybrid/training.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::hybrid {

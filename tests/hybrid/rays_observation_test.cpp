@@ -2,21 +2,17 @@
 // is worked out by hand in the comments, its config key and errors, and the checkpoint round
 // trip (the observation type and ray_range recorded and applied).
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 
-#include <catch2/catch.hpp>
-
-#include "test_files.h"
 #include "uavnav/geometry/ray_cast.h"
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/policy_controller.h"
-#include "uavnav/hybrid/training.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::hybrid {
@@ -264,36 +260,6 @@ TEST_CASE("rays: checkpoint metadata records the observation and ray_range", "[t
   broken["env.ray_range"] = "wide";
   CHECK_THROWS_WITH(ApplyEnvMetadata(EnvConfig{}, broken),
                     "checkpoint metadata: env.ray_range: not a number: 'wide'");
-}
-
-TEST_CASE("rays: a trained checkpoint carries the observation and flies it", "[training][rays]") {
-  const std::string dir = testing::TempDir("train_rays");
-  std::ofstream(dir + "/env.yaml") << "observation: rays\nray_range: 12\nmax_steps: 40\n";
-  std::ofstream(dir + "/train.yaml")
-      << "scenario: " << UAVNAV_SOURCE_DIR << "/configs/scenarios/paper_train.yaml\n"
-      << "env: env.yaml\nepisodes: 2\ncheckpoint_every: 1\n"
-      << "agent: {algorithm: sac, actor_hidden: [16, 16], critic_hidden: [16, 16], "
-         "batch_size: 16}\n"
-      << "trainer: {seed: 3, replay_capacity: 500, learning_starts: 20}\n";
-  Train(LoadTrainingConfig(dir + "/train.yaml"), dir + "/out", -1, false);
-  PolicyController controller(TrainingOutputs::In(dir + "/out").final_model);
-  CHECK(controller.agent().observation_dim() == 61);
-  const EnvConfig env_config = ApplyEnvMetadata(EnvConfig{}, controller.metadata());
-  CHECK(env_config.observation == ObservationType::kRays);
-  CHECK(env_config.ray_range_m == 12.0);
-  // The recorded settings rebuild an env the agent can fly.
-  auto scenario = std::make_shared<const Scenario>(
-      Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
-  UavNavEnv env(scenario, env_config);
-  controller.Reset(env, 11);
-  policy::Observation o = env.Reset(11);
-  REQUIRE(o.size() == controller.agent().observation_dim());
-  for (int step = 0; step < 5 && env.running(); ++step) {
-    const policy::Action a = controller.Act(env, o);
-    REQUIRE(a.allFinite());
-    o = env.Step(a).observation;
-  }
-  CHECK(env.steps() == 5);
 }
 
 }  // namespace

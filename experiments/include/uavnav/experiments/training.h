@@ -1,0 +1,95 @@
+#pragma once
+/** @file Training SAC / TD3 / DDPG on UavNavEnv: config, CSV log, checkpoints, resume. */
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "uavnav/hybrid/checkpoint_env.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/policy/agent.h"
+#include "uavnav/policy/trainer.h"
+
+namespace uavnav::experiments {
+
+/**
+ * A training run (a YAML file under configs/train/). Relative paths in the file are resolved
+ * against the file's own folder.
+ */
+struct TrainingConfig {
+  /** The training scenario (paper: 5 static + 5 of 8 dynamic per episode). */
+  std::string scenario = "configs/scenarios/paper_train.yaml";
+  /** The environment config (profile, observation, rewards, limits). */
+  std::string env = "configs/env/hybrid.yaml";
+  /** Episodes to train (paper: 2000). */
+  int64_t episodes = 2000;
+  /** Write a resumable checkpoint every this many episodes (and at the end). */
+  int64_t checkpoint_every = 100;
+  /**
+   * Who flies the first trainer.learning_starts steps: empty for uniform random actions (the
+   * paper), or a baseline controller name (e.g. rrtstar_tracker) whose demonstrations seed
+   * the replay buffer.
+   */
+  std::string warmup_controller;
+  /**
+   * At every checkpoint, fly this many validation episodes with the policy mean (seeds
+   * kValidationSeed + i: neither training nor test episodes), log them to validation.csv and
+   * keep the best policy so far as best_model.ckpt (most successes, then fewest collisions,
+   * then highest mean return). 0: no validation.
+   */
+  int64_t validation_episodes = 0;
+  /** Network sizes and hyperparameters (paper §3.2, Table 2). */
+  policy::AgentConfig agent;
+  /** Replay, learning start, updates per step, exploration, LR schedule, seed. */
+  policy::TrainerConfig trainer;
+
+  /** @throws geometry::ConfigError naming the source and the first bad field. */
+  void Validate(const std::string& source = "TrainingConfig") const;
+};
+
+/**
+ * Loads a training config: top-level keys scenario, env, episodes, checkpoint_every,
+ * validation_episodes, warmup_controller, and the sections agent (AgentConfig fields),
+ * trainer (seed, replay_capacity, learning_starts, keep_warmup, update_threads,
+ * updates_per_step), exploration (ExplorationConfig fields), lr_schedule (LrScheduleConfig).
+ * @throws geometry::ConfigError naming the file, key and value.
+ */
+TrainingConfig LoadTrainingConfig(const std::string& path);
+
+/** Seed of validation episode 0 (training episodes use the trainer's seed, tests 1000000+). */
+inline constexpr uint64_t kValidationSeed = 500000;
+
+/** Progress of a training run, after each episode. */
+struct TrainingProgress {
+  policy::EpisodeStats stats;
+  std::string outcome;     ///< success, collision or timeout
+  double reward_ma50 = 0;  ///< mean return of the last 50 episodes
+  double success_rate_50 = 0;
+  int64_t total_episodes = 0;
+};
+
+/** Files of a training run's output folder. */
+struct TrainingOutputs {
+  std::string log_csv;         ///< <out>/train_log.csv (DESIGN §7 columns)
+  std::string checkpoint;      ///< <out>/checkpoint.ckpt: agent + trainer state (resumable)
+  std::string final_model;     ///< <out>/model.ckpt: the agent alone, for eval and bench
+  std::string validation_csv;  ///< <out>/validation.csv: one row per validation
+  std::string best_model;      ///< <out>/best_model.ckpt: the best validated agent
+  static TrainingOutputs In(const std::string& out_dir);
+};
+
+/**
+ * Trains config.agent on UavNavEnv(config.scenario, config.env) for config.episodes episodes,
+ * appending one CSV row per episode and checkpointing every config.checkpoint_every episodes
+ * (atomically; a crash loses at most that many episodes). With `resume`, continues from
+ * <out>/checkpoint.ckpt bit-exactly and truncates the log to the checkpoint's episode count.
+ * Checkpoints record the env settings (profile, observation, dt, ...) as metadata.
+ * @param seed_override when >= 0, replaces config.trainer.seed.
+ * @throws geometry::ConfigError for bad input (config, an out folder holding another run
+ * without `resume`), policy::CheckpointError for a bad checkpoint, policy::DivergenceError when
+ * a loss becomes non-finite (the last checkpoint stays intact).
+ */
+void Train(const TrainingConfig& config, const std::string& out_dir, int64_t seed_override,
+           bool resume, const std::function<void(const TrainingProgress&)>& progress = {});
+
+}  // namespace uavnav::experiments
