@@ -14,8 +14,8 @@ namespace uavnav::geometry::internal {
  * start and goal boxes must lie within the bounds, above min_altitude.
  * @throws ConfigError("<file>", "layout.<key path>", ...) for any bad entry.
  */
-LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static,
-                       int fixed_dynamic, const Eigen::Vector3d& bounds_min,
-                       const Eigen::Vector3d& bounds_max, double min_altitude);
+LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static, int fixed_dynamic,
+                       const Eigen::Vector3d& bounds_min, const Eigen::Vector3d& bounds_max,
+                       double min_altitude);
 
 }  // namespace uavnav::geometry::internal
