@@ -1,5 +1,8 @@
 #pragma once
-/** @file Atomic file writes: a reader never sees a half-written file, a crash leaves none behind. */
+/**
+ * @file
+ * Atomic file writes: a reader never sees a half-written file, a crash leaves none behind.
+ */
 
 #include <string>
 #include <string_view>

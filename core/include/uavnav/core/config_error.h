@@ -1,5 +1,8 @@
 #pragma once
-/** @file The exception for bad input in files, flags and at public API boundaries (STYLE tier 1). */
+/**
+ * @file
+ * The exception for bad input in files, flags and at public API boundaries (STYLE tier 1).
+ */
 
 #include <stdexcept>
 #include <string>
@@ -40,8 +43,8 @@ class ConfigError : public std::invalid_argument {
 };
 
 /**
- * `text` with every control character written as a backslash escape (\n, \r, \t, \x01), so that
- * a message quoting the input stays one line (DESIGN §7).
+ * `text` with every control character written as a backslash escape (`\n`, `\r`, `\t`,
+ * `\x01`), so that a message quoting the input stays one line (DESIGN §7).
  */
 std::string EscapeControlCharacters(const std::string& text);
 

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The always-on check for internal invariants (STYLE tier 3: abort with a message). */
+/**
+ * @file
+ * The always-on check for internal invariants (STYLE tier 3: abort with a message).
+ */
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file One name table per enum: the names a file or flag spells, giving ToString, Parse and
+ * @file
+ * One name table per enum: the names a file or flag spells, giving ToString, Parse and
  * the "expected one of" text from the same list (so they cannot disagree).
  */
 
@@ -19,6 +20,7 @@ namespace uavnav::core {
 template <typename Enum>
 class EnumNames {
  public:
+  /** The table, in the listed order: each value with the name a user spells. */
   EnumNames(std::initializer_list<std::pair<Enum, const char*>> entries) {
     for (const auto& [value, name] : entries) entries_.emplace_back(value, name);
   }

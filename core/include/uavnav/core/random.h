@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The portable random draws every module uses: the same sequence with every standard
+ * @file
+ * The portable random draws every module uses: the same sequence with every standard
  * library (no std::*_distribution), from an explicit, seeded generator (STYLE "Data and state").
  */
 

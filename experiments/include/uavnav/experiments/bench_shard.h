@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The benchmark in shards (DESIGN §11): `bench --shard K/N --out DIR_K` runs every method
+ * @file
+ * The benchmark in shards (DESIGN §11): `bench --shard K/N --out DIR_K` runs every method
  * on its share of the episodes; `merge --bench DIR_0 ... --out DIR` writes the summary.json,
  * summary.md and episodes.csv of the unsharded bench (timing aside). The unsharded bench is the
  * one-shard case of the same code (RunBenchmark = RunBenchShard({0, 1}) + WriteBenchResults).
@@ -23,8 +24,10 @@ struct BenchRun {
   int64_t training_seed = -1;
   /** The checkpoint file (empty for baselines). */
   std::string checkpoint;
+  /// @{
   /** The env's profile and observation type (after the checkpoint's metadata). */
   std::string profile, observation;
+  /// @}
   /** Episodes, supervisor counts and timing of this run's share; eval.fingerprint is its own. */
   EvalShard eval;
 };
@@ -67,10 +70,10 @@ BenchShard RunBenchShard(
  */
 nlohmann::ordered_json BenchFingerprint(const BenchConfig& config);
 
-/** Writes <dir>/shard.json (atomically). @throws geometry::ConfigError when it cannot. */
+/** Writes `<dir>/shard.json` (atomically). @throws geometry::ConfigError when it cannot. */
 void WriteBenchShard(const BenchShard& shard, const std::string& dir);
 
-/** Reads <dir>/shard.json. @throws geometry::ConfigError naming the file, key and value. */
+/** Reads `<dir>/shard.json`. @throws geometry::ConfigError naming the file, key and value. */
 BenchShard ReadBenchShard(const std::string& dir);
 
 /**
@@ -85,7 +88,7 @@ BenchShard MergeBenchShards(const std::vector<BenchShard>& shards,
  * The summary of a whole bench: summary.json's object (DESIGN §7, with `seeds`,
  * `*_rate_ci95` and, from 5 seeds, `*_rate_iqm` for methods with seeds), its Markdown table and
  * the episodes CSV (rows of a seed's run named "<method>@seed<k>"); written to
- * <out_dir>/summary.json, summary.md and episodes.csv atomically.
+ * `<out_dir>/summary.json`, summary.md and episodes.csv atomically.
  * @throws geometry::ConfigError when the folder cannot be created or written.
  */
 BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_dir);

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The comparison benchmark: every method on the same test episodes (DESIGN §7). */
+/**
+ * @file
+ * The comparison benchmark: every method on the same test episodes (DESIGN §7).
+ */
 
 #include <cstdint>
 #include <functional>
@@ -37,12 +40,17 @@ struct BenchMethod {
 
 /** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */
 struct BenchConfig {
+  /** The test scenario file. */
   std::string scenario;
+  /** Test episodes per method (and per seed of a seeded method). */
   int episodes = 2000;
+  /** Seed of test episode 0 (test episodes start at 1000000). */
   uint64_t seed = 1000000;
+  /** Supervisor config of the supervised methods; empty: the built-in defaults. */
   std::string supervisor_config;
+  /** The methods to compare, in file order. */
   std::vector<BenchMethod> methods;
-  /** Record the first K episodes of every method into <out>/recordings/bench.json (0: none). */
+  /** Record the first K episodes of every method into `<out>/recordings/bench.json` (0: none). */
   int record_episodes = 0;
 };
 
@@ -62,9 +70,9 @@ struct BenchResult {
 
 /**
  * Runs every method on episodes seed .. seed + episodes - 1 of the scenario and writes
- * <out>/summary.json, <out>/summary.md and <out>/episodes.csv (one row per method and episode),
- * and with config.record_episodes > 0 <out>/recordings/bench.json (every method on the same
- * first episodes, so the viewer can overlay them).
+ * `<out>/summary.json`, `<out>/summary.md` and `<out>/episodes.csv` (one row per method and
+ * episode), and with config.record_episodes > 0 `<out>/recordings/bench.json` (every method on
+ * the same first episodes, so the viewer can overlay them).
  * A method whose checkpoint file does not exist is skipped and listed under "skipped" with the
  * reason (a corrupt one is an error). Files are written to temporaries and renamed.
  * @throws geometry::ConfigError / policy::CheckpointError for bad input.

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file `uavnav eval` as one library call (as RunBenchmark is for `bench`): load the scenario,
+ * @file
+ * `uavnav eval` as one library call (as RunBenchmark is for `bench`): load the scenario,
  * env and controller, plan the reference, evaluate (a shard of) the episodes, write the shard,
  * episode CSV and recording files.
  */

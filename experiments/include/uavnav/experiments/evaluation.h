@@ -1,5 +1,8 @@
 #pragma once
-/** @file Evaluation: any controller, optionally supervised, on seeded episodes → metrics. */
+/**
+ * @file
+ * Evaluation: any controller, optionally supervised, on seeded episodes → metrics.
+ */
 
 #include <cstdint>
 #include <functional>
@@ -47,19 +50,26 @@ struct EvaluationConfig {
 
 /** Summary statistics of the per-episode minimum clearance, metres. */
 struct ClearanceStats {
+  /** Mean over the episodes. */
   double mean = 0.0;
   double p5 = 0.0;  ///< 5th percentile (nearest rank)
+  /** Smallest. */
   double min = 0.0;
 };
 
 /** The metrics of DESIGN §7 for one method. Rates over success, collision, timeout sum to 1. */
 struct Metrics {
+  /** Episodes evaluated. */
   int episodes = 0;
+  /** Fraction of episodes that reached the goal. */
   double success_rate = 0.0;
+  /** Fraction of episodes that ended in a collision. */
   double collision_rate = 0.0;
   /** Episodes in which the clearance was ever below the safety distance. */
   double safety_violation_rate = 0.0;
+  /** Fraction of episodes that ran out of steps. */
   double timeout_rate = 0.0;
+  /** Mean episode return over all episodes. */
   double mean_return = 0.0;
   /** Mean flown path length of the successful episodes, metres (NaN if none). */
   double mean_path_length = 0.0;
@@ -70,7 +80,9 @@ struct Metrics {
   double path_length_ratio = 0.0;
   /** Mean simulated time of the successful episodes, seconds (NaN if none). */
   double mean_time_to_goal = 0.0;
+  /** Statistics of each episode's minimum clearance, metres. */
   ClearanceStats min_clearance;
+  /** Supervisor takeovers per episode (0 without the supervisor). */
   double interventions_per_episode = 0.0;
   /** Supervised steps / all steps. */
   double supervised_step_fraction = 0.0;
@@ -80,6 +92,7 @@ struct Metrics {
 
 /** Everything an evaluation produced. */
 struct EvaluationResult {
+  /** The metrics over all episodes. */
   Metrics metrics;
   /** Per-episode info, in episode order (independent of the thread count). */
   std::vector<hybrid::EpisodeInfo> episodes;

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file Episode recordings (DESIGN §10): what `uavnav eval|bench --record...` writes and
+ * @file
+ * Episode recordings (DESIGN §10): what `uavnav eval|bench --record...` writes and
  * `uavnav view` shows. A recording holds the scenario's geometry, the reference path and, per
  * episode, one entry per env step (decision): time, UAV position and velocity, clearance, the
  * supervisor's trigger and maneuver, and the positions of the active moving obstacles.
@@ -33,7 +34,9 @@ inline constexpr const char* kRecordingFormat = "uavnav-recording";
 
 /** One obstacle of the recorded scenario, as the viewer draws it. */
 struct RecordedObstacle {
+  /** The obstacle's name in the scenario. */
   std::string name;
+  /** Shape and size, local frame. */
   geometry::Shape shape;
   /** Fixed orientation, local to world (a cylinder's axis is the local z). */
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
@@ -53,7 +56,9 @@ struct RecordedObstacle {
 struct RecordedStep {
   /** The env's simulated time, seconds. */
   double time_s = 0.0;
+  /** The UAV's position, metres. */
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  /** The UAV's velocity, m/s. */
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   /** Minimum clearance after the step, metres (+inf with no active obstacle). */
   double clearance_m = 0.0;
@@ -69,8 +74,11 @@ struct RecordedStep {
 struct EpisodeRecording {
   /** Method name, e.g. "hybrid/sac+supervisor". */
   std::string method;
+  /** The episode seed (env.Reset(seed)). */
   uint64_t seed = 0;
+  /** How the episode ended. */
   hybrid::Outcome outcome = hybrid::Outcome::kRunning;
+  /** The episode's return (sum of rewards). */
   double episode_return = 0.0;
   /** Indices into Recording::obstacles of the active moving obstacles, ascending. */
   std::vector<int> moving_obstacles;
@@ -80,25 +88,38 @@ struct EpisodeRecording {
 
 /** A whole recording: scenario, reference path, episodes (any methods, any seeds). */
 struct Recording {
+  /** The format version (kRecordingVersion). */
   int version = kRecordingVersion;
+  /** The scenario's name. */
   std::string scenario_name;
+  /** Lower corner of the flight volume, metres. */
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d::Zero();
+  /** Upper corner of the flight volume, metres. */
   Eigen::Vector3d bounds_max_m = Eigen::Vector3d::Zero();
+  /** Lowest altitude the UAV may fly at, metres. */
   double min_altitude_m = 0.0;
+  /** Start position, metres. */
   Eigen::Vector3d start_m = Eigen::Vector3d::Zero();
+  /** Goal position, metres. */
   Eigen::Vector3d goal_m = Eigen::Vector3d::Zero();
+  /** The env's UAV sphere radius, metres. */
   double uav_radius_m = 0.0;
+  /** The env's safety distance, metres. */
   double safety_distance_m = 0.0;
+  /** The env's success radius around the goal, metres. */
   double success_radius_m = 0.0;
   /** All obstacles of the scenario: static first, then the dynamic pool. */
   std::vector<RecordedObstacle> obstacles;
   /** The RRT* reference path, start first; empty when it was not computed. */
   planning::Path reference_path_m;
+  /** The recorded episodes, in recording order. */
   std::vector<EpisodeRecording> episodes;
 };
 
 /**
  * The scenario part of a recording (geometry, start/goal, env radii) with no episodes.
+ * @param scenario the scenario (or layout) flown.
+ * @param env the env config whose radii are recorded.
  * @param reference the reference path, or empty.
  */
 Recording MakeRecording(const geometry::Scenario& scenario, const hybrid::EnvConfig& env,
@@ -125,11 +146,12 @@ class EpisodeRecorder {
   EpisodeRecording episode_;
 };
 
-/** The recording as JSON (the schema of README "Recordings"), in millimetres and milliseconds. */
+/** The recording as JSON (the schema in docs/viewer.md), in millimetres and milliseconds. */
 nlohmann::ordered_json ToJson(const Recording& recording);
 
 /**
  * Reads a recording from JSON.
+ * @param json a parsed recording (ToJson's form).
  * @param source names the file in error messages.
  * @throws geometry::ConfigError "<source>: <key>: <problem>" for a wrong format or version, a
  * missing or mistyped key, or arrays of inconsistent lengths.

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The RRT* reference path of a scenario, against which evaluation measures flown paths. */
+/**
+ * @file
+ * The RRT* reference path of a scenario, against which evaluation measures flown paths.
+ */
 
 #include <memory>
 

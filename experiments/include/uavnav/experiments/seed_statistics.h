@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file Statistics across training seeds (Agarwal et al. 2021, "Deep RL at the edge of the
+ * @file
+ * Statistics across training seeds (Agarwal et al. 2021, "Deep RL at the edge of the
  * statistical precipice"): percentile-bootstrap confidence intervals and the interquartile mean.
  */
 
@@ -16,7 +17,9 @@ inline constexpr int kBootstrapResamples = 10000;
 
 /** A closed interval [low, high]. */
 struct Interval {
+  /** Lower end. */
   double low = 0.0;
+  /** Upper end (>= low). */
   double high = 0.0;
 };
 

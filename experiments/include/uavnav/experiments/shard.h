@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file Sharded evaluation (DESIGN §11): a share of the episodes run anywhere, merged later into
+ * @file
+ * Sharded evaluation (DESIGN §11): a share of the episodes run anywhere, merged later into
  * exactly what one unsharded run gives.
  *
  * Shard K of N runs the episodes [floor(K·E/N), floor((K+1)·E/N)) of E. A shard file holds its

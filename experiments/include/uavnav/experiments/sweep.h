@@ -1,12 +1,16 @@
 #pragma once
 /**
- * @file Seed sweeps (DESIGN §11): training configs × seeds, then the benchmark of their models in
+ * @file
+ * Seed sweeps (DESIGN §11): training configs × seeds, then the benchmark of their models in
  * shards and a merge, as Slurm job arrays or on this machine.
  *
  * The tasks, in dependency order:
- *   train:i  for i = c · S + s: training config c with seed s → <out>/train/<config stem>/seed_<s>
- *   eval:k   for k < shards: bench shard k of every trained config (all seeds) →
- * <out>/eval/shard_<k> merge    the shards → <out>/bench/{summary.json, summary.md, episodes.csv}
+ * @verbatim
+   train:i  for i = c · S + s: training config c with seed s → <out>/train/<config stem>/seed_<s>
+   eval:k   for k < shards: bench shard k of every trained config (all seeds)
+            → <out>/eval/shard_<k>
+   merge    the shards → <out>/bench/{summary.json, summary.md, episodes.csv}
+   @endverbatim
  * Every task is idempotent and resumable: a training task whose model exists is skipped, one
  * with a checkpoint continues with Train(resume) (so a preempted or requeued task goes on), an
  * evaluation shard whose shard.json has the fingerprint of the current models is skipped.
@@ -32,15 +36,17 @@ struct SlurmResources {
   std::string partition;
   /** The array's %M: at most this many tasks at once (0: no limit). */
   int max_parallel = 0;
-  /** Extra #SBATCH lines, verbatim (e.g. "--account=nav"). */
+  /** Extra `#SBATCH` lines, verbatim (e.g. "--account=nav"). */
   std::vector<std::string> options;
 };
 
-/** A sweep file (configs/sweeps/<name>.yaml). Relative paths resolve against the file's folder. */
+/**
+ * A sweep file (`configs/sweeps/<name>.yaml`). Relative paths resolve against the file's folder.
+ */
 struct SweepConfig {
   /** Prefix of the Slurm job names. */
   std::string name = "uavnav-sweep";
-  /** Training configs (configs/train/<name>.yaml); their file stems name the methods. */
+  /** Training configs (`configs/train/<name>.yaml`); their file stems name the methods. */
   std::vector<std::string> train_configs;
   /** Training seeds (each config is trained once per seed, `train --seed`). */
   std::vector<int64_t> seeds;
@@ -60,8 +66,10 @@ struct SweepConfig {
   std::string supervisor_config;
   /** Also evaluate every config wrapped in the supervisor ("<stem>+supervisor"). */
   bool with_supervisor = false;
-  /** Slurm resources per kind of task. */
+  /// @{
+  /** Slurm resources per kind of task: training, evaluation, merge. */
   SlurmResources train_resources, eval_resources, merge_resources;
+  /// @}
 };
 
 /**
@@ -72,12 +80,15 @@ SweepConfig LoadSweepConfig(const std::string& path);
 
 /** One task of a sweep. */
 struct SweepTask {
+  /** A training run, an evaluation shard, or the merge of the shards. */
   enum class Kind { kTrain, kEval, kMerge };
+  /** Which of them this task is. */
   Kind kind = Kind::kTrain;
   /** Index within its kind (the Slurm array index); 0 for the merge. */
   int index = 0;
   /** Training: the config file and seed. */
   std::string train_config;
+  /** Training: the seed (`train --seed`). */
   int64_t train_seed = 0;
   /** Its output folder. */
   std::string out_dir;
@@ -104,6 +115,9 @@ SweepTask FindTask(const std::vector<SweepTask>& plan, const std::string& id);
 
 /**
  * Runs one task, idempotently (see the file comment); progress lines go to stderr.
+ * @param config the sweep.
+ * @param out_dir the sweep's output folder (as given to PlanSweep).
+ * @param task one task of PlanSweep(config, out_dir).
  * @param threads evaluation worker threads.
  * @throws whatever Train, RunBenchShard or the merge throw.
  */
@@ -111,9 +125,9 @@ void RunSweepTask(const SweepConfig& config, const std::string& out_dir, const S
                   int threads);
 
 /**
- * Writes <out>/slurm/{train,eval,merge}.sbatch (job arrays `#SBATCH --array=0-N%M` with the
+ * Writes `<out>/slurm/{train,eval,merge}.sbatch` (job arrays `#SBATCH --array=0-N%M` with the
  * sweep's resources, each task running `<uavnav> sweep --config <config_path> --out <out>
- * --run-task ...`) and <out>/slurm/submit.sh, and returns the one-line command that submits all
+ * --run-task ...`) and `<out>/slurm/submit.sh`, and returns the one-line command that submits all
  * three (evaluation after training, merge after evaluation: --dependency=afterok).
  * @throws geometry::ConfigError when the files cannot be written.
  */
@@ -122,7 +136,7 @@ std::string WriteSlurmScripts(const SweepConfig& config, const std::string& conf
 
 /**
  * Runs every task here, `jobs` at a time, each as a child process `<uavnav> sweep ... --run-task
- * ID` with its output in <out>/logs/<id>.log; waits for each stage before the next.
+ * ID` with its output in `<out>/logs/<id>.log`; waits for each stage before the next.
  * @throws std::runtime_error naming the task and its log when one fails.
  */
 void RunSweepLocally(const SweepConfig& config, const std::string& config_path,

@@ -1,5 +1,8 @@
 #pragma once
-/** @file Training SAC / TD3 / DDPG on UavNavEnv: config, CSV log, checkpoints, resume. */
+/**
+ * @file
+ * Training SAC / TD3 / DDPG on UavNavEnv: config, CSV log, checkpoints, resume.
+ */
 
 #include <cstdint>
 #include <functional>
@@ -61,20 +64,24 @@ inline constexpr uint64_t kValidationSeed = 500000;
 
 /** Progress of a training run, after each episode. */
 struct TrainingProgress {
+  /** The trainer's statistics of the episode just finished. */
   policy::EpisodeStats stats;
   std::string outcome;     ///< success, collision or timeout
   double reward_ma50 = 0;  ///< mean return of the last 50 episodes
+  /** Fraction of successes among the last 50 episodes. */
   double success_rate_50 = 0;
+  /** Episodes the run trains in all (config.episodes). */
   int64_t total_episodes = 0;
 };
 
 /** Files of a training run's output folder. */
 struct TrainingOutputs {
-  std::string log_csv;         ///< <out>/train_log.csv (DESIGN §7 columns)
-  std::string checkpoint;      ///< <out>/checkpoint.ckpt: agent + trainer state (resumable)
-  std::string final_model;     ///< <out>/model.ckpt: the agent alone, for eval and bench
-  std::string validation_csv;  ///< <out>/validation.csv: one row per validation
-  std::string best_model;      ///< <out>/best_model.ckpt: the best validated agent
+  std::string log_csv;         ///< `<out>/train_log.csv` (DESIGN §7 columns)
+  std::string checkpoint;      ///< `<out>/checkpoint.ckpt`: agent + trainer state (resumable)
+  std::string final_model;     ///< `<out>/model.ckpt`: the agent alone, for eval and bench
+  std::string validation_csv;  ///< `<out>/validation.csv`: one row per validation
+  std::string best_model;      ///< `<out>/best_model.ckpt`: the best validated agent
+  /** The paths for output folder `out_dir` (nothing is created). */
   static TrainingOutputs In(const std::string& out_dir);
 };
 
@@ -82,9 +89,13 @@ struct TrainingOutputs {
  * Trains config.agent on UavNavEnv(config.scenario, config.env) for config.episodes episodes,
  * appending one CSV row per episode and checkpointing every config.checkpoint_every episodes
  * (atomically; a crash loses at most that many episodes). With `resume`, continues from
- * <out>/checkpoint.ckpt bit-exactly and truncates the log to the checkpoint's episode count.
+ * `<out>/checkpoint.ckpt` bit-exactly and truncates the log to the checkpoint's episode count.
  * Checkpoints record the env settings (profile, observation, dt, ...) as metadata.
+ * @param config the run's settings (LoadTrainingConfig).
+ * @param out_dir the output folder (TrainingOutputs::In(out_dir)); created when missing.
  * @param seed_override when >= 0, replaces config.trainer.seed.
+ * @param resume continue the run in `out_dir` from its checkpoint.
+ * @param progress called after every episode (may be empty).
  * @throws geometry::ConfigError for bad input (config, an out folder holding another run
  * without `resume`), policy::CheckpointError for a bad checkpoint, policy::DivergenceError when
  * a loss becomes non-finite (the last checkpoint stays intact).

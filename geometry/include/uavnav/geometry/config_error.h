@@ -1,5 +1,8 @@
 #pragma once
-/** @file geometry's name for core::ConfigError (the exception for bad input), kept for callers. */
+/**
+ * @file
+ * geometry's name for core::ConfigError (the exception for bad input), kept for callers.
+ */
 
 #include "uavnav/core/config_error.h"
 

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The per-episode draw: the layout (for a generator scenario), active subset, phases. */
+/**
+ * @file
+ * The per-episode draw: the layout (for a generator scenario), active subset, phases.
+ */
 
 #include <cstdint>
 #include <memory>

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file Procedural layouts (DESIGN §9): a scenario's `layout:` section, and the generator that
+ * @file
+ * Procedural layouts (DESIGN §9): a scenario's `layout:` section, and the generator that
  * turns (scenario, layout index) into a fixed scenario, deterministically and portably.
  *
  * Algorithm of SampleLayout, one attempt after another (at most max_attempts):
@@ -46,24 +47,31 @@ class Scenario;
 
 /** An inclusive range [min, max] of a real parameter (min == max: a fixed value). */
 struct Range {
+  /** Lower end. */
   double min = 0.0;
+  /** Upper end (>= min). */
   double max = 0.0;
 };
 
 /** An inclusive range [min, max] of an integer parameter. */
 struct IntRange {
+  /** Lower end. */
   int min = 0;
+  /** Upper end (>= min). */
   int max = 0;
 };
 
 /** A per-axis range: each component uniform in [min_i, max_i]. */
 struct BoxRange {
+  /** Lower ends, per axis. */
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  /** Upper ends, per axis (each >= its min). */
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
 };
 
 /** Shape size ranges (which fields apply depends on `shape`). */
 struct ShapeRange {
+  /** Which shape the sizes are drawn for. */
   ShapeType shape = ShapeType::kSphere;
   /** Sphere and cylinder radius, metres. */
   Range radius_m;
@@ -73,8 +81,9 @@ struct ShapeRange {
   BoxRange box_size_m;
 };
 
-/** One kind of static obstacle (`layout.static.<shape>`). */
+/** One kind of static obstacle: one shape's entry under `layout.static`. */
 struct StaticKindSpec {
+  /** The shape and its size ranges. */
   ShapeRange size;
   /** How many per layout. */
   IntRange count;
@@ -84,15 +93,17 @@ struct StaticKindSpec {
   std::optional<Range> z_m;
 };
 
-/** One shape of moving obstacle (`layout.dynamic.shapes.<shape>`). */
+/** One shape of moving obstacle: one entry under `layout.dynamic.shapes`. */
 struct DynamicShapeSpec {
+  /** The shape and its size ranges. */
   ShapeRange size;
   /** Relative frequency (> 0). */
   double weight = 1.0;
 };
 
-/** One trajectory kind of the moving obstacles (`layout.dynamic.trajectories.<type>`). */
+/** One trajectory kind of the moving obstacles: one entry under `layout.dynamic.trajectories`. */
 struct TrajectoryKindSpec {
+  /** The trajectory type; selects the ranges below that apply. */
   TrajectoryType type = TrajectoryType::kCircular;
   /** Peak speed of the centre over a period, m/s. */
   Range speed_mps;
@@ -110,6 +121,7 @@ struct TrajectoryKindSpec {
   int max_multiplier = 1;
   /** Ellipse semi-axes (asymmetric): [0] along u, [1] along v, metres. */
   Range semi_axis_u_m;
+  /** The semi-axis along v (asymmetric), metres. */
   Range semi_axis_v_m;
   /** Angular-rate modulation (asymmetric), in [0, 1). */
   Range asymmetry;
@@ -159,13 +171,19 @@ struct LayoutSpec {
   int max_attempts = 200;
   /** Start and goal boxes; absent: the file's start / goal. */
   std::optional<BoxRange> start;
+  /** The goal box; absent: the file's goal. */
   std::optional<BoxRange> goal;
+  /** Where obstacle centres go. */
   CorridorSpec corridor;
+  /** The static obstacle kinds, in the order sphere, box, cylinder. */
   std::vector<StaticKindSpec> static_kinds;
   /** Generated moving obstacles per layout (beside the file's own). */
   IntRange dynamic_count;
+  /** The moving obstacles' shapes, drawn by weight. */
   std::vector<DynamicShapeSpec> dynamic_shapes;
+  /** The moving obstacles' trajectory kinds. */
   std::vector<TrajectoryKindSpec> trajectories;
+  /** What every layout satisfies. */
   LayoutConstraints constraints;
   /** The scenario file (for error messages). */
   std::string source;

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file Analytic ray casting against the obstacle shapes and the inside of the flight volume:
+ * @file
+ * Analytic ray casting against the obstacle shapes and the inside of the flight volume:
  * the range sensor of the `rays` observation (hybrid::UavNavEnv).
  *
  * A ray is origin + t·direction, t ≥ 0, with a unit direction. Every cast returns the distance
@@ -34,6 +35,9 @@ enum class RayTargets {
 
 /**
  * Distance along the ray to the surface of `obstacle` centred at `center` (its rotation kept).
+ * @param obstacle the shape and its rotation (its trajectory is not used).
+ * @param center where the shape's centre is, world frame, metres.
+ * @param origin the ray's start, world frame, metres.
  * @param direction unit vector, world frame.
  * @param max_range_m > 0 (may be +inf), metres.
  * @return t ∈ [0, max_range_m]: 0 when the origin is inside or on the surface, max_range_m on a
@@ -110,10 +114,13 @@ class RayScene {
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
     double bounding_radius = 0.0;
   };
+  // The friends are the free functions above (doxygen would take them for members here).
+  /// @cond
   friend double RayCastObstacle(const Obstacle&, const Eigen::Vector3d&, const Eigen::Vector3d&,
                                 const Eigen::Vector3d&, double);
   friend double RayCast(const World&, const Eigen::Vector3d&, const Eigen::Vector3d&, double,
                         RayTargets);
+  /// @endcond
   static Prepared Prepare(const Obstacle& obstacle, const Eigen::Vector3d& center);
   // Distance to the first surface point of `shape` (0 inside), +inf on a miss; no checks.
   static double Hit(const Prepared& shape, const Eigen::Vector3d& origin,

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The immutable scenario: bounds, start, goal, obstacles, per-episode randomisation. */
+/**
+ * @file
+ * The immutable scenario: bounds, start, goal, obstacles, per-episode randomisation.
+ */
 
 #include <memory>
 #include <string>
@@ -15,12 +18,15 @@ namespace uavnav::geometry {
 
 /** One obstacle: a shape with a fixed orientation, moving along a trajectory. */
 struct Obstacle {
+  /** Its name in the file (unique within a scenario). */
   std::string name;
+  /** Shape and size, local frame. */
   Shape shape;
   /** Fixed orientation, local to world. */
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   /** The orientation as given: roll, pitch, yaw in degrees (rotation = RotationFromRpy of it). */
   Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
+  /** The motion of the shape centre (static: a fixed position). */
   Trajectory trajectory;
   /** True for entries of `dynamic_obstacles` (even with a static trajectory). */
   bool dynamic = false;
@@ -50,19 +56,27 @@ class Scenario {
   /** Same as LoadFile for YAML text; `source` names it in error messages. */
   static Scenario FromYaml(const std::string& yaml_text, const std::string& source);
 
+  /** The file's `name` ("unnamed" when it has none). */
   const std::string& name() const { return name_; }
+  /** Lower corner of the flight volume, metres. */
   const Eigen::Vector3d& bounds_min() const { return bounds_min_; }
+  /** Upper corner of the flight volume, metres. */
   const Eigen::Vector3d& bounds_max() const { return bounds_max_; }
   /** Lowest altitude the UAV may fly at, metres. */
   double min_altitude() const { return min_altitude_; }
+  /** Start position of the UAV, metres. */
   const Eigen::Vector3d& start() const { return start_; }
+  /** Goal position, metres. */
   const Eigen::Vector3d& goal() const { return goal_; }
   /** All obstacles: static first, then dynamic. */
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  /** Number of static obstacles (the first entries of obstacles()). */
   int num_static() const { return num_static_; }
+  /** Number of dynamic obstacles (the pool an episode's active subset is drawn from). */
   int num_dynamic() const { return static_cast<int>(obstacles_.size()) - num_static_; }
   /** Index in obstacles() of the j-th dynamic obstacle. */
   int dynamic_index(int j) const { return num_static_ + j; }
+  /** The per-episode randomisation (the `episode:` block). */
   const EpisodeConfig& episode() const { return episode_; }
   /** Active dynamic obstacles per episode (resolves dynamic_count = -1). */
   int active_dynamic_count() const;

@@ -1,5 +1,8 @@
 #pragma once
-/** @file A readable summary of a scenario: per-obstacle motion figures over one period. */
+/**
+ * @file
+ * A readable summary of a scenario: per-obstacle motion figures over one period.
+ */
 
 #include <string>
 #include <vector>
@@ -10,23 +13,31 @@ namespace uavnav::geometry {
 
 /** Figures of one obstacle, sampled over one period of its trajectory (once if static). */
 struct ObstacleSummary {
+  /** The obstacle's name. */
   std::string name;
+  /** True for an entry of `dynamic_obstacles`. */
   bool dynamic = false;
   std::string shape;       ///< sphere, box, cylinder
   std::string trajectory;  ///< static, circular, ...
+  /** Radius of the smallest sphere about the centre that contains the shape, metres. */
   double bounding_radius_m = 0.0;
+  /** Period of the trajectory, seconds; 0 for a static one. */
   double period_s = 0.0;
+  /** Largest speed of the centre over the samples, m/s. */
   double max_speed_mps = 0.0;
   /** Closest approach of the centre to the straight start-goal segment, metres. */
   double min_distance_to_line_m = 0.0;
   /** Smallest distance from the start / goal point to the obstacle surface, metres. */
   double min_start_clearance_m = 0.0;
+  /** The same from the goal point, metres. */
   double min_goal_clearance_m = 0.0;
 };
 
 /** The summary `uavnav scene` prints. */
 struct SceneSummary {
+  /** The scenario's name. */
   std::string name;
+  /** Length of the straight start-goal segment, metres. */
   double straight_line_length_m = 0.0;
   std::vector<ObstacleSummary> obstacles;  ///< static first, file order
 };

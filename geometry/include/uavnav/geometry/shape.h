@@ -1,5 +1,8 @@
 #pragma once
-/** @file Obstacle shapes. */
+/**
+ * @file
+ * Obstacle shapes.
+ */
 
 #include <string>
 
@@ -23,6 +26,7 @@ std::string ToString(ShapeType type);
  * local z axis. Only the fields of the given type are used.
  */
 struct Shape {
+  /** Which shape; selects the fields below that apply. */
   ShapeType type = ShapeType::kSphere;
   /** Sphere or cylinder radius, metres. */
   double radius_m = 1.0;

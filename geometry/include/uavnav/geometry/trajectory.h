@@ -1,5 +1,8 @@
 #pragma once
-/** @file Deterministic, C¹-continuous obstacle trajectories (positions of the shape centre). */
+/**
+ * @file
+ * Deterministic, C¹-continuous obstacle trajectories (positions of the shape centre).
+ */
 
 #include <string>
 
@@ -42,6 +45,7 @@ enum class Plane { kXY, kXZ, kYZ };
  * Every dynamic kind is periodic with period 2π/|ω|.
  */
 struct TrajectoryParams {
+  /** Which motion; selects the fields below that apply. */
   TrajectoryType type = TrajectoryType::kStatic;
   /** Position (static) or centre of the motion, metres. */
   Eigen::Vector3d center_m = Eigen::Vector3d::Zero();
@@ -67,6 +71,7 @@ struct TrajectoryParams {
   double asymmetry = 0.0;
   /** Segment end points A and B (line_wave), metres. */
   Eigen::Vector3d segment_start_m = Eigen::Vector3d::Zero();
+  /** Segment end point B (line_wave), metres. */
   Eigen::Vector3d segment_end_m = Eigen::Vector3d::Zero();
   /** Perpendicular fluctuation amplitude W (line_wave), metres. */
   double wave_amplitude_m = 0.0;
@@ -95,6 +100,7 @@ class Trajectory {
   /** The same motion with another phase offset. */
   Trajectory WithPhase(double phase_s) const;
 
+  /** The parameters it was made from. */
   const TrajectoryParams& params() const { return params_; }
 
  private:

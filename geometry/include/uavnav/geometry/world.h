@@ -1,5 +1,8 @@
 #pragma once
-/** @file The obstacles at a time t, and exact clearance queries for the UAV sphere. */
+/**
+ * @file
+ * The obstacles at a time t, and exact clearance queries for the UAV sphere.
+ */
 
 #include <memory>
 #include <vector>
@@ -42,9 +45,13 @@ class World {
    */
   World(std::shared_ptr<const Scenario> scenario, double uav_radius_m);
   ~World();
+  /** An independent copy at the same time and episode (the FCL shapes, immutable, are shared). */
   World(const World&);
+  /** Copy assignment, as the copy constructor. */
   World& operator=(const World&);
+  /** Moves the state; the moved-from World may only be assigned or destroyed. */
   World(World&&) noexcept;
+  /** Move assignment, as the move constructor. */
   World& operator=(World&&) noexcept;
 
   /**
@@ -56,9 +63,13 @@ class World {
   /** Moves every active obstacle to time t (seconds). */
   void SetTime(double t);
 
+  /** The current time t, seconds. */
   double time() const { return time_; }
+  /** Radius of the UAV sphere, metres. */
   double uav_radius() const { return uav_radius_; }
+  /** The scenario it was built on. */
   const Scenario& scenario() const { return *scenario_; }
+  /** The same scenario, shared. */
   const std::shared_ptr<const Scenario>& scenario_ptr() const { return scenario_; }
   /** Indices (into Scenario::obstacles()) of the active obstacles: static first. */
   const std::vector<int>& active() const { return active_; }

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The planning baselines as Controllers, and the controller factory of the CLI. */
+/**
+ * @file
+ * The planning baselines as Controllers, and the controller factory of the CLI.
+ */
 
 #include <memory>
 #include <string>
@@ -14,6 +17,7 @@ namespace uavnav::hybrid {
 /** planning::PotentialField flying through the policy's action space. */
 class PotentialFieldController : public Controller {
  public:
+  /** @throws geometry::ConfigError for an invalid config. */
   explicit PotentialFieldController(planning::PotentialFieldConfig config = {});
   std::string name() const override { return "potential_field"; }
   void Reset(const UavNavEnv& env, uint64_t seed) override;
@@ -32,6 +36,10 @@ class PotentialFieldController : public Controller {
  */
 class RrtStarTrackerController : public Controller {
  public:
+  /**
+   * The tracker on `scenario`; each Reset moves it onto the env's current scenario (layout).
+   * @throws geometry::ConfigError for a bad config or a null scenario.
+   */
   RrtStarTrackerController(std::shared_ptr<const geometry::Scenario> scenario,
                            planning::RrtStarTrackerConfig config = {});
   std::string name() const override { return "rrtstar_tracker"; }
@@ -40,6 +48,7 @@ class RrtStarTrackerController : public Controller {
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<RrtStarTrackerController>(*this);
   }
+  /** The tracker, e.g. for its path and counters. */
   const planning::RrtStarTracker& tracker() const { return tracker_; }
 
  private:

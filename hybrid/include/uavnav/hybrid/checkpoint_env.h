@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file A checkpoint's record of the env it was trained in: the metadata keys written with the
+ * @file
+ * A checkpoint's record of the env it was trained in: the metadata keys written with the
  * agent (EnvMetadata) and their application onto an env config (ApplyEnvMetadata), so that a
  * policy is flown with the observation, decision interval and action mapping it learned.
  */

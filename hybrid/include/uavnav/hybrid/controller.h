@@ -1,5 +1,8 @@
 #pragma once
-/** @file The common interface of everything that flies the UAV, and two simple flyers. */
+/**
+ * @file
+ * The common interface of everything that flies the UAV, and two simple flyers.
+ */
 
 #include <cstdint>
 #include <memory>

@@ -1,5 +1,8 @@
 #pragma once
-/** @file One place that turns "a baseline name or a checkpoint" into a Controller. */
+/**
+ * @file
+ * One place that turns "a baseline name or a checkpoint" into a Controller.
+ */
 
 #include <memory>
 #include <string>

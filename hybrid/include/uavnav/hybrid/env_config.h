@@ -1,5 +1,8 @@
 #pragma once
-/** @file Settings of the navigation MDP (DESIGN §3), from configs/env/{paper,hybrid}.yaml. */
+/**
+ * @file
+ * Settings of the navigation MDP (DESIGN §3), from configs/env/{paper,hybrid}.yaml.
+ */
 
 #include <map>
 #include <string>

@@ -1,5 +1,8 @@
 #pragma once
-/** @file How an episode went (DESIGN §3): outcome and per-episode statistics. */
+/**
+ * @file
+ * How an episode went (DESIGN §3): outcome and per-episode statistics.
+ */
 
 #include <cstdint>
 #include <limits>

@@ -1,6 +1,9 @@
 #pragma once
-/** @file The UAV's point-mass kinematics (DESIGN §3) as pure functions, shared by the env and
- *  the safety supervisor's maneuver prediction. */
+/**
+ * @file
+ * The UAV's point-mass kinematics (DESIGN §3) as pure functions, shared by the env and
+ * the safety supervisor's maneuver prediction.
+ */
 
 #include <Eigen/Core>
 

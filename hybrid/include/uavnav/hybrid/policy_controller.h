@@ -1,5 +1,8 @@
 #pragma once
-/** @file A trained agent (SAC, TD3, DDPG checkpoint) as a Controller. */
+/**
+ * @file
+ * A trained agent (SAC, TD3, DDPG checkpoint) as a Controller.
+ */
 
 #include <memory>
 #include <string>
@@ -31,6 +34,7 @@ class PolicyController : public Controller {
 
   /** The checkpoint's metadata (env settings it was trained with). */
   const policy::Metadata& metadata() const { return metadata_; }
+  /** The loaded agent. */
   const policy::Agent& agent() const { return *agent_; }
 
  private:

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The safety supervisor: emergency maneuvers under 80 % of the safety distance. */
+/**
+ * @file
+ * The safety supervisor: emergency maneuvers under 80 % of the safety distance.
+ */
 
 #include <Eigen/Core>
 #include <array>
@@ -14,6 +17,7 @@ namespace uavnav::hybrid {
 
 /** The preset emergency maneuvers of paper §3.2. */
 enum class Maneuver { kLeftTurn, kRightTurn, kDive, kTilt, kClimb };
+/** Number of Maneuver values. */
 constexpr int kNumManeuvers = 5;
 /** The maneuver names of outputs: "left_turn", "right_turn", "dive", "tilt", "climb". */
 const core::EnumNames<Maneuver>& ManeuverNames();
@@ -55,9 +59,13 @@ struct SupervisorDecision {
 
 /** Counts over the episodes since the last ResetStats(). */
 struct SupervisorStats {
+  /** Episodes (Reset() calls). */
   int episodes = 0;
+  /** Physics substeps decided (supervised or not). */
   int steps = 0;
+  /** Takeovers: substeps on which an intervention started. */
   int interventions = 0;
+  /** Substeps the supervisor flew. */
   int supervised_steps = 0;
   /** Supervised steps per maneuver, indexed by Maneuver. */
   std::array<int, kNumManeuvers> maneuver_steps{};
@@ -107,6 +115,8 @@ class SafetySupervisor {
    * substep (action_repeat of them): each substep flies either the proposed action or the chosen
    * maneuver (emergency limits). Records the decision as supervised in the env's episode info
    * when any substep was, and updates stats() per substep.
+   * @param env the env to step.
+   * @param proposed the controller's action for this decision.
    * @param decision the last substep decision that supervised, else the last one.
    */
   policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
@@ -115,8 +125,11 @@ class SafetySupervisor {
   /** The velocity command of a maneuver in the env's current state. */
   Eigen::Vector3d ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const;
 
+  /** The validated configuration. */
   const SupervisorConfig& config() const { return config_; }
+  /** Counts since construction or the last ResetStats(). */
   const SupervisorStats& stats() const { return stats_; }
+  /** Zeroes stats(). */
   void ResetStats() { stats_ = SupervisorStats{}; }
   /** Whether the supervisor currently holds control. */
   bool active() const { return active_; }

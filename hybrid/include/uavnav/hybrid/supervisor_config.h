@@ -1,5 +1,8 @@
 #pragma once
-/** @file Settings of the safety supervisor (DESIGN §6), from configs/supervisor.yaml. */
+/**
+ * @file
+ * Settings of the safety supervisor (DESIGN §6), from configs/supervisor.yaml.
+ */
 
 #include <map>
 #include <string>

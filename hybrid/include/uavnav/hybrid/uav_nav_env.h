@@ -1,5 +1,8 @@
 #pragma once
-/** @file The paper's navigation MDP (paper §3.3–3.5, DESIGN §3) as a policy::Environment. */
+/**
+ * @file
+ * The paper's navigation MDP (paper §3.3–3.5, DESIGN §3) as a policy::Environment.
+ */
 
 #include <Eigen/Core>
 #include <array>

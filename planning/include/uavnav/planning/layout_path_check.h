@@ -1,5 +1,8 @@
 #pragma once
-/** @file The path check of procedural layouts (geometry::LayoutPathCheck) with OMPL RRT*. */
+/**
+ * @file
+ * The path check of procedural layouts (geometry::LayoutPathCheck) with OMPL RRT*.
+ */
 
 #include <cstdint>
 

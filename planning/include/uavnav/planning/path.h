@@ -1,5 +1,8 @@
 #pragma once
-/** @file Polyline path utilities: length, arc-length interpolation, projection. */
+/**
+ * @file
+ * Polyline path utilities: length, arc-length interpolation, projection.
+ */
 
 #include <Eigen/Core>
 #include <vector>

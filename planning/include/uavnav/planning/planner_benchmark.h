@@ -1,5 +1,8 @@
 #pragma once
-/** @file Planner comparisons: OMPL Benchmark logs (Planner Arena) and seeded trial summaries. */
+/**
+ * @file
+ * Planner comparisons: OMPL Benchmark logs (Planner Arena) and seeded trial summaries.
+ */
 
 #include <cstdint>
 #include <memory>
@@ -50,6 +53,7 @@ void WriteOmplBenchmarkLog(std::shared_ptr<const geometry::Scenario> scenario,
 
 /** Results of one planner configuration over several seeds. */
 struct PlannerTrials {
+  /** The configuration as given (each run replaces its seed). */
   PlannerConfig config;
   /** One result per seed, in seed order. */
   std::vector<PlanResult> results;
@@ -57,7 +61,9 @@ struct PlannerTrials {
   int solved = 0;
   /** Medians over the solved runs (NaN when none solved). */
   double median_length_m = 0.0;
+  /** Median PlanResult::first_solution_time_s over the solved runs, seconds. */
   double median_first_solution_s = 0.0;
+  /** Median PlanResult::planning_time_s over the solved runs, seconds. */
   double median_planning_time_s = 0.0;
 };
 

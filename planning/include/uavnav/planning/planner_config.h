@@ -1,5 +1,8 @@
 #pragma once
-/** @file Settings of the OMPL reference planner. */
+/**
+ * @file
+ * Settings of the OMPL reference planner.
+ */
 
 #include <cstdint>
 #include <string>

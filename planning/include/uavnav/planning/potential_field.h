@@ -1,5 +1,8 @@
 #pragma once
-/** @file The artificial potential field baseline controller (DESIGN §5). */
+/**
+ * @file
+ * The artificial potential field baseline controller (DESIGN §5).
+ */
 
 #include <Eigen/Core>
 
@@ -78,7 +81,9 @@ class PotentialField {
   Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
                           const geometry::World& world) const;
 
+  /** The validated configuration. */
   const PotentialFieldConfig& config() const { return config_; }
+  /** The goal of the current episode (set by Reset), metres. */
   const Eigen::Vector3d& goal() const { return goal_; }
 
  private:

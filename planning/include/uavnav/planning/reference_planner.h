@@ -1,5 +1,8 @@
 #pragma once
-/** @file OMPL reference paths in R³ around the static obstacles (DESIGN §5). */
+/**
+ * @file
+ * OMPL reference paths in R³ around the static obstacles (DESIGN §5).
+ */
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -46,7 +49,9 @@ std::string ToString(PlanStatus status);
 
 /** What a planning query returns. */
 struct PlanResult {
+  /** How the query ended. */
   PlanStatus status = PlanStatus::kNoPath;
+  /** The planner that answered it. */
   PlannerType planner = PlannerType::kRrtStar;
   /**
    * The path, start first. For kSolved it starts exactly at the start and ends exactly at the
@@ -114,8 +119,11 @@ class ReferencePlanner {
   ~ReferencePlanner();
   /** Copies share the scenario and copy the config and geometry. */
   ReferencePlanner(const ReferencePlanner& other);
+  /** Copy assignment, as the copy constructor. */
   ReferencePlanner& operator=(const ReferencePlanner& other);
+  /** Moves the planner; the moved-from one may only be assigned or destroyed. */
   ReferencePlanner(ReferencePlanner&&) noexcept;
+  /** Move assignment, as the move constructor. */
   ReferencePlanner& operator=(ReferencePlanner&&) noexcept;
 
   /** From the scenario's start to its goal (with its dynamic obstacles if the config says so). */
@@ -137,7 +145,9 @@ class ReferencePlanner {
   double PathClearance(const Path& path, const std::vector<SphereObstacle>& extra = {},
                        double step_m = 0.05) const;
 
+  /** The validated configuration. */
   const PlannerConfig& config() const;
+  /** The scenario it plans in. */
   const geometry::Scenario& scenario() const;
 
  private:

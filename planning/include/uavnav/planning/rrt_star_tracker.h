@@ -1,5 +1,8 @@
 #pragma once
-/** @file The RRT*-tracking baseline controller: plan, follow, replan (DESIGN §5). */
+/**
+ * @file
+ * The RRT*-tracking baseline controller: plan, follow, replan (DESIGN §5).
+ */
 
 #include <Eigen/Core>
 #include <memory>
@@ -98,6 +101,7 @@ class RrtStarTracker {
   /**
    * @param scenario the scene whose static obstacles are planned around; the World passed to
    * Command() must be built on the same scenario.
+   * @param config validated here.
    * @throws geometry::ConfigError for a bad config or a null scenario.
    */
   RrtStarTracker(std::shared_ptr<const geometry::Scenario> scenario,
@@ -108,8 +112,11 @@ class RrtStarTracker {
    * clone a controller per evaluation thread.
    */
   RrtStarTracker(const RrtStarTracker& other);
+  /** Copy assignment, as the copy constructor. */
   RrtStarTracker& operator=(const RrtStarTracker& other);
+  /** Moves the state; the moved-from tracker may only be assigned or destroyed. */
   RrtStarTracker(RrtStarTracker&&) noexcept;
+  /** Move assignment, as the move constructor. */
   RrtStarTracker& operator=(RrtStarTracker&&) noexcept;
 
   /** Starts an episode: plans (or reuses) the static path and clears timers and counters. */
@@ -139,6 +146,7 @@ class RrtStarTracker {
   const Path& static_path() const;
   /** This episode's counters. */
   const RrtStarTrackerStats& stats() const;
+  /** The validated configuration. */
   const RrtStarTrackerConfig& config() const;
 
  private:

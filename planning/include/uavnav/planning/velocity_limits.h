@@ -1,5 +1,8 @@
 #pragma once
-/** @file The UAV's velocity command limits and the projection onto them. */
+/**
+ * @file
+ * The UAV's velocity command limits and the projection onto them.
+ */
 
 #include <Eigen/Core>
 #include <string>

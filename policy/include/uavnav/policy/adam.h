@@ -1,5 +1,8 @@
 #pragma once
-/** @file Adam over one flat parameter vector (Kingma & Ba; PyTorch's bias-corrected form). */
+/**
+ * @file
+ * Adam over one flat parameter vector (Kingma & Ba; PyTorch's bias-corrected form).
+ */
 
 #include <Eigen/Core>
 #include <algorithm>

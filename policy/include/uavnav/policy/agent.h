@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The common agent interface over SAC, TD3 and DDPG, its configuration and the factory.
+ * @file
+ * The common agent interface over SAC, TD3 and DDPG, its configuration and the factory.
  *
  * Hybrid and user code hold a std::unique_ptr<Agent> and never need to know which algorithm
  * is inside: act, update from a replay buffer, save and load.
@@ -189,12 +190,19 @@ class Agent {
   /** Throws the divergence error for the current update step. */
   [[noreturn]] void ThrowDiverged(const char* what, double value) const;
 
+  /** The validated configuration (config()). */
   AgentConfig config_;
+  /** Observation size (observation_dim()). */
   int observation_dim_;
+  /** Action size (action_dim()). */
   int action_dim_;
+  /** Gradient updates performed so far (update_steps()); each update increments it. */
   int64_t update_steps_ = 0;
+  /** The LR multiplier λ (learning_rate_scale()). */
   double learning_rate_scale_ = 1.0;
+  /** Loaded from a SavePolicy() file (policy_only()). */
   bool policy_only_ = false;
+  /** The sampled minibatch, reused by every Update(). */
   TransitionBatch<float> batch_;
 
  private:

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The checkpoint container: versioned, checksummed binary files written atomically.
+ * @file
+ * The checkpoint container: versioned, checksummed binary files written atomically.
  *
  * Layout: magic "UAVNAVCK" (8 bytes), format version (u32), payload length (u64), payload,
  * CRC-32 of the payload (u32). All integers little-endian. The payload is a sequence of typed

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The task interface every agent trains on (Gymnasium semantics). */
+/**
+ * @file
+ * The task interface every agent trains on (Gymnasium semantics).
+ */
 
 #include <Eigen/Core>
 #include <cstdint>

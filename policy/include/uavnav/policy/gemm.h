@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The matrix products behind the MLP: C += op(A) op(B), with a choice of kernel.
+ * @file
+ * The matrix products behind the MLP: C += op(A) op(B), with a choice of kernel.
  *
  * Single precision goes through OpenBLAS's sgemm when the library was built with it (CMake
  * option UAVNAV_BLAS, on by default when OpenBLAS is found): its AVX-512 kernels run the MLP

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file A fully connected ReLU network on Eigen with a hand-written backward pass.
+ * @file
+ * A fully connected ReLU network on Eigen with a hand-written backward pass.
  *
  * Batches are columns: an input batch is an [input_dim x batch] matrix. The parameters (Mlp) are
  * kept apart from the buffers used to run them (MlpWorkspace), so one set of weights can be run
@@ -231,6 +232,7 @@ class Mlp {
   /**
    * Back-propagates ws.output_grad() after a Forward on the same workspace. No allocation.
    *
+   * @param ws the workspace of that Forward; receives input_grad().
    * @param param_grad when not null, receives dLoss/dparameters (overwritten, this network's
    *        flat layout) summed over the columns in `param_columns` only.
    * @param param_columns columns whose output gradient counts for the parameter gradient.

@@ -1,5 +1,8 @@
 #pragma once
-/** @file Runs two independent tasks at once: one on a helper thread, one on the caller. */
+/**
+ * @file
+ * Runs two independent tasks at once: one on a helper thread, one on the caller.
+ */
 
 #include <condition_variable>
 #include <exception>

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The explicit, seedable random generator every stochastic function of policy/ takes. */
+/**
+ * @file
+ * The explicit, seedable random generator every stochastic function of policy/ takes.
+ */
 
 #include "uavnav/core/random.h"
 

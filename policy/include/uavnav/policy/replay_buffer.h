@@ -1,5 +1,8 @@
 #pragma once
-/** @file Uniform experience replay storing (s, a, r, s', terminated) as float columns. */
+/**
+ * @file
+ * Uniform experience replay storing (s, a, r, s', terminated) as float columns.
+ */
 
 #include <Eigen/Core>
 #include <cstdint>

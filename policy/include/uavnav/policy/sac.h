@@ -1,5 +1,8 @@
 #pragma once
-/** @file Soft Actor-Critic agent (paper §2.2, Eqs. 1-7; Table 2 defaults). */
+/**
+ * @file
+ * Soft Actor-Critic agent (paper §2.2, Eqs. 1-7; Table 2 defaults).
+ */
 
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/sac_learner.h"

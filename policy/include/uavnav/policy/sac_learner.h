@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The SAC mathematics (paper §2.2, Eqs. 1-7), templated on the scalar type.
+ * @file
+ * The SAC mathematics (paper §2.2, Eqs. 1-7), templated on the scalar type.
  *
  * SacAgent runs it in float; tests run it in double against finite differences. One update
  * computes every gradient from one set of parameters, then applies them:

@@ -1,5 +1,8 @@
 #pragma once
-/** @file The paper's decaying ε-greedy + Gaussian-noise exploration and the LambdaLR schedule. */
+/**
+ * @file
+ * The paper's decaying ε-greedy + Gaussian-noise exploration and the LambdaLR schedule.
+ */
 
 #include <Eigen/Core>
 #include <cstdint>

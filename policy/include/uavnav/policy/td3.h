@@ -1,5 +1,8 @@
 #pragma once
-/** @file TD3 and DDPG agents, the paper's comparison baselines (same sizes, buffer and batch). */
+/**
+ * @file
+ * TD3 and DDPG agents, the paper's comparison baselines (same sizes, buffer and batch).
+ */
 
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/td3_learner.h"
@@ -21,6 +24,10 @@ class DeterministicAgent : public Agent {
   const Td3Learner<float>& learner() const { return learner_; }
 
  protected:
+  /**
+   * TD3 is (2 critics, target policy smoothing, config.policy_delay), DDPG (1, none, 1);
+   * `algorithm` names it in checkpoints and messages. The networks are initialised from `rng`.
+   */
   DeterministicAgent(const AgentConfig& config, int observation_dim, int action_dim, Rng& rng,
                      int num_critics, bool smoothing, int policy_delay, const char* algorithm);
   void WriteState(BinaryWriter* out) const override;

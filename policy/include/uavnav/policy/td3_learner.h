@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file TD3 (Fujimoto et al. 2018) and DDPG (Lillicrap et al. 2016) mathematics, templated on the
+ * @file
+ * TD3 (Fujimoto et al. 2018) and DDPG (Lillicrap et al. 2016) mathematics, templated on the
  * scalar type. DDPG is the special case with one critic, policy delay 1 and no target noise.
  *
  * On actor steps each critic runs once over [(s, a_replay) | (s, π(s))] (2B columns): the first

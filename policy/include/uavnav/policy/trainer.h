@@ -1,5 +1,8 @@
 #pragma once
-/** @file A generic off-policy training loop for any Environment, and deterministic evaluation. */
+/**
+ * @file
+ * A generic off-policy training loop for any Environment, and deterministic evaluation.
+ */
 
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,7 @@
 #pragma once
 /**
- * @file The one YAML reader of uavnav (scenarios, layouts, env, supervisor, training, bench and
+ * @file
+ * The one YAML reader of uavnav (scenarios, layouts, env, supervisor, training, bench and
  * sweep files): bounded loading, typed reads with the key path in every error.
  *
  * Rules, the same for every file:
@@ -37,13 +38,14 @@ constexpr size_t kMaxYamlBytes = 16u << 20;
 /** Deepest nesting of lists and maps a loader accepts. */
 constexpr int kMaxYamlDepth = 64;
 
+/** Degrees to radians (YAML angles are in degrees, the code's in radians). */
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 /** How a node reads in an error: `'text'`, "a list", "a map" or "nothing". */
 std::string DescribeYaml(const YAML::Node& node);
 
 /**
- * `text` as a YAML scalar that loads back as exactly `text`: as it is when it is a plain word
+ * `text` as a YAML scalar that loads back as exactly `text`. As it is when it is a plain word
  * (letters, digits, `_`, `.`, `-`, starting with a letter or `_`, and not null/true/false/...),
  * else double-quoted with `"`, `\` and control characters escaped. For writers of YAML files.
  */
@@ -104,12 +106,15 @@ std::optional<T> YamlInteger(const YAML::Node& node) {
  */
 class YamlReader {
  public:
+  /** A reader whose errors name `source` (a file name, or a description of the input). */
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
 
+  /** Throws ConfigError(source, key, what). */
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
     throw ConfigError(source_, key, what);
   }
 
+  /** @throws ConfigError "<path>: expected a map, got ..." unless `node` is a map. */
   void RequireMap(const YAML::Node& node, const std::string& path) const;
 
   /** The text of a key of the map at `path` (YamlKey). */
@@ -121,33 +126,43 @@ class YamlReader {
   void CheckKeys(const YAML::Node& node, const std::string& path,
                  const std::set<std::string>& allowed) const;
 
+  /** JoinKey(path, key): `path.key`. */
   static std::string Join(const std::string& path, const std::string& key) {
     return JoinKey(path, key);
   }
 
+  /** The value of `key` in `map`. @throws ConfigError "<path>.<key>: missing" if absent or null. */
   const YAML::Node Required(const YAML::Node& map, const std::string& path,
                             const std::string& key) const;
 
+  /** A finite number. @throws ConfigError naming `key` for anything else. */
   double Number(const YAML::Node& node, const std::string& key) const;
+  /** Number of the required `key` of `map`. */
   double Number(const YAML::Node& map, const std::string& path, const std::string& key) const {
     return Number(Required(map, path, key), Join(path, key));
   }
+  /** Number of `key` of `map`, `fallback` when the key is absent. */
   double NumberOr(const YAML::Node& map, const std::string& path, const std::string& key,
                   double fallback) const {
     const YAML::Node node = map[key];
     return node.IsDefined() ? Number(node, Join(path, key)) : fallback;
   }
+  /** Number of the required `key` of `map`, which must be > 0. */
   double Positive(const YAML::Node& map, const std::string& path, const std::string& key) const;
 
   /** An int in [-1e9, 1e9] ("expected an integer, got 2.5"). */
   int Integer(const YAML::Node& node, const std::string& key) const;
+  /** Integer of `key` of `map`, which must be >= 1; `fallback` when the key is absent. */
   int PositiveIntegerOr(const YAML::Node& map, const std::string& path, const std::string& key,
                         int fallback) const;
 
+  /** `true` or `false` (YAML's spellings of them). @throws ConfigError for anything else. */
   bool Bool(const YAML::Node& node, const std::string& key) const;
 
+  /** The scalar text of the required `key` of `map`. @throws ConfigError for a list or map. */
   std::string String(const YAML::Node& map, const std::string& path, const std::string& key) const;
 
+  /** A list of exactly N finite numbers. @throws ConfigError naming `key` for anything else. */
   template <int N>
   Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || static_cast<int>(node.size()) != N) {
@@ -159,11 +174,13 @@ class YamlReader {
     return v;
   }
 
+  /** Vector<3> of the required `key` of `map`. */
   Eigen::Vector3d Vector3(const YAML::Node& map, const std::string& path,
                           const std::string& key) const {
     return Vector<3>(Required(map, path, key), Join(path, key));
   }
 
+  /** The source its errors name. */
   const std::string& source() const { return source_; }
 
  private:
@@ -177,15 +194,18 @@ class YamlReader {
 template <typename Config>
 class YamlFields {
  public:
+  /** Reads `node` (at key path `key` of `source`) into its field of `config`. */
   using Reader = std::function<void(const std::string& source, const std::string& key,
                                     const YAML::Node& node, Config* config)>;
 
+  /** A finite number. */
   YamlFields& Double(const std::string& key, double Config::*field) {
     writers_[key] = [field](const Config& c) { return FormatDoubleExact(c.*field); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) { c->*field = YamlReader(source).Number(n, k); };
     return *this;
   }
+  /** An int: Integer for `int` fields. */
   YamlFields& Int(const std::string& key, int Config::*field) { return Integer(key, field); }
   /** Any integer type (int64_t, uint64_t, ...): rejects fractions and out-of-range values. */
   template <typename T>
@@ -224,12 +244,14 @@ class YamlFields {
     };
     return *this;
   }
+  /** `true` or `false`. */
   YamlFields& Bool(const std::string& key, bool Config::*field) {
     writers_[key] = [field](const Config& c) { return std::string(c.*field ? "true" : "false"); };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
                             Config* c) { c->*field = YamlReader(source).Bool(n, k); };
     return *this;
   }
+  /** A scalar's text. */
   YamlFields& String(const std::string& key, std::string Config::*field) {
     writers_[key] = [field](const Config& c) { return c.*field; };
     readers_[key] = [field](const std::string& source, const std::string& k, const YAML::Node& n,
