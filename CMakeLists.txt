@@ -48,6 +48,9 @@ elseif(UAVNAV_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# The API reference (doxygen, when found): cmake --build build --target docs -> build/docs/html.
+add_subdirectory(docs)
+
 # Package config so that another project can find_package(uavnav).
 include(CMakePackageConfigHelpers)
 install(EXPORT uavnavTargets NAMESPACE uavnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
