@@ -7,7 +7,7 @@
  * supervisor's trigger and maneuver, and the positions of the active moving obstacles.
  *
  * On disk it is JSON, versioned (`"format": "uavnav-recording", "version": 1`), lengths in
- * integer millimetres, times in integer milliseconds (README "Recordings" has the schema).
+ * integer millimetres, times in integer milliseconds (docs/viewer.md has the schema).
  * Everything loaded is therefore rounded to 1 mm / 1 ms; writing a loaded recording again gives
  * the same text.
  */

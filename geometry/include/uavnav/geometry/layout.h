@@ -161,7 +161,7 @@ struct LayoutConstraints {
   int samples_per_period = 2000;
 };
 
-/** A scenario's `layout:` section, validated (keys in the README and configs/scenarios). */
+/** A scenario's `layout:` section, validated (keys in docs/layouts.md and configs/scenarios). */
 struct LayoutSpec {
   /** Stream salt: two files with different seeds share no layout. */
   uint64_t seed = 0;

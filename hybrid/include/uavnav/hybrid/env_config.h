@@ -43,7 +43,7 @@ enum class GoalReward {
    * Φ(d) − Φ(d_prev): potential-based shaping (Ng et al. 1999), which keeps the optimal policy.
    * Measured reason: with kPerStep, SAC learns to circle the goal at 1 m < d < 2 m, where the
    * bands pay up to 40 per step without ending the episode (returns ~1750 in 500-step
-   * timeouts against ~270 for a success; README "Training").
+   * timeouts against ~270 for a success; docs/training.md).
    */
   kDifference,
 };
@@ -81,7 +81,8 @@ struct EnvConfig {
   double dt = 0.1;
   /**
    * Decision interval in physics steps: each action is held for this many dt (the paper gives no
-   * step duration; measured: its SAC learns with 0.5 s decisions, not with 0.1 s, README).
+   * step duration; measured: its SAC learns with 0.5 s decisions, not with 0.1 s,
+   * docs/training.md).
    */
   int action_repeat = 1;
   /** Decisions (env steps) per episode before truncation (a timeout). */
