@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "layout_ranges.h"
 #include "uavnav/core/yaml_reader.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -18,134 +19,7 @@ namespace {
 using internal::FormatNumber;
 using internal::kDegToRad;
 using internal::Reader;
-
-std::string RangeText(double a, double b) {
-  return "[" + FormatNumber(a) + ", " + FormatNumber(b) + "]";
-}
-
-// What a range's lower end must satisfy.
-enum class Bound { kAny, kNonNegative, kPositive };
-
-void CheckBound(const Reader& r, const std::string& key, double value, Bound bound) {
-  if (bound == Bound::kPositive && !(value > 0)) {
-    r.Fail(key, "must be > 0, got " + FormatNumber(value));
-  }
-  if (bound == Bound::kNonNegative && !(value >= 0)) {
-    r.Fail(key, "must be >= 0, got " + FormatNumber(value));
-  }
-}
-
-// A number (a fixed value) or a list [min, max] with min <= max.
-Range ReadRange(const Reader& r, const YAML::Node& map, const std::string& path,
-                const std::string& key, Bound bound) {
-  const std::string full = Reader::Join(path, key);
-  const YAML::Node node = r.Required(map, path, key);
-  Range range;
-  if (node.IsScalar()) {
-    range.min = range.max = r.Number(node, full);
-  } else if (node.IsSequence() && node.size() == 2) {
-    range.min = r.Number(node[0], full + "[0]");
-    range.max = r.Number(node[1], full + "[1]");
-  } else {
-    r.Fail(full, "expected a number or a list [min, max], got " + internal::Describe(node) +
-                     (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
-  }
-  if (range.min > range.max) {
-    r.Fail(full, "empty range: min > max, got " + RangeText(range.min, range.max));
-  }
-  CheckBound(r, full, range.min, bound);
-  return range;
-}
-
-Range ReadRangeOr(const Reader& r, const YAML::Node& map, const std::string& path,
-                  const std::string& key, Bound bound, Range fallback) {
-  return map[key].IsDefined() ? ReadRange(r, map, path, key, bound) : fallback;
-}
-
-// Bounds on the counts a layout may ask for: the work and memory of a layout grow with them, so
-// a typo (count: 1e9) must be an error, not an allocation or a hang.
-constexpr int kMaxLayoutObstacles = 1000;  // per static shape kind, and moving
-constexpr int kMaxLayoutAttempts = 100000;
-constexpr int kMaxSamplesPerPeriod = 1000000;
-
-void RequireAtMost(const Reader& r, const std::string& key, int value, int most) {
-  if (value > most) {
-    r.Fail(key, "must be <= " + std::to_string(most) + ", got " + std::to_string(value));
-  }
-}
-
-// An integer or a list [min, max] of integers, min >= lowest.
-IntRange ReadIntRange(const Reader& r, const YAML::Node& map, const std::string& path,
-                      const std::string& key, int lowest) {
-  const std::string full = Reader::Join(path, key);
-  const YAML::Node node = r.Required(map, path, key);
-  IntRange range;
-  if (node.IsScalar()) {
-    range.min = range.max = r.Integer(node, full);
-  } else if (node.IsSequence() && node.size() == 2) {
-    range.min = r.Integer(node[0], full + "[0]");
-    range.max = r.Integer(node[1], full + "[1]");
-  } else {
-    r.Fail(full, "expected an integer or a list [min, max], got " + internal::Describe(node) +
-                     (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
-  }
-  if (range.min > range.max) {
-    r.Fail(full, "empty range: min > max, got " + RangeText(range.min, range.max));
-  }
-  if (range.min < lowest) {
-    r.Fail(full, "must be >= " + std::to_string(lowest) + ", got " + std::to_string(range.min));
-  }
-  return range;
-}
-
-IntRange ReadIntRangeOr(const Reader& r, const YAML::Node& map, const std::string& path,
-                        const std::string& key, int lowest, IntRange fallback) {
-  return map[key].IsDefined() ? ReadIntRange(r, map, path, key, lowest) : fallback;
-}
-
-// `<prefix>_min` and `<prefix>_max`, per axis min <= max.
-BoxRange ReadBoxRange(const Reader& r, const YAML::Node& map, const std::string& path,
-                      const std::string& prefix, Bound bound) {
-  BoxRange box;
-  box.min = r.Vector3(map, path, prefix + "_min");
-  box.max = r.Vector3(map, path, prefix + "_max");
-  const std::string key_min = Reader::Join(path, prefix + "_min");
-  for (int i = 0; i < 3; ++i) {
-    if (box.min[i] > box.max[i]) {
-      r.Fail(key_min, "empty range: " + prefix + "_min[" + std::to_string(i) + "] > " + prefix +
-                          "_max[" + std::to_string(i) + "], got " +
-                          RangeText(box.min[i], box.max[i]));
-    }
-    CheckBound(r, key_min + "[" + std::to_string(i) + "]", box.min[i], bound);
-  }
-  return box;
-}
-
-// {min: [x, y, z], max: [x, y, z]} within the bounds and above min_altitude.
-BoxRange ReadPointBox(const Reader& r, const YAML::Node& map, const std::string& path,
-                      const std::string& key, const Eigen::Vector3d& bounds_min,
-                      const Eigen::Vector3d& bounds_max, double min_altitude) {
-  const std::string full = Reader::Join(path, key);
-  const YAML::Node node = map[key];
-  r.RequireMap(node, full);
-  r.CheckKeys(node, full, {"min", "max"});
-  BoxRange box;
-  box.min = r.Vector3(node, full, "min");
-  box.max = r.Vector3(node, full, "max");
-  for (int i = 0; i < 3; ++i) {
-    if (box.min[i] > box.max[i]) {
-      r.Fail(full + ".min", "empty range: min[" + std::to_string(i) + "] > max[" +
-                                std::to_string(i) + "], got " + RangeText(box.min[i], box.max[i]));
-    }
-  }
-  Eigen::Vector3d low = bounds_min;
-  low.z() = std::max(low.z(), min_altitude);
-  if ((box.min.array() < low.array()).any()) {
-    r.Fail(full + ".min", "outside the bounds (or below min_altitude)");
-  }
-  if ((box.max.array() > bounds_max.array()).any()) r.Fail(full + ".max", "outside the bounds");
-  return box;
-}
+using namespace internal::ranges;
 
 // Which keys a shape kind reads: radius (sphere, cylinder), height (cylinder), size (box).
 ShapeRange ReadShapeRange(const Reader& r, const YAML::Node& map, const std::string& path,
@@ -257,6 +131,96 @@ TrajectoryKindSpec ReadTrajectoryKind(const Reader& r, const YAML::Node& map,
   return k;
 }
 
+// The most obstacles a count or a density can give over a distance of at most longest_m.
+int MostCount(const IntRange& count, const std::optional<Range>& per_100m, double longest_m) {
+  if (!per_100m) return count.max;
+  return static_cast<int>(std::ceil(per_100m->max * longest_m / 100.0));
+}
+
+// `count` (an integer range) or `per_100m` (a density per 100 m of the start-goal distance).
+void ReadCount(const Reader& r, const YAML::Node& map, const std::string& path, double longest_m,
+               IntRange* count, std::optional<Range>* per_100m) {
+  const bool has_count = map["count"].IsDefined(), has_density = map["per_100m"].IsDefined();
+  if (has_count == has_density) {
+    r.Fail(Reader::Join(path, "count"), has_count ? "give count or per_100m, not both"
+                                                  : "missing (or give per_100m, a density)");
+  }
+  if (has_count) {
+    *count = ReadIntRange(r, map, path, "count", 0);
+    RequireAtMost(r, Reader::Join(path, "count"), count->max, kMaxLayoutObstacles);
+    return;
+  }
+  *per_100m = ReadRange(r, map, path, "per_100m", Bound::kNonNegative);
+  RequireAtMost(r, Reader::Join(path, "per_100m"), MostCount(*count, *per_100m, longest_m),
+                kMaxLayoutObstacles);
+}
+
+// `area` and `mission`; returns the longest start-goal distance a layout can have.
+double ReadAreaAndMission(const Reader& r, const YAML::Node& node, LayoutSpec* spec,
+                          const Eigen::Vector3d& bounds_min, const Eigen::Vector3d& bounds_max,
+                          double min_altitude) {
+  Eigen::Vector3d largest = bounds_max - bounds_min, smallest = largest;
+  if (node["area"].IsDefined()) {
+    const std::string apath = "layout.area";
+    const YAML::Node a = node["area"];
+    r.RequireMap(a, apath);
+    r.CheckKeys(a, apath, {"size_min", "size_max"});
+    AreaSpec area{ReadBoxRange(r, a, apath, "size", Bound::kPositive)};
+    if ((area.size_m.max.array() > largest.array() + 1e-9).any()) {
+      r.Fail(apath + ".size_max", "must fit in the file's bounds (size " +
+                                      RangeText(largest.x(), largest.y()) + " x " +
+                                      FormatNumber(largest.z()) + " m)");
+    }
+    if (area.size_m.min.z() <= min_altitude - bounds_min.z()) {
+      r.Fail(apath + ".size_min",
+             "must reach above min_altitude, got height " + FormatNumber(area.size_m.min.z()));
+    }
+    largest = area.size_m.max;
+    smallest = area.size_m.min;
+    spec->area = area;
+  }
+  if (node["mission"].IsDefined()) {
+    const std::string mpath = "layout.mission";
+    if (spec->start || spec->goal) {
+      r.Fail(mpath, "draws start and goal itself: remove layout.start and layout.goal");
+    }
+    const YAML::Node m = node["mission"];
+    r.RequireMap(m, mpath);
+    r.CheckKeys(m, mpath, {"distance", "altitude", "margin"});
+    MissionSpec mission;
+    mission.distance_m = ReadRange(r, m, mpath, "distance", Bound::kPositive);
+    mission.altitude_m = ReadRange(r, m, mpath, "altitude", Bound::kAny);
+    mission.margin_m = r.NumberOr(m, mpath, "margin", mission.margin_m);
+    if (!(mission.margin_m >= 0)) {
+      r.Fail(mpath + ".margin", "must be >= 0, got " + FormatNumber(mission.margin_m));
+    }
+    if (mission.altitude_m.min < min_altitude) {
+      r.Fail(mpath + ".altitude", "must be >= min_altitude (" + FormatNumber(min_altitude) +
+                                      "), got " + FormatNumber(mission.altitude_m.min));
+    }
+    // The smallest area must hold a mission of the shortest distance.
+    const double ceiling = bounds_min.z() + smallest.z() - mission.margin_m;
+    const double width_x = smallest.x() - 2 * mission.margin_m;
+    const double width_y = smallest.y() - 2 * mission.margin_m;
+    if (width_x <= 0 || width_y <= 0 || ceiling < mission.altitude_m.min) {
+      r.Fail(mpath + ".margin", "leaves no room for start and goal in the smallest area");
+    }
+    const double low = mission.altitude_m.min, high = std::min(mission.altitude_m.max, ceiling);
+    const double reach =
+        std::sqrt(width_x * width_x + width_y * width_y + (high - low) * (high - low));
+    if (mission.distance_m.min > reach) {
+      r.Fail(mpath + ".distance", "the shortest distance (" + FormatNumber(mission.distance_m.min) +
+                                      " m) does not fit in the smallest area (" +
+                                      FormatNumber(reach) + " m across: " + FormatNumber(width_x) +
+                                      " x " + FormatNumber(width_y) + " x " +
+                                      FormatNumber(high - low) + " m inside the margins)");
+    }
+    spec->mission = mission;
+    return std::min(mission.distance_m.max, largest.norm());
+  }
+  return largest.norm();
+}
+
 }  // namespace
 
 namespace internal {
@@ -268,8 +232,8 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
   const std::string path = "layout";
   r.RequireMap(node, path);
   r.CheckKeys(node, path,
-              {"seed", "episodes_per_layout", "max_attempts", "start", "goal", "corridor", "static",
-               "dynamic", "constraints"});
+              {"seed", "episodes_per_layout", "max_attempts", "start", "goal", "area", "mission",
+               "corridor", "static", "dynamic", "constraints"});
   LayoutSpec spec;
   spec.source = r.source();
   if (node["seed"].IsDefined()) {
@@ -287,6 +251,8 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
   if (node["goal"].IsDefined()) {
     spec.goal = ReadPointBox(r, node, path, "goal", bounds_min, bounds_max, min_altitude);
   }
+  // The longest start-goal distance a layout can have (for the density counts' bounds).
+  const double longest_m = ReadAreaAndMission(r, node, &spec, bounds_min, bounds_max, min_altitude);
 
   if (node["corridor"].IsDefined()) {
     const std::string cpath = "layout.corridor";
@@ -323,14 +289,14 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       StaticKindSpec kind;
       std::set<std::string> keys = {"count", "rpy_min", "rpy_max", "z"};
       kind.size = ReadShapeRange(r, k, kpath, ParseShapeName(r, "layout.static", name), &keys);
-      kind.count = ReadIntRange(r, k, kpath, "count", 0);
-      RequireAtMost(r, kpath + ".count", kind.count.max, kMaxLayoutObstacles);
+      keys.insert("per_100m");
+      ReadCount(r, k, kpath, longest_m, &kind.count, &kind.per_100m);
       if (k["rpy_min"].IsDefined() || k["rpy_max"].IsDefined()) {
         kind.rpy_deg = ReadBoxRange(r, k, kpath, "rpy", Bound::kAny);
       }
       if (k["z"].IsDefined()) kind.z_m = ReadRange(r, k, kpath, "z", Bound::kAny);
       r.CheckKeys(k, kpath, keys);
-      max_static += kind.count.max;
+      max_static += MostCount(kind.count, kind.per_100m, longest_m);
       spec.static_kinds.push_back(kind);
     }
   }
@@ -339,10 +305,10 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     const std::string dpath = "layout.dynamic";
     const YAML::Node d = node["dynamic"];
     r.RequireMap(d, dpath);
-    r.CheckKeys(d, dpath, {"count", "shapes", "trajectories"});
-    spec.dynamic_count = ReadIntRange(r, d, dpath, "count", 0);
-    RequireAtMost(r, dpath + ".count", spec.dynamic_count.max, kMaxLayoutObstacles);
-    if (spec.dynamic_count.max > 0) {
+    r.CheckKeys(d, dpath, {"count", "per_100m", "shapes", "trajectories"});
+    ReadCount(r, d, dpath, longest_m, &spec.dynamic_count, &spec.dynamic_per_100m);
+    const int most_dynamic = MostCount(spec.dynamic_count, spec.dynamic_per_100m, longest_m);
+    if (most_dynamic > 0) {
       const YAML::Node shapes = r.Required(d, dpath, "shapes");
       r.RequireMap(shapes, dpath + ".shapes");
       for (const auto& item : shapes) {
@@ -361,8 +327,8 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
         spec.dynamic_shapes.push_back(ds);
       }
       if (spec.dynamic_shapes.empty()) {
-        r.Fail(dpath + ".shapes", "must list at least one shape (count allows " +
-                                      std::to_string(spec.dynamic_count.max) + ")");
+        r.Fail(dpath + ".shapes",
+               "must list at least one shape (count allows " + std::to_string(most_dynamic) + ")");
       }
       const YAML::Node kinds = r.Required(d, dpath, "trajectories");
       r.RequireMap(kinds, dpath + ".trajectories");
@@ -373,7 +339,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       }
       if (spec.trajectories.empty()) {
         r.Fail(dpath + ".trajectories", "must list at least one trajectory type (count allows " +
-                                            std::to_string(spec.dynamic_count.max) + ")");
+                                            std::to_string(most_dynamic) + ")");
       }
     }
   }
@@ -384,7 +350,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     r.RequireMap(c, cpath);
     r.CheckKeys(c, cpath,
                 {"cutting_static", "dynamic_line_distance", "endpoint_clearance", "safety_distance",
-                 "uav_radius", "path_check", "samples_per_period"});
+                 "uav_radius", "path_check", "descent", "samples_per_period"});
     LayoutConstraints& k = spec.constraints;
     if (c["cutting_static"].IsDefined()) {
       k.cutting_static = r.Integer(c["cutting_static"], cpath + ".cutting_static");
@@ -402,6 +368,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     non_negative("safety_distance", &k.safety_distance_m);
     non_negative("uav_radius", &k.uav_radius_m);
     if (c["path_check"].IsDefined()) k.path_check = r.Bool(c["path_check"], cpath + ".path_check");
+    if (c["descent"].IsDefined()) k.descent = r.Bool(c["descent"], cpath + ".descent");
     k.samples_per_period = r.PositiveIntegerOr(c, cpath, "samples_per_period", 2000);
     RequireAtMost(r, cpath + ".samples_per_period", k.samples_per_period, kMaxSamplesPerPeriod);
     if (k.samples_per_period < 16) {

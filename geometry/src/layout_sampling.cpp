@@ -63,6 +63,50 @@ struct Corridor {
   }
 };
 
+// A count from a density per 100 m over length_m, rounded stochastically (unbiased).
+int DensityCount(LayoutRng& rng, const Range& per_100m, double length_m) {
+  const double x = rng.Uniform(per_100m) * length_m / 100.0;
+  const double whole = std::floor(x);
+  return static_cast<int>(whole) + (rng.Unit() < x - whole ? 1 : 0);
+}
+
+// Start and goal of a MissionSpec in the bounds [lo_bounds, hi_bounds]; false when no draw of
+// the attempt budget fits (the caller counts it as a failed attempt).
+bool DrawMission(LayoutRng& rng, const MissionSpec& m, const Eigen::Vector3d& bounds_min,
+                 const Eigen::Vector3d& bounds_max, Eigen::Vector3d* start, Eigen::Vector3d* goal) {
+  Eigen::Vector3d lo = bounds_min, hi = bounds_max;
+  lo.x() += m.margin_m;
+  lo.y() += m.margin_m;
+  hi.x() -= m.margin_m;
+  hi.y() -= m.margin_m;
+  lo.z() = std::max(bounds_min.z(), m.altitude_m.min);
+  hi.z() = std::min(bounds_max.z() - m.margin_m, m.altitude_m.max);
+  if ((hi.array() < lo.array()).any()) return false;
+  const double reach = (hi - lo).norm();
+  if (m.distance_m.min > reach) return false;
+  constexpr int kDraws = 1000;
+  for (int k = 0; k < kDraws; ++k) {
+    const double d = rng.Uniform(m.distance_m.min, std::min(m.distance_m.max, reach));
+    const double dz_most = std::min(d, hi.z() - lo.z());
+    const double dz = rng.Uniform(-dz_most, dz_most);
+    const double h = std::sqrt(std::max(0.0, d * d - dz * dz));
+    const double heading = rng.Uniform(0.0, kTwoPi);
+    const Eigen::Vector3d delta(h * std::cos(heading), h * std::sin(heading), dz);
+    Eigen::Vector3d from, to;
+    bool fits = true;
+    for (int i = 0; i < 3; ++i) {
+      from[i] = lo[i] - std::min(0.0, delta[i]);
+      to[i] = hi[i] - std::max(0.0, delta[i]);
+      fits = fits && from[i] <= to[i];
+    }
+    if (!fits) continue;
+    for (int i = 0; i < 3; ++i) (*start)[i] = rng.Uniform(from[i], to[i]);
+    *goal = *start + delta;
+    return true;
+  }
+  return false;
+}
+
 std::string UniqueName(const std::string& base, std::set<std::string>* names) {
   std::string name = base;
   for (int k = 2; !names->insert(name).second; ++k) name = base + "_" + std::to_string(k);
@@ -117,8 +161,16 @@ class LayoutBuilder {
       Scenario s = gen;
       s.layout_.reset();
       s.name_ = gen.name_ + "[" + std::to_string(index) + "]";
+      if (spec.area) s.bounds_max_ = s.bounds_min_ + rng.Box(spec.area->size_m);
       if (spec.start) s.start_ = rng.Box(*spec.start);
       if (spec.goal) s.goal_ = rng.Box(*spec.goal);
+      if (spec.mission &&
+          !DrawMission(rng, *spec.mission, s.bounds_min_, s.bounds_max_, &s.start_, &s.goal_)) {
+        ++failures["mission"];
+        detail = "no start and goal at the drawn distance fit in the drawn area";
+        continue;
+      }
+      const double length_m = (s.goal_ - s.start_).norm();
       const Corridor corridor(s.start_, s.goal_);
       std::set<std::string> names;
       for (const Obstacle& o : gen.obstacles_) names.insert(o.name);
@@ -128,7 +180,8 @@ class LayoutBuilder {
                                     gen.obstacles_.begin() + gen.num_static_);
       int k = 0;
       for (const StaticKindSpec& kind : spec.static_kinds) {
-        const int count = rng.Int(kind.count);
+        const int count =
+            kind.per_100m ? DensityCount(rng, *kind.per_100m, length_m) : rng.Int(kind.count);
         for (int j = 0; j < count; ++j, ++k) {
           Obstacle o;
           o.shape = DrawShape(rng, kind.size);
@@ -164,7 +217,8 @@ class LayoutBuilder {
 
       // Moving obstacles: the file's, then the generated ones, each redrawn until it fits.
       s.obstacles_.insert(s.obstacles_.end(), fixed_dynamic.begin(), fixed_dynamic.end());
-      const int count = rng.Int(spec.dynamic_count);
+      const int count = spec.dynamic_per_100m ? DensityCount(rng, *spec.dynamic_per_100m, length_m)
+                                              : rng.Int(spec.dynamic_count);
       std::vector<int> deck;
       for (int j = 0; j < count; ++j) {
         if (deck.empty()) {
@@ -291,7 +345,7 @@ class LayoutBuilder {
     for (const auto& [k, n] : failures) {
       if (n > most) most = n, key = k;
     }
-    throw ConfigError(source, "layout.constraints." + key,
+    throw ConfigError(source, key == "mission" ? "layout.mission" : "layout.constraints." + key,
                       "not satisfied within " + std::to_string(attempts) + " attempts (layout " +
                           std::to_string(index) + "; last: " + detail +
                           "); widen the ranges or relax the constraint");

@@ -1,5 +1,7 @@
 #include "uavnav/geometry/scenario.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -7,11 +9,9 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
+#include "layout_parser.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/world.h"
-#include "layout_parser.h"
 #include "yaml_reader.h"
 
 namespace uavnav::geometry {
@@ -32,8 +32,7 @@ Plane ParsePlane(const Reader& r, const YAML::Node& map, const std::string& path
   r.Fail(Reader::Join(path, "plane"), "expected xy, xz or yz, got '" + name + "'");
 }
 
-TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
-                                 const std::string& path) {
+TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node, const std::string& path) {
   r.RequireMap(node, path);
   const std::string type = r.String(node, path, "type");
   TrajectoryParams q;
@@ -86,7 +85,8 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
       }
     }
     if (node["axis_phase"].IsDefined()) {
-      q.axis_phase_rad = kDegToRad * r.Vector<3>(node["axis_phase"], Reader::Join(path, "axis_phase"));
+      q.axis_phase_rad =
+          kDegToRad * r.Vector<3>(node["axis_phase"], Reader::Join(path, "axis_phase"));
     }
   } else if (type == "asymmetric") {
     q.type = TrajectoryType::kAsymmetric;
@@ -98,7 +98,8 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     q.angular_speed_radps = angular_speed();
     q.asymmetry = r.Number(node, path, "asymmetry");
     if (q.asymmetry < 0 || q.asymmetry >= 1) {
-      r.Fail(Reader::Join(path, "asymmetry"), "must be in [0, 1), got " + FormatNumber(q.asymmetry));
+      r.Fail(Reader::Join(path, "asymmetry"),
+             "must be in [0, 1), got " + FormatNumber(q.asymmetry));
     }
     q.plane = ParsePlane(r, node, path);
   } else if (type == "line_wave") {
@@ -120,9 +121,8 @@ TrajectoryParams ParseTrajectory(const Reader& r, const YAML::Node& node,
     q.vertical_amplitude_m = r.Positive(node, path, "amplitude");
     q.angular_speed_radps = angular_speed();
   } else {
-    r.Fail(Reader::Join(path, "type"),
-           "unknown trajectory type '" + type +
-               "' (expected " + TrajectoryTypeNames().Joined() + ")");
+    r.Fail(Reader::Join(path, "type"), "unknown trajectory type '" + type + "' (expected " +
+                                           TrajectoryTypeNames().Joined() + ")");
   }
   r.CheckKeys(node, path, keys);
   q.phase_s = r.NumberOr(node, path, "phase", 0.0);
@@ -168,9 +168,8 @@ Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, const std::strin
     obstacle.rotation = RotationFromRpy(rpy[0], rpy[1], rpy[2]);
   }
   if (dynamic) {
-    obstacle.trajectory =
-        Trajectory(ParseTrajectory(r, r.Required(node, path, "trajectory"),
-                                   Reader::Join(path, "trajectory")));
+    obstacle.trajectory = Trajectory(
+        ParseTrajectory(r, r.Required(node, path, "trajectory"), Reader::Join(path, "trajectory")));
   } else {
     TrajectoryParams q;
     q.center_m = r.Vector3(node, path, "position");
@@ -187,8 +186,9 @@ class ScenarioParser {
   static Scenario Parse(const YAML::Node& root, const std::string& source) {
     const Reader r(source);
     r.RequireMap(root, "");
-    r.CheckKeys(root, "", {"name", "bounds", "min_altitude", "start", "goal", "static_obstacles",
-                           "dynamic_obstacles", "episode", "layout"});
+    r.CheckKeys(root, "",
+                {"name", "bounds", "min_altitude", "start", "goal", "static_obstacles",
+                 "dynamic_obstacles", "episode", "layout"});
     Scenario s;
     s.source_ = source;
     s.name_ = root["name"].IsDefined() ? r.String(root, "", "name") : std::string("unnamed");
@@ -232,7 +232,18 @@ class ScenarioParser {
     if (root["layout"].IsDefined()) {
       s.layout_ = std::make_shared<const LayoutSpec>(
           internal::ParseLayout(r, root["layout"], s.num_static_, s.num_dynamic(), s.bounds_min_,
-                              s.bounds_max_, s.min_altitude_));
+                                s.bounds_max_, s.min_altitude_));
+      const LayoutSpec& spec = *s.layout_;
+      if (spec.area && !spec.mission) {
+        // Fixed start and goal (or their boxes) must lie in every area the layout can draw.
+        const Eigen::Vector3d top = s.bounds_min_ + spec.area->size_m.min;
+        const Eigen::Vector3d start = spec.start ? spec.start->max : s.start_;
+        const Eigen::Vector3d goal = spec.goal ? spec.goal->max : s.goal_;
+        if ((start.array() > top.array()).any() || (goal.array() > top.array()).any()) {
+          r.Fail("layout.area.size_min",
+                 "the smallest area must hold the start and the goal (or give layout.mission)");
+        }
+      }
     }
     // With a layout, the pool also holds at least the smallest generated count.
     const int pool_min = s.num_dynamic() + (s.layout_ ? s.layout_->dynamic_count.min : 0);
@@ -244,8 +255,8 @@ class ScenarioParser {
       if (e["dynamic_count"].IsDefined()) {
         const int n = r.Integer(e["dynamic_count"], "episode.dynamic_count");
         if (n < 0 || n > pool_min) {
-          r.Fail("episode.dynamic_count", "must be in [0, " + std::to_string(pool_min) +
-                                              "], got " + std::to_string(n));
+          r.Fail("episode.dynamic_count",
+                 "must be in [0, " + std::to_string(pool_min) + "], got " + std::to_string(n));
         }
         s.episode_.dynamic_count = n;
       }
@@ -264,7 +275,8 @@ class ScenarioParser {
   static void CheckEndpoint(const Reader& r, const Scenario& s, const std::string& key,
                             const Eigen::Vector3d& p) {
     auto text = [&p] {
-      return "[" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) + "]";
+      return "[" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) +
+             "]";
     };
     if ((p.array() < s.bounds_min_.array()).any() || (p.array() > s.bounds_max_.array()).any()) {
       r.Fail(key, "outside the bounds, got " + text());

@@ -13,7 +13,7 @@ PlannerConfig LayoutPathCheckPlanner() {
   config.max_iterations = 20000;
   config.iterations_after_first_solution = 0;
   config.time_limit_s = 30.0;
-  config.monotone_altitude = true;
+  config.monotone_altitude = true;  // replaced by the scenario's constraints.descent
   config.simplify = false;
   config.seed = 7;
   return config;
@@ -26,6 +26,8 @@ geometry::LayoutPathCheck MakeLayoutPathCheck(PlannerConfig config) {
     PlannerConfig c = config;
     c.safety_distance_m = constraints.safety_distance_m;
     c.uav_radius_m = constraints.uav_radius_m;
+    // The scenario's vertical envelope, whatever the method's env (same layouts for every method).
+    c.monotone_altitude = !constraints.descent;
     return ReferencePlanner(candidate, c).Plan().solved();
   };
 }

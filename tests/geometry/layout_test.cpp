@@ -269,8 +269,8 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
       {"episodes_per_layout: 4", "episodes_per_layout: 0",
        "gen.yaml: layout.episodes_per_layout: must be >= 1, got 0"},
       {"max_attempts: 300", "max_attempts: 300\n  colour: red",
-       "gen.yaml: layout.colour: unknown key (allowed: constraints, corridor, dynamic, "
-       "episodes_per_layout, goal, max_attempts, seed, start, static)"},
+       "gen.yaml: layout.colour: unknown key (allowed: area, constraints, corridor, dynamic, "
+       "episodes_per_layout, goal, max_attempts, mission, seed, start, static)"},
       {"along: [0.2, 0.85]", "along: [0.85, 0.2]",
        "gen.yaml: layout.corridor.along: empty range: min > max, got [0.85, 0.2]"},
       {"along: [0.2, 0.85]", "along: [0.2, 1.5]",
@@ -291,8 +291,8 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
       {"height: [22, 30]", "height: [30, 22]",
        "gen.yaml: layout.static.cylinder.height: empty range: min > max, got [30, 22]"},
       {"z: [11, 15]}", "z: [11, 15], colour: red}",
-       "gen.yaml: layout.static.cylinder.colour: unknown key (allowed: count, height, radius, "
-       "rpy_max, rpy_min, z)"},
+       "gen.yaml: layout.static.cylinder.colour: unknown key (allowed: count, height, per_100m, "
+       "radius, rpy_max, rpy_min, z)"},
       {"size_min: [5, 2, 10]", "size_min: [13, 2, 10]",
        "gen.yaml: layout.static.box.size_min: empty range: size_min[0] > size_max[0], got [13, 12]"},
       {"size_min: [5, 2, 10]", "size_min: [-5, 2, 10]",

@@ -5,8 +5,10 @@
  * turns (scenario, layout index) into a fixed scenario, deterministically and portably.
  *
  * Algorithm of SampleLayout, one attempt after another (at most max_attempts):
- *  1. start and goal: uniform in their boxes (or the file's points);
- *  2. the static obstacles of every kind (file order sphere, box, cylinder): count, size and
+ *  1. the area (AreaSpec: the bounds, when given); start and goal: the mission (MissionSpec)
+ *     in that area, or uniform in their boxes, or the file's points;
+ *  2. the static obstacles of every kind (file order sphere, box, cylinder): count (or its
+ *     density per 100 m of the start–goal distance), size and
  *     rpy uniform in their ranges; centre at a uniform fraction `along` of the start→goal
  *     segment, offset horizontally perpendicular to it by U(−half_width, half_width) and
  *     vertically by U(vertical) (or at an absolute altitude U(z) when the kind gives one);
@@ -85,8 +87,14 @@ struct ShapeRange {
 struct StaticKindSpec {
   /** The shape and its size ranges. */
   ShapeRange size;
-  /** How many per layout. */
+  /** How many per layout (when per_100m is absent). */
   IntRange count;
+  /**
+   * Density instead of a count: obstacles per 100 m of the start–goal distance L, drawn as
+   * u ~ U(per_100m) and rounded stochastically (floor(u·L/100) plus one with the fractional
+   * part's probability), so that long missions are as crowded as short ones.
+   */
+  std::optional<Range> per_100m;
   /** Orientation roll, pitch, yaw in degrees (default 0). */
   BoxRange rpy_deg;
   /** Absolute centre altitude, metres; absent: the corridor's vertical offset. */
@@ -157,8 +165,39 @@ struct LayoutConstraints {
   double uav_radius_m = 0.3;
   /** Require the path check (a LayoutPathCheck must then be given). */
   bool path_check = true;
+  /**
+   * The path check's vertical envelope: false plans climbing-only paths (the paper's UAV
+   * cannot descend), true allows descents. It belongs to the scenario, not to a method's env,
+   * so that every method flies the same layouts for a seed.
+   */
+  bool descent = false;
   /** Samples per period for the moving obstacles' checks. */
   int samples_per_period = 2000;
+};
+
+/**
+ * The flight area drawn per layout (`layout.area`): the layout's bounds are
+ * [bounds.min, bounds.min + size], each size component uniform in [size_min, size_max]; the
+ * file's bounds hold the largest area.
+ */
+struct AreaSpec {
+  BoxRange size_m;
+};
+
+/**
+ * Start and goal drawn anywhere in the layout's area (`layout.mission`), in every horizontal
+ * direction, climbing or descending: the distance d ~ U(distance) (its upper end clipped to
+ * what the area holds), the altitude change ~ U(−min(d, H), min(d, H)) with H the altitude
+ * range's width, a uniform heading, then the start uniform where both ends fit (redrawn until
+ * they do).
+ */
+struct MissionSpec {
+  /** Start–goal distance, metres. */
+  Range distance_m{15.0, 1e9};
+  /** Absolute altitude range of start and goal, metres (clipped to the area's ceiling − margin). */
+  Range altitude_m{2.0, 1e9};
+  /** Horizontal distance of start and goal from the area's walls and ceiling, metres. */
+  double margin_m = 5.0;
 };
 
 /** A scenario's `layout:` section, validated (keys in docs/layouts.md and configs/scenarios). */
@@ -169,16 +208,22 @@ struct LayoutSpec {
   uint64_t episodes_per_layout = 1;
   /** Attempts per layout (static set and path) and per moving obstacle. */
   int max_attempts = 200;
-  /** Start and goal boxes; absent: the file's start / goal. */
+  /** Start and goal boxes; absent: the file's start / goal (or the mission's). */
   std::optional<BoxRange> start;
   /** The goal box; absent: the file's goal. */
   std::optional<BoxRange> goal;
+  /** The area drawn per layout; absent: the file's bounds. */
+  std::optional<AreaSpec> area;
+  /** Start and goal drawn in the area; absent: the start / goal boxes or the file's points. */
+  std::optional<MissionSpec> mission;
   /** Where obstacle centres go. */
   CorridorSpec corridor;
   /** The static obstacle kinds, in the order sphere, box, cylinder. */
   std::vector<StaticKindSpec> static_kinds;
-  /** Generated moving obstacles per layout (beside the file's own). */
+  /** Generated moving obstacles per layout (beside the file's own), when no density is given. */
   IntRange dynamic_count;
+  /** Moving obstacles per 100 m of start–goal distance instead (as StaticKindSpec::per_100m). */
+  std::optional<Range> dynamic_per_100m;
   /** The moving obstacles' shapes, drawn by weight. */
   std::vector<DynamicShapeSpec> dynamic_shapes;
   /** The moving obstacles' trajectory kinds. */
