@@ -6,14 +6,15 @@ namespace uavnav::experiments {
 
 planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
                                        const hybrid::EnvConfig& env) {
-  // Repeatable (an iteration budget, not the clock), climbing only like the UAV.
+  // Repeatable (an iteration budget, not the clock), in the UAV's vertical envelope (climbing
+  // only where the env cannot descend).
   planning::PlannerConfig pc;
   pc.planner = planning::PlannerType::kRrtStar;
   pc.time_limit_s = 10.0;
   pc.max_iterations = 4000;
   pc.safety_distance_m = env.safety_distance_m;
   pc.uav_radius_m = env.uav_radius_m;
-  pc.monotone_altitude = true;
+  pc.monotone_altitude = !(env.min_vertical_speed_mps < 0);
   return planning::ReferencePlanner(scenario, pc).Plan();
 }
 

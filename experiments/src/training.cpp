@@ -66,7 +66,8 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   std::unique_ptr<policy::Agent> agent =
       policy::MakeAgent(config.agent, env.observation_dim(), env.action_dim(), init_rng);
   policy::Trainer trainer(config.trainer, env.observation_dim(), env.action_dim());
-  const policy::Metadata metadata = hybrid::EnvMetadata(env_config, scenario->name());
+  policy::Metadata metadata = hybrid::EnvMetadata(env_config, scenario->name());
+  if (!config.name.empty()) metadata["train.name"] = config.name;
 
   std::deque<double> recent_returns;
   std::deque<int> recent_success;

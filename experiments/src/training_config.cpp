@@ -60,6 +60,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
   }
   TrainingConfig config;
   core::YamlFields<TrainingConfig>()
+      .String("name", &TrainingConfig::name)
       .String("scenario", &TrainingConfig::scenario)
       .String("env", &TrainingConfig::env)
       .String("warmup_controller", &TrainingConfig::warmup_controller)
@@ -67,6 +68,7 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
       .Integer("checkpoint_every", &TrainingConfig::checkpoint_every)
       .Integer("validation_episodes", &TrainingConfig::validation_episodes)
       .Read(top, path, &config);
+  if (config.name.empty()) config.name = fs::path(path).stem().string();
   const std::string base = fs::path(path).parent_path().string();
   config.scenario = core::ResolvePath(base, config.scenario);
   config.env = core::ResolvePath(base, config.env);

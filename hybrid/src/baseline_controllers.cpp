@@ -62,6 +62,9 @@ std::unique_ptr<Controller> MakeBaselineController(const std::string& name,
     planning::RrtStarTrackerConfig config;
     config.limits = limits;
     config.initial_planner.uav_radius_m = config.replan_planner.uav_radius_m = env_config.uav_radius_m;
+    // Plans follow the env's vertical envelope: climbing only where it cannot descend.
+    config.initial_planner.monotone_altitude = config.replan_planner.monotone_altitude =
+        !(limits.min_vertical_speed_mps < 0);
     return std::make_unique<RrtStarTrackerController>(std::move(scenario), config);
   }
   RequireBaselineController(name, "command line", "--controller");

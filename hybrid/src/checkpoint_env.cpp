@@ -31,8 +31,7 @@ policy::Metadata EnvMetadata(const EnvConfig& env, const std::string& scenario_n
                                {"train.scenario", scenario_name}};
   // The rays' scale is part of the policy's input; other observations do not use it (and their
   // checkpoints stay as they were).
-  if (env.observation == ObservationType::kRays)
-    metadata["env.ray_range"] = number(env.ray_range_m);
+  if (ReadsRays(env.observation)) metadata["env.ray_range"] = number(env.ray_range_m);
   return metadata;
 }
 

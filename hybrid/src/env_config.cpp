@@ -85,7 +85,10 @@ const core::EnumNames<GoalReward>& GoalRewardNames() {
 const core::EnumNames<ObservationType>& ObservationTypeNames() {
   static const core::EnumNames<ObservationType> names{{ObservationType::kPaper15, "paper15"},
                                                       {ObservationType::kExtended27, "extended27"},
-                                                      {ObservationType::kRays, "rays"}};
+                                                      {ObservationType::kRays, "rays"},
+                                                      {ObservationType::kEgocentric, "egocentric"},
+                                                      {ObservationType::kEgocentricWorld,
+                                                       "egocentric_world"}};
   return names;
 }
 

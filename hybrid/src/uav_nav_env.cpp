@@ -67,13 +67,17 @@ UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConf
       world_(scenario_, config_.uav_radius_m),
       policy_limits_(KinematicLimits::Policy(config_)),
       emergency_limits_(KinematicLimits::Emergency(config_)) {
-  volume_.min = scenario_->bounds_min();
-  volume_.max = scenario_->bounds_max();
-  volume_.min.z() = std::max(volume_.min.z(), scenario_->min_altitude());
-  const Eigen::Vector3d size = scenario_->bounds_max() - scenario_->bounds_min();
+  SetFlightVolume(*scenario_);
+  recent_positions_.assign(config_.hover_window, Eigen::Vector3d::Zero());
+}
+
+void UavNavEnv::SetFlightVolume(const geometry::Scenario& scenario) {
+  volume_.min = scenario.bounds_min();
+  volume_.max = scenario.bounds_max();
+  volume_.min.z() = std::max(volume_.min.z(), scenario.min_altitude());
+  const Eigen::Vector3d size = scenario.bounds_max() - scenario.bounds_min();
   position_scale_ = size.cwiseInverse();
   goal_scale_ = 1.0 / size.maxCoeff();
-  recent_positions_.assign(config_.hover_window, Eigen::Vector3d::Zero());
 }
 
 int UavNavEnv::observation_dim() const {
@@ -84,6 +88,9 @@ int UavNavEnv::observation_dim() const {
       return 27;
     case ObservationType::kRays:
       return 27 + kRayCount;
+    case ObservationType::kEgocentric:
+    case ObservationType::kEgocentricWorld:
+      return 25 + kRayCount;
   }
   return 0;
 }
@@ -120,6 +127,8 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
                                config_.uav_radius_m);
       layout_index_ = index;
       layout_built_ = true;
+      // A layout may draw its own area (layout.area).
+      SetFlightVolume(world_.scenario());
     }
     world_.SetEpisode(geometry::SampleEpisodeOn(world_.scenario_ptr(), seed, index));
   } else {
@@ -127,13 +136,17 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   }
   world_.SetTime(0.0);
   // Static obstacles do not move: prepare their ray geometry once per episode.
-  if (config_.observation == ObservationType::kRays) {
+  if (ReadsRays(config_.observation)) {
     static_rays_ = geometry::RayScene::FromWorld(world_, geometry::RayTargets::kStatic);
   }
   physics_steps_ = 0;
   state_.position = scenario().start();
   state_.velocity.setZero();
   goal_distance_ = (goal() - state_.position).norm();
+  frame_yaw_ = 0.0;
+  frame_cos_ = 1.0;
+  frame_sin_ = 0.0;
+  UpdateFrame();
   last_terms_ = RewardTerms{};
   info_ = EpisodeInfo{};
   info_.seed = seed;
@@ -172,7 +185,7 @@ policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& actio
     throw std::invalid_argument("UavNavEnv::Step: action has a non-finite entry");
   }
   CheckCanStep();
-  const SubstepCommand command{ActionToVelocity(config_, Eigen::Vector3f(action)), policy_limits_};
+  const SubstepCommand command{ActionToVelocityCommand(Eigen::Vector3f(action)), policy_limits_};
   return Advance(command, hook ? &hook : nullptr);
 }
 
@@ -284,6 +297,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
 
   info_.episode_return += result.reward;
   RecordFinalState();
+  UpdateFrame();
 
   result.observation.resize(observation_dim());
   WriteObservation(&result.observation);
@@ -329,7 +343,7 @@ void InsertNearest(const geometry::ObstacleClearance& c, int k, geometry::Obstac
 }  // namespace
 
 void UavNavEnv::UpdateClearances() {
-  if (config_.observation != ObservationType::kRays) {
+  if (!ReadsMovingObstacles()) {
     num_nearest_ = world_.NearestK(state_.position, kNearestObstacles, nearest_.data());
   } else {
     // One clearance pass feeds both lists: all obstacles (reward, supervisor) and the moving
@@ -352,7 +366,55 @@ policy::Observation UavNavEnv::CurrentObservation() const {
   return observation;
 }
 
+void UavNavEnv::UpdateFrame() {
+  if (config_.observation != ObservationType::kEgocentric) return;
+  const Eigen::Vector3d to_goal = goal() - state_.position;
+  if (to_goal.head<2>().norm() >= 0.5) {
+    frame_yaw_ = std::atan2(to_goal.y(), to_goal.x());
+    frame_cos_ = std::cos(frame_yaw_);
+    frame_sin_ = std::sin(frame_yaw_);
+  }
+  const std::vector<Eigen::Vector3d>& directions = RayDirections();
+  frame_rays_.resize(directions.size());
+  for (size_t j = 0; j < directions.size(); ++j) frame_rays_[j] = FrameToWorld(directions[j]);
+}
+
+void UavNavEnv::WriteEgocentric(policy::Observation* out) const {
+  policy::Observation& o = *out;
+  const Eigen::Vector3d& p = state_.position;
+  const Eigen::Vector3d v = WorldToFrame(state_.velocity);
+  const Eigen::Vector3d to_goal = WorldToFrame(goal() - p);
+  const double d = to_goal.norm();
+  const Eigen::Vector3d direction = d > 1e-9 ? Eigen::Vector3d(to_goal / d) : Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    o[i] = Clip1(v[i] / kObservationSpeedScale);
+    o[3 + i] = Clip1(direction[i]);
+  }
+  o[6] = static_cast<float>(d / (d + 10.0));
+  const double inv_range = 1.0 / config_.sensing_range_m;
+  for (int k = 0; k < kNearestObstacles; ++k) {
+    const bool seen = k < num_moving_;
+    Eigen::Vector3d vector = Eigen::Vector3d::Ones(), relative = Eigen::Vector3d::Zero();
+    if (seen) {
+      vector = WorldToFrame(moving_[k].nearest_point - p) * inv_range;
+      relative = WorldToFrame(world_.ObstacleVelocity(moving_[k].obstacle) - state_.velocity) /
+                 kObservationSpeedScale;
+    }
+    for (int i = 0; i < 3; ++i) {
+      o[7 + 3 * k + i] = Clip1(vector[i]);
+      o[16 + 3 * k + i] = Clip1(relative[i]);
+    }
+  }
+  WriteRays(config_.observation == ObservationType::kEgocentric ? frame_rays_ : RayDirections(),
+            25, out);
+}
+
 void UavNavEnv::WriteObservation(policy::Observation* out) const {
+  if (config_.observation == ObservationType::kEgocentric ||
+      config_.observation == ObservationType::kEgocentricWorld) {
+    WriteEgocentric(out);
+    return;
+  }
   policy::Observation& o = *out;
   const Eigen::Vector3d& p = state_.position;
   const Eigen::Vector3d& v = state_.velocity;
@@ -374,7 +436,7 @@ void UavNavEnv::WriteObservation(policy::Observation* out) const {
   }
 
   WriteObstacles(moving_.data(), num_moving_, true, out);
-  WriteRays(out);
+  WriteRays(RayDirections(), 27, out);
 }
 
 void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n,
@@ -397,15 +459,15 @@ void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n
   }
 }
 
-void UavNavEnv::WriteRays(policy::Observation* out) const {
-  const std::vector<Eigen::Vector3d>& directions = RayDirections();
+void UavNavEnv::WriteRays(const std::vector<Eigen::Vector3d>& directions, int at,
+                          policy::Observation* out) const {
   const Eigen::Vector3d& p = state_.position;
   const double range = config_.ray_range_m;
   std::array<double, kRayCount> ranges;
   static_rays_.CastMany(p, directions, range, ranges.data());
   for (int j = 0; j < kRayCount; ++j) {
     const double walls = geometry::RayCastBoxInterior(volume_.min, volume_.max, p, directions[j], range);
-    (*out)[27 + j] = Clip1(std::min(ranges[j], walls) / range);
+    (*out)[at + j] = Clip1(std::min(ranges[j], walls) / range);
   }
 }
 

@@ -14,7 +14,8 @@ namespace uavnav::experiments {
 
 /**
  * The repeatable RRT* reference path around the static obstacles (an iteration budget, not the
- * clock; climbing only like the UAV), whose length ReferencePathLength reports.
+ * clock; climbing only where `env` cannot descend, like the UAV), whose length ReferencePathLength
+ * reports.
  */
 planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
                                        const hybrid::EnvConfig& env);

@@ -20,6 +20,12 @@ namespace uavnav::experiments {
  * against the file's own folder.
  */
 struct TrainingConfig {
+  /**
+   * The run's name, recorded in its checkpoints (`train.name`) so that eval, bench and
+   * recordings name the method after it (navigator_sac → navigator/sac); default: the config
+   * file's stem.
+   */
+  std::string name;
   /** The training scenario (paper: 5 static + 5 of 8 dynamic per episode). */
   std::string scenario = "configs/scenarios/paper_train.yaml";
   /** The environment config (profile, observation, rewards, limits). */
@@ -51,7 +57,7 @@ struct TrainingConfig {
 };
 
 /**
- * Loads a training config: top-level keys scenario, env, episodes, checkpoint_every,
+ * Loads a training config: top-level keys name, scenario, env, episodes, checkpoint_every,
  * validation_episodes, warmup_controller, and the sections agent (AgentConfig fields),
  * trainer (seed, replay_capacity, learning_starts, keep_warmup, update_threads,
  * updates_per_step), exploration (ExplorationConfig fields), lr_schedule (LrScheduleConfig).

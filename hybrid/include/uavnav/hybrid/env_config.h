@@ -31,6 +31,16 @@ enum class ObservationType {
    * (UavNavEnv::RayDirections, scaled by ray_range).
    */
   kRays,
+  /**
+   * 59 dims that read no absolute position and no bounds size, for missions and areas of any
+   * kind (DESIGN §9), in the goal-aligned horizontal frame (every vector and ray turned about z
+   * so that the goal lies along +x; the action is read in that frame too): velocity, the goal
+   * as a unit direction and a squashed distance d / (d + 10 m), the 3 nearest moving obstacles
+   * (vectors and relative velocities), and the rays of `rays`, turned.
+   */
+  kEgocentric,
+  /** kEgocentric in the world frame (vectors, rays and the action not turned). */
+  kEgocentricWorld,
 };
 
 /**
@@ -52,7 +62,7 @@ enum class GoalReward {
 const core::EnumNames<Profile>& ProfileNames();
 /** The goal reward names: "per_step", "difference". */
 const core::EnumNames<GoalReward>& GoalRewardNames();
-/** The observation names: "paper15", "extended27", "rays". */
+/** The observation names: "paper15", "extended27", "rays", "egocentric", "egocentric_world". */
 const core::EnumNames<ObservationType>& ObservationTypeNames();
 
 /** "paper" or "hybrid". */
@@ -63,6 +73,11 @@ std::string ToString(GoalReward goal_reward);
 GoalReward ParseGoalReward(const std::string& text);
 /** "paper15", "extended27" or "rays". */
 std::string ToString(ObservationType type);
+/** Whether an observation holds the range rays (rays, egocentric, egocentric_world). */
+inline bool ReadsRays(ObservationType type) {
+  return type == ObservationType::kRays || type == ObservationType::kEgocentric ||
+         type == ObservationType::kEgocentricWorld;
+}
 /** Parses "paper" / "hybrid". @throws std::invalid_argument for anything else. */
 Profile ParseProfile(const std::string& text);
 /** Parses "paper15" / "extended27" / "rays". @throws std::invalid_argument for anything else. */
@@ -109,7 +124,7 @@ struct EnvConfig {
   double hover_displacement_m = 0.1;
   /** R4, the hovering penalty per step. */
   double hover_penalty = -10.0;
-  /** Observation layout: `paper15` (default), `extended27` or `rays`. */
+  /** Observation layout: `paper15` (default), `extended27`, `rays`, `egocentric(_world)`. */
   ObservationType observation = ObservationType::kPaper15;
   /** Obstacle vectors in the observation are divided by this, metres. */
   double sensing_range_m = 10.0;

@@ -63,6 +63,14 @@ struct RewardTerms {
  *             min_altitude), clipped to ray_range (1 = free within reach, 0 = inside or on a
  *             surface). Static obstacles are prepared once per Reset (geometry::RayScene) from
  *             the env's current world, so generated layouts are seen as they are.
+ *  - egocentric (59 dims), for any mission and area: no entry reads an absolute position or
+ *             the bounds' size. In the goal-aligned frame F (turned about z by frame_yaw(), so
+ *             that the goal lies along +x): [0, 3) v_F / 1.5 m/s; [3, 6) the unit goal
+ *             direction in F; [6] d / (d + 10 m), d the goal distance; [7, 16) the 3 nearest
+ *             moving obstacles' (q_k − p)_F / sensing_range ((1, 1, 1) if missing); [16, 25)
+ *             their relative velocities in F / 1.5 m/s (0 if missing); [25, 59) the rays of
+ *             `rays`, turned into F. The action is read in F too (ActionToVelocityCommand).
+ *             egocentric_world: the same entries in the world frame (frame_yaw() = 0).
  *
  * Reward per decision, d = |goal − p| after substep k (d_0 before the decision, d_m after the
  * last flown substep m ≤ n), c_k = min clearance after substep k:
@@ -181,13 +189,29 @@ class UavNavEnv : public policy::Environment {
   /** The current observation (what Reset/Step last returned). */
   policy::Observation CurrentObservation() const;
 
-  /** ActionToVelocity with this env's config. */
+  /**
+   * ActionToVelocity with this env's config, turned from the observation's frame into the
+   * world frame (the goal-aligned frame of `egocentric`; the identity for the others).
+   */
   Eigen::Vector3d ActionToVelocityCommand(const Eigen::Vector3f& action) const {
-    return ActionToVelocity(config_, action);
+    return FrameToWorld(ActionToVelocity(config_, action));
   }
-  /** VelocityToAction with this env's config. */
+  /** The inverse: a world-frame velocity command as this env's action. */
   Eigen::Vector3f VelocityCommandToAction(const Eigen::Vector3d& velocity) const {
-    return VelocityToAction(config_, velocity);
+    return VelocityToAction(config_, WorldToFrame(velocity));
+  }
+  /**
+   * Heading of the observation's horizontal frame, radians from +x toward +y: the direction
+   * to the goal (`egocentric`; held while the goal is within 0.5 m horizontally), else 0.
+   */
+  double frame_yaw() const { return frame_yaw_; }
+  /** A frame vector in world coordinates (turned about z by frame_yaw()). */
+  Eigen::Vector3d FrameToWorld(const Eigen::Vector3d& v) const {
+    return {frame_cos_ * v.x() - frame_sin_ * v.y(), frame_sin_ * v.x() + frame_cos_ * v.y(), v.z()};
+  }
+  /** A world vector in the observation's frame. */
+  Eigen::Vector3d WorldToFrame(const Eigen::Vector3d& v) const {
+    return {frame_cos_ * v.x() + frame_sin_ * v.y(), -frame_sin_ * v.x() + frame_cos_ * v.y(), v.z()};
   }
 
   /** Simulated time, seconds (physics substeps · dt). */
@@ -255,13 +279,23 @@ class UavNavEnv : public policy::Environment {
   void RememberPosition(const Eigen::Vector3d& p);
   // Copies the position and goal distance into info_ (after Reset and every step).
   void RecordFinalState();
+  /** The flight volume and the observation scales of a scenario's (or a layout's) bounds. */
+  void SetFlightVolume(const geometry::Scenario& scenario);
   void WriteObservation(policy::Observation* out) const;
   // The obstacle block of the observation: vectors at [6, 15), and with `velocities` the
   // relative velocities at [18, 27), for nearest[0..n).
   void WriteObstacles(const geometry::ObstacleClearance* nearest, int n, bool velocities,
                       policy::Observation* out) const;
-  // The rays part of the `rays` observation at [27, 61).
-  void WriteRays(policy::Observation* out) const;
+  // The rays part of the `rays` observation at [27, 61) (at [at, at + kRayCount) in general),
+  // cast along `directions`.
+  void WriteRays(const std::vector<Eigen::Vector3d>& directions, int at,
+                 policy::Observation* out) const;
+  // The `egocentric` observation.
+  void WriteEgocentric(policy::Observation* out) const;
+  // egocentric: turns the frame toward the goal (unless it is within 0.5 m horizontally).
+  void UpdateFrame();
+  // Whether the observation lists the nearest moving obstacles (and sees statics by rays).
+  bool ReadsMovingObstacles() const { return ReadsRays(config_.observation); }
 
   std::shared_ptr<const geometry::Scenario> scenario_;  // the file's (maybe a generator)
   EnvConfig config_;
@@ -285,6 +319,12 @@ class UavNavEnv : public policy::Environment {
   std::array<geometry::ObstacleClearance, kNearestObstacles> moving_{};
   // `rays` only: the static obstacles of the current episode, prepared for ray casts.
   geometry::RayScene static_rays_;
+  // egocentric: the goal-aligned frame's heading, its cosine and sine, and the ray directions
+  // turned into it (world coordinates).
+  double frame_yaw_ = 0.0;
+  double frame_cos_ = 1.0;
+  double frame_sin_ = 0.0;
+  std::vector<Eigen::Vector3d> frame_rays_;
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;

@@ -89,7 +89,8 @@ struct RrtStarTrackerStats {
  * position and inflated by dynamic_margin_m, comes within the planner's safety distance of the
  * next blocked_horizon_m of path. A failed replan keeps the last good path.
  *
- * Plans are climbing-only (PlannerConfig::monotone_altitude) because the UAV cannot descend.
+ * Plans are climbing-only (PlannerConfig::monotone_altitude) by default, as the paper's UAV
+ * cannot descend; hybrid's factory turns that off for an env whose envelope can descend.
  * A moving obstacle whose inflated sphere already covers the UAV or the goal is shrunk for that
  * replan so that the query stays valid; when the UAV is inside a static obstacle's planned
  * clearance (after cutting a corner), the replan starts from the path's lookahead point instead.
