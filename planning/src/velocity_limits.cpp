@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -10,30 +11,43 @@
 namespace uavnav::planning {
 namespace {
 
-void Require(bool ok, const std::string& source, const std::string& key, const std::string& rule,
-             double value) {
-  if (ok) return;
-  std::ostringstream what;
-  what << rule << ", got " << value;
-  throw geometry::ConfigError(source, key, what.str());
+// The envelope's rules, stated once: valid() checks them, Validate() names the first broken one.
+struct Rule {
+  const char* field;
+  double VelocityLimits::*value;
+  bool (*holds)(double);  // called with a finite value
+  const char* message;
+};
+
+constexpr Rule kRules[] = {
+    {"max_horizontal_speed_mps", &VelocityLimits::max_horizontal_speed_mps,
+     [](double v) { return v > 0; }, "must be > 0"},
+    {"min_vertical_speed_mps", &VelocityLimits::min_vertical_speed_mps,
+     [](double v) { return v <= 0; }, "must be <= 0"},
+    {"max_vertical_speed_mps", &VelocityLimits::max_vertical_speed_mps,
+     [](double v) { return v > 0; }, "must be > 0"},
+};
+
+bool Holds(const Rule& rule, const VelocityLimits& limits) {
+  const double v = limits.*rule.value;
+  return std::isfinite(v) && rule.holds(v);
 }
 
 }  // namespace
 
 bool VelocityLimits::valid() const {
-  return std::isfinite(max_horizontal_speed_mps) && max_horizontal_speed_mps > 0 &&
-         std::isfinite(min_vertical_speed_mps) && min_vertical_speed_mps <= 0 &&
-         std::isfinite(max_vertical_speed_mps) && max_vertical_speed_mps > 0;
+  return std::all_of(std::begin(kRules), std::end(kRules),
+                     [this](const Rule& rule) { return Holds(rule, *this); });
 }
 
 void VelocityLimits::Validate(const std::string& source, const std::string& key_prefix) const {
   const std::string prefix = key_prefix.empty() ? "" : key_prefix + ".";
-  Require(std::isfinite(max_horizontal_speed_mps) && max_horizontal_speed_mps > 0, source,
-          prefix + "max_horizontal_speed_mps", "must be > 0", max_horizontal_speed_mps);
-  Require(std::isfinite(min_vertical_speed_mps) && min_vertical_speed_mps <= 0, source,
-          prefix + "min_vertical_speed_mps", "must be <= 0", min_vertical_speed_mps);
-  Require(std::isfinite(max_vertical_speed_mps) && max_vertical_speed_mps > 0, source,
-          prefix + "max_vertical_speed_mps", "must be > 0", max_vertical_speed_mps);
+  for (const Rule& rule : kRules) {
+    if (Holds(rule, *this)) continue;
+    std::ostringstream what;
+    what << rule.message << ", got " << this->*rule.value;
+    throw geometry::ConfigError(source, prefix + rule.field, what.str());
+  }
 }
 
 Eigen::Vector3d VelocityLimits::Apply(const Eigen::Vector3d& v) const {
