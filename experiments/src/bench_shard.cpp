@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/experiments/seed_statistics.h"
@@ -17,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using geometry::ConfigError;
+using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kBenchShardFormat = "uavnav-bench-shard";
@@ -24,19 +26,15 @@ constexpr int kBenchShardVersion = 1;
 
 Json NumberOrNull(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
-template <typename T>
-T Get(const Json& json, const std::string& name, const std::string& source,
-      const std::string& key) {
-  const std::string full = key.empty() ? name : key + "." + name;
-  if (!json.is_object() || !json.contains(name)) throw ConfigError(source, full, "missing");
-  try {
-    return json.at(name).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw ConfigError(source, full, "wrong type, got " + json.at(name).dump());
-  }
-}
-
 std::string ShardFile(const std::string& dir) { return (fs::path(dir) / "shard.json").string(); }
+
+// The --out folder (and its parents), made if missing.
+void CreateOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw ConfigError("command line", "--out", "cannot create '" + dir + "': " + ec.message());
+}
 
 }  // namespace
 
@@ -150,18 +148,8 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
 }
 
 void WriteBenchShard(const BenchShard& s, const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw ConfigError("command line", "--out", "cannot create '" + dir + "': " + ec.message());
-  Json j;
-  j["format"] = kBenchShardFormat;
-  j["version"] = kBenchShardVersion;
-  j["shard"] = s.shard.index;
-  j["shards"] = s.shard.count;
-  j["fingerprint"] = s.fingerprint;
-  j["episodes_total"] = s.total_episodes;
-  j["seed"] = s.seed;
+  CreateOutputFolder(dir);
+  Json j = internal::ShardHeaderToJson(s, kBenchShardFormat, kBenchShardVersion);
   j["scenario"] = s.scenario_name;
   j["reference_path_length"] = NumberOrNull(s.reference_path_length_m);
   j["skipped"] = s.skipped;
@@ -182,25 +170,9 @@ BenchShard ReadBenchShard(const std::string& dir) {
   const std::string path = ShardFile(dir);
   const Json j =
       ReadJsonFile(path, "bench shard (uavnav bench --shard K/N --out DIR writes DIR/shard.json)");
-  if (!j.is_object() || j.value("format", "") != kBenchShardFormat) {
-    throw ConfigError(path, "format",
-                      std::string("expected ") + kBenchShardFormat +
-                          " (written by uavnav bench --shard K/N --out DIR)");
-  }
-  if (Get<int>(j, "version", path, "") != kBenchShardVersion) {
-    throw ConfigError(
-        path, "version",
-        "expected " + std::to_string(kBenchShardVersion) + ", got " + j["version"].dump());
-  }
   BenchShard s;
-  s.shard.index = Get<int>(j, "shard", path, "");
-  s.shard.count = Get<int>(j, "shards", path, "");
-  if (s.shard.count < 1 || s.shard.index < 0 || s.shard.index >= s.shard.count) {
-    throw ConfigError(path, "shard", "expected 0 <= shard < shards, got " + s.shard.ToString());
-  }
-  s.fingerprint = Get<Json>(j, "fingerprint", path, "");
-  s.total_episodes = Get<int>(j, "episodes_total", path, "");
-  s.seed = Get<uint64_t>(j, "seed", path, "");
+  internal::ReadShardHeader(j, kBenchShardFormat, kBenchShardVersion,
+                            "written by uavnav bench --shard K/N --out DIR", path, "", &s);
   s.scenario_name = Get<std::string>(j, "scenario", path, "");
   const Json reference = Get<Json>(j, "reference_path_length", path, "");
   s.reference_path_length_m = reference.is_number() ? reference.get<double>() : 0.0;
@@ -256,10 +228,7 @@ BenchShard MergeBenchShards(const std::vector<BenchShard>& shards,
 }
 
 BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_dir) {
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec)
-    throw ConfigError("command line", "--out", "cannot create '" + out_dir + "': " + ec.message());
+  CreateOutputFolder(out_dir);
   Json summary;
   summary["episodes"] = whole.total_episodes;
   summary["seed"] = whole.seed;

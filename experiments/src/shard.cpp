@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
@@ -18,6 +19,7 @@ namespace uavnav::experiments {
 namespace {
 
 using geometry::ConfigError;
+using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kEvalShardFormat = "uavnav-eval-shard";
@@ -32,18 +34,6 @@ Json Number(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   return x;
-}
-
-// The key of `json` as T, or an error naming the file and the key.
-template <typename T>
-T Get(const Json& json, const char* name, const std::string& source, const std::string& key) {
-  const std::string full = key.empty() ? name : key + "." + name;
-  if (!json.is_object() || !json.contains(name)) throw ConfigError(source, full, "missing");
-  try {
-    return json.at(name).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw ConfigError(source, full, "wrong type, got " + json.at(name).dump());
-  }
 }
 
 double GetNumber(const Json& json, const char* name, const std::string& source,
@@ -276,15 +266,47 @@ EvalShard EvaluateShard(std::shared_ptr<const geometry::Scenario> scenario,
   return out;
 }
 
-Json EvalShardToJson(const EvalShard& s) {
+namespace internal {
+
+Json ShardHeaderToJson(const ShardHeader& header, const char* format, int version) {
   Json j;
-  j["format"] = kEvalShardFormat;
-  j["version"] = kShardVersion;
-  j["shard"] = s.shard.index;
-  j["shards"] = s.shard.count;
-  j["fingerprint"] = s.fingerprint;
-  j["episodes_total"] = s.total_episodes;
-  j["seed"] = s.seed;
+  j["format"] = format;
+  j["version"] = version;
+  j["shard"] = header.shard.index;
+  j["shards"] = header.shard.count;
+  j["fingerprint"] = header.fingerprint;
+  j["episodes_total"] = header.total_episodes;
+  j["seed"] = header.seed;
+  return j;
+}
+
+void ReadShardHeader(const Json& j, const char* format, int version, const std::string& written_by,
+                     const std::string& source, const std::string& prefix, ShardHeader* header) {
+  const std::string dot = prefix.empty() ? "" : prefix + ".";
+  if (!j.is_object() || j.value("format", "") != format) {
+    throw ConfigError(source, dot + "format",
+                      std::string("expected ") + format + " (" + written_by + ")");
+  }
+  if (Get<int>(j, "version", source, prefix) != version) {
+    throw ConfigError(source, dot + "version",
+                      "expected " + std::to_string(version) + ", got " + j["version"].dump());
+  }
+  ShardSpec& shard = header->shard;
+  shard.index = Get<int>(j, "shard", source, prefix);
+  shard.count = Get<int>(j, "shards", source, prefix);
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw ConfigError(source, dot + "shard",
+                      "expected 0 <= shard < shards, got " + shard.ToString());
+  }
+  header->fingerprint = Get<Json>(j, "fingerprint", source, prefix);
+  header->total_episodes = Get<int>(j, "episodes_total", source, prefix);
+  header->seed = Get<uint64_t>(j, "seed", source, prefix);
+}
+
+}  // namespace internal
+
+Json EvalShardToJson(const EvalShard& s) {
+  Json j = internal::ShardHeaderToJson(s, kEvalShardFormat, kShardVersion);
   j["method"] = s.method;
   j["scenario"] = s.scenario_name;
   j["supervisor"] = s.supervisor;
@@ -300,21 +322,9 @@ Json EvalShardToJson(const EvalShard& s) {
 
 EvalShard EvalShardFromJson(const Json& j, const std::string& path, const std::string& prefix) {
   const std::string dot = prefix.empty() ? "" : prefix + ".";
-  if (!j.is_object() || j.value("format", "") != kEvalShardFormat) {
-    throw ConfigError(path, dot + "format",
-                      std::string("expected ") + kEvalShardFormat +
-                          " (a file of uavnav eval --shard K/N --out F)");
-  }
-  if (Get<int>(j, "version", path, prefix) != kShardVersion) {
-    throw ConfigError(path, dot + "version",
-                      "expected " + std::to_string(kShardVersion) + ", got " + j["version"].dump());
-  }
   EvalShard s;
-  s.shard.index = Get<int>(j, "shard", path, prefix);
-  s.shard.count = Get<int>(j, "shards", path, prefix);
-  s.fingerprint = Get<Json>(j, "fingerprint", path, prefix);
-  s.total_episodes = Get<int>(j, "episodes_total", path, prefix);
-  s.seed = Get<uint64_t>(j, "seed", path, prefix);
+  internal::ReadShardHeader(j, kEvalShardFormat, kShardVersion,
+                            "a file of uavnav eval --shard K/N --out F", path, prefix, &s);
   s.method = Get<std::string>(j, "method", path, prefix);
   s.scenario_name = Get<std::string>(j, "scenario", path, prefix);
   s.supervisor = Get<bool>(j, "supervisor", path, prefix);
@@ -323,10 +333,6 @@ EvalShard EvalShardFromJson(const Json& j, const std::string& path, const std::s
   s.seconds = GetNumber(j, "seconds", path, prefix);
   s.supervisor_stats = SupervisorStatsFromJson(Get<Json>(j, "supervisor_stats", path, prefix), path,
                                                dot + "supervisor_stats");
-  if (s.shard.count < 1 || s.shard.index < 0 || s.shard.index >= s.shard.count) {
-    throw ConfigError(path, dot + "shard",
-                      "expected 0 <= shard < shards, got " + s.shard.ToString());
-  }
   const Json rows = Get<Json>(j, "episodes", path, prefix);
   const int begin = s.shard.begin(s.total_episodes), end = s.shard.end(s.total_episodes);
   if (!rows.is_array() || static_cast<int>(rows.size()) != end - begin) {

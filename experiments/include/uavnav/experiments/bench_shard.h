@@ -29,16 +29,12 @@ struct BenchRun {
   EvalShard eval;
 };
 
-/** What a bench shard (or, merged, the whole bench) produced. */
-struct BenchShard {
-  /** The scenario's hash and every run's fingerprint, in config order, and the skipped methods. */
-  nlohmann::ordered_json fingerprint;
-  /** Which share ({0, 1} for a whole bench). */
-  ShardSpec shard;
-  /** Episodes per method (per seed) of the whole bench. */
-  int total_episodes = 0;
-  /** Seed of episode 0. */
-  uint64_t seed = 0;
+/**
+ * What a bench shard (or, merged, the whole bench) produced. Its header's fingerprint holds the
+ * scenario's hash and every run's fingerprint, in config order, and the skipped methods; its
+ * total_episodes are per method (per seed).
+ */
+struct BenchShard : ShardHeader {
   /** The scenario's name. */
   std::string scenario_name;
   /** Reference path length, metres (<= 0: unsolved). */

@@ -70,8 +70,11 @@ hybrid::SupervisorStats SupervisorStatsFromJson(const nlohmann::ordered_json& js
  */
 std::string FingerprintDifference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b);
 
-/** What one `uavnav eval` run (or one shard of it) produced, with what determines it. */
-struct EvalShard {
+/**
+ * What every shard file (an eval's, a bench's) starts with: its share, the whole run's episode
+ * count and seed, and the fingerprint the shards of one set share.
+ */
+struct ShardHeader {
   /** What determines the episodes (see the file comment); equal for all shards of a set. */
   nlohmann::ordered_json fingerprint;
   /** Which share this is ({0, 1} for a whole run). */
@@ -80,6 +83,10 @@ struct EvalShard {
   int total_episodes = 0;
   /** Seed of the whole run's episode 0. */
   uint64_t seed = 0;
+};
+
+/** What one `uavnav eval` run (or one shard of it) produced, with what determines it. */
+struct EvalShard : ShardHeader {
   /** The method's row name, e.g. "hybrid/sac+supervisor". */
   std::string method;
   /** The scenario's name. */
