@@ -1,7 +1,6 @@
 #include "cli_util.h"
 
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "uavnav/geometry/config_error.h"
@@ -28,23 +27,6 @@ Eigen::Vector3d ParsePoint(const std::string& flag, const std::string& text) {
     throw geometry::ConfigError("command line", flag, "expected x,y,z (three finite numbers), got '" + text + "'");
   }
   return p;
-}
-
-void CheckRecordFlags(const std::string& record_path, bool record_episodes_given,
-                      int record_episodes) {
-  if (record_episodes < 1) {
-    throw geometry::ConfigError("command line", "--record-episodes",
-                                "must be >= 1, got " + std::to_string(record_episodes));
-  }
-  if (record_episodes_given && record_path.empty()) {
-    throw geometry::ConfigError("command line", "--record-episodes", "needs --record FILE");
-  }
-  if (record_path.empty()) return;
-  const std::filesystem::path folder = std::filesystem::absolute(record_path).parent_path();
-  if (!std::filesystem::is_directory(folder)) {
-    throw geometry::ConfigError("command line", "--record",
-                                "no folder '" + folder.string() + "' to write into");
-  }
 }
 
 Json ToJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }

@@ -17,14 +17,6 @@ using Json = nlohmann::ordered_json;
  */
 Eigen::Vector3d ParsePoint(const std::string& flag, const std::string& text);
 
-/**
- * Checks eval's recording flags before any work: `--record-episodes` (given or not) must be
- * >= 1 and needs `--record FILE`, whose folder must exist.
- * @throws geometry::ConfigError naming the flag and the value.
- */
-void CheckRecordFlags(const std::string& record_path, bool record_episodes_given,
-                      int record_episodes);
-
 /** [x, y, z] as a JSON array. */
 Json ToJson(const Eigen::Vector3d& v);
 

@@ -1,12 +1,11 @@
 #include "eval_report.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "cli_util.h"
+#include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/experiments/eval_run.h"
-#include "uavnav/geometry/config_error.h"
 
 namespace uavnav::apps {
 namespace {
@@ -50,10 +49,7 @@ void PrintEvaluation(const experiments::EvalShard& run, const experiments::Evalu
 }
 
 void RequireOutputFolder(const std::string& flag, const std::string& path) {
-  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(folder)) {
-    throw geometry::ConfigError("command line", flag, "no folder '" + folder.string() + "' to write into");
-  }
+  core::RequireFolderFor(path, "command line", flag);
 }
 
 }  // namespace uavnav::apps

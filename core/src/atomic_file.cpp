@@ -83,4 +83,11 @@ void CommitTemporaryFile(const std::string& temporary, const std::string& path) 
   RenameOver(temporary, path);
 }
 
+void RequireFolderFor(const std::string& path, const std::string& source, const std::string& key) {
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(folder)) {
+    throw ConfigError(source, key, "no folder '" + folder.string() + "' to write into");
+  }
+}
+
 }  // namespace uavnav::core

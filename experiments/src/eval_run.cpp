@@ -4,12 +4,105 @@
 #include <memory>
 
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/config_error.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/experiments/recording.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/hybrid/controller_factory.h"
 
 namespace uavnav::experiments {
+namespace {
+
+// How MakeEvalRequest's errors name an option: a flag of `uavnav eval` ("--episodes-csv" of
+// "command line") or, for a function, its argument ("episodes_csv" of "evaluate").
+class OptionNames {
+ public:
+  explicit OptionNames(const std::string& function) : function_(function) {}
+
+  std::string operator()(const std::string& option) const {
+    if (!function_.empty()) return option;
+    std::string flag = "--" + option;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    return flag;
+  }
+
+  // An error of `option` ("" for one of a function's call as a whole).
+  core::ConfigError Error(const std::string& option, const std::string& detail) const {
+    return core::ConfigError(function_.empty() ? "command line" : function_,
+                             option.empty() ? "" : (*this)(option), detail);
+  }
+
+  // Refuses an output file whose folder does not exist.
+  void RequireFolder(const std::string& option, const std::string& path) const {
+    if (!path.empty())
+      core::RequireFolderFor(path, function_.empty() ? "command line" : function_, (*this)(option));
+  }
+
+  bool is_function() const { return !function_.empty(); }
+
+ private:
+  std::string function_;
+};
+
+}  // namespace
+
+EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& function) {
+  const OptionNames name(function);
+  if (options.controller.empty() == options.checkpoint.empty()) {
+    throw name.Error(name.is_function() ? "" : "controller",
+                     "give exactly one of " + name("controller") + " and " + name("checkpoint"));
+  }
+  ShardSpec shard;
+  if (!options.shard.empty()) {
+    try {
+      shard = ParseShardSpec(name("shard"), options.shard);
+    } catch (const core::ConfigError& e) {
+      throw name.Error("shard", e.detail());
+    }
+    if (options.out.empty()) {
+      throw name.Error("shard", "needs " + name("out") + " SHARD.json to write the shard to");
+    }
+  }
+  if (shard.count > 1 && !options.episodes_csv.empty()) {
+    throw name.Error("episodes_csv",
+                     "not with " + name("shard") + ": uavnav merge writes the whole CSV");
+  }
+  if (shard.count > 1 && !options.record.empty()) {
+    throw name.Error("record", "not with " + name("shard") + " (record an unsharded eval)");
+  }
+  // Refuse an unwritable output before the evaluation, not after it.
+  name.RequireFolder("episodes_csv", options.episodes_csv);
+  name.RequireFolder("out", options.out);
+  if (options.record_episodes < 1) {
+    throw name.Error("record_episodes",
+                     "must be >= 1, got " + std::to_string(options.record_episodes));
+  }
+  if (options.record_episodes_given && options.record.empty()) {
+    throw name.Error("record_episodes", "needs " + name("record") + " FILE");
+  }
+  name.RequireFolder("record", options.record);
+
+  EvalRequest request;
+  request.controller = options.controller;
+  request.checkpoint = options.checkpoint;
+  request.scenario = options.scenario;
+  request.env = options.env;
+  request.env_given = options.env_given;
+  request.supervisor_config = options.supervisor_config;
+  request.evaluation.episodes = options.episodes;
+  request.evaluation.seed = options.seed;
+  request.evaluation.threads = options.threads;
+  request.evaluation.supervisor = options.supervisor;
+  if (!options.record.empty()) {
+    request.evaluation.record_episodes = std::min(options.record_episodes, options.episodes);
+  }
+  request.reference = options.reference;
+  request.shard = shard;
+  request.out = options.out;
+  request.episodes_csv = options.episodes_csv;
+  request.record = options.record;
+  return request;
+}
 
 EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>& progress) {
   auto scenario =

@@ -188,30 +188,28 @@ py::dict Plan(const ScenarioPtr& scenario, const std::string& planner, double ti
 }
 
 /**
- * `uavnav eval` minus printing: the EvalRequest apps/eval_command.cpp builds from the CLI's
- * flags (files as paths; env_given as --env given; an empty supervisor_config is the built-in
- * one), run by experiments::RunEval with the GIL released. Returns (the JSON `uavnav eval --json`
- * prints, per-episode dicts).
+ * `uavnav eval` minus printing: the options as the CLI's flags (files as paths; env_given as
+ * --env given; an empty supervisor_config is the built-in one), made into a request by
+ * experiments::MakeEvalRequest and run by experiments::RunEval with the GIL released. Returns
+ * (the JSON `uavnav eval --json` prints, per-episode dicts).
  */
 py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
                    const std::string& scenario, const std::string& env, bool env_given,
                    bool supervisor, const std::string& supervisor_config, int episodes,
                    uint64_t seed, int threads, bool reference) {
-  if (controller.empty() == checkpoint.empty()) {
-    throw py::value_error("evaluate: give exactly one of controller and checkpoint");
-  }
-  experiments::EvalRequest request;
-  request.controller = controller;
-  request.checkpoint = checkpoint;
-  request.scenario = scenario;
-  request.env = env;
-  request.env_given = env_given;
-  request.supervisor_config = supervisor_config;
-  request.evaluation.episodes = episodes;
-  request.evaluation.seed = seed;
-  request.evaluation.threads = threads;
-  request.evaluation.supervisor = supervisor;
-  request.reference = reference;
+  experiments::EvalOptions options;
+  options.controller = controller;
+  options.checkpoint = checkpoint;
+  options.scenario = scenario;
+  options.env = env;
+  options.env_given = env_given;
+  options.supervisor = supervisor;
+  options.supervisor_config = supervisor_config;
+  options.episodes = episodes;
+  options.seed = seed;
+  options.threads = threads;
+  options.reference = reference;
+  const experiments::EvalRequest request = experiments::MakeEvalRequest(options, "evaluate");
   experiments::EvalRun run;
   try {
     py::gil_scoped_release release;

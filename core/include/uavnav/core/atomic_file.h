@@ -25,4 +25,11 @@ void WriteFileAtomically(const std::string& path, std::string_view contents);
  */
 void CommitTemporaryFile(const std::string& temporary, const std::string& path);
 
+/**
+ * Refuses, before any work is done, a file to be written whose folder does not exist.
+ * @throws ConfigError(source, key, "no folder '<folder>' to write into") with the folder as an
+ *   absolute path.
+ */
+void RequireFolderFor(const std::string& path, const std::string& source, const std::string& key);
+
 }  // namespace uavnav::core

@@ -5,9 +5,11 @@
  * episode CSV and recording files.
  */
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include "uavnav/experiments/evaluation.h"
 #include "uavnav/experiments/shard.h"
@@ -42,6 +44,60 @@ struct EvalRequest {
   /** Recording to write (unsharded runs only; evaluation.record_episodes of them), or empty. */
   std::string record;
 };
+
+/**
+ * What a user gives to evaluate: the flags of `uavnav eval` (whose defaults these are; files are
+ * paths, relative ones from the working directory) or the arguments of uavnav.evaluate().
+ * MakeEvalRequest checks them and makes the EvalRequest.
+ */
+struct EvalOptions {
+  /** A baseline name (BaselineControllerNames()); exactly one of controller and checkpoint. */
+  std::string controller;
+  /** A trained agent's checkpoint. */
+  std::string checkpoint;
+  /** Scenario YAML file. */
+  std::string scenario = "configs/scenarios/paper_test.yaml";
+  /** Env config YAML file. */
+  std::string env = "configs/env/hybrid.yaml";
+  /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
+  bool env_given = false;
+  /** Wrap the controller in the safety supervisor. */
+  bool supervisor = false;
+  /** Supervisor config YAML (empty: the built-in defaults). */
+  std::string supervisor_config;
+  /** Number of episodes; episode i is seeded with seed + i. */
+  int episodes = 100;
+  /** Seed of episode 0 (the test episodes start at 1000000). */
+  uint64_t seed = 1000000;
+  /** Worker threads (results do not depend on it). */
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  /** Plan the RRT* reference path (per layout on a generated suite). */
+  bool reference = true;
+  /** "K/N": run only share K of N of the episodes (0 <= K < N; needs out), or empty. */
+  std::string shard;
+  /** Shard file to write, or empty. */
+  std::string out;
+  /** Per-episode CSV to write (not with a shard of several), or empty. */
+  std::string episodes_csv;
+  /** Recording to write (not with a shard of several), or empty. */
+  std::string record;
+  /** How many episodes `record` keeps (>= 1; at most `episodes`). */
+  int record_episodes = 20;
+  /** Whether record_episodes was given (it then needs `record`). */
+  bool record_episodes_given = false;
+};
+
+/**
+ * Checks `options`, before any work is done, and makes the request RunEval takes: exactly one
+ * of controller and checkpoint; a shard "K/N" needs out, and a shard of several writes neither
+ * episodes_csv nor record; record_episodes >= 1, given only with record; the folder of every
+ * output file exists. The errors name the options as `function` takes them: the flags of
+ * `uavnav eval` when it is empty ("command line: --shard: needs --out SHARD.json to write the
+ * shard to"), else that function's arguments ("evaluate: give exactly one of controller and
+ * checkpoint").
+ * @throws core::ConfigError naming the option and the bad value.
+ */
+EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& function = "");
 
 /** What RunEval produced. */
 struct EvalRun {
