@@ -22,8 +22,9 @@ if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
 endif()
 
 pybind11_add_module(uavnav_python MODULE
-  src/module.cpp src/env_slot.cpp src/worker_pool.cpp src/env_bindings.cpp
-  src/policy_bindings.cpp src/tools_bindings.cpp src/conversions.cpp)
+  src/module.cpp src/env_slot.cpp src/worker_pool.cpp src/env_outputs.cpp
+  src/single_env_bindings.cpp src/vector_env_bindings.cpp src/policy_bindings.cpp
+  src/tools_bindings.cpp src/conversions.cpp)
 target_link_libraries(uavnav_python PRIVATE uavnav::experiments uavnav_warnings)
 target_include_directories(uavnav_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(package_dir ${PROJECT_BINARY_DIR}/python/uavnav)

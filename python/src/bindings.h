@@ -9,8 +9,10 @@ namespace py = pybind11;
 
 /** Scenario, EnvConfig, SupervisorConfig, their loaders, World, plan, evaluate, train. */
 void BindTools(py::module_& m);
-/** Env (one UavNavEnv, Gymnasium's step/reset) and VectorEnv (n envs on worker threads). */
-void BindEnvs(py::module_& m);
+/** Env: one UavNavEnv with Gymnasium's step/reset. */
+void BindEnv(py::module_& m);
+/** VectorEnv: n UavNavEnvs on worker threads, Gymnasium's vector API. */
+void BindVectorEnv(py::module_& m);
 /** Policy: a checkpointed agent with act(obs, deterministic). */
 void BindPolicy(py::module_& m);
 

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "uavnav/geometry/world.h"
 #include "uavnav/hybrid/episode_info.h"
 
 namespace uavnav::python {
@@ -113,6 +114,16 @@ py::handle InternedString(const char* text) {
 }
 
 /** The episode statistics of DESIGN §3 as a dict (for info["episode"] and episode_info()). */
+py::array_t<double> ObstaclePositions(const geometry::World& world) {
+  const std::vector<int>& active = world.active();
+  py::array_t<double> out({static_cast<py::ssize_t>(active.size()), py::ssize_t{3}});
+  for (size_t k = 0; k < active.size(); ++k) {
+    const Eigen::Vector3d p = world.ObstaclePosition(active[k]);
+    for (int j = 0; j < 3; ++j) out.mutable_at(k, j) = p[j];
+  }
+  return out;
+}
+
 py::dict EpisodeDict(const hybrid::EpisodeInfo& e) {
   py::dict d;
   d["seed"] = e.seed;

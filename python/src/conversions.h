@@ -11,6 +11,10 @@
 #include <string>
 #include <utility>
 
+namespace uavnav::geometry {
+class World;
+}
+
 namespace uavnav::hybrid {
 struct EpisodeInfo;
 }
@@ -72,6 +76,9 @@ std::optional<uint64_t> ToSeed(py::handle object, const char* what);
 
 /** A Python str kept alive for the process (interned; never released, safe at exit). */
 py::handle InternedString(const char* text);
+
+/** The centres of the world's active obstacles at its time, shape (k, 3), metres. */
+py::array_t<double> ObstaclePositions(const geometry::World& world);
 
 /** The episode statistics of DESIGN §3 (hybrid::EpisodeInfo) as a dict. */
 py::dict EpisodeDict(const hybrid::EpisodeInfo& info);

@@ -22,6 +22,7 @@ PYBIND11_MODULE(_uavnav, m) {
     }
   });
   uavnav::python::BindTools(m);
-  uavnav::python::BindEnvs(m);
+  uavnav::python::BindEnv(m);
+  uavnav::python::BindVectorEnv(m);
   uavnav::python::BindPolicy(m);
 }

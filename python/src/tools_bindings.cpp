@@ -103,16 +103,7 @@ class PyWorld {
     return out;
   }
 
-  py::array_t<double> Positions(double t) {
-    geometry::World& world = At(0.0, t);
-    const std::vector<int>& active = world.active();
-    py::array_t<double> out({static_cast<py::ssize_t>(active.size()), py::ssize_t{3}});
-    for (size_t k = 0; k < active.size(); ++k) {
-      const Eigen::Vector3d p = world.ObstaclePosition(active[k]);
-      for (int j = 0; j < 3; ++j) out.mutable_at(k, j) = p[j];
-    }
-    return out;
-  }
+  py::array_t<double> Positions(double t) { return ObstaclePositions(At(0.0, t)); }
 
   std::vector<std::string> ActiveNames() {
     std::vector<std::string> names;
