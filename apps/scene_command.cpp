@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_util.h"
@@ -25,7 +26,7 @@ void AddSceneCommand(CLI::App& app) {
       "as a fixed scenario file that loads back to the same obstacles.");
   auto scenario_path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  auto seed = std::make_shared<long long>(-1);
+  auto seed = std::make_shared<std::optional<long long>>();
   auto export_path = std::make_shared<std::string>();
   cmd->add_option("--scenario", *scenario_path, "Scenario YAML file")->required();
   cmd->add_option("--seed", *seed, "Episode seed: show the layout (and episode draw) it flies");
@@ -38,10 +39,14 @@ void AddSceneCommand(CLI::App& app) {
       throw geometry::ConfigError("command line", "--export",
                                   "no folder to write '" + *export_path + "' into");
     }
-    const auto file = std::make_shared<const geometry::Scenario>(
-        geometry::Scenario::LoadFile(*scenario_path));
-    const bool draw = *seed >= 0 || !export_path->empty();
-    const uint64_t episode_seed = *seed >= 0 ? static_cast<uint64_t>(*seed) : 0;
+    const auto file =
+        std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(*scenario_path));
+    if (seed->has_value() && **seed < 0) {
+      throw geometry::ConfigError("command line", "--seed",
+                                  "must be >= 0, got " + std::to_string(**seed));
+    }
+    const bool draw = seed->has_value() || !export_path->empty();
+    const uint64_t episode_seed = seed->has_value() ? static_cast<uint64_t>(**seed) : 0;
     geometry::EpisodeSample sample;
     std::shared_ptr<const geometry::Scenario> shown = file;
     if (draw) {
@@ -56,8 +61,8 @@ void AddSceneCommand(CLI::App& app) {
     if (*json) {
       Json out;
       out["name"] = summary.name;
-      out["layout"] = file->has_layout() ? (draw ? Json("generated") : Json("generator"))
-                                         : Json("fixed");
+      out["layout"] =
+          file->has_layout() ? (draw ? Json("generated") : Json("generator")) : Json("fixed");
       if (draw) {
         out["seed"] = episode_seed;
         out["layout_index"] = sample.layout_index;
@@ -67,7 +72,8 @@ void AddSceneCommand(CLI::App& app) {
         }
         out["phases"] = sample.phase_s;
       }
-      out["bounds"] = {{"min", ToJson(scenario.bounds_min())}, {"max", ToJson(scenario.bounds_max())}};
+      out["bounds"] = {{"min", ToJson(scenario.bounds_min())},
+                       {"max", ToJson(scenario.bounds_max())}};
       out["min_altitude"] = scenario.min_altitude();
       out["start"] = ToJson(scenario.start());
       out["goal"] = ToJson(scenario.goal());
@@ -94,8 +100,9 @@ void AddSceneCommand(CLI::App& app) {
     }
     std::printf("scenario %s (%s)\n", summary.name.c_str(), scenario.source().c_str());
     if (file->has_layout() && !draw) {
-      std::printf("  a layout generator: the obstacles below are the file's fixed ones; give --seed N\n"
-                  "  to see the layout episode N flies\n");
+      std::printf(
+          "  a layout generator: the obstacles below are the file's fixed ones; give --seed N\n"
+          "  to see the layout episode N flies\n");
     }
     if (draw) {
       std::printf("  episode seed %llu: layout index %llu, active moving obstacles:",
@@ -126,9 +133,10 @@ void AddSceneCommand(CLI::App& app) {
                   o.min_distance_to_line_m, o.min_start_clearance_m, o.min_goal_clearance_m,
                   o.bounding_radius_m);
     }
-    std::printf("\n  'to line': closest approach of the centre to the straight start-goal segment;\n"
-                "  'start cl'/'goal cl': smallest clearance of start/goal to the obstacle surface\n"
-                "  over one period (all values in m, m/s).\n");
+    std::printf(
+        "\n  'to line': closest approach of the centre to the straight start-goal segment;\n"
+        "  'start cl'/'goal cl': smallest clearance of start/goal to the obstacle surface\n"
+        "  over one period (all values in m, m/s).\n");
   });
 }
 

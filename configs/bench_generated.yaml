@@ -16,3 +16,9 @@ methods:
   - {name: hybrid/rrtstar_tracker, controller: rrtstar_tracker, env: env/hybrid.yaml}
   - {name: hybrid/potential_field, controller: potential_field, env: env/hybrid.yaml}
   - {name: hybrid/potential_field+supervisor, controller: potential_field, env: env/hybrid.yaml, supervisor: true}
+  # The navigator (issue #22): one policy for any start, goal and area (configs/train/navigator_sac.yaml),
+  # and the baselines in its env (navigator_env/*: the same decision interval and action limits).
+  - {name: navigator/sac, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
+  - {name: navigator/sac+supervisor, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
+  - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml, episodes: 200}
+  - {name: navigator_env/potential_field, controller: potential_field, env: env/navigator.yaml}

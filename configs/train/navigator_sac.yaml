@@ -8,7 +8,7 @@
 name: navigator_sac
 scenario: ../scenarios/missions_train.yaml
 env: ../env/navigator.yaml
-episodes: 1500
+episodes: 800
 checkpoint_every: 100
 validation_episodes: 30
 agent:

@@ -22,7 +22,7 @@ using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kBenchShardFormat = "uavnav-bench-shard";
-constexpr int kBenchShardVersion = 1;
+constexpr int kBenchShardVersion = 2;  // 2: episode rows carry start and goal
 
 Json NumberOrNull(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
@@ -97,7 +97,7 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, p.scenario, &r.env);
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
-      r.evaluation.episodes = config.episodes;
+      r.evaluation.episodes = m.episodes > 0 ? m.episodes : config.episodes;
       r.evaluation.seed = config.seed;
       r.evaluation.threads = threads;
       r.evaluation.supervisor = m.supervisor;
@@ -136,7 +136,7 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
     const std::string label = RunRowName(r.run);
     // Recordings are of a whole run's first episodes (a shard's first ones are others).
     r.evaluation.record_episodes =
-        shard.count == 1 ? std::min(config.record_episodes, config.episodes) : 0;
+        shard.count == 1 ? std::min(config.record_episodes, r.evaluation.episodes) : 0;
     BenchRun run = r.run;
     run.eval = EvaluateShard(p.scenario, r.env, *r.controller, r.evaluation, shard,
                              r.run.eval.fingerprint, r.run.method, [&](int done, int total) {

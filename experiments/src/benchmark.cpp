@@ -122,7 +122,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
                           .String("controller", &BenchMethod::controller)
                           .String("checkpoint", &BenchMethod::checkpoint)
                           .String("env", &BenchMethod::env)
-                          .Bool("supervisor", &BenchMethod::supervisor);
+                          .Bool("supervisor", &BenchMethod::supervisor)
+                          .Int("episodes", &BenchMethod::episodes);
   for (size_t k = 0; k < methods.size(); ++k) {
     const std::string key = "methods[" + std::to_string(k) + "]";
     BenchMethod m;
@@ -136,6 +137,11 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       throw ConfigError(path, key, "needs exactly one of controller and checkpoint");
     }
     if (m.env.empty()) throw ConfigError(path, key + ".env", "missing");
+    if (m.episodes < 0 || m.episodes > config.episodes) {
+      throw ConfigError(path, key + ".episodes",
+                        "must be in [1, " + std::to_string(config.episodes) + "] (the first episodes "
+                        "of the suite), got " + std::to_string(m.episodes));
+    }
     if (!m.controller.empty())
       hybrid::RequireBaselineController(m.controller, path, key + ".controller");
     if (!m.seeds.empty() && !m.controller.empty()) {
@@ -209,8 +215,15 @@ std::string ResultsTable(const nlohmann::ordered_json& summary) {
   t << "| method | success | collision | safety violation | timeout | path / reference | "
        "min clearance p5 (m) | interventions / episode | ms / step |\n"
     << "|---|---|---|---|---|---|---|---|---|\n";
+  const int64_t suite = summary.value("episodes", int64_t{0});
   for (const auto& [name, m] : summary.at("methods").items()) {
-    t << "| " << name << " | " << RateCell(m, "success_rate") << " | "
+    // A method flown on fewer episodes (BenchMethod::episodes) says so.
+    const int64_t runs = m.contains("seeds") ? static_cast<int64_t>(m["seeds"].size()) : 1;
+    const int64_t flown = m.value("episodes", suite * runs);
+    const std::string label = suite == 0 || flown == suite * runs
+                                  ? name
+                                  : name + " (first " + std::to_string(flown / runs) + ")";
+    t << "| " << label << " | " << RateCell(m, "success_rate") << " | "
       << RateCell(m, "collision_rate") << " | " << Percent(m["safety_violation_rate"]) << " | "
       << RateCell(m, "timeout_rate") << " | " << Fixed(m["path_length_ratio"], 3) << " | "
       << Fixed(m["min_clearance"]["p5"], 2) << " | " << Fixed(m["interventions_per_episode"], 2)

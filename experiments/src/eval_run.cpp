@@ -9,6 +9,7 @@
 #include "uavnav/experiments/recording.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/hybrid/controller_factory.h"
+#include "uavnav/hybrid/policy_controller.h"
 
 namespace uavnav::experiments {
 namespace {
@@ -104,6 +105,19 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   return request;
 }
 
+std::string MethodName(const hybrid::EnvConfig& env, const hybrid::Controller& flyer,
+                       bool supervisor) {
+  std::string name = hybrid::ToString(env.profile) + "/" + flyer.name();
+  if (const auto* policy = dynamic_cast<const hybrid::PolicyController*>(&flyer)) {
+    const auto it = policy->metadata().find("train.name");
+    const size_t cut = it == policy->metadata().end() ? std::string::npos : it->second.rfind('_');
+    if (cut != std::string::npos && cut > 0 && cut + 1 < it->second.size()) {
+      name = it->second.substr(0, cut) + "/" + it->second.substr(cut + 1);
+    }
+  }
+  return supervisor ? name + "+supervisor" : name;
+}
+
 EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>& progress) {
   auto scenario =
       std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(request.scenario));
@@ -127,7 +141,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   }
 
   EvalRun out;
-  out.name = ToString(env.profile) + "/" + flyer->name() + (config.supervisor ? "+supervisor" : "");
+  out.name = MethodName(env, *flyer, config.supervisor);
   nlohmann::ordered_json fingerprint;
   if (!request.out.empty()) {
     fingerprint =

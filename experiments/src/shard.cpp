@@ -23,7 +23,7 @@ using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kEvalShardFormat = "uavnav-eval-shard";
-constexpr int kShardVersion = 1;
+constexpr int kShardVersion = 2;  // 2: episode rows carry start and goal
 // Bumped whenever the code changes which episodes a fingerprint stands for, so that a shard of
 // older code is neither taken as current (sweep resume) nor merged with newer shards.
 //   2: the RRT* tracker's replans end on an iteration budget (not a 0.2 s clock); the
@@ -145,6 +145,8 @@ Json EpisodeToJson(const hybrid::EpisodeInfo& e) {
   j["final_position"] = {Number(e.final_position[0]), Number(e.final_position[1]),
                          Number(e.final_position[2])};
   j["final_goal_distance"] = Number(e.final_goal_distance_m);
+  j["start"] = {Number(e.start[0]), Number(e.start[1]), Number(e.start[2])};
+  j["goal"] = {Number(e.goal[0]), Number(e.goal[1]), Number(e.goal[2])};
   return j;
 }
 
@@ -164,13 +166,17 @@ hybrid::EpisodeInfo EpisodeFromJson(const Json& j, const std::string& source,
   e.safety_violation_steps = Get<int>(j, "safety_violation_steps", source, key);
   e.supervisor_interventions = Get<int>(j, "interventions", source, key);
   e.supervised_steps = Get<int>(j, "supervised_steps", source, key);
-  const Json p = Get<Json>(j, "final_position", source, key);
-  if (!p.is_array() || p.size() != 3)
-    throw ConfigError(source, key + ".final_position", "expected 3 numbers");
-  for (int i = 0; i < 3; ++i) {
-    e.final_position[i] = GetNumber(Json{{"x", p[i]}}, "x", source, key + ".final_position");
-  }
+  const auto point = [&](const char* name, double* out) {
+    const Json p = Get<Json>(j, name, source, key);
+    if (!p.is_array() || p.size() != 3) {
+      throw ConfigError(source, key + "." + name, "expected 3 numbers");
+    }
+    for (int i = 0; i < 3; ++i) out[i] = GetNumber(Json{{"x", p[i]}}, "x", source, key + "." + name);
+  };
+  point("final_position", e.final_position);
   e.final_goal_distance_m = GetNumber(j, "final_goal_distance", source, key);
+  point("start", e.start);
+  point("goal", e.goal);
   return e;
 }
 

@@ -147,9 +147,11 @@ struct RrtStarTracker::Impl {
 
     PlanQuery query;
     query.start = p;
-    // The UAV cannot come down: above the goal, aim at the goal's column at the current height.
+    // A climbing-only UAV cannot come down: above the goal, aim at the goal's column at the
+    // current height.
+    const bool climbing_only = config.replan_planner.monotone_altitude;
     query.goal = goal;
-    query.goal.z() = std::max(goal.z(), p.z());
+    if (climbing_only) query.goal.z() = std::max(goal.z(), p.z());
     query.seed_offset = ++replan_count;
     Path prefix;
     const double safety = config.replan_planner.safety_distance_m;
@@ -157,7 +159,7 @@ struct RrtStarTracker::Impl {
       // Inside a static obstacle's planned clearance (a cut corner): start from the lookahead
       // point of the current path, which was planned clear of it.
       query.start = PathPointAt(path, progress_m + config.lookahead_m);
-      query.start.z() = std::max(query.start.z(), p.z());
+      if (climbing_only) query.start.z() = std::max(query.start.z(), p.z());
       prefix.push_back(p);
     }
     // A moving obstacle whose inflated sphere covers an end point is shrunk to keep it valid.

@@ -75,6 +75,8 @@ TEST_CASE("Bad input exits 2 with one line naming the problem", "[cli]") {
       {"clearance --scenario " + kTest + " --time 0 --point 1,2,3 --radius -1", "uav_radius"},
       {"clearance --scenario " + kTest + " --time abc --point 1,2,3", "--time"},
       {"scene", "--scenario is required"},
+      {"scene --scenario configs/scenarios/generated_test.yaml --seed -1",
+       "command line: --seed: must be >= 0, got -1"},
       {"teleport", "teleport"},
       {"eval --controller teleport --episodes 1", "unknown controller 'teleport'"},
       {"eval --controller straight --episodes 0 --no-reference", "episodes: must be >= 1"},

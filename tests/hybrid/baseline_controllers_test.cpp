@@ -49,5 +49,21 @@ TEST_CASE("The potential field descends exactly when the env's envelope allows i
   CHECK(level.lowest_z == 12.0);
 }
 
+TEST_CASE("The RRT* tracker plans descents exactly when the env's envelope allows it",
+          "[baselines]") {
+  EnvConfig descending;
+  descending.min_vertical_speed_mps = -0.75;  // as configs/env/navigator.yaml
+  descending.action_repeat = 5;
+  const Flight down = FlyBaseline("rrtstar_tracker", descending);
+  CHECK(down.outcome == Outcome::kSuccess);
+  CHECK(down.lowest_z < 5.0);
+
+  EnvConfig level = descending;
+  level.min_vertical_speed_mps = 0.0;  // climbing only: its plans never go down either
+  const Flight stays = FlyBaseline("rrtstar_tracker", level);
+  CHECK(stays.outcome != Outcome::kSuccess);
+  CHECK(stays.lowest_z >= 12.0 - 1e-9);
+}
+
 }  // namespace
 }  // namespace uavnav::hybrid

@@ -130,7 +130,7 @@ TEST_CASE("out-of-range values are errors naming file, key and value", "[env_con
   CHECK_THROWS_WITH(EnvConfigFromYaml("profile: quantum\n", "t.yaml"),
                     "t.yaml: profile: must be paper or hybrid, got 'quantum'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("observation: paper16\n", "t.yaml"),
-                    "t.yaml: observation: must be one of paper15, extended27, rays, got 'paper16'");
+                    "t.yaml: observation: must be one of paper15, extended27, rays, egocentric, egocentric_world, got 'paper16'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("caution_distance: 1.5\n", "t.yaml"),
                     "t.yaml: caution_distance: must be >= safety_distance (2), got 1.5");
   CHECK_THROWS_WITH(EnvConfigFromYaml("contact_penalty: 5\n", "t.yaml"),

@@ -226,9 +226,9 @@ TEST_CASE("rays: the config key and its errors", "[env_config][rays]") {
   CHECK(shipped.dt == expected.dt);
   CHECK(shipped.profile == expected.profile);
   CHECK_THROWS_WITH(EnvConfigFromYaml("observation: ray\n", "t.yaml"),
-                    "t.yaml: observation: must be one of paper15, extended27, rays, got 'ray'");
+                    "t.yaml: observation: must be one of paper15, extended27, rays, egocentric, egocentric_world, got 'ray'");
   CHECK_THROWS_WITH(ParseObservationType("Rays"),
-                    "observation must be one of paper15, extended27, rays, got 'Rays'");
+                    "observation must be one of paper15, extended27, rays, egocentric, egocentric_world, got 'Rays'");
   CHECK_THROWS_WITH(EnvConfigFromYaml("ray_range: 0\n", "t.yaml"),
                     "t.yaml: ray_range: must be > 0, got 0");
   CHECK_THROWS_WITH(EnvConfigFromYaml("ray_range: .inf\n", "t.yaml"),

@@ -95,5 +95,52 @@ static_obstacles:
               geometry::LayoutConstraints{}));
 }
 
+TEST_CASE("The path check follows the scenario's vertical envelope", "[layout][mission]") {
+  // A goal 15 m below the start, nothing in the way: only a descent reaches it.
+  const char* down = R"(
+name: down
+start: [10, 10, 20]
+goal: [50, 50, 5]
+static_obstacles:
+  - {name: pillar, shape: cylinder, radius: 3, height: 30, position: [30, 30, 15]}
+)";
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(down, "d"));
+  const geometry::LayoutPathCheck check = MakeLayoutPathCheck();
+  geometry::LayoutConstraints climbing_only;
+  CHECK_FALSE(check(scene, climbing_only));
+  geometry::LayoutConstraints descent = climbing_only;
+  descent.descent = true;
+  CHECK(check(scene, descent));
+}
+
+TEST_CASE("missions_test.yaml's layouts keep their constraints and have a path in their envelope",
+          "[layout][mission]") {
+  const auto gen = test::LoadShared("configs/scenarios/missions_test.yaml");
+  const geometry::LayoutPathCheck check = MakeLayoutPathCheck();
+  PlannerConfig independent;
+  independent.max_iterations = 60000;
+  independent.iterations_after_first_solution = 500;
+  independent.time_limit_s = 60;
+  independent.monotone_altitude = false;  // the file's constraints.descent
+  independent.seed = 424242;
+  test::LayoutLimits limits;
+  limits.cutting_static = 1;
+  int descents = 0;
+  for (int i = 0; i < 8; ++i) {
+    const uint64_t seed = 1000000 + 10 * static_cast<uint64_t>(i);
+    const geometry::EpisodeSample sample = geometry::SampleEpisode(*gen, seed, check);
+    REQUIRE(sample.layout);
+    const geometry::Scenario& layout = *sample.layout;
+    INFO(layout.name());
+    descents += layout.goal().z() < layout.start().z();
+    test::CheckLayoutConstraints(layout, limits);
+    const ReferencePlanner planner(StaticOnly(layout), independent);
+    const PlanResult plan = planner.Plan();
+    CHECK(plan.solved());
+    if (plan.solved()) CHECK(planner.PathClearance(plan.waypoints) >= 2.0);
+  }
+  CHECK(descents >= 1);
+}
+
 }  // namespace
 }  // namespace uavnav::planning

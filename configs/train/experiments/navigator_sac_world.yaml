@@ -4,7 +4,7 @@
 name: navigator_sac_world
 scenario: ../../scenarios/missions_train.yaml
 env: ../../env/navigator_world.yaml
-episodes: 1500
+episodes: 300
 checkpoint_every: 100
 validation_episodes: 30
 agent:

@@ -36,6 +36,12 @@ struct BenchMethod {
   std::string env;
   /** Wrap in the safety supervisor. */
   bool supervisor = false;
+  /**
+   * Fly only the suite's first this many episodes (a costly baseline, e.g. the RRT* tracker on
+   * long missions); 0: all of them. Its rates are then over those episodes (its row says how
+   * many).
+   */
+  int episodes = 0;
 };
 
 /** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */

@@ -111,6 +111,15 @@ struct EvalRun {
 };
 
 /**
+ * The method name of an evaluated controller: a checkpoint's training name (`train.name`,
+ * recorded since training configs have a `name`: "navigator_sac" → "navigator/sac"), else
+ * "<profile>/<controller>" ("hybrid/sac", "hybrid/rrtstar_tracker"); "+supervisor" appended
+ * when supervised.
+ */
+std::string MethodName(const hybrid::EnvConfig& env, const hybrid::Controller& flyer,
+                       bool supervisor);
+
+/**
  * Runs an evaluation: everything `uavnav eval` does except parsing flags and printing.
  * Every file is loaded and checked before the first episode; outputs are written atomically.
  * `progress(done, total)` is called as episodes finish.

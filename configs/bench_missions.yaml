@@ -1,0 +1,22 @@
+# The held-out missions suite (issue #22, DESIGN §9 "Missions and areas"): every method on the
+# same 2000 test episodes of configs/scenarios/missions_test.yaml (200 layouts x 10 episodes:
+# each its own area, 40-160 m across and 20-50 m high, its own start and goal anywhere in it,
+# climbing or descending, 15 m to 200 m apart, obstacles per 100 m of mission), a layout stream
+# no training run flies; episode i seeded 1000000 + i; path / reference uses each layout's own
+# RRT* reference in the method's envelope.
+# Like for like: the navigator and the navigator_env/* baselines fly the same env
+# (configs/env/navigator.yaml: 0.5 s decisions over 0.1 s physics, |vx|, |vy| <= 1.5 m/s,
+# vz in [-0.75, 0.75] m/s); general/* flies its own env (general_rays.yaml, the same decision
+# interval and action limits). The RRT* tracker replans from scratch (about 30 ms a decision
+# here) and flies the suite's first 100 episodes only (its row says so; issue #23 is its cost).
+scenario: scenarios/missions_test.yaml
+episodes: 2000
+seed: 1000000
+supervisor: supervisor.yaml
+methods:
+  - {name: navigator/sac, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
+  - {name: navigator/sac+supervisor, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
+  - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
+  - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml, episodes: 100}
+  - {name: navigator_env/potential_field, controller: potential_field, env: env/navigator.yaml}
+  - {name: navigator_env/potential_field+supervisor, controller: potential_field, env: env/navigator.yaml, supervisor: true}
