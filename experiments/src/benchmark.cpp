@@ -51,23 +51,7 @@ std::string RateCell(const nlohmann::ordered_json& method, const std::string& ra
 // `seeds: [1, 2, 3]`: distinct non-negative integers.
 void ReadSeeds(const std::string& source, const std::string& key, const YAML::Node& node,
                BenchMethod* method) {
-  bool ok = node.IsSequence() && node.size() > 0;
-  std::vector<int64_t> seeds;
-  for (size_t i = 0; ok && i < node.size(); ++i) {
-    // The one integer rule of core's YAML reader (2.0 is 2).
-    const std::optional<int64_t> seed = core::YamlInteger<int64_t>(node[i]);
-    ok = seed.has_value();
-    if (ok) seeds.push_back(*seed);
-    ok = ok && seeds.back() >= 0 &&
-         std::find(seeds.begin(), seeds.end() - 1, seeds.back()) == seeds.end() - 1;
-  }
-  if (!ok) {
-    YAML::Emitter text;
-    text << YAML::Flow << node;
-    throw ConfigError(
-        source, key, std::string("expected a list of distinct integers >= 0, got ") + text.c_str());
-  }
-  method->seeds = seeds;
+  method->seeds = core::YamlSeedList(node, source, key);
 }
 
 }  // namespace

@@ -43,21 +43,7 @@ typename core::YamlFields<Config>::Reader StringList(std::vector<std::string> Co
 // Distinct integers >= 0.
 core::YamlFields<SweepConfig>::Reader SeedList() {
   return [](const std::string& source, const std::string& key, const YAML::Node& node,
-            SweepConfig* c) {
-    bool ok = node.IsSequence() && node.size() > 0;
-    std::vector<int64_t> seeds;
-    for (size_t i = 0; ok && i < node.size(); ++i) {
-      // The one integer rule of core's YAML reader (2.0 is 2).
-      const std::optional<int64_t> seed = core::YamlInteger<int64_t>(node[i]);
-      ok = seed.has_value();
-      if (ok) seeds.push_back(*seed);
-      ok = ok && seeds.back() >= 0 && std::count(seeds.begin(), seeds.end(), seeds.back()) == 1;
-    }
-    if (!ok)
-      throw ConfigError(source, key,
-                        "expected a list of distinct integers >= 0, got " + FlowText(node));
-    c->seeds = seeds;
-  };
+            SweepConfig* c) { c->seeds = core::YamlSeedList(node, source, key); };
 }
 
 const core::YamlFields<SlurmResources>& ResourceFields() {

@@ -1,5 +1,6 @@
 #include "uavnav/core/yaml_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -253,6 +254,26 @@ std::string YamlReader::String(const YAML::Node& map, const std::string& path,
   const YAML::Node node = Required(map, path, key);
   if (!node.IsScalar()) Fail(Join(path, key), "expected a string, got " + DescribeYaml(node));
   return node.Scalar();
+}
+
+std::vector<int64_t> YamlSeedList(const YAML::Node& node, const std::string& source,
+                                  const std::string& key) {
+  bool ok = node.IsSequence() && node.size() > 0;
+  std::vector<int64_t> seeds;
+  for (size_t i = 0; ok && i < node.size(); ++i) {
+    // The one integer rule of this reader (2.0 is 2).
+    const std::optional<int64_t> seed = YamlInteger<int64_t>(node[i]);
+    ok = seed.has_value() && *seed >= 0 &&
+         std::find(seeds.begin(), seeds.end(), *seed) == seeds.end();
+    if (ok) seeds.push_back(*seed);
+  }
+  if (!ok) {
+    YAML::Emitter text;
+    text << YAML::Flow << node;
+    throw ConfigError(source, key,
+                      std::string("expected a list of distinct integers >= 0, got ") + text.c_str());
+  }
+  return seeds;
 }
 
 }  // namespace uavnav::core

@@ -81,6 +81,13 @@ std::string YamlKey(const YAML::Node& key, const std::string& source, const std:
  */
 std::optional<double> YamlIntegralNumber(const YAML::Node& node);
 
+/**
+ * A list of training seeds (`seeds: [1, 2, 3]`): a non-empty list of distinct integers >= 0.
+ * @throws ConfigError(source, key, "expected a list of distinct integers >= 0, got <flow YAML>").
+ */
+std::vector<int64_t> YamlSeedList(const YAML::Node& node, const std::string& source,
+                                  const std::string& key);
+
 /** The integer a scalar spells, if it is one within the range of T. */
 template <typename T>
 std::optional<T> YamlInteger(const YAML::Node& node) {
