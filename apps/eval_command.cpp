@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "eval_report.h"
 #include "progress.h"
@@ -34,6 +35,7 @@ void AddEvalCommand(CLI::App& app) {
     experiments::EvalOptions options;
     std::string supervisor = "off";
     long long seed = static_cast<long long>(experiments::EvalOptions{}.seed);
+    std::string start, goal;
     bool json = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -46,6 +48,10 @@ void AddEvalCommand(CLI::App& app) {
                       "A trained agent (uavnav train's model.ckpt); its env settings "
                       "(profile, observation) apply unless --env is given");
   cmd->add_option("--scenario", o->scenario, "Scenario YAML file")->capture_default_str();
+  cmd->add_option("--start", a->start,
+                  "Fly another mission: start x,y,z in metres (replaces the scenario's, or a "
+                  "generator's mission before sampling)");
+  cmd->add_option("--goal", a->goal, "Fly another mission: goal x,y,z in metres");
   auto* env_option =
       cmd->add_option(
              "--env", o->env,
@@ -88,6 +94,8 @@ void AddEvalCommand(CLI::App& app) {
     experiments::EvalOptions& options = a->options;
     options.seed = static_cast<uint64_t>(a->seed);
     options.supervisor = ParseOnOff("--supervisor", a->supervisor);
+    if (!a->start.empty()) options.start = ParsePoint("--start", a->start);
+    if (!a->goal.empty()) options.goal = ParsePoint("--goal", a->goal);
     options.env_given = env_option->count() > 0;
     options.record_episodes_given = record_episodes->count() > 0;
     const experiments::EvalRequest request = experiments::MakeEvalRequest(options);

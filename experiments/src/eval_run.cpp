@@ -89,6 +89,8 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   request.scenario = options.scenario;
   request.env = options.env;
   request.env_given = options.env_given;
+  request.start = options.start;
+  request.goal = options.goal;
   request.supervisor_config = options.supervisor_config;
   request.evaluation.episodes = options.episodes;
   request.evaluation.seed = options.seed;
@@ -121,6 +123,10 @@ std::string MethodName(const hybrid::EnvConfig& env, const hybrid::Controller& f
 EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>& progress) {
   auto scenario =
       std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(request.scenario));
+  if (request.start || request.goal) {
+    scenario = std::make_shared<const geometry::Scenario>(
+        scenario->WithMission(request.start, request.goal));
+  }
   hybrid::EnvConfig env = hybrid::LoadEnvConfig(request.env);
   // A checkpoint's env settings apply unless the env file was chosen.
   const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
@@ -146,6 +152,13 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   if (!request.out.empty()) {
     fingerprint =
         EvalFingerprint(request.scenario, env, request.controller, request.checkpoint, config);
+    // Shards of another mission of the same file are another evaluation.
+    const auto point = [](const std::optional<Eigen::Vector3d>& p) {
+      return p ? nlohmann::ordered_json{p->x(), p->y(), p->z()} : nlohmann::ordered_json(nullptr);
+    };
+    if (request.start || request.goal) {
+      fingerprint["mission"] = {{"start", point(request.start)}, {"goal", point(request.goal)}};
+    }
   }
   out.shard =
       EvaluateShard(scenario, env, *flyer, config, request.shard, fingerprint, out.name, progress);

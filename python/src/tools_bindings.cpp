@@ -178,6 +178,17 @@ py::dict Plan(const ScenarioPtr& scenario, const std::string& planner, double ti
   return out;
 }
 
+/** A point argument (x, y, z) of a function, or none. @throws ConfigError for another length. */
+std::optional<Eigen::Vector3d> PointArg(const std::optional<std::vector<double>>& p,
+                                        const std::string& function, const std::string& key) {
+  if (!p) return std::nullopt;
+  if (p->size() != 3) {
+    throw geometry::ConfigError(function, key,
+                                "expected 3 numbers (x, y, z), got " + std::to_string(p->size()));
+  }
+  return Eigen::Vector3d((*p)[0], (*p)[1], (*p)[2]);
+}
+
 /**
  * `uavnav eval` minus printing: the options as the CLI's flags (files as paths; env_given as
  * --env given; an empty supervisor_config is the built-in one), made into a request by
@@ -187,7 +198,9 @@ py::dict Plan(const ScenarioPtr& scenario, const std::string& planner, double ti
 py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
                    const std::string& scenario, const std::string& env, bool env_given,
                    bool supervisor, const std::string& supervisor_config, int episodes,
-                   uint64_t seed, int threads, bool reference) {
+                   uint64_t seed, int threads, bool reference,
+                   const std::optional<std::vector<double>>& start,
+                   const std::optional<std::vector<double>>& goal) {
   experiments::EvalOptions options;
   options.controller = controller;
   options.checkpoint = checkpoint;
@@ -200,6 +213,8 @@ py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
   options.seed = seed;
   options.threads = threads;
   options.reference = reference;
+  options.start = PointArg(start, "evaluate", "start");
+  options.goal = PointArg(goal, "evaluate", "goal");
   const experiments::EvalRequest request = experiments::MakeEvalRequest(options, "evaluate");
   experiments::EvalRun run;
   try {
@@ -284,7 +299,18 @@ void BindTools(py::module_& m) {
         std::vector<std::string> names;
         for (const auto& o : s.obstacles()) names.push_back(o.name);
         return names;
-      });
+      })
+      .def(
+          "with_mission",
+          [](const Scenario& s, const std::optional<std::vector<double>>& start,
+             const std::optional<std::vector<double>>& goal) {
+            return std::make_shared<Scenario>(s.WithMission(PointArg(start, "UavNavEnv", "start"),
+                                                            PointArg(goal, "UavNavEnv", "goal"),
+                                                            "UavNavEnv", "start", "goal"));
+          },
+          py::arg("start") = py::none(), py::arg("goal") = py::none(),
+          "This scenario with another start and/or goal (x, y, z), checked as `uavnav eval "
+          "--start/--goal` (geometry::Scenario::WithMission).");
   m.def("load_scenario", [](const std::string& path) {
     return LoadingFile(path, [&] { return std::make_shared<Scenario>(Scenario::LoadFile(path)); });
   }, py::arg("path"));
@@ -346,7 +372,8 @@ void BindTools(py::module_& m) {
         py::arg("uav_radius") = 0.3, py::arg("monotone_altitude") = false);
   m.def("evaluate", &Evaluate, py::arg("controller"), py::arg("checkpoint"), py::arg("scenario"),
         py::arg("env"), py::arg("env_given"), py::arg("supervisor"), py::arg("supervisor_config"),
-        py::arg("episodes"), py::arg("seed"), py::arg("threads"), py::arg("reference"));
+        py::arg("episodes"), py::arg("seed"), py::arg("threads"), py::arg("reference"),
+        py::arg("start") = py::none(), py::arg("goal") = py::none());
   m.def("train", &Train, py::arg("config"), py::arg("out"), py::arg("seed"), py::arg("resume"),
         py::arg("progress"));
   m.def("bench", &Bench, py::arg("config"), py::arg("out"), py::arg("threads"));

@@ -56,6 +56,11 @@ def _scenario(scenario, default):
     return load_scenario(scenario)
 
 
+def _point(p):
+    """None, or (x, y, z) as a list of floats."""
+    return None if p is None else [float(x) for x in p]
+
+
 def _env_config(env, checkpoint=None):
     """None: configs/env/hybrid.yaml; a path; a dict of EnvConfig fields (others default)."""
     if env is None:
@@ -112,6 +117,9 @@ class UavNavEnv(_uavnav.Env, _EnvBase):
             maneuver instead of the action (and flies one for a non-finite action).
         checkpoint: apply the env settings this checkpoint was trained with (profile,
             observation, goal_reward) onto `env`, so that its policy's input matches.
+        start, goal: fly another mission, (x, y, z) in metres: replaces the scenario's start /
+            goal (on a generator scenario its drawn mission, before sampling), checked as
+            `uavnav eval --start/--goal` (inside the bounds, above min_altitude, 4 m clear).
 
     reset(seed=S) flies the C++ episode S (UavNavEnv::Reset(S), the CLI's episode S); a later
     reset() without a seed continues S+1, S+2, ... (so reset(seed=1000000) and then reset()
@@ -127,10 +135,12 @@ class UavNavEnv(_uavnav.Env, _EnvBase):
     spec = None
 
     def __init__(self, scenario=None, env=None, supervisor=None, checkpoint=None,
-                 render_mode=None):
+                 render_mode=None, start=None, goal=None):
         if render_mode is not None:
             raise ValueError(f"render_mode: UavNavEnv does not render, got {render_mode!r}")
         self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
+        if start is not None or goal is not None:
+            self.scenario = self.scenario.with_mission(_point(start), _point(goal))
         self.config = _env_config(env, checkpoint)
         _uavnav.Env.__init__(self, self.scenario, self.config, _supervisor_config(supervisor))
         self.observation_space = _box((self.observation_dim,))
@@ -179,8 +189,10 @@ class VectorEnv(_uavnav.VectorEnv, _VectorBase):
     render_mode = None
 
     def __init__(self, num_envs, scenario=None, env=None, supervisor=None, checkpoint=None,
-                 threads=None):
+                 threads=None, start=None, goal=None):
         self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
+        if start is not None or goal is not None:
+            self.scenario = self.scenario.with_mission(_point(start), _point(goal))
         self.config = _env_config(env, checkpoint)
         _uavnav.VectorEnv.__init__(self, int(num_envs), self.scenario, self.config,
                                    _supervisor_config(supervisor), _threads(threads, num_envs))
@@ -239,7 +251,7 @@ def _eval_file(name, value, default=None):
 
 
 def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes=100,
-             seed=1000000, supervisor=False, threads=None, reference=True):
+             seed=1000000, supervisor=False, threads=None, reference=True, start=None, goal=None):
     """`uavnav eval` as a function: the same library call (hybrid::RunEval) and the same JSON,
     as a dict {method, scenario, seed, reference_path_length, [reference], metrics,
     [supervisor]} plus "episodes", one dict per episode. Give a checkpoint or a baseline
@@ -248,8 +260,8 @@ def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes
     configs/env/hybrid.yaml with the checkpoint's recorded env settings, as the CLI without
     --env; a given env file is used as it is, as --env), supervisor: False/None (off), True
     (on, the built-in configs/supervisor.yaml values, as --supervisor on) or a supervisor
-    config file (--supervisor-config). Episode i is seeded seed + i; results do not depend on
-    threads.
+    config file (--supervisor-config), start / goal (x, y, z) another mission (--start,
+    --goal). Episode i is seeded seed + i; results do not depend on threads.
     """
     if (checkpoint is None) == (controller is None):
         raise ValueError("evaluate: give exactly one of checkpoint and controller")
@@ -264,7 +276,7 @@ def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes
         env=_eval_file("env", env, _DEFAULT_ENV), env_given=env is not None,
         supervisor=supervised, supervisor_config=supervisor_file,
         episodes=int(episodes), seed=int(seed), threads=_threads(threads, int(episodes)),
-        reference=bool(reference))
+        reference=bool(reference), start=_point(start), goal=_point(goal))
     result = json.loads(text)
     result["episodes"] = episode_list
     return result

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -226,6 +227,59 @@ TEST_CASE("Every bad mission or area key is a keyed error", "[layout][mission]")
       Scenario::FromYaml(Edit(fixed, "goal: [30, 30, 10]", "goal: [45, 30, 10]"), "missions.yaml"),
       "missions.yaml: layout.area.size_min: the smallest area must hold the start and the goal (or "
       "give layout.mission)");
+}
+
+TEST_CASE("A given start and goal replace a fixed scenario's, checked", "[layout][mission]") {
+  const auto paper = test::LoadShared("configs/scenarios/paper_test.yaml");
+  const Scenario reversed =
+      paper->WithMission(Eigen::Vector3d(50, 10, 5), Eigen::Vector3d(10, 50, 10));
+  CHECK(reversed.start() == Eigen::Vector3d(50, 10, 5));
+  CHECK(reversed.goal() == Eigen::Vector3d(10, 50, 10));
+  CHECK(reversed.obstacles().size() == paper->obstacles().size());
+  CHECK(paper->WithMission(std::nullopt, Eigen::Vector3d(10, 50, 10)).start() == paper->start());
+  struct Case {
+    Eigen::Vector3d point;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{70, 20, 5},
+       "command line: --start: outside the bounds [[0, 0, 0], [60, 60, 30]], got [70, 20, 5]"},
+      {{30, 55, 0.2}, "command line: --start: below min_altitude (0.5 m), got [30, 55, 0.2]"},
+      // pillar_a: radius 3 at (21, 22): its surface is 1 m away.
+      {{25, 22, 15},
+       "command line: --start: within 4 m of obstacle 'pillar_a' (1 m), got [25, 22, 15]"},
+      {{NAN, 1, 1}, "command line: --start: must be finite, got [nan, 1, 1]"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.message);
+    CHECK_THROWS_WITH(paper->WithMission(c.point, std::nullopt), c.message);
+  }
+  // A moving obstacle's whole period counts: "circler" (radius 1.5) circles (27, 25, 6.5) at
+  // 2.5 m; its centre passes (27, 27.5, 6.5), so 3 m further out in +y it comes within 1.5 m.
+  CHECK_THROWS_WITH(
+      paper->WithMission(Eigen::Vector3d(27, 30.5, 6.5), std::nullopt, "UavNavEnv", "start"),
+      Catch::StartsWith("UavNavEnv: start: within 4 m of obstacle "));
+}
+
+TEST_CASE("A given mission replaces a generator's before sampling", "[layout][mission]") {
+  const auto gen = Generator();
+  const Eigen::Vector3d start(8, 8, 3), goal(32, 22, 15);
+  const Scenario given = gen->WithMission(start, goal);
+  for (uint64_t i : {0u, 5u, 9u}) {
+    const auto s = SampleLayout(given, i, kAccept);
+    CHECK(s->start() == start);
+    CHECK(s->goal() == goal);
+    // Each layout is built around the given mission (its corridor, its cut obstacles).
+    test::LayoutLimits limits;
+    limits.cutting_static = 1;
+    limits.max_bounding_m = 1.8;
+    test::CheckLayoutConstraints(*s, limits);
+  }
+  // The smallest area (40 x 30 x 20) must hold the given points.
+  CHECK_THROWS_WITH(
+      gen->WithMission(start, Eigen::Vector3d(45, 22, 15)),
+      "command line: --goal: outside the smallest area [[0, 0, 0], [40, 30, 20]], got "
+      "[45, 22, 15]");
 }
 
 }  // namespace

@@ -304,5 +304,29 @@ class BadInput(unittest.TestCase):
         self.assertEqual(env.observation_space.shape, (27,))
 
 
+
+class Missions(unittest.TestCase):
+    """start= and goal= fly another mission, checked as `uavnav eval --start/--goal`."""
+
+    def test_start_and_goal_replace_the_scenario_s(self):
+        env = uavnav.UavNavEnv(scenario=TEST_SCENARIO, start=(50, 10, 5), goal=(10, 50, 10))
+        np.testing.assert_array_equal(env.scenario.start, [50, 10, 5])
+        np.testing.assert_array_equal(env.scenario.goal, [10, 50, 10])
+        env.reset(seed=1000000)
+        np.testing.assert_array_equal(env.state()["position"], [50, 10, 5])
+        np.testing.assert_array_equal(env.goal, [10, 50, 10])
+
+    def test_bad_points_are_keyed_errors(self):
+        cases = [({"start": (20, 22, 15)}, "UavNavEnv: start: within 4 m of obstacle 'pillar_a'"),
+                 ({"goal": (70, 22, 15)}, "UavNavEnv: goal: outside the bounds"),
+                 ({"goal": (30, 55, 0.2)}, "UavNavEnv: goal: below min_altitude (0.5 m)"),
+                 ({"start": (1, 2)}, "UavNavEnv: start: expected 3 numbers (x, y, z), got 2")]
+        for kwargs, message in cases:
+            with self.subTest(kwargs=kwargs):
+                with self.assertRaises(ValueError) as caught:
+                    uavnav.UavNavEnv(scenario=TEST_SCENARIO, **kwargs)
+                self.assertIn(message, str(caught.exception))
+
+
 if __name__ == "__main__":
     unittest.main()

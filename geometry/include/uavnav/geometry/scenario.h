@@ -5,6 +5,7 @@
  */
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct EpisodeConfig {
   bool random_phase = false;
 };
 
+/** The clearance a given start or goal keeps from every obstacle (DESIGN §2), metres. */
+inline constexpr double kMissionEndpointClearanceM = 4.0;
+
 /**
  * A validated scenario (DESIGN §2). Immutable: the time-dependent state lives in World.
  * Obstacles are stored static first, then dynamic, each in file order.
@@ -55,6 +59,22 @@ class Scenario {
   static Scenario LoadFile(const std::string& path);
   /** Same as LoadFile for YAML text; `source` names it in error messages. */
   static Scenario FromYaml(const std::string& yaml_text, const std::string& source);
+
+  /**
+   * This scenario flying another mission (`--start x,y,z --goal x,y,z`, Python's start= and
+   * goal=): the given endpoints replace the file's (an absent one stays). On a generator they
+   * replace its mission and start/goal boxes before sampling, so that each layout is built
+   * around the given mission (and must then lie in the smallest area the layout can draw).
+   * Each given point must lie inside the bounds, at or above min_altitude, and keep
+   * kMissionEndpointClearanceM (a generator: its constraints' endpoint_clearance) from every
+   * obstacle of the file at all times (moving ones sampled over their period).
+   * @throws ConfigError(source, start_key or goal_key, ...) naming the point and the reason.
+   */
+  Scenario WithMission(const std::optional<Eigen::Vector3d>& start,
+                       const std::optional<Eigen::Vector3d>& goal,
+                       const std::string& source = "command line",
+                       const std::string& start_key = "--start",
+                       const std::string& goal_key = "--goal") const;
 
   /** The file's `name` ("unnamed" when it has none). */
   const std::string& name() const { return name_; }
