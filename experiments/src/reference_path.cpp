@@ -1,6 +1,12 @@
 #include "uavnav/experiments/reference_path.h"
 
+#include <map>
+#include <mutex>
+#include <string>
 #include <utility>
+
+#include "uavnav/core/yaml_reader.h"
+#include "uavnav/geometry/layout.h"
 
 namespace uavnav::experiments {
 
@@ -20,8 +26,24 @@ planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario>
 
 double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
                            const hybrid::EnvConfig& env) {
+  // The plan is a deterministic function of the scene and the envelope: every method of a
+  // bench (and every seed) flying the same layout reads one plan instead of planning it again.
+  const std::string key = geometry::ScenarioToYaml(*scenario) + "|" +
+                          core::FormatNumber(env.safety_distance_m) + "|" +
+                          core::FormatNumber(env.uav_radius_m) + "|" +
+                          (env.min_vertical_speed_mps < 0 ? "descent" : "climb");
+  static std::mutex mutex;
+  static std::map<std::string, double> lengths;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto found = lengths.find(key); found != lengths.end()) return found->second;
+  }
   const planning::PlanResult plan = PlanReferencePath(std::move(scenario), env);
-  return plan.solved() ? plan.length_m : 0.0;
+  const double length = plan.solved() ? plan.length_m : 0.0;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (lengths.size() >= 4096) lengths.clear();  // bounded in a long-lived process (Python)
+  lengths.emplace(key, length);
+  return length;
 }
 
 }  // namespace uavnav::experiments

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "test_files.h"
+#include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
@@ -254,6 +255,40 @@ TEST_CASE("rays: a trained checkpoint carries the observation and flies it", "[t
     o = env.Step(a).observation;
   }
   CHECK(env.steps() == 5);
+}
+
+TEST_CASE("A navigator trains on the missions suite and flies a mission it is given",
+          "[training][mission]") {
+  const std::string dir = testing::TempDir("train_missions");
+  std::ofstream(dir + "/env.yaml") << "observation: egocentric\naction_repeat: 5\nmax_steps: 30\n"
+                                      "min_vertical_speed: -0.75\nmax_vertical_speed: 0.75\n";
+  std::ofstream(dir + "/train.yaml")
+      << "name: tiny_navigator_sac\nscenario: " << UAVNAV_SOURCE_DIR
+      << "/configs/scenarios/missions_train.yaml\n"
+      << "env: env.yaml\nepisodes: 2\ncheckpoint_every: 1\n"
+      << "agent: {algorithm: sac, actor_hidden: [16, 16], critic_hidden: [16, 16], batch_size: "
+         "16}\n"
+      << "trainer: {seed: 4, replay_capacity: 500, learning_starts: 20}\n";
+  Train(LoadTrainingConfig(dir + "/train.yaml"), dir + "/out", -1, false);
+  hybrid::PolicyController controller(TrainingOutputs::In(dir + "/out").final_model);
+  CHECK(controller.agent().observation_dim() == 59);
+  CHECK(controller.metadata().at("train.name") == "tiny_navigator_sac");
+  CHECK(controller.metadata().at("train.scenario") == "missions_train");
+  hybrid::EnvConfig env = hybrid::ApplyEnvMetadata(hybrid::EnvConfig{}, controller.metadata());
+  CHECK(env.observation == hybrid::ObservationType::kEgocentric);
+  CHECK(MethodName(env, controller, true) == "tiny_navigator/sac+supervisor");
+  // A mission of its own on paper_test's obstacles: the env starts where it was told.
+  const auto paper = std::make_shared<const geometry::Scenario>(
+      geometry::Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) +
+                                   "/configs/scenarios/paper_test.yaml")
+          .WithMission(Eigen::Vector3d(50, 10, 5), Eigen::Vector3d(10, 50, 10)));
+  hybrid::UavNavEnv flight(paper, env);
+  policy::Observation o = flight.Reset(1000000);
+  CHECK(flight.position() == Eigen::Vector3d(50, 10, 5));
+  controller.Reset(flight, 1000000);
+  for (int step = 0; step < 5 && flight.running(); ++step)
+    o = flight.Step(controller.Act(flight, o)).observation;
+  CHECK(flight.steps() >= 1);
 }
 
 }  // namespace

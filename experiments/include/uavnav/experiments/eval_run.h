@@ -30,8 +30,10 @@ struct EvalRequest {
   std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
-  /** Another start and goal for the scenario (geometry::Scenario::WithMission), metres. */
-  std::optional<Eigen::Vector3d> start, goal;
+  /** Another start for the scenario (geometry::Scenario::WithMission), metres. */
+  std::optional<Eigen::Vector3d> start;
+  /** Another goal for the scenario, metres. */
+  std::optional<Eigen::Vector3d> goal;
   /** Supervisor config YAML (empty: the built-in defaults); used with evaluation.supervisor. */
   std::string supervisor_config;
   /** Episodes, seed, threads, supervisor on/off, record_episodes (reference fields are set here).
@@ -65,8 +67,10 @@ struct EvalOptions {
   std::string env = "configs/env/hybrid.yaml";
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
-  /** Another start and goal for the scenario (`--start x,y,z --goal x,y,z`), metres. */
-  std::optional<Eigen::Vector3d> start, goal;
+  /** Another start for the scenario (`--start x,y,z`), metres. */
+  std::optional<Eigen::Vector3d> start;
+  /** Another goal for the scenario (`--goal x,y,z`), metres. */
+  std::optional<Eigen::Vector3d> goal;
   /** Wrap the controller in the safety supervisor. */
   bool supervisor = false;
   /** Supervisor config YAML (empty: the built-in defaults). */

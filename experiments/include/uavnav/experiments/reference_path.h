@@ -20,7 +20,11 @@ namespace uavnav::experiments {
 planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario> scenario,
                                        const hybrid::EnvConfig& env);
 
-/** A repeatable RRT* reference path length around the static obstacles (0 if unsolved). */
+/**
+ * A repeatable RRT* reference path length around the static obstacles (0 if unsolved),
+ * remembered per scene and envelope (the last 4096 of them) so that methods flying the same
+ * layouts plan it once. Thread-safe.
+ */
 double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
                            const hybrid::EnvConfig& env);
 

@@ -181,6 +181,7 @@ struct LayoutConstraints {
  * file's bounds hold the largest area.
  */
 struct AreaSpec {
+  /** The area's size per axis, metres. */
   BoxRange size_m;
 };
 

@@ -56,8 +56,9 @@ struct EpisodeInfo {
   int supervisor_interventions = 0;
   /** Decisions in which the supervisor flew at least one substep. */
   int supervised_steps = 0;
-  /** The episode's start and goal (its layout's, on a generator scenario), metres. */
+  /** The episode's start (its layout's, on a generator scenario), metres. */
   double start[3] = {0.0, 0.0, 0.0};
+  /** The episode's goal, metres. */
   double goal[3] = {0.0, 0.0, 0.0};
   /** Where the UAV is after the last step (or Reset), metres. */
   double final_position[3] = {0.0, 0.0, 0.0};
