@@ -56,9 +56,8 @@ Scenario Scenario::WithMission(const std::optional<Eigen::Vector3d>& start,
     // Every obstacle of the file, at all times: a static one at its place, a moving one over
     // its period (the generator's constraint for the obstacles it draws).
     for (const Obstacle& o : obstacles_) {
-      const internal::MotionCheck m = internal::CheckMotion(o, *p, *p, 2000);
       const double c = o.dynamic
-                           ? m.start_clearance_m
+                           ? internal::CheckMotion(o, *p, *p, 2000).start_clearance_m
                            : SignedDistanceToShape(o, o.trajectory.Position(0.0), *p, nullptr);
       if (c < clearance) {
         throw ConfigError(source, key,
