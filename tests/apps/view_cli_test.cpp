@@ -48,7 +48,7 @@ TEST_CASE("eval --record writes a recording of the first episodes", "[cli][recor
   CHECK(rec.episodes[0].method == "hybrid/straight+supervisor");
   CHECK(rec.episodes[2].seed == 1000002);
   CHECK(rec.reference_path_m.empty());  // --no-reference
-  CHECK(rec.scenario_name == "paper_test");
+  CHECK(rec.scenario.name == "paper_test");
 
   REQUIRE(Cli("eval --controller straight --episodes 3 --no-reference --quiet --record " + dir +
               "/two.json --record-episodes 2").exit_code == 0);
@@ -95,10 +95,10 @@ TEST_CASE("view refuses bad recordings in one line naming the file", "[cli][view
   CHECK(Lines(run.err) == 1);
   CHECK_THAT(run.err, Catch::StartsWith("uavnav: " + dir + "/cut.json: not a JSON recording: parse error"));
 
-  std::ofstream(dir + "/v2.json") << "{\"format\": \"uavnav-recording\", \"version\": 2}";
-  run = Cli("view " + dir + "/v2.json --out " + dir + "/v.html" + bundle);
+  std::ofstream(dir + "/v3.json") << "{\"format\": \"uavnav-recording\", \"version\": 3}";
+  run = Cli("view " + dir + "/v3.json --out " + dir + "/v.html" + bundle);
   CHECK(run.exit_code == 2);
-  CHECK(run.err == "uavnav: " + dir + "/v2.json: version: this build reads version 1, got 2\n");
+  CHECK(run.err == "uavnav: " + dir + "/v3.json: version: this build reads versions 1 to 2, got 3\n");
 
   std::ofstream(dir + "/csv.json") << "[1, 2]";
   run = Cli("view " + dir + "/csv.json --out " + dir + "/v.html" + bundle);

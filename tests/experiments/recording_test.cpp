@@ -101,14 +101,14 @@ TEST_CASE("A recording survives JSON and a file, rounded to millimetres", "[reco
   const Recording back = RecordingFromJson(nlohmann::json::parse(text), "mem");
   CHECK(ToJson(back).dump() == text);
 
-  REQUIRE(back.obstacles.size() == scenario->obstacles().size());
-  for (size_t i = 0; i < back.obstacles.size(); ++i) {
+  REQUIRE(back.scenario.obstacles.size() == scenario->obstacles().size());
+  for (size_t i = 0; i < back.scenario.obstacles.size(); ++i) {
     const geometry::Obstacle& o = scenario->obstacles()[i];
-    CHECK(back.obstacles[i].name == o.name);
-    CHECK(back.obstacles[i].shape.type == o.shape.type);
-    CHECK(back.obstacles[i].dynamic == o.dynamic);
-    CHECK(back.obstacles[i].rotation.toRotationMatrix().isApprox(o.rotation, 1e-5));
-    if (o.dynamic) CHECK(back.obstacles[i].path_m.size() == 64);
+    CHECK(back.scenario.obstacles[i].name == o.name);
+    CHECK(back.scenario.obstacles[i].shape.type == o.shape.type);
+    CHECK(back.scenario.obstacles[i].dynamic == o.dynamic);
+    CHECK(back.scenario.obstacles[i].rotation.toRotationMatrix().isApprox(o.rotation, 1e-5));
+    if (o.dynamic) CHECK(back.scenario.obstacles[i].path_m.size() == 64);
   }
   CHECK(back.reference_path_m[1].x() == 30.0);  // millimetres
   CHECK(back.uav_radius_m == 0.3);
@@ -139,7 +139,7 @@ TEST_CASE("A recording survives JSON and a file, rounded to millimetres", "[reco
 
 TEST_CASE("No active obstacle: clearance is written as null and read back as +inf", "[recording]") {
   Recording rec;
-  rec.scenario_name = "empty";
+  rec.scenario.name = "empty";
   EpisodeRecording e;
   e.method = "m";
   e.outcome = hybrid::Outcome::kTimeout;
@@ -176,10 +176,13 @@ TEST_CASE("Bad recordings are refused naming the key and the problem", "[recordi
     edit(j);
     REQUIRE_THROWS_WITH(RecordingFromJson(j, "r.json"), message);
   };
-  refuse([](auto& j) { j["version"] = 2; }, "r.json: version: this build reads version 1, got 2");
+  refuse([](auto& j) { j["version"] = 3; },
+         "r.json: version: this build reads versions 1 to 2, got 3");
+  refuse([](auto& j) { j["version"] = 0; },
+         "r.json: version: this build reads versions 1 to 2, got 0");
   // Found by reading the loader beside tests/fuzz (regressions/recording).
   refuse([](auto& j) { j["version"] = 4294967297; },
-         "r.json: version: this build reads version 1, got 4294967297");
+         "r.json: version: this build reads versions 1 to 2, got 4294967297");
   refuse([](auto& j) { j["episodes"][0]["steps"] = INT64_MAX; },
          "r.json: episodes[0].steps: must be <= 1000000000, got 9223372036854775807");
   refuse([](auto& j) { j["scenario"]["start"][0] = 9007199254740993; },

@@ -4,17 +4,21 @@
  * Episode recordings (DESIGN §10): what `uavnav eval|bench --record...` writes and
  * `uavnav view` shows. A recording holds the scenario's geometry, the reference path and, per
  * episode, one entry per env step (decision): time, UAV position and velocity, clearance, the
- * supervisor's trigger and maneuver, and the positions of the active moving obstacles.
+ * supervisor's trigger and maneuver, and the positions of the active moving obstacles. An
+ * episode flown in another scene than the recording's scenario (a generator's layout, a bench
+ * method's own mission) carries that scene.
  *
- * On disk it is JSON, versioned (`"format": "uavnav-recording", "version": 1`), lengths in
- * integer millimetres, times in integer milliseconds (docs/viewer.md has the schema).
- * Everything loaded is therefore rounded to 1 mm / 1 ms; writing a loaded recording again gives
- * the same text.
+ * On disk it is JSON, versioned (`"format": "uavnav-recording", "version": 1` or 2), lengths in
+ * integer millimetres, times in integer milliseconds (docs/viewer.md has the schema). Version 2
+ * adds the episodes' own scenes (`"scenes"`, each episode's `"scene"` index); a recording whose
+ * episodes all flew its scenario is written as version 1, as before scenes existed. Everything
+ * loaded is rounded to 1 mm / 1 ms; writing a loaded recording again gives the same text.
  */
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,8 +31,10 @@
 
 namespace uavnav::experiments {
 
-/** The recording format version this build writes and reads. */
-inline constexpr int kRecordingVersion = 1;
+/** The newest recording format version this build writes and reads (2: episodes' own scenes). */
+inline constexpr int kRecordingVersion = 2;
+/** The oldest version this build reads (1: every episode flew the recording's scenario). */
+inline constexpr int kRecordingOldestVersion = 1;
 /** The value of the top-level "format" key. */
 inline constexpr const char* kRecordingFormat = "uavnav-recording";
 
@@ -51,6 +57,30 @@ struct RecordedObstacle {
   /** The closed path of the centre over one period (at most 120 s), 64 samples; static: empty. */
   std::vector<Eigen::Vector3d> path_m;
 };
+
+/**
+ * The geometry an episode was flown in: a scenario file, a generator's layout or a scenario
+ * with another mission.
+ */
+struct RecordedScene {
+  /** The scenario's name (a layout's: "<file name>[<layout index>]"). */
+  std::string name;
+  /** Lower corner of the flight volume, metres. */
+  Eigen::Vector3d bounds_min_m = Eigen::Vector3d::Zero();
+  /** Upper corner of the flight volume, metres. */
+  Eigen::Vector3d bounds_max_m = Eigen::Vector3d::Zero();
+  /** Lowest altitude the UAV may fly at, metres. */
+  double min_altitude_m = 0.0;
+  /** Start position, metres. */
+  Eigen::Vector3d start_m = Eigen::Vector3d::Zero();
+  /** Goal position, metres. */
+  Eigen::Vector3d goal_m = Eigen::Vector3d::Zero();
+  /** All obstacles of the scene: static first, then the dynamic pool. */
+  std::vector<RecordedObstacle> obstacles;
+};
+
+/** A scenario (or layout) as a recording holds it: 64 samples of every moving obstacle's path. */
+RecordedScene RecordScene(const geometry::Scenario& scenario);
 
 /** One recorded env step (decision); step 0 is the state after Reset. */
 struct RecordedStep {
@@ -80,37 +110,33 @@ struct EpisodeRecording {
   hybrid::Outcome outcome = hybrid::Outcome::kRunning;
   /** The episode's return (sum of rewards). */
   double episode_return = 0.0;
-  /** Indices into Recording::obstacles of the active moving obstacles, ascending. */
+  /**
+   * The scene flown, or null: the recording's scenario. One equal (as written, in millimetres)
+   * to the recording's scenario is that scenario too; ToJson writes only the others.
+   */
+  std::shared_ptr<const RecordedScene> scene;
+  /** Indices into the obstacles of the episode's scene of its active moving ones, ascending. */
   std::vector<int> moving_obstacles;
   /** Step 0 (after Reset), then one entry per env step. */
   std::vector<RecordedStep> steps;
 };
 
-/** A whole recording: scenario, reference path, episodes (any methods, any seeds). */
+/** A whole recording: scenario, reference path, episodes (any methods, any seeds, any scenes). */
 struct Recording {
-  /** The format version (kRecordingVersion). */
+  /**
+   * The format version it was read from (kRecordingVersion when made here). ToJson writes the
+   * oldest version that holds it: 1 unless an episode has its own scene.
+   */
   int version = kRecordingVersion;
-  /** The scenario's name. */
-  std::string scenario_name;
-  /** Lower corner of the flight volume, metres. */
-  Eigen::Vector3d bounds_min_m = Eigen::Vector3d::Zero();
-  /** Upper corner of the flight volume, metres. */
-  Eigen::Vector3d bounds_max_m = Eigen::Vector3d::Zero();
-  /** Lowest altitude the UAV may fly at, metres. */
-  double min_altitude_m = 0.0;
-  /** Start position, metres. */
-  Eigen::Vector3d start_m = Eigen::Vector3d::Zero();
-  /** Goal position, metres. */
-  Eigen::Vector3d goal_m = Eigen::Vector3d::Zero();
+  /** The scenario (for a generator, the file's base scenario; episodes carry their layouts). */
+  RecordedScene scenario;
   /** The env's UAV sphere radius, metres. */
   double uav_radius_m = 0.0;
   /** The env's safety distance, metres. */
   double safety_distance_m = 0.0;
   /** The env's success radius around the goal, metres. */
   double success_radius_m = 0.0;
-  /** All obstacles of the scenario: static first, then the dynamic pool. */
-  std::vector<RecordedObstacle> obstacles;
-  /** The RRT* reference path, start first; empty when it was not computed. */
+  /** The RRT* reference path of `scenario`, start first; empty when it was not computed. */
   planning::Path reference_path_m;
   /** The recorded episodes, in recording order. */
   std::vector<EpisodeRecording> episodes;
@@ -126,8 +152,9 @@ Recording MakeRecording(const geometry::Scenario& scenario, const hybrid::EnvCon
                         const planning::Path& reference);
 
 /**
- * Records one episode step by step. Begin after env.Reset, Record after every env step, Finish
- * once the episode ended. One per thread; not thread-safe.
+ * Records one episode step by step, with the scene the env flies (EpisodeRecording::scene).
+ * Begin after env.Reset, Record after every env step, Finish once the episode ended. One per
+ * thread; not thread-safe.
  */
 class EpisodeRecorder {
  public:
@@ -144,15 +171,24 @@ class EpisodeRecorder {
  private:
   void Append(const hybrid::UavNavEnv& env, const hybrid::SupervisorDecision* decision);
   EpisodeRecording episode_;
+  // The scene of the last episode, kept while the env flies the same scenario (a layout's seeds).
+  std::shared_ptr<const geometry::Scenario> scene_source_;
+  std::shared_ptr<const RecordedScene> scene_;
 };
 
-/** The recording as JSON (the schema in docs/viewer.md), in millimetres and milliseconds. */
+/**
+ * The recording as JSON (the schema in docs/viewer.md), in millimetres and milliseconds: version
+ * 1 when every episode flew the recording's scenario, else version 2 with each distinct other
+ * scene once under "scenes" (in order of first use) and each episode's index into it (-1: the
+ * recording's scenario).
+ */
 nlohmann::ordered_json ToJson(const Recording& recording);
 
 /**
  * Reads a recording from JSON.
  * @param json a parsed recording (ToJson's form).
  * @param source names the file in error messages.
+ * Reads versions kRecordingOldestVersion to kRecordingVersion.
  * @throws geometry::ConfigError "<source>: <key>: <problem>" for a wrong format or version, a
  * missing or mistyped key, or arrays of inconsistent lengths.
  */
