@@ -48,6 +48,8 @@ namespace {
 // A run ready to fly: its controller loaded, env and evaluation settings fixed, fingerprinted.
 struct PreparedRun {
   BenchRun run;
+  // The scenario this run flies: the bench's, or it with the method's own mission.
+  std::shared_ptr<const geometry::Scenario> scenario;
   hybrid::EnvConfig env;
   std::unique_ptr<hybrid::Controller> controller;
   EvaluationConfig evaluation;
@@ -88,13 +90,19 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       out.skipped[m.name] = "no checkpoint at " + files + " (train it: see models/README.md)";
       continue;
     }
+    // A method's own mission (checked by LoadBenchConfig), with its own reference path.
+    const bool mission = m.start || m.goal;
+    const auto scenario = mission ? std::make_shared<const geometry::Scenario>(
+                                        p.scenario->WithMission(m.start, m.goal))
+                                  : p.scenario;
     for (int64_t seed : seeds) {
       PreparedRun r;
+      r.scenario = scenario;
       r.run.method = m.name;
       r.run.training_seed = seed;
       r.run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
       r.env = hybrid::LoadEnvConfig(m.env);
-      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, p.scenario, &r.env);
+      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, scenario, &r.env);
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
       r.evaluation.episodes = m.episodes > 0 ? m.episodes : config.episodes;
@@ -102,11 +110,14 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.evaluation.threads = threads;
       r.evaluation.supervisor = m.supervisor;
       r.evaluation.supervisor_config = supervisor;
-      r.evaluation.reference_path_length_m = out.reference_path_length_m;
-      // Generated suites: each layout's own RRT* reference (planned once per layout).
-      r.evaluation.reference_per_layout = p.scenario->has_layout();
+      // A method's own mission is measured against its own reference only.
+      r.evaluation.reference_path_length_m = mission ? 0.0 : out.reference_path_length_m;
+      // Generated suites: each layout's own RRT* reference (planned once per layout); a method's
+      // own mission: its scenario's.
+      r.evaluation.reference_per_layout = p.scenario->has_layout() || mission;
       r.run.eval.fingerprint =
           EvalFingerprint(config.scenario, r.env, m.controller, r.run.checkpoint, r.evaluation);
+      AddMissionFingerprint(m.start, m.goal, &r.run.eval.fingerprint);
       run_fingerprints.push_back({{"method", m.name},
                                   {"training_seed", seed < 0 ? Json(nullptr) : Json(seed)},
                                   {"fingerprint", r.run.eval.fingerprint}});
@@ -138,7 +149,7 @@ BenchShard RunBenchShard(const BenchConfig& config, const ShardSpec& shard, int 
     r.evaluation.record_episodes =
         shard.count == 1 ? std::min(config.record_episodes, r.evaluation.episodes) : 0;
     BenchRun run = r.run;
-    run.eval = EvaluateShard(p.scenario, r.env, *r.controller, r.evaluation, shard,
+    run.eval = EvaluateShard(r.scenario, r.env, *r.controller, r.evaluation, shard,
                              r.run.eval.fingerprint, r.run.method, [&](int done, int total) {
                                if (progress) progress(label, done, total);
                              });
@@ -273,8 +284,10 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
       }
     }
     const BenchRun& head = whole.runs[first];
+    // The method's own reference (the bench's, or 0 for a method's own mission: its episodes
+    // carry theirs).
     const Metrics metrics = ComputeMetrics(
-        episodes, whole.reference_path_length_m,
+        episodes, head.eval.reference_path_length_m,
         steps > 0 ? 1e3 * seconds / steps : std::numeric_limits<double>::quiet_NaN());
     Json j = ToJson(metrics);
     j["profile"] = head.profile;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -52,6 +53,17 @@ std::string RateCell(const nlohmann::ordered_json& method, const std::string& ra
 void ReadSeeds(const std::string& source, const std::string& key, const YAML::Node& node,
                BenchMethod* method) {
   method->seeds = core::YamlSeedList(node, source, key);
+}
+
+// `start: [x, y, z]` and `goal: [x, y, z]`: three finite numbers (checked against the scenario
+// once every method is read).
+void ReadStart(const std::string& source, const std::string& key, const YAML::Node& node,
+               BenchMethod* method) {
+  method->start = core::YamlReader(source).Vector<3>(node, key);
+}
+void ReadGoal(const std::string& source, const std::string& key, const YAML::Node& node,
+              BenchMethod* method) {
+  method->goal = core::YamlReader(source).Vector<3>(node, key);
 }
 
 }  // namespace
@@ -102,6 +114,8 @@ BenchConfig LoadBenchConfig(const std::string& path) {
   }
   const auto fields = core::YamlFields<BenchMethod>()
                           .Custom("seeds", ReadSeeds)
+                          .Custom("start", ReadStart)
+                          .Custom("goal", ReadGoal)
                           .String("name", &BenchMethod::name)
                           .String("controller", &BenchMethod::controller)
                           .String("checkpoint", &BenchMethod::checkpoint)
@@ -144,6 +158,15 @@ BenchConfig LoadBenchConfig(const std::string& path) {
     m.checkpoint = core::ResolvePath(base, m.checkpoint);
     m.env = core::ResolvePath(base, m.env);
     config.methods.push_back(m);
+  }
+  // A method's own mission, checked as `uavnav eval --start/--goal` checks it.
+  std::optional<geometry::Scenario> scenario;
+  for (size_t k = 0; k < config.methods.size(); ++k) {
+    const BenchMethod& m = config.methods[k];
+    if (!m.start && !m.goal) continue;
+    if (!scenario) scenario = geometry::Scenario::LoadFile(config.scenario);
+    const std::string key = "methods[" + std::to_string(k) + "]";
+    scenario->WithMission(m.start, m.goal, path, key + ".start", key + ".goal");
   }
   return config;
 }

@@ -152,13 +152,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   if (!request.out.empty()) {
     fingerprint =
         EvalFingerprint(request.scenario, env, request.controller, request.checkpoint, config);
-    // Shards of another mission of the same file are another evaluation.
-    const auto point = [](const std::optional<Eigen::Vector3d>& p) {
-      return p ? nlohmann::ordered_json{p->x(), p->y(), p->z()} : nlohmann::ordered_json(nullptr);
-    };
-    if (request.start || request.goal) {
-      fingerprint["mission"] = {{"start", point(request.start)}, {"goal", point(request.goal)}};
-    }
+    AddMissionFingerprint(request.start, request.goal, &fingerprint);
   }
   out.shard =
       EvaluateShard(scenario, env, *flyer, config, request.shard, fingerprint, out.name, progress);

@@ -58,7 +58,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   // Reference length per layout index (deterministic, so whichever thread plans it first).
   std::map<uint64_t, double> references;
   std::mutex reference_mutex;
-  const bool per_layout = config.reference_per_layout && scenario->has_layout();
+  const bool per_layout = config.reference_per_layout;
 
   auto worker = [&](int w) {
     hybrid::UavNavEnv env(scenario, env_config);

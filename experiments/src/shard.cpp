@@ -242,6 +242,15 @@ Json EvalFingerprint(const std::string& scenario_path, const hybrid::EnvConfig& 
   return f;
 }
 
+void AddMissionFingerprint(const std::optional<Eigen::Vector3d>& start,
+                           const std::optional<Eigen::Vector3d>& goal, Json* fingerprint) {
+  if (!start && !goal) return;
+  const auto point = [](const std::optional<Eigen::Vector3d>& p) {
+    return p ? Json{p->x(), p->y(), p->z()} : Json(nullptr);
+  };
+  (*fingerprint)["mission"] = {{"start", point(start)}, {"goal", point(goal)}};
+}
+
 EvalShard EvaluateShard(std::shared_ptr<const geometry::Scenario> scenario,
                         const hybrid::EnvConfig& env_config, const hybrid::Controller& controller,
                         const EvaluationConfig& config, const ShardSpec& shard, Json fingerprint,

@@ -4,9 +4,11 @@
  * The comparison benchmark: every method on the same test episodes (DESIGN §7).
  */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,14 @@ struct BenchMethod {
    * many).
    */
   int episodes = 0;
+  /**
+   * Another start for this method (YAML `start: [x, y, z]`, metres), as `uavnav eval --start`
+   * gives one: geometry::Scenario::WithMission, checked when the config loads; none: the
+   * scenario's. The method then has its own reference path (per layout on a generator).
+   */
+  std::optional<Eigen::Vector3d> start;
+  /** Another goal for this method (YAML `goal: [x, y, z]`, metres); none: the scenario's. */
+  std::optional<Eigen::Vector3d> goal;
 };
 
 /** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */
@@ -63,7 +73,12 @@ struct BenchConfig {
 /** `pattern` with every "{seed}" replaced by the seed, e.g. models/hybrid_sac_s{seed}.policy. */
 std::string SeedCheckpoint(const std::string& pattern, int64_t seed);
 
-/** @throws geometry::ConfigError naming the file, key and value. */
+/**
+ * Loads a bench config; a method with `start:` or `goal:` has its mission checked against the
+ * scenario (Scenario::WithMission: inside the bounds, above min_altitude, clear of obstacles).
+ * @throws geometry::ConfigError naming the file, key and value
+ *   ("bench.yaml: methods[1].goal: below min_altitude (0.5 m), got [50, 50, 0.2]").
+ */
 BenchConfig LoadBenchConfig(const std::string& path);
 
 /** What RunBenchmark produced. */

@@ -35,7 +35,9 @@ struct EvaluationConfig {
    * For a generator scenario (a `layout:` section): plan the reference path of every layout
    * flown (ReferencePathLength on that layout, once per layout) and divide each episode's path
    * by its own layout's reference (EpisodeInfo::reference_path_length_m). Episodes whose layout
-   * has no reference (the planner found none) are left out of path_length_ratio.
+   * has no reference (the planner found none) are left out of path_length_ratio. On a fixed
+   * scenario, its one reference is planned so and set on every episode (a bench method's own
+   * mission).
    */
   bool reference_per_layout = false;
   /** Record episodes 0 .. record_episodes - 1 step by step (EvaluationResult::recordings). */

@@ -15,8 +15,10 @@
  * Evaluate does for one run; only timing (ms_per_step) can differ from the unsharded run.
  */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +109,16 @@ struct EvalShard : ShardHeader {
   /** Episodes recorded step by step (config.record_episodes of a whole run); not in shard files. */
   std::vector<EpisodeRecording> recordings;
 };
+
+/**
+ * Adds a mission given beside the scenario file (`--start/--goal`, a bench method's `start:` /
+ * `goal:`) to an evaluation's fingerprint as "mission": {"start", "goal"} (null for an end not
+ * given): shards of another mission of the same file are another evaluation. Nothing is added
+ * when neither is given.
+ */
+void AddMissionFingerprint(const std::optional<Eigen::Vector3d>& start,
+                           const std::optional<Eigen::Vector3d>& goal,
+                           nlohmann::ordered_json* fingerprint);
 
 /**
  * The fingerprint of an evaluation. `controller` or `checkpoint` (exactly one non-empty; the
