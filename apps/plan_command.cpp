@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_util.h"
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/layout.h"
+#include "uavnav/planning/layout_path_check.h"
 #include "uavnav/planning/planner_benchmark.h"
 #include "uavnav/planning/reference_planner.h"
 
@@ -19,6 +22,7 @@ struct PlanOptions {
   std::string planner = "rrtstar";
   double time_s = 1.0;
   uint32_t seed = 1;
+  std::optional<long long> episode_seed;
   bool json = false;
   std::string benchmark_log;
   int runs = 10;
@@ -30,8 +34,30 @@ void RunPlan(const PlanOptions& options) {
   // Before any OMPL generator exists: seeds what the library cannot seed itself (InformedRRT*'s
   // ellipsoid sampler, BIT*, the benchmark's runs).
   planning::SeedOmplGlobalRng(options.seed);
-  auto scenario =
+  const auto file =
       std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(options.scenario));
+  // A generator plans the layout an episode flies (the same one eval and training fly).
+  std::shared_ptr<const geometry::Scenario> scenario = file;
+  if (options.episode_seed && *options.episode_seed < 0) {
+    throw geometry::ConfigError("uavnav plan", "--episode-seed",
+                                "must be >= 0, got " + std::to_string(*options.episode_seed));
+  }
+  const uint64_t episode_seed = options.episode_seed.value_or(0);
+  if (file->has_layout() && !options.episode_seed) {
+    throw geometry::ConfigError(
+        "uavnav plan", "--episode-seed",
+        "missing: " + options.scenario + " is a layout generator (layout: section); give "
+        "--episode-seed N to plan the layout episode N flies");
+  }
+  if (file->has_layout()) {
+    scenario = geometry::SampleLayout(*file, geometry::LayoutIndex(*file, episode_seed),
+                                      planning::MakeLayoutPathCheck());
+  } else if (options.episode_seed) {
+    std::fprintf(stderr,
+                 "plan: note: %s is a fixed scenario: every episode has the same static obstacles, "
+                 "so --episode-seed changes nothing\n",
+                 options.scenario.c_str());
+  }
   planning::PlannerConfig config;
   config.planner = planning::ParsePlannerType(options.planner, "uavnav plan", "--planner");
   if (!(std::isfinite(options.time_s) && options.time_s > 0)) {
@@ -58,6 +84,13 @@ void RunPlan(const PlanOptions& options) {
   const double straight = (scenario->goal() - scenario->start()).norm();
   if (options.json) {
     Json out;
+    out["scenario"] = scenario->name();
+    if (file->has_layout()) {
+      out["episode_seed"] = episode_seed;
+      out["layout_index"] = geometry::LayoutIndex(*file, episode_seed);
+    }
+    out["start"] = ToJson(scenario->start());
+    out["goal"] = ToJson(scenario->goal());
     out["status"] = planning::ToString(result.status);
     out["planner"] = planning::ToString(result.planner);
     out["length"] = result.length_m;
@@ -101,6 +134,9 @@ void AddPlanCommand(CLI::App& app) {
   cmd->add_option("--time", options->time_s, "Planning time limit, seconds (default 1)");
   cmd->add_option("--seed", options->seed,
                   "Seed of the planner's generators and of OMPL's global seed (default 1)");
+  cmd->add_option("--episode-seed", options->episode_seed,
+                  "For a layout generator (layout: section, e.g. generated_test.yaml): plan the "
+                  "layout episode N flies (as eval and scene --seed N draw it); required there");
   cmd->add_flag("--json", options->json, "Print JSON instead of a summary");
   cmd->add_option("--benchmark-log", options->benchmark_log,
                   "Also run ompl::tools::Benchmark (rrtstar, informed_rrtstar, prmstar; --time "
