@@ -52,12 +52,11 @@ void AddEvalCommand(CLI::App& app) {
                   "Fly another mission: start x,y,z in metres (replaces the scenario's, or a "
                   "generator's mission before sampling)");
   cmd->add_option("--goal", a->goal, "Fly another mission: goal x,y,z in metres");
-  auto* env_option =
-      cmd->add_option(
-             "--env", o->env,
-             "Environment config YAML (profile, limits, rewards); with --checkpoint, its recorded "
-             "profile, observation and goal_reward apply unless --env is given")
-          ->capture_default_str();
+  auto* env_option = cmd->add_option(
+      "--env", o->env,
+      "Environment config YAML (profile, limits, rewards); default: the built-in values of "
+      "configs/env/hybrid.yaml (from any folder), with --checkpoint the checkpoint's recorded "
+      "env settings (observation, decision interval, action limits) over them");
   cmd->add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
       ->capture_default_str();

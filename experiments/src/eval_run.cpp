@@ -71,6 +71,9 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   if (shard.count > 1 && !options.record.empty()) {
     throw name.Error("record", "not with " + name("shard") + " (record an unsharded eval)");
   }
+  if (options.env_given && options.env.empty()) {
+    throw name.Error("env", "expected an env config file, got ''");
+  }
   // Refuse an unwritable output before the evaluation, not after it.
   name.RequireFolder("episodes_csv", options.episodes_csv);
   name.RequireFolder("out", options.out);
@@ -127,7 +130,9 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
     scenario = std::make_shared<const geometry::Scenario>(
         scenario->WithMission(request.start, request.goal));
   }
-  hybrid::EnvConfig env = hybrid::LoadEnvConfig(request.env);
+  // No file: the built-in configs/env/hybrid.yaml, so that eval runs from any folder.
+  hybrid::EnvConfig env =
+      request.env.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(request.env);
   // A checkpoint's env settings apply unless the env file was chosen.
   const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
       request.controller, request.checkpoint, scenario, &env, !request.env_given);

@@ -145,6 +145,12 @@ EnvConfig LoadEnvConfig(const std::string& path) {
   return EnvConfigFromYaml(internal::ReadTextFile(path), path);
 }
 
+EnvConfig BuiltInHybridEnvConfig() {
+  EnvConfig config;
+  config.goal_reward = GoalReward::kDifference;
+  return config;
+}
+
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source) {
   EnvConfig config;
   Fields().ReadText(yaml_text, source, &config);  // an empty document keeps every default

@@ -20,12 +20,13 @@ struct Run {
   std::string out, err;
 };
 
-// `env` holds variable assignments put before the command (e.g. "UAVNAV_VIEWER_BUNDLE=x").
-inline Run Cli(const std::string& args, const std::string& env = "") {
+// Runs uavnav from folder `dir`; `env` holds variable assignments put before the command
+// (e.g. "UAVNAV_VIEWER_BUNDLE=x").
+inline Run CliIn(const std::string& dir, const std::string& args, const std::string& env = "") {
   const std::string err_file = std::string(UAVNAV_BINARY_DIR) + "/cli_test_stderr." +
                                std::to_string(static_cast<long>(getpid())) + ".txt";
-  const std::string command = std::string("cd ") + UAVNAV_SOURCE_DIR + " && " + env + " " +
-                              UAVNAV_CLI + " " + args + " 2>" + err_file;
+  const std::string command =
+      "cd " + dir + " && " + env + " " + UAVNAV_CLI + " " + args + " 2>" + err_file;
   Run run;
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
@@ -40,6 +41,11 @@ inline Run Cli(const std::string& args, const std::string& env = "") {
   run.err = text.str();
   std::remove(err_file.c_str());
   return run;
+}
+
+// Runs uavnav from the repository root, as a user of the checkout does.
+inline Run Cli(const std::string& args, const std::string& env = "") {
+  return CliIn(UAVNAV_SOURCE_DIR, args, env);
 }
 
 }  // namespace uavnav::testing

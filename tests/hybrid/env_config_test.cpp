@@ -81,6 +81,15 @@ TEST_CASE("the shipped env files load", "[env_config]") {
   CHECK(extended.observation == ObservationType::kExtended27);
 }
 
+TEST_CASE("the built-in hybrid env is configs/env/hybrid.yaml, every field", "[env_config]") {
+  const auto file = FieldValues(LoadEnvConfig(kEnvDir + "hybrid.yaml"));
+  const auto built_in = FieldValues(BuiltInHybridEnvConfig());
+  REQUIRE(file.size() == built_in.size());
+  for (const auto& [key, value] : file) CHECK(key + ": " + built_in.at(key) == key + ": " + value);
+  // Not the plain defaults (which are the paper's reward).
+  CHECK(FieldValues(EnvConfig{}) != file);
+}
+
 TEST_CASE("keys map one-to-one onto fields; absent keys keep defaults", "[env_config]") {
   const EnvConfig c = EnvConfigFromYaml(
       "profile: paper\nobservation: extended27\ndt: 0.05\nmax_steps: 1000\n"

@@ -26,7 +26,7 @@ struct EvalRequest {
   std::string checkpoint;
   /** Scenario YAML file. */
   std::string scenario;
-  /** Env config YAML file. */
+  /** Env config YAML file; empty: hybrid::BuiltInHybridEnvConfig() (configs/env/hybrid.yaml). */
   std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
@@ -63,8 +63,11 @@ struct EvalOptions {
   std::string checkpoint;
   /** Scenario YAML file. */
   std::string scenario = "configs/scenarios/paper_test.yaml";
-  /** Env config YAML file. */
-  std::string env = "configs/env/hybrid.yaml";
+  /**
+   * Env config YAML file; empty (the default): the built-in values of configs/env/hybrid.yaml
+   * (hybrid::BuiltInHybridEnvConfig), whatever the working directory.
+   */
+  std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
   /** Another start for the scenario (`--start x,y,z`), metres. */

@@ -167,6 +167,13 @@ struct EnvConfig {
  */
 EnvConfig LoadEnvConfig(const std::string& path);
 
+/**
+ * The values of configs/env/hybrid.yaml (EnvConfig's defaults with goal_reward difference): the
+ * env `uavnav eval` flies without --env, from any working directory (a test keeps the file and
+ * these values equal).
+ */
+EnvConfig BuiltInHybridEnvConfig();
+
 /** Same as LoadEnvConfig for YAML text; `source` names it in error messages. */
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source);
 
