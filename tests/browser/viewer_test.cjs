@@ -1,6 +1,8 @@
 // Drives the replay viewer in headless Chromium (Debian's /usr/bin/chromium via playwright-core):
-// the self-contained HTML from file://, then the same recording served by `uavnav view --serve`.
+// the self-contained HTML from file://, then the same recording served by `uavnav view --serve`,
+// then a recording of a generated suite, whose every episode must show its own layout.
 // usage: node viewer_test.cjs VIEWER.html RECORDING.json SCREENSHOT.png UAVNAV_CLI
+//                             GENERATED.html GENERATED.json
 // Prints one line per check and "N passed, N failed"; exits 1 on any failure.
 'use strict';
 const fs = require('fs');
@@ -17,7 +19,7 @@ try {
   process.exit(1);
 }
 
-const [html, recordingPath, screenshot, cli] = process.argv.slice(2);
+const [html, recordingPath, screenshot, cli, generatedHtml, generatedPath] = process.argv.slice(2);
 const recording = JSON.parse(fs.readFileSync(recordingPath, 'utf8'));
 let passed = 0;
 let failed = 0;
@@ -42,10 +44,18 @@ async function openPage(browser, url, errors) {
   return page;
 }
 
-// The first episode of another method on the same seed as episode `i`, or -1.
+// The scene episode `i` of recording `rec` flew, from the file itself (docs/viewer.md: version
+// 2's `scene` indexes `scenes`, -1 or version 1: the recording's scenario).
+function rawScene(rec, i) {
+  const e = rec.episodes[i];
+  return rec.version >= 2 && e.scene >= 0 ? rec.scenes[e.scene] : rec.scenario;
+}
+
+// The first episode of another method on the same seed, in the same scene, as episode `i`, or -1.
 function otherMethodSameSeed(i) {
   const e = recording.episodes[i];
-  return recording.episodes.findIndex((o) => o.seed === e.seed && o.method !== e.method);
+  const scene = rawScene(recording, i);
+  return recording.episodes.findIndex((o, j) => o.seed === e.seed && o.method !== e.method && rawScene(recording, j) === scene);
 }
 
 async function fileChecks(browser) {
@@ -98,6 +108,21 @@ async function fileChecks(browser) {
     check('several methods overlaid on one seed', shown.length >= 2, shown.join(', '));
   }
 
+  // A method with a mission of its own (bench_small.yaml's start: / goal:) flew another scene:
+  // it is drawn, and not overlaid on the file's mission (nor they on it).
+  const own = recording.episodes.findIndex((e, i) => rawScene(recording, i) !== recording.scenario);
+  check('the bench recording has a method with its own mission (version 2)', recording.version === 2 && own >= 0,
+    `version ${recording.version}`);
+  if (own >= 0) {
+    const ownMethod = recording.episodes[own].method;
+    await checkDrawnScene(page, recording, own, 'own mission');
+    const alone = await page.evaluate((ii) => { window.uavnav.select(ii); return window.uavnav.shownMethods(); }, own);
+    check('an own-mission flight is shown alone', alone.length === 1 && alone[0] === ownMethod, alone.join(', '));
+    await checkDrawnScene(page, recording, 0, 'back to the file\'s mission');
+    const others = await page.evaluate(() => window.uavnav.shownMethods());
+    check('the file\'s mission overlays no own-mission flight', others.length >= 2 && !others.includes(ownMethod), others.join(', '));
+  }
+
   // A supervised step shows the maneuver in the HUD.
   const sup = recording.episodes.map((e, i) => [i, e.trigger.findIndex((x) => x !== 0)]).find(([, k]) => k > 0);
   if (sup) {
@@ -118,6 +143,66 @@ async function fileChecks(browser) {
   await page.screenshot({ path: screenshot });
   check('screenshot written', fs.existsSync(screenshot) && fs.statSync(screenshot).size > 10000, screenshot);
   check('no console errors (file://)', errors.length === 0, errors.join(' | '));
+  await page.close();
+}
+
+const close = (a, b) => a.length === b.length && a.every((x, k) => Math.abs(x - b[k]) < 1e-9);
+const mm = (a) => a.map((x) => x / 1000);
+
+// What the page draws for episode i against the recording's own data: the scene's name, bounds,
+// start and goal; every static obstacle at its place; exactly the episode's moving ones shown.
+async function checkDrawnScene(page, rec, i, label) {
+  const want = rawScene(rec, i);
+  const e = rec.episodes[i];
+  const got = await page.evaluate((ii) => { window.uavnav.select(ii); window.uavnav.seek(0); return window.uavnav.drawnScene(); }, i);
+  check(`${label}: episode ${i} draws scene ${want.name}`, got.name === want.name, got.name);
+  check(`${label}: episode ${i} bounds, start and goal`,
+    close(got.boundsMin, mm(want.bounds_min)) && close(got.boundsMax, mm(want.bounds_max)) &&
+    close(got.start, mm(want.start)) && close(got.goal, mm(want.goal)),
+    `${got.start} -> ${got.goal} in ${got.boundsMin}..${got.boundsMax}`);
+  check(`${label}: episode ${i} draws its ${want.obstacles.length} obstacles`, got.obstacles.length === want.obstacles.length &&
+    got.obstacles.every((o, k) => o.name === want.obstacles[k].name), `${got.obstacles.length} drawn`);
+  const statics = want.obstacles.map((o, k) => [o, k]).filter(([o]) => !o.dynamic);
+  check(`${label}: episode ${i}: ${statics.length} static obstacles shown where the file puts them`,
+    statics.every(([o, k]) => got.obstacles[k].visible && close(got.obstacles[k].position, mm(o.position))));
+  const shownMoving = got.obstacles.map((o, k) => [o, k]).filter(([o]) => o.dynamic && o.visible).map(([, k]) => k);
+  check(`${label}: episode ${i}: exactly its moving obstacles shown`, JSON.stringify(shownMoving) === JSON.stringify(e.moving_obstacles),
+    `${shownMoving} vs ${e.moving_obstacles}`);
+  // At step 0 each moving one is where the recording has it.
+  const m = e.moving_obstacles.length;
+  check(`${label}: episode ${i}: moving obstacles at their recorded step-0 positions`,
+    e.moving_obstacles.every((k, b) => close(got.obstacles[k].position, mm(e.obstacles.slice(3 * b, 3 * b + 3)))), `${m} moving`);
+  return got;
+}
+
+// A generated suite's recording: each episode shows its own layout, also when picked in the UI.
+async function generatedChecks(browser) {
+  const rec = JSON.parse(fs.readFileSync(generatedPath, 'utf8'));
+  const errors = [];
+  const page = await openPage(browser, `file://${path.resolve(generatedHtml)}`, errors);
+  check('generated: ready from file://', await page.evaluate(() => window.uavnav.ready === true),
+    await page.evaluate(() => window.uavnav.error || ''));
+  const names = new Set(rec.episodes.map((e, i) => rawScene(rec, i).name));
+  check('generated: the recording holds several layouts (version 2)', rec.version === 2 && names.size >= 2,
+    `version ${rec.version}, scenes ${[...names]}`);
+  check('generated: the file\'s own scenario has no obstacles to show', rec.scenario.obstacles.length === 0);
+  const drawn = [];
+  for (let i = 0; i < rec.episodes.length; ++i) drawn.push(await checkDrawnScene(page, rec, i, 'generated'));
+  check('generated: obstacles drawn for every episode', drawn.every((d) => d.obstacles.length > 0));
+  // Through the episode selector, as a user does it: the last episode's seed, then the first's.
+  const last = rec.episodes.length - 1;
+  await page.selectOption('#uavnav-episode', String(rec.episodes[last].seed));
+  const picked = await page.evaluate(() => ({ i: window.uavnav.selected(), scene: window.uavnav.drawnScene().name, hud: document.getElementById('uavnav-hud').textContent }));
+  check('generated: the episode selector shows the picked episode\'s layout', picked.i === last && picked.scene === rawScene(rec, last).name,
+    `episode ${picked.i}, scene ${picked.scene}`);
+  check('generated: the HUD names the layout', picked.hud.includes(rawScene(rec, last).name), picked.hud);
+  await page.selectOption('#uavnav-episode', String(rec.episodes[0].seed));
+  const back = await page.evaluate(() => window.uavnav.drawnScene().name);
+  check('generated: and back to the first layout', back === rawScene(rec, 0).name, back);
+  const hook = await page.evaluate((ii) => window.uavnav.episodeScene(ii), last);
+  check('generated: episodeScene(i) gives the episode\'s scene', hook.name === rawScene(rec, last).name &&
+    hook.obstacles === rawScene(rec, last).obstacles.length && close(hook.goal, mm(rawScene(rec, last).goal)));
+  check('no console errors (generated)', errors.length === 0, errors.join(' | '));
   await page.close();
 }
 
@@ -157,6 +242,7 @@ async function serveChecks(browser) {
   try {
     await fileChecks(browser);
     await serveChecks(browser);
+    await generatedChecks(browser);
   } finally {
     await browser.close();
   }

@@ -54,26 +54,28 @@ function lineFrom(points, material) {
   return new THREE.Line(g, material);
 }
 
-// The static part of the scene: bounds, floor grid, obstacles, start, goal, reference path.
-function buildWorld(rec, scene) {
-  const s = rec.scenario;
-  const [x0, y0, z0] = s.boundsMin;
-  const [x1, y1, z1] = s.boundsMax;
+// The static part of one scene (the recording's scenario, or an episode's own): bounds, floor
+// grid, obstacles, start, goal and, for the recording's scenario, the reference path. All in one
+// group, so that switching to an episode of another scene swaps it whole.
+function buildWorld(rec, sc, scene) {
+  const group = new THREE.Group();
+  const [x0, y0, z0] = sc.boundsMin;
+  const [x1, y1, z1] = sc.boundsMax;
   const grid = [];
-  const spacing = 5;
+  const spacing = Math.max(x1 - x0, y1 - y0) > 200 ? 10 : 5;
   for (let x = Math.ceil(x0 / spacing) * spacing; x <= x1 + 1e-9; x += spacing) grid.push(x, y0, z0, x, y1, z0);
   for (let y = Math.ceil(y0 / spacing) * spacing; y <= y1 + 1e-9; y += spacing) grid.push(x0, y, z0, x1, y, z0);
   const gridGeometry = new THREE.BufferGeometry();
   gridGeometry.setAttribute('position', new THREE.Float32BufferAttribute(grid, 3));
-  scene.add(new THREE.LineSegments(gridGeometry, new THREE.LineBasicMaterial({ color: 0xb8c0cc })));
+  group.add(new THREE.LineSegments(gridGeometry, new THREE.LineBasicMaterial({ color: 0xb8c0cc })));
   const floor = new THREE.Mesh(new THREE.PlaneGeometry(x1 - x0, y1 - y0),
     new THREE.MeshBasicMaterial({ color: 0xf1f3f6, side: THREE.DoubleSide }));
   floor.position.set((x0 + x1) / 2, (y0 + y1) / 2, z0 - 0.01);
-  scene.add(floor);
+  group.add(floor);
   const box = new THREE.Box3(new THREE.Vector3(x0, y0, z0), new THREE.Vector3(x1, y1, z1));
-  scene.add(new THREE.Box3Helper(box, 0x6c757d));
+  group.add(new THREE.Box3Helper(box, 0x6c757d));
 
-  const obstacles = s.obstacles.map((o) => {
+  const obstacles = sc.obstacles.map((o) => {
     const material = o.dynamic
       ? new THREE.MeshStandardMaterial({ color: 0xf4a261, roughness: 0.6, transparent: true, opacity: 0.85 })
       : new THREE.MeshStandardMaterial({ color: 0x8a9bb0, roughness: 0.8, transparent: true, opacity: 0.9 });
@@ -81,38 +83,50 @@ function buildWorld(rec, scene) {
     mesh.quaternion.set(o.rotation[1], o.rotation[2], o.rotation[3], o.rotation[0]);
     mesh.position.set(...o.position);
     mesh.visible = !o.dynamic;
-    scene.add(mesh);
+    group.add(mesh);
     let path = null;
     if (o.dynamic && o.path.length >= 6) {
       const loop = Array.from(o.path).concat([o.path[0], o.path[1], o.path[2]]);
       path = lineFrom(loop, new THREE.LineDashedMaterial({ color: 0xe09f5a, dashSize: 0.6, gapSize: 0.4 }));
       path.computeLineDistances();
       path.visible = false;
-      scene.add(path);
+      group.add(path);
     }
     return { mesh, path };
   });
 
   const start = new THREE.Mesh(new THREE.SphereGeometry(0.5, 24, 12),
     new THREE.MeshStandardMaterial({ color: 0x2a9d8f }));
-  start.position.set(...s.start);
-  scene.add(start);
-  const goal = new THREE.Mesh(new THREE.SphereGeometry(Math.max(s.successRadius, 0.3), 32, 16),
+  start.position.set(...sc.start);
+  group.add(start);
+  const goal = new THREE.Mesh(new THREE.SphereGeometry(Math.max(rec.scenario.successRadius, 0.3), 32, 16),
     new THREE.MeshStandardMaterial({ color: 0xe63946, transparent: true, opacity: 0.45 }));
-  goal.position.set(...s.goal);
-  scene.add(goal);
-  for (const [p, label, color] of [[s.start, 'start', '#2a9d8f'], [s.goal, 'goal', '#e63946']]) {
+  goal.position.set(...sc.goal);
+  group.add(goal);
+  for (const [p, label, color] of [[sc.start, 'start', '#2a9d8f'], [sc.goal, 'goal', '#e63946']]) {
     const sprite = textSprite(label, color);
     sprite.position.set(p[0], p[1], p[2] + 1.8);
-    scene.add(sprite);
+    group.add(sprite);
   }
-  if (rec.referencePath.length >= 6) {
+  // The reference path was planned for the recording's scenario only.
+  if (sc === rec.scenario && rec.referencePath.length >= 6) {
     const ref = lineFrom(rec.referencePath,
       new THREE.LineDashedMaterial({ color: 0x3a86ff, dashSize: 1.0, gapSize: 0.5 }));
     ref.computeLineDistances();
-    scene.add(ref);
+    group.add(ref);
   }
-  return obstacles;
+  scene.add(group);
+  return { scene: sc, group, obstacles, start, goal };
+}
+
+function disposeGroup(group) {
+  group.traverse((o) => {
+    if (o.geometry) o.geometry.dispose();
+    if (o.material) {
+      if (o.material.map) o.material.map.dispose();
+      o.material.dispose();
+    }
+  });
 }
 
 // The objects of one shown episode: the UAV sphere, its trail, supervised segments, labels.
@@ -187,17 +201,33 @@ function start(raw) {
   sun.position.set(-30, -50, 80);
   scene.add(sun);
 
-  const s = rec.scenario;
-  const center = new THREE.Vector3().fromArray(s.boundsMin).add(new THREE.Vector3().fromArray(s.boundsMax)).multiplyScalar(0.5);
-  const extent = Math.max(s.boundsMax[0] - s.boundsMin[0], s.boundsMax[1] - s.boundsMin[1]);
-  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 20 * extent);
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 1000);
   camera.up.set(0, 0, 1);
-  camera.position.set(center.x - 0.55 * extent, center.y - 1.05 * extent, center.z + 0.75 * extent);
   const controls = new OrbitControls(camera, renderer.domElement);
-  controls.target.copy(center).setZ(s.boundsMin[2] + 5);
-  controls.update();
+  // The view of a scene's bounds, from the south-west, above.
+  function frameBounds(sc) {
+    const center = new THREE.Vector3().fromArray(sc.boundsMin).add(new THREE.Vector3().fromArray(sc.boundsMax)).multiplyScalar(0.5);
+    const extent = Math.max(sc.boundsMax[0] - sc.boundsMin[0], sc.boundsMax[1] - sc.boundsMin[1]);
+    camera.far = 20 * extent;
+    camera.updateProjectionMatrix();
+    camera.position.set(center.x - 0.55 * extent, center.y - 1.05 * extent, center.z + 0.75 * extent);
+    controls.target.copy(center).setZ(sc.boundsMin[2] + 5);
+    controls.update();
+  }
+  const sameBounds = (a, b) => a.boundsMin.every((x, k) => x === b.boundsMin[k]) && a.boundsMax.every((x, k) => x === b.boundsMax[k]);
 
-  const obstacles = buildWorld(rec, scene);
+  // The scene drawn: the primary episode's (rebuilt when an episode of another scene is selected).
+  let world = null;
+  function showScene(sc) {
+    if (world && world.scene === sc) return;
+    const reframe = !world || !sameBounds(world.scene, sc);
+    if (world) {
+      scene.remove(world.group);
+      disposeGroup(world.group);
+    }
+    world = buildWorld(rec, sc, scene);
+    if (reframe) frameBounds(sc);
+  }
   const methodColor = new Map(rec.methods.map((m, i) => [m, METHOD_COLORS[i % METHOD_COLORS.length]]));
 
   const state = {
@@ -230,18 +260,22 @@ function start(raw) {
       f.group.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
     }
     const main = rec.episodes[state.primary];
+    showScene(main.scene);
+    // Overlaid: the other methods on the same seed in the same scene (a method with a mission
+    // of its own flew another scene).
     const shown = [state.primary];
     for (const [method, idx] of rec.bySeedMethod.get(main.seed)) {
-      if (idx !== state.primary && state.overlays.has(method)) shown.push(idx);
+      if (idx !== state.primary && state.overlays.has(method) && rec.episodes[idx].scene === main.scene) shown.push(idx);
     }
     // Overlays first, the primary drawn last (on top).
     state.flights = shown.slice(1).map((i) => buildFlight(rec, rec.episodes[i], methodColor.get(rec.episodes[i].method), false, scene));
     state.flights.push(buildFlight(rec, main, methodColor.get(main.method), true, scene));
     state.duration = Math.max(...shown.map((i) => rec.episodes[i].t[rec.episodes[i].t.length - 1]));
-    // Every shown episode has the same seed, hence the same obstacle motion: take the longest.
+    // Every shown episode has the same seed and scene, hence the same obstacle motion: take the
+    // longest.
     state.obstacleSource = shown.map((i) => rec.episodes[i]).reduce((a, b) => (b.t.length > a.t.length ? b : a));
-    obstacles.forEach((o, i) => {
-      if (!s.obstacles[i].dynamic) return;
+    world.obstacles.forEach((o, i) => {
+      if (!main.scene.obstacles[i].dynamic) return;
       const active = main.moving.includes(i);
       o.mesh.visible = active;
       if (o.path) o.path.visible = active;
@@ -269,7 +303,7 @@ function start(raw) {
       const e = f.episode;
       f.step = positionAt(e, e.p, 3, 0, t, f.uav.position);
       f.drop.position.copy(f.uav.position);
-      f.drop.scale.set(1, 1, f.uav.position.z - s.boundsMin[2]);
+      f.drop.scale.set(1, 1, f.uav.position.z - world.scene.boundsMin[2]);
       f.trail.geometry.setDrawRange(0, f.step + 1);
       if (f.supervised) {
         let count = 0;
@@ -283,7 +317,7 @@ function start(raw) {
     const src = state.obstacleSource;
     if (src) {
       const m = src.moving.length;
-      src.moving.forEach((i, j) => positionAt(src, src.obstacles, 3 * m, 3 * j, t, obstacles[i].mesh.position));
+      src.moving.forEach((i, j) => positionAt(src, src.obstacles, 3 * m, 3 * j, t, world.obstacles[i].mesh.position));
     }
     const main = state.flights[state.flights.length - 1];
     ui.setTime(t, state.duration, main.step, main.episode, state.playing);
@@ -339,6 +373,29 @@ function start(raw) {
       return Array.from(f.trail.geometry.getAttribute('position').array.slice(0, 3 * (f.step + 1)));
     },
     shownMethods: () => state.flights.map((f) => f.episode.method),
+    // Episode i's scene as decoded from the recording (-1: the recording's scenario).
+    episodeScene: (i) => {
+      const sc = rec.episodes[i].scene;
+      return {
+        id: sc.id, name: sc.name, boundsMin: sc.boundsMin, boundsMax: sc.boundsMax,
+        start: sc.start, goal: sc.goal, obstacles: sc.obstacles.length,
+      };
+    },
+    // What is drawn now: the scene's bounds, start and goal meshes, every obstacle mesh.
+    drawnScene: () => ({
+      id: world.scene.id,
+      name: world.scene.name,
+      boundsMin: world.scene.boundsMin,
+      boundsMax: world.scene.boundsMax,
+      start: world.start.position.toArray(),
+      goal: world.goal.position.toArray(),
+      obstacles: world.obstacles.map((o, i) => ({
+        name: world.scene.obstacles[i].name,
+        dynamic: world.scene.obstacles[i].dynamic,
+        visible: o.mesh.visible,
+        position: o.mesh.position.toArray(),
+      })),
+    }),
   });
   rebuild();
   requestAnimationFrame(frame);

@@ -1,7 +1,9 @@
-// Decodes a uavnav recording (README "Recordings": version 1, millimetres and milliseconds)
-// into metres and seconds, and answers "which step is at time t".
+// Decodes a uavnav recording (docs/viewer.md: versions 1 and 2, millimetres and milliseconds)
+// into metres and seconds, and answers "which step is at time t". Version 2 adds the episodes'
+// own scenes (a generator's layouts, a bench method's own mission): `scenes` and each episode's
+// `scene` index (-1: the recording's scenario).
 export const FORMAT = 'uavnav-recording';
-export const VERSION = 1;
+export const VERSIONS = [1, 2];
 
 function metres(array, key) {
   if (!Array.isArray(array)) throw new Error(`${key}: expected an array`);
@@ -10,38 +12,57 @@ function metres(array, key) {
   return out;
 }
 
-export function decodeRecording(raw) {
-  if (!raw || raw.format !== FORMAT) throw new Error(`not a uavnav recording (format ${JSON.stringify(raw && raw.format)})`);
-  if (raw.version !== VERSION) throw new Error(`recording version ${raw.version}, this viewer reads ${VERSION}`);
-  const s = raw.scenario;
-  const scenario = {
+// A scene's geometry (the keys every scene has), `key` naming it in errors.
+function decodeScene(s, key, id) {
+  if (!s || !Array.isArray(s.obstacles)) throw new Error(`${key}.obstacles: expected an array`);
+  return {
+    id,
     name: s.name,
-    boundsMin: Array.from(metres(s.bounds_min, 'bounds_min')),
-    boundsMax: Array.from(metres(s.bounds_max, 'bounds_max')),
-    start: Array.from(metres(s.start, 'start')),
-    goal: Array.from(metres(s.goal, 'goal')),
-    uavRadius: s.uav_radius / 1000,
-    safetyDistance: s.safety_distance / 1000,
-    successRadius: s.success_radius / 1000,
+    boundsMin: Array.from(metres(s.bounds_min, `${key}.bounds_min`)),
+    boundsMax: Array.from(metres(s.bounds_max, `${key}.bounds_max`)),
+    minAltitude: s.min_altitude / 1000,
+    start: Array.from(metres(s.start, `${key}.start`)),
+    goal: Array.from(metres(s.goal, `${key}.goal`)),
     obstacles: s.obstacles.map((o, i) => ({
       name: o.name,
       shape: o.shape,
-      size: Array.from(metres(o.size, `obstacles[${i}].size`)),
+      size: Array.from(metres(o.size, `${key}.obstacles[${i}].size`)),
       rotation: o.rotation,
       dynamic: o.dynamic,
       trajectory: o.trajectory,
-      position: Array.from(metres(o.position, `obstacles[${i}].position`)),
-      path: metres(o.path, `obstacles[${i}].path`),
+      position: Array.from(metres(o.position, `${key}.obstacles[${i}].position`)),
+      path: metres(o.path, `${key}.obstacles[${i}].path`),
     })),
   };
+}
+
+export function decodeRecording(raw) {
+  if (!raw || raw.format !== FORMAT) throw new Error(`not a uavnav recording (format ${JSON.stringify(raw && raw.format)})`);
+  if (!VERSIONS.includes(raw.version)) throw new Error(`recording version ${raw.version}, this viewer reads ${VERSIONS.join(' and ')}`);
+  const s = raw.scenario;
+  // Scene id -1 is the recording's scenario, 0.. its entries of `scenes`.
+  const scenario = decodeScene(s, 'scenario', -1);
+  Object.assign(scenario, {
+    uavRadius: s.uav_radius / 1000,
+    safetyDistance: s.safety_distance / 1000,
+    successRadius: s.success_radius / 1000,
+  });
+  const scenes = raw.version >= 2
+    ? (Array.isArray(raw.scenes) ? raw.scenes : []).map((x, k) => decodeScene(x, `scenes[${k}]`, k))
+    : [];
   const episodes = raw.episodes.map((e, i) => {
     const n = e.steps + 1;
     const key = `episodes[${i}]`;
     if (e.t.length !== n || e.p.length !== 3 * n) throw new Error(`${key}: arrays do not match steps = ${e.steps}`);
+    const sceneId = raw.version >= 2 ? e.scene : -1;
+    if (!(Number.isInteger(sceneId) && sceneId >= -1 && sceneId < scenes.length)) {
+      throw new Error(`${key}.scene: expected an integer in [-1, ${scenes.length - 1}], got ${sceneId}`);
+    }
     return {
       index: i,
       method: e.method,
       seed: e.seed,
+      scene: sceneId < 0 ? scenario : scenes[sceneId],
       outcome: e.outcome,
       ret: e.return,
       steps: e.steps,
@@ -68,7 +89,7 @@ export function decodeRecording(raw) {
     if (!bySeedMethod.get(e.seed).has(e.method)) bySeedMethod.get(e.seed).set(e.method, e.index);
   }
   return {
-    scenario, episodes, methods, seeds, bySeedMethod,
+    scenario, scenes, episodes, methods, seeds, bySeedMethod,
     referencePath: metres(raw.reference_path, 'reference_path'),
     maneuvers: raw.maneuvers,
     triggers: raw.triggers,

@@ -93,6 +93,7 @@ export function buildUi(rec, methodColor, handlers) {
       hud.innerHTML = [
         `<b>method</b>${esc(e.method)}`,
         `<b>seed</b>${e.seed}`,
+        `<b>scene</b>${esc(e.scene.name)}`,
         `<b>outcome</b><span class="outcome-${esc(e.outcome)}">${esc(e.outcome)}</span> after ${e.steps} steps`,
         `<b>time</b>${fmt(t, 1)} / ${fmt(duration, 1)} s`,
         `<b>step</b>${k} / ${e.steps}`,
