@@ -98,6 +98,12 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
           found = references.emplace(layout, length).first;
         }
         result.episodes[i].reference_path_length_m = found->second;
+        // A recorded episode shows its layout's reference (the same plan, remembered).
+        if (record) {
+          lock.unlock();
+          result.recordings[i].reference_path_m =
+              ReferenceWaypoints(env.scenario_ptr(), env_config);
+        }
       }
       const int finished = ++done;
       if (progress) {

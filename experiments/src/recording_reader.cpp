@@ -275,6 +275,7 @@ Recording RecordingFromJson(const nlohmann::json& j, const std::string& source) 
                                     "] (-1: the scenario), got " + std::to_string(scene));
       }
       if (scene >= 0) er.scene = scenes[scene];
+      er.reference_path_m = ToPoints(r.Milli(e, "reference_path", path, -1, 3));
     }
     const RecordedScene& flown = er.scene ? *er.scene : rec.scenario;
     const long long num_obstacles = static_cast<long long>(flown.obstacles.size());

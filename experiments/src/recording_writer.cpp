@@ -1,4 +1,5 @@
 // Writing recordings: the JSON of docs/viewer.md, in integer millimetres and milliseconds.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -116,10 +117,14 @@ SceneTable CollectScenes(const Recording& rec, const Json& scenario) {
 nlohmann::ordered_json ToJson(const Recording& rec) {
   Json own = SceneJson(rec.scenario);
   const SceneTable table = CollectScenes(rec, own);
-  const bool scenes = !table.scenes.empty();
+  // Version 2 only for what version 1 cannot hold.
+  const bool version_two =
+      !table.scenes.empty() ||
+      std::any_of(rec.episodes.begin(), rec.episodes.end(),
+                  [](const EpisodeRecording& e) { return !e.reference_path_m.empty(); });
   Json j;
   j["format"] = kRecordingFormat;
-  j["version"] = scenes ? kRecordingVersion : kRecordingOldestVersion;
+  j["version"] = version_two ? kRecordingVersion : kRecordingOldestVersion;
   j["units"] = {{"length", "mm"}, {"time", "ms"}, {"velocity", "mm/s"}};
   Json s = SceneHead(rec.scenario);
   s["uav_radius"] = Milli(rec.uav_radius_m);
@@ -127,7 +132,7 @@ nlohmann::ordered_json ToJson(const Recording& rec) {
   s["success_radius"] = Milli(rec.success_radius_m);
   s["obstacles"] = std::move(own["obstacles"]);
   j["scenario"] = std::move(s);
-  if (scenes) j["scenes"] = table.scenes;
+  if (version_two) j["scenes"] = table.scenes;
   j["reference_path"] = MilliPath(rec.reference_path_m);
   Json maneuvers = Json::array(), triggers = Json::array();
   for (int k = 0; k < hybrid::kNumManeuvers; ++k)
@@ -141,7 +146,10 @@ nlohmann::ordered_json ToJson(const Recording& rec) {
     Json je;
     je["method"] = e.method;
     je["seed"] = e.seed;
-    if (scenes) je["scene"] = table.index[i];
+    if (version_two) {
+      je["scene"] = table.index[i];
+      je["reference_path"] = MilliPath(e.reference_path_m);
+    }
     je["outcome"] = ToString(e.outcome);
     je["return"] = std::round(1000.0 * e.episode_return) / 1000.0;
     je["steps"] = static_cast<int64_t>(e.steps.size()) - 1;

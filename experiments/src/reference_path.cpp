@@ -24,8 +24,15 @@ planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario>
   return planning::ReferencePlanner(scenario, pc).Plan();
 }
 
-double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
-                           const hybrid::EnvConfig& env) {
+namespace {
+
+struct Reference {
+  double length_m = 0.0;
+  planning::Path waypoints;
+};
+
+Reference CachedReference(std::shared_ptr<const geometry::Scenario> scenario,
+                          const hybrid::EnvConfig& env) {
   // The plan is a deterministic function of the scene and the envelope: every method of a
   // bench (and every seed) flying the same layout reads one plan instead of planning it again.
   const std::string key = geometry::ScenarioToYaml(*scenario) + "|" +
@@ -33,17 +40,30 @@ double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
                           core::FormatNumber(env.uav_radius_m) + "|" +
                           (env.min_vertical_speed_mps < 0 ? "descent" : "climb");
   static std::mutex mutex;
-  static std::map<std::string, double> lengths;
+  static std::map<std::string, Reference> references;
   {
     std::lock_guard<std::mutex> lock(mutex);
-    if (const auto found = lengths.find(key); found != lengths.end()) return found->second;
+    if (const auto found = references.find(key); found != references.end()) return found->second;
   }
   const planning::PlanResult plan = PlanReferencePath(std::move(scenario), env);
-  const double length = plan.solved() ? plan.length_m : 0.0;
+  Reference reference;
+  if (plan.solved()) reference = {plan.length_m, plan.waypoints};
   std::lock_guard<std::mutex> lock(mutex);
-  if (lengths.size() >= 4096) lengths.clear();  // bounded in a long-lived process (Python)
-  lengths.emplace(key, length);
-  return length;
+  if (references.size() >= 4096) references.clear();  // bounded in a long-lived process (Python)
+  references.emplace(key, reference);
+  return reference;
+}
+
+}  // namespace
+
+planning::Path ReferenceWaypoints(std::shared_ptr<const geometry::Scenario> scenario,
+                                  const hybrid::EnvConfig& env) {
+  return CachedReference(std::move(scenario), env).waypoints;
+}
+
+double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
+                           const hybrid::EnvConfig& env) {
+  return CachedReference(std::move(scenario), env).length_m;
 }
 
 }  // namespace uavnav::experiments

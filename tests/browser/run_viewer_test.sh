@@ -19,7 +19,7 @@ mkdir -p "$work"
 "$cli" view "$work/bench/recordings/bench.json" --out "$work/viewer.html"
 # Seeds 1000009 and 1000010: the last episode of layout 100000 and the first of layout 100001.
 "$cli" eval --controller straight --scenario "$here/../../configs/scenarios/generated_test.yaml" \
-  --episodes 2 --seed 1000009 --no-reference --quiet --threads 1 --record "$work/generated.json" > /dev/null
+  --episodes 2 --seed 1000009 --quiet --threads 1 --record "$work/generated.json" > /dev/null
 "$cli" view "$work/generated.json" --out "$work/generated.html"
 node "$here/viewer_test.cjs" "$work/viewer.html" "$work/bench/recordings/bench.json" "$work/viewer_screenshot.png" "$cli" \
   "$work/generated.html" "$work/generated.json"

@@ -168,6 +168,11 @@ async function checkDrawnScene(page, rec, i, label) {
   const shownMoving = got.obstacles.map((o, k) => [o, k]).filter(([o]) => o.dynamic && o.visible).map(([, k]) => k);
   check(`${label}: episode ${i}: exactly its moving obstacles shown`, JSON.stringify(shownMoving) === JSON.stringify(e.moving_obstacles),
     `${shownMoving} vs ${e.moving_obstacles}`);
+  // The reference drawn: the episode's own (version 2), else the recording's on its scenario.
+  const ownRef = rec.version >= 2 ? e.reference_path : [];
+  const wantRef = mm(ownRef.length ? ownRef : (want === rec.scenario ? rec.reference_path : []));
+  check(`${label}: episode ${i}: its reference path drawn (${wantRef.length / 3} points)`,
+    got.reference.length === wantRef.length && got.reference.every((x, k) => Math.abs(x - wantRef[k]) < 1e-4));
   // At step 0 each moving one is where the recording has it.
   const m = e.moving_obstacles.length;
   check(`${label}: episode ${i}: moving obstacles at their recorded step-0 positions`,
@@ -189,6 +194,8 @@ async function generatedChecks(browser) {
   const drawn = [];
   for (let i = 0; i < rec.episodes.length; ++i) drawn.push(await checkDrawnScene(page, rec, i, 'generated'));
   check('generated: obstacles drawn for every episode', drawn.every((d) => d.obstacles.length > 0));
+  check('generated: each layout\'s own reference drawn', drawn.every((d) => d.reference.length >= 6) &&
+    drawn[0].reference.join() !== drawn[drawn.length - 1].reference.join());
   // Through the episode selector, as a user does it: the last episode's seed, then the first's.
   const last = rec.episodes.length - 1;
   await page.selectOption('#uavnav-episode', String(rec.episodes[last].seed));

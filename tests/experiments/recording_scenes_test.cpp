@@ -11,6 +11,7 @@
 #include "test_files.h"
 #include "uavnav/experiments/evaluation.h"
 #include "uavnav/experiments/recording.h"
+#include "uavnav/experiments/reference_path.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/layout.h"
 #include "uavnav/geometry/world.h"
@@ -126,6 +127,53 @@ TEST_CASE("A recording of a generated suite survives JSON and a file as version 
   CHECK(ToJson(LoadRecording(path)).dump() == text);
 }
 
+TEST_CASE("A recorded episode of a layout carries its layout's reference path", "[recording]") {
+  const auto file = Load("generated_test.yaml");
+  EvaluationConfig config;
+  config.episodes = 2;
+  config.seed = 1000009;  // layouts 100000 and 100001
+  config.threads = 2;
+  config.record_episodes = 2;
+  config.reference_per_layout = true;
+  hybrid::StraightController controller;
+  const hybrid::EnvConfig env;
+  const EvaluationResult r = Evaluate(file, env, controller, config);
+  Recording rec = MakeRecording(*file, env, {});
+  rec.episodes = r.recordings;
+  const geometry::LayoutPathCheck check = planning::MakeLayoutPathCheck();
+  for (size_t i = 0; i < 2; ++i) {
+    const EpisodeRecording& e = rec.episodes[i];
+    const auto layout = geometry::SampleLayout(*file, geometry::LayoutIndex(*file, e.seed), check);
+    // Planned here again, independently of the evaluation's cache: the same repeatable plan.
+    const planning::PlanResult plan = PlanReferencePath(layout, env);
+    REQUIRE(plan.solved());
+    CHECK(e.reference_path_m == plan.waypoints);
+    CHECK(r.episodes[i].reference_path_length_m == plan.length_m);
+  }
+  CHECK(rec.episodes[0].reference_path_m != rec.episodes[1].reference_path_m);
+  const std::string text = ToJson(rec).dump();
+  const Recording back = RecordingFromJson(nlohmann::json::parse(text), "mem");
+  CHECK(ToJson(back).dump() == text);
+  for (size_t i = 0; i < 2; ++i) {
+    const planning::Path& a = rec.episodes[i].reference_path_m;
+    const planning::Path& b = back.episodes[i].reference_path_m;
+    REQUIRE(a.size() == b.size());
+    for (size_t k = 0; k < a.size(); ++k)
+      CHECK((a[k] - b[k]).cwiseAbs().maxCoeff() <= 0.0005 + 1e-12);
+  }
+  // An episode of the recording's scenario with a reference of its own needs version 2 too.
+  const auto paper = Load("paper_test.yaml");
+  Recording fixed = MakeRecording(*paper, env, {});
+  fixed.episodes = Straight(paper, 1000000, 1).recordings;
+  CHECK(ToJson(fixed)["version"] == 1);
+  fixed.episodes[0].reference_path_m = {paper->start(), paper->goal()};
+  const nlohmann::ordered_json two = ToJson(fixed);
+  CHECK(two["version"] == 2);
+  CHECK(two["scenes"].empty());
+  CHECK(two["episodes"][0]["scene"] == -1);
+  CHECK(two["episodes"][0]["reference_path"].dump() == "[10000,10000,5000,50000,50000,10000]");
+}
+
 TEST_CASE("A recording of a fixed scenario stays version 1, as written before scenes existed",
           "[recording]") {
   const auto paper = Load("paper_test.yaml");
@@ -181,6 +229,10 @@ TEST_CASE("Bad scenes are refused naming the key and the problem", "[recording]"
   refuse([](auto& j) { j.erase("scenes"); }, "r.json: scenes: missing");
   refuse([](auto& j) { j["scenes"] = 3; }, "r.json: scenes: expected an array, got 3");
   refuse([](auto& j) { j["episodes"][0].erase("scene"); }, "r.json: episodes[0].scene: missing");
+  refuse([](auto& j) { j["episodes"][0].erase("reference_path"); },
+         "r.json: episodes[0].reference_path: missing");
+  refuse([](auto& j) { j["episodes"][0]["reference_path"] = {1, 2}; },
+         "r.json: episodes[0].reference_path: expected a multiple of 3 entries, got 2");
   refuse([](auto& j) { j["episodes"][0]["scene"] = 1; },
          "r.json: episodes[0].scene: expected an integer in [-1, 0] (-1: the scenario), got 1");
   refuse([](auto& j) { j["episodes"][0]["scene"] = -2; },

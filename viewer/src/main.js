@@ -55,8 +55,8 @@ function lineFrom(points, material) {
 }
 
 // The static part of one scene (the recording's scenario, or an episode's own): bounds, floor
-// grid, obstacles, start, goal and, for the recording's scenario, the reference path. All in one
-// group, so that switching to an episode of another scene swaps it whole.
+// grid, obstacles, start and goal. All in one group, so that switching to an episode of another
+// scene swaps it whole.
 function buildWorld(rec, sc, scene) {
   const group = new THREE.Group();
   const [x0, y0, z0] = sc.boundsMin;
@@ -108,13 +108,6 @@ function buildWorld(rec, sc, scene) {
     sprite.position.set(p[0], p[1], p[2] + 1.8);
     group.add(sprite);
   }
-  // The reference path was planned for the recording's scenario only.
-  if (sc === rec.scenario && rec.referencePath.length >= 6) {
-    const ref = lineFrom(rec.referencePath,
-      new THREE.LineDashedMaterial({ color: 0x3a86ff, dashSize: 1.0, gapSize: 0.5 }));
-    ref.computeLineDistances();
-    group.add(ref);
-  }
   scene.add(group);
   return { scene: sc, group, obstacles, start, goal };
 }
@@ -151,6 +144,14 @@ function buildFlight(rec, episode, color, primary, scene) {
     colors.set([c.r, c.g, c.b], 3 * k);
   }
   trailGeometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+  // The primary episode's reference path (its layout's own, or the recording's).
+  let ref = null;
+  if (primary && episode.reference.length >= 6) {
+    ref = lineFrom(episode.reference,
+      new THREE.LineDashedMaterial({ color: 0x3a86ff, dashSize: 1.0, gapSize: 0.5 }));
+    ref.computeLineDistances();
+    group.add(ref);
+  }
   const trail = new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({
     vertexColors: true, transparent: !primary, opacity: primary ? 1 : 0.7 }));
   group.add(trail);
@@ -183,7 +184,7 @@ function buildFlight(rec, episode, color, primary, scene) {
     return { k, sprite, marker };
   });
   scene.add(group);
-  return { episode, group, uav, drop, trail, supervised, segmentEnds, labels, uavColor, step: 0 };
+  return { episode, group, uav, drop, trail, supervised, segmentEnds, labels, uavColor, ref, step: 0 };
 }
 
 function start(raw) {
@@ -389,6 +390,10 @@ function start(raw) {
       boundsMax: world.scene.boundsMax,
       start: world.start.position.toArray(),
       goal: world.goal.position.toArray(),
+      reference: (() => {
+        const ref = state.flights[state.flights.length - 1].ref;
+        return ref ? Array.from(ref.geometry.getAttribute('position').array) : [];
+      })(),
       obstacles: world.obstacles.map((o, i) => ({
         name: world.scene.obstacles[i].name,
         dynamic: world.scene.obstacles[i].dynamic,

@@ -1,7 +1,7 @@
 // Decodes a uavnav recording (docs/viewer.md: versions 1 and 2, millimetres and milliseconds)
 // into metres and seconds, and answers "which step is at time t". Version 2 adds the episodes'
-// own scenes (a generator's layouts, a bench method's own mission): `scenes` and each episode's
-// `scene` index (-1: the recording's scenario).
+// own scenes (a generator's layouts, a bench method's own mission): `scenes`, each episode's
+// `scene` index (-1: the recording's scenario) and its own `reference_path`.
 export const FORMAT = 'uavnav-recording';
 export const VERSIONS = [1, 2];
 
@@ -63,6 +63,11 @@ export function decodeRecording(raw) {
       method: e.method,
       seed: e.seed,
       scene: sceneId < 0 ? scenario : scenes[sceneId],
+      // The episode's own reference (version 2: planned for its layout), or the recording's
+      // when it flew the recording's scenario.
+      reference: raw.version >= 2 && Array.isArray(e.reference_path) && e.reference_path.length
+        ? metres(e.reference_path, `${key}.reference_path`)
+        : (sceneId < 0 ? metres(raw.reference_path, 'reference_path') : new Float64Array(0)),
       outcome: e.outcome,
       ret: e.return,
       steps: e.steps,

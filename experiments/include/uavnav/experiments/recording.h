@@ -10,8 +10,9 @@
  *
  * On disk it is JSON, versioned (`"format": "uavnav-recording", "version": 1` or 2), lengths in
  * integer millimetres, times in integer milliseconds (docs/viewer.md has the schema). Version 2
- * adds the episodes' own scenes (`"scenes"`, each episode's `"scene"` index); a recording whose
- * episodes all flew its scenario is written as version 1, as before scenes existed. Everything
+ * adds the episodes' own scenes (`"scenes"`, each episode's `"scene"` index) and references
+ * (each episode's `"reference_path"`); a recording whose episodes all flew its scenario with its
+ * reference is written as version 1, as before scenes existed. Everything
  * loaded is rounded to 1 mm / 1 ms; writing a loaded recording again gives the same text.
  */
 
@@ -115,6 +116,12 @@ struct EpisodeRecording {
    * to the recording's scenario is that scenario too; ToJson writes only the others.
    */
   std::shared_ptr<const RecordedScene> scene;
+  /**
+   * The RRT* reference of the episode's own layout (or mission), in its method's envelope, when
+   * the evaluation planned one per layout (EvaluationConfig::reference_per_layout); empty: the
+   * recording's reference_path_m (if the episode flew the recording's scenario).
+   */
+  planning::Path reference_path_m;
   /** Indices into the obstacles of the episode's scene of its active moving ones, ascending. */
   std::vector<int> moving_obstacles;
   /** Step 0 (after Reset), then one entry per env step. */
@@ -125,7 +132,7 @@ struct EpisodeRecording {
 struct Recording {
   /**
    * The format version it was read from (kRecordingVersion when made here). ToJson writes the
-   * oldest version that holds it: 1 unless an episode has its own scene.
+   * oldest version that holds it: 1 unless an episode has its own scene or reference.
    */
   int version = kRecordingVersion;
   /** The scenario (for a generator, the file's base scenario; episodes carry their layouts). */
@@ -178,9 +185,9 @@ class EpisodeRecorder {
 
 /**
  * The recording as JSON (the schema in docs/viewer.md), in millimetres and milliseconds: version
- * 1 when every episode flew the recording's scenario, else version 2 with each distinct other
- * scene once under "scenes" (in order of first use) and each episode's index into it (-1: the
- * recording's scenario).
+ * 1 when every episode flew the recording's scenario and has no reference of its own, else
+ * version 2 with each distinct other scene once under "scenes" (in order of first use), each
+ * episode's index into it (-1: the recording's scenario) and its own reference path.
  */
 nlohmann::ordered_json ToJson(const Recording& recording);
 

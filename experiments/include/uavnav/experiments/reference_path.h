@@ -21,9 +21,16 @@ planning::PlanResult PlanReferencePath(std::shared_ptr<const geometry::Scenario>
                                        const hybrid::EnvConfig& env);
 
 /**
+ * The RRT* reference path's waypoints (start first; empty if unsolved), remembered per scene
+ * and envelope (the last 4096 of them) so that methods flying the same layouts plan it once.
+ * Thread-safe.
+ */
+planning::Path ReferenceWaypoints(std::shared_ptr<const geometry::Scenario> scenario,
+                                  const hybrid::EnvConfig& env);
+
+/**
  * A repeatable RRT* reference path length around the static obstacles (0 if unsolved),
- * remembered per scene and envelope (the last 4096 of them) so that methods flying the same
- * layouts plan it once. Thread-safe.
+ * remembered per scene and envelope as ReferenceWaypoints. Thread-safe.
  */
 double ReferencePathLength(std::shared_ptr<const geometry::Scenario> scenario,
                            const hybrid::EnvConfig& env);
