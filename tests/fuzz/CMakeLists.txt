@@ -46,6 +46,7 @@ endforeach()
 # The checkpoint seeds, written by the library's own writer (not a test); run it again after a
 # format change: uavnav_fuzz_make_checkpoint_seeds <source>/tests/fuzz/corpus/checkpoint. The
 # recording seed is the first 3 steps of `uavnav eval --controller straight --record` on
-# paper_test (the arrays cut to 3 entries a step, "steps": 2).
+# paper_test (the arrays cut to 3 entries a step, "steps": 2); the version 2 seed likewise of
+# `--scenario configs/scenarios/generated_test.yaml --episodes 1 --seed 1000009`.
 add_executable(uavnav_fuzz_make_checkpoint_seeds make_checkpoint_seeds.cpp)
 target_link_libraries(uavnav_fuzz_make_checkpoint_seeds PRIVATE uavnav::policy uavnav_warnings)
