@@ -44,10 +44,10 @@ void RunPlan(const PlanOptions& options) {
   }
   const uint64_t episode_seed = options.episode_seed.value_or(0);
   if (file->has_layout() && !options.episode_seed) {
-    throw geometry::ConfigError(
-        "uavnav plan", "--episode-seed",
-        "missing: " + options.scenario + " is a layout generator (layout: section); give "
-        "--episode-seed N to plan the layout episode N flies");
+    throw geometry::ConfigError("uavnav plan", "--episode-seed",
+                                "missing: " + options.scenario +
+                                    " is a layout generator (layout: section); give "
+                                    "--episode-seed N to plan the layout episode N flies");
   }
   if (file->has_layout()) {
     scenario = geometry::SampleLayout(*file, geometry::LayoutIndex(*file, episode_seed),

@@ -46,8 +46,8 @@ void AddViewCommand(CLI::App& app) {
     const experiments::Recording recording = experiments::LoadRecording(a->recording);
     const std::string json = experiments::ToJson(recording).dump();
     const std::string bundle = ReadTextFile(FindViewerBundle(a->bundle));
-    const std::string title = recording.scenario.name + " (" +
-                              std::to_string(recording.episodes.size()) + " episodes)";
+    const std::string title =
+        recording.scenario.name + " (" + std::to_string(recording.episodes.size()) + " episodes)";
     if (serve->count() > 0) {
       ServeViewer(a->port, title, json, bundle);
       return;

@@ -92,9 +92,10 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
     }
     // A method's own mission (checked by LoadBenchConfig), with its own reference path.
     const bool mission = m.start || m.goal;
-    const auto scenario = mission ? std::make_shared<const geometry::Scenario>(
-                                        p.scenario->WithMission(m.start, m.goal))
-                                  : p.scenario;
+    const auto scenario =
+        mission
+            ? std::make_shared<const geometry::Scenario>(p.scenario->WithMission(m.start, m.goal))
+            : p.scenario;
     for (int64_t seed : seeds) {
       PreparedRun r;
       r.scenario = scenario;

@@ -40,13 +40,16 @@ TEST_CASE("plan --episode-seed plans the layout that episode flies", "[cli][plan
     }
   }
   const Json a = Json::parse(Cli("plan --scenario configs/scenarios/missions_test.yaml "
-                                 "--episode-seed 1000023 --time 0.1 --json").out);
+                                 "--episode-seed 1000023 --time 0.1 --json")
+                                 .out);
   const Json b = Json::parse(Cli("plan --scenario configs/scenarios/missions_test.yaml "
-                                 "--episode-seed 1000031 --time 0.1 --json").out);
+                                 "--episode-seed 1000031 --time 0.1 --json")
+                                 .out);
   CHECK(a["start"] != b["start"]);  // two layouts, two drawn missions
   // Text output names the layout.
-  const Run text = Cli("plan --scenario configs/scenarios/generated_test.yaml --episode-seed "
-                       "1000000 --time 0.1");
+  const Run text =
+      Cli("plan --scenario configs/scenarios/generated_test.yaml --episode-seed "
+          "1000000 --time 0.1");
   REQUIRE(text.exit_code == 0);
   CHECK_THAT(text.out, Catch::StartsWith("plan generated_test[100000]: "));
 }

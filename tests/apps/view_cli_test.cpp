@@ -98,7 +98,8 @@ TEST_CASE("view refuses bad recordings in one line naming the file", "[cli][view
   std::ofstream(dir + "/v3.json") << "{\"format\": \"uavnav-recording\", \"version\": 3}";
   run = Cli("view " + dir + "/v3.json --out " + dir + "/v.html" + bundle);
   CHECK(run.exit_code == 2);
-  CHECK(run.err == "uavnav: " + dir + "/v3.json: version: this build reads versions 1 to 2, got 3\n");
+  CHECK(run.err ==
+        "uavnav: " + dir + "/v3.json: version: this build reads versions 1 to 2, got 3\n");
 
   std::ofstream(dir + "/csv.json") << "[1, 2]";
   run = Cli("view " + dir + "/csv.json --out " + dir + "/v.html" + bundle);

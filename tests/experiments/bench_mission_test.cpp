@@ -24,10 +24,10 @@ const std::string kEnv = kSource + "/configs/env/hybrid.yaml";
 
 // A bench file of paper_test's first `episodes` test episodes with these method lines.
 std::string WriteBench(const std::string& dir, int episodes, const std::string& methods) {
-  std::ofstream(dir + "/bench.yaml") << "scenario: " << kSource
-                                     << "/configs/scenarios/paper_test.yaml\nepisodes: "
-                                     << episodes << "\nseed: 1000000\nmethods:\n"
-                                     << methods;
+  std::ofstream(dir + "/bench.yaml")
+      << "scenario: " << kSource << "/configs/scenarios/paper_test.yaml\nepisodes: " << episodes
+      << "\nseed: 1000000\nmethods:\n"
+      << methods;
   return dir + "/bench.yaml";
 }
 
@@ -36,8 +36,8 @@ TEST_CASE("A bench method's start and goal are read and checked as eval's --star
   const std::string dir = TempDir("bench_mission_keys");
   const std::string method = "  - {name: a, controller: straight, env: " + kEnv + "}\n";
   const auto load = [&](const std::string& keys) {
-    return LoadBenchConfig(WriteBench(dir, 2, method + "  - {name: b, controller: straight, env: " +
-                                                  kEnv + ", " + keys + "}\n"));
+    return LoadBenchConfig(WriteBench(
+        dir, 2, method + "  - {name: b, controller: straight, env: " + kEnv + ", " + keys + "}\n"));
   };
   const BenchConfig config = load("goal: [50, 50, 12]");
   CHECK_FALSE(config.methods[0].start);
@@ -85,13 +85,12 @@ TEST_CASE("A method's own mission is flown and measured against its own referenc
   const BenchConfig config = LoadBenchConfig(WriteBench(
       dir, 2,
       "  - {name: file, controller: rrtstar_tracker, env: " + kEnv + "}\n" +
-          "  - {name: own, controller: rrtstar_tracker, env: " + kEnv +
-          ", goal: [50, 50, 12]}\n"));
+          "  - {name: own, controller: rrtstar_tracker, env: " + kEnv + ", goal: [50, 50, 12]}\n"));
   const BenchShard whole = RunBenchShard(config, ShardSpec{}, 2);
   REQUIRE(whole.runs.size() == 2);
   // The reference of the mission flown, planned here independently of the bench.
-  const auto paper = std::make_shared<const geometry::Scenario>(
-      geometry::Scenario::LoadFile(config.scenario));
+  const auto paper =
+      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
   const auto own = std::make_shared<const geometry::Scenario>(
       paper->WithMission(std::nullopt, Eigen::Vector3d(50, 50, 12)));
   const double own_reference = PlanReferencePath(own, hybrid::LoadEnvConfig(kEnv)).length_m;
@@ -134,11 +133,11 @@ TEST_CASE("A method's own mission is flown and measured against its own referenc
 
 TEST_CASE("A bench recording holds a method's own mission as its episodes' scene", "[bench]") {
   const std::string dir = TempDir("bench_mission_record");
-  BenchConfig config = LoadBenchConfig(
-      WriteBench(dir, 2,
-                 "  - {name: file, controller: straight, env: " + kEnv + "}\n" +
-                     "  - {name: reversed, controller: straight, env: " + kEnv +
-                     ", start: [50, 10, 5], goal: [10, 50, 10]}\n"));
+  BenchConfig config =
+      LoadBenchConfig(WriteBench(dir, 2,
+                                 "  - {name: file, controller: straight, env: " + kEnv + "}\n" +
+                                     "  - {name: reversed, controller: straight, env: " + kEnv +
+                                     ", start: [50, 10, 5], goal: [10, 50, 10]}\n"));
   config.record_episodes = 2;
   RunBenchmark(config, dir + "/out", 2);
   const Recording rec = LoadRecording(dir + "/out/recordings/bench.json");

@@ -96,8 +96,7 @@ TEST_CASE("Each episode of a generated suite records the layout its seed flies",
   CHECK(rec.episodes[2].scene->name == "generated_test[100001]");
 }
 
-TEST_CASE("A recording of a generated suite survives JSON and a file as version 2",
-          "[recording]") {
+TEST_CASE("A recording of a generated suite survives JSON and a file as version 2", "[recording]") {
   const auto file = Load("generated_test.yaml");
   const Recording rec = GeneratedRecording();
   const nlohmann::ordered_json j = ToJson(rec);
@@ -118,8 +117,8 @@ TEST_CASE("A recording of a generated suite survives JSON and a file as version 
   const geometry::LayoutPathCheck check = planning::MakeLayoutPathCheck();
   for (const EpisodeRecording& e : back.episodes) {
     REQUIRE(e.scene != nullptr);
-    CheckSameScene(*e.scene, *geometry::SampleLayout(*file, geometry::LayoutIndex(*file, e.seed),
-                                                     check),
+    CheckSameScene(*e.scene,
+                   *geometry::SampleLayout(*file, geometry::LayoutIndex(*file, e.seed), check),
                    0.0005 + 1e-12);  // millimetres
   }
   const std::string path = testing::TempDir("recording_scenes") + "/gen.json";
@@ -231,8 +230,11 @@ TEST_CASE("Bad scenes are refused naming the key and the problem", "[recording]"
   refuse([](auto& j) { j["episodes"][0].erase("scene"); }, "r.json: episodes[0].scene: missing");
   refuse([](auto& j) { j["episodes"][0].erase("reference_path"); },
          "r.json: episodes[0].reference_path: missing");
-  refuse([](auto& j) { j["episodes"][0]["reference_path"] = {1, 2}; },
-         "r.json: episodes[0].reference_path: expected a multiple of 3 entries, got 2");
+  refuse(
+      [](auto& j) {
+        j["episodes"][0]["reference_path"] = {1, 2};
+      },
+      "r.json: episodes[0].reference_path: expected a multiple of 3 entries, got 2");
   refuse([](auto& j) { j["episodes"][0]["scene"] = 1; },
          "r.json: episodes[0].scene: expected an integer in [-1, 0] (-1: the scenario), got 1");
   refuse([](auto& j) { j["episodes"][0]["scene"] = -2; },
