@@ -24,7 +24,7 @@ void AddBenchCommand(CLI::App& app) {
       "files of the unsharded bench (timing aside). A method may list `seeds` with a checkpoint\n"
       "pattern holding {seed}: summary.json then gives per-seed rates and bootstrap intervals.");
   struct Args {
-    std::string config = "configs/bench.yaml", out, shard;
+    std::string config = "configs/bench.yaml", out, shard, disturbances;
     int episodes = 0, record_episodes = 0, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool quiet = false;
   };
@@ -40,6 +40,10 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--shard", a->shard,
                   "Run only share K/N of the episodes (0 <= K < N) into <out>/shard.json, for "
                   "uavnav merge --bench");
+  cmd->add_option("--disturbances", a->disturbances,
+                  "A disturbances file (e.g. configs/disturbances/realistic.yaml) for every "
+                  "method, replacing the methods' own")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
     experiments::BenchConfig config = experiments::LoadBenchConfig(a->config);
@@ -50,6 +54,10 @@ void AddBenchCommand(CLI::App& app) {
                                   "must be >= 0, got " + std::to_string(a->record_episodes));
     }
     config.record_episodes = a->record_episodes;
+    if (!a->disturbances.empty()) {
+      const hybrid::DisturbanceConfig disturbances = hybrid::LoadDisturbances(a->disturbances);
+      for (experiments::BenchMethod& m : config.methods) m.disturbances = disturbances;
+    }
     // Per method: episodes done, elapsed and remaining time (a line per quarter in a log file).
     auto printer = std::make_shared<ProgressPrinter>("bench", a->quiet, 4);
     const auto progress = [printer](const std::string& method, int done, int total) {

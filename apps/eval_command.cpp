@@ -58,6 +58,11 @@ void AddEvalCommand(CLI::App& app) {
              "Environment config YAML (profile, limits, rewards); with --checkpoint, its recorded "
              "profile, observation and goal_reward apply unless --env is given")
           ->capture_default_str();
+  cmd->add_option("--disturbances", o->disturbances,
+                  "Fly outside the perfect simulator: a disturbances file (e.g. "
+                  "configs/disturbances/realistic.yaml; docs/disturbances.md) replacing the "
+                  "env's disturbances block")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--supervisor", a->supervisor, "Wrap the controller in the safety supervisor: on|off")
       ->capture_default_str();

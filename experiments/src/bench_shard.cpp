@@ -95,6 +95,7 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
       r.env = hybrid::LoadEnvConfig(m.env);
       r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, p.scenario, &r.env);
+      if (m.disturbances) r.env.disturbances = *m.disturbances;
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
       r.evaluation.episodes = m.episodes > 0 ? m.episodes : config.episodes;

@@ -107,7 +107,15 @@ BenchConfig LoadBenchConfig(const std::string& path) {
                           .String("checkpoint", &BenchMethod::checkpoint)
                           .String("env", &BenchMethod::env)
                           .Bool("supervisor", &BenchMethod::supervisor)
-                          .Int("episodes", &BenchMethod::episodes);
+                          .Int("episodes", &BenchMethod::episodes)
+                          .Custom("disturbances", [&base](const std::string& source,
+                                                          const std::string& key,
+                                                          const YAML::Node& node, BenchMethod* m) {
+                            m->disturbances =
+                                node.IsScalar()
+                                    ? hybrid::LoadDisturbances(core::ResolvePath(base, node.Scalar()))
+                                    : hybrid::DisturbancesFromYaml(node, source, key);
+                          });
   for (size_t k = 0; k < methods.size(); ++k) {
     const std::string key = "methods[" + std::to_string(k) + "]";
     BenchMethod m;

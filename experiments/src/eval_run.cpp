@@ -91,6 +91,7 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   request.env_given = options.env_given;
   request.start = options.start;
   request.goal = options.goal;
+  request.disturbances = options.disturbances;
   request.supervisor_config = options.supervisor_config;
   request.evaluation.episodes = options.episodes;
   request.evaluation.seed = options.seed;
@@ -131,6 +132,9 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   // A checkpoint's env settings apply unless the env file was chosen.
   const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
       request.controller, request.checkpoint, scenario, &env, !request.env_given);
+  if (!request.disturbances.empty()) {
+    env.disturbances = hybrid::LoadDisturbances(request.disturbances);
+  }
   EvaluationConfig config = request.evaluation;
   if (config.supervisor && !request.supervisor_config.empty()) {
     config.supervisor_config = hybrid::LoadSupervisorConfig(request.supervisor_config);

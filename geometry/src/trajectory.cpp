@@ -49,6 +49,13 @@ Trajectory Trajectory::WithPhase(double phase_s) const {
   return copy;
 }
 
+Trajectory Trajectory::WithSpeedScale(double scale) const {
+  Trajectory copy = *this;
+  copy.params_.angular_speed_radps *= scale;
+  copy.params_.phase_s /= scale;
+  return copy;
+}
+
 Eigen::Vector3d Trajectory::Position(double t) const {
   const TrajectoryParams& q = params_;
   const double w = q.angular_speed_radps;

@@ -175,6 +175,19 @@ void World::SetTime(double t) {
   }
 }
 
+void World::SetObstacleSpeedScale(double scale) {
+  if (!std::isfinite(scale) || !(scale > 0.0)) {
+    throw ConfigError(scenario_->source(), "obstacle speed scale",
+                      "must be a finite number > 0, got " + std::to_string(scale));
+  }
+  const Scenario& s = *scenario_;
+  for (int j = 0; j < s.num_dynamic(); ++j) {
+    const int i = s.dynamic_index(j);
+    trajectories_[i] = trajectories_[i].WithSpeedScale(scale);
+  }
+  SetTime(time_);
+}
+
 Eigen::Vector3d World::ObstaclePosition(int i) const { return centers_.at(i); }
 
 Eigen::Vector3d World::ObstacleVelocity(int i) const { return trajectories_.at(i).Velocity(time_); }

@@ -65,7 +65,11 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("max_vertical_speed", &EnvConfig::max_vertical_speed_mps)
           .Double("max_accel", &EnvConfig::max_accel_mps2)
           .Double("emergency_speed", &EnvConfig::emergency_speed_mps)
-          .Double("emergency_accel", &EnvConfig::emergency_accel_mps2);
+          .Double("emergency_accel", &EnvConfig::emergency_accel_mps2)
+          .Custom("disturbances", [](const std::string& source, const std::string& key,
+                                     const YAML::Node& node, EnvConfig* config) {
+            config->disturbances = DisturbancesFromYaml(node, source, key);
+          });
   return fields;
 }
 
@@ -139,6 +143,7 @@ void EnvConfig::Validate(const std::string& source) const {
   RequirePositive(source, "max_accel", max_accel_mps2);
   RequirePositive(source, "emergency_speed", emergency_speed_mps);
   RequirePositive(source, "emergency_accel", emergency_accel_mps2);
+  disturbances.Validate(source);
 }
 
 EnvConfig LoadEnvConfig(const std::string& path) {
@@ -153,7 +158,10 @@ EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& sou
 }
 
 std::map<std::string, std::string> FieldValues(const EnvConfig& config) {
-  return Fields().Values(config);
+  std::map<std::string, std::string> values = Fields().Values(config);
+  // Only a block that is on joins (an env without one keeps its fingerprint).
+  values.merge(FieldValues(config.disturbances));
+  return values;
 }
 
 }  // namespace uavnav::hybrid

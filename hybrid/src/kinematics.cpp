@@ -29,15 +29,27 @@ bool KinematicLimits::valid() const {
 
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt) {
+  return PredictKinematics(state, velocity_command, limits, volume, dt, VehicleResponse());
+}
+
+UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
+                           const KinematicLimits& limits, const FlightVolume& volume, double dt,
+                           const VehicleResponse& response) {
   UavState next;
   const double max_dv = limits.max_accel_mps2 * dt;
   const double h = limits.velocity.max_horizontal_speed_mps;
   const double lo[3] = {-h, -h, limits.velocity.min_vertical_speed_mps};
   const double hi[3] = {h, h, limits.velocity.max_vertical_speed_mps};
+  const bool lag = response.time_constant_s > 0.0;
+  const double lag_factor = lag ? -std::expm1(-dt / response.time_constant_s) : 1.0;
   for (int i = 0; i < 3; ++i) {
-    const double command = std::clamp(velocity_command[i], lo[i], hi[i]);
-    double v = state.velocity[i] + std::clamp(command - state.velocity[i], -max_dv, max_dv);
-    double p = state.position[i] + v * dt;
+    // The ideal response's arithmetic is kept exactly (×1 and +0 change no bit, but are skipped).
+    double command = std::clamp(velocity_command[i], lo[i], hi[i]);
+    if (response.gain[i] != 1.0) command *= response.gain[i];
+    double change = command - state.velocity[i];
+    if (lag) change *= lag_factor;
+    double v = state.velocity[i] + std::clamp(change, -max_dv, max_dv);
+    double p = state.position[i] + (response.wind[i] != 0.0 ? (v + response.wind[i]) * dt : v * dt);
     // Clamp to the volume; the component pushing outward is stopped, the inward one kept.
     if (p < volume.min[i]) {
       p = volume.min[i];

@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-float Clip1(double x) { return static_cast<float>(std::clamp(x, -1.0, 1.0)); }
 
 std::shared_ptr<const geometry::Scenario> RequireScenario(
     std::shared_ptr<const geometry::Scenario> scenario) {
@@ -33,35 +32,6 @@ const EnvConfig& Validated(const EnvConfig& config) {
 
 }  // namespace
 
-const core::EnumNames<Outcome>& OutcomeNames() {
-  static const core::EnumNames<Outcome> names{{Outcome::kRunning, "running"},
-                                              {Outcome::kSuccess, "success"},
-                                              {Outcome::kCollision, "collision"},
-                                              {Outcome::kTimeout, "timeout"}};
-  return names;
-}
-
-std::string ToString(Outcome outcome) { return OutcomeNames().ToString(outcome); }
-
-std::string EpisodeCsvHeader() {
-  return "method,episode_seed,outcome,steps,return,path_length,time,min_clearance,"
-         "safety_violated,interventions,supervised_steps,final_x,final_y,final_z,"
-         "final_goal_distance,start_x,start_y,start_z,goal_x,goal_y,goal_z\n";
-}
-
-std::string EpisodeCsvRow(const std::string& method, const EpisodeInfo& e) {
-  char row[640];
-  std::snprintf(row, sizeof(row),
-                "%s,%llu,%s,%d,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,"
-                "%.4f,%.4f\n",
-                method.c_str(), static_cast<unsigned long long>(e.seed), ToString(e.outcome).c_str(),
-                e.steps, e.episode_return, e.path_length_m, e.time_s, e.min_clearance_m,
-                static_cast<int>(e.safety_violated), e.supervisor_interventions, e.supervised_steps,
-                e.final_position[0], e.final_position[1], e.final_position[2],
-                e.final_goal_distance_m, e.start[0], e.start[1], e.start[2], e.goal[0], e.goal[1],
-                e.goal[2]);
-  return row;
-}
 
 UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config)
     : scenario_(RequireScenario(std::move(scenario))),
@@ -98,29 +68,6 @@ int UavNavEnv::observation_dim() const {
   return 0;
 }
 
-const std::vector<Eigen::Vector3d>& UavNavEnv::RayDirections() {
-  static const std::vector<Eigen::Vector3d> directions = [] {
-    constexpr double kPi = 3.14159265358979323846;
-    std::vector<Eigen::Vector3d> d;
-    for (int k = 0; k < 16; ++k) {
-      const double azimuth = k * kPi / 8;
-      d.emplace_back(std::cos(azimuth), std::sin(azimuth), 0.0);
-    }
-    for (const double sign : {1.0, -1.0}) {
-      const double elevation = sign * kRayElevationDeg * kPi / 180;
-      for (int k = 0; k < 8; ++k) {
-        const double azimuth = k * kPi / 4;
-        d.emplace_back(std::cos(elevation) * std::cos(azimuth),
-                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
-      }
-    }
-    d.emplace_back(0.0, 0.0, 1.0);
-    d.emplace_back(0.0, 0.0, -1.0);
-    return d;
-  }();
-  return directions;
-}
-
 policy::Observation UavNavEnv::Reset(uint64_t seed) {
   if (scenario_->has_layout()) {
     // A new World only when the layout changes (consecutive seeds of a layout share it).
@@ -138,6 +85,7 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
     world_.SetEpisode(geometry::SampleEpisode(*scenario_, seed));
   }
   world_.SetTime(0.0);
+  ResetDisturbances(seed);
   // Static obstacles do not move: prepare their ray geometry once per episode.
   if (ReadsRays(config_.observation)) {
     static_rays_ = geometry::RayScene::FromWorld(world_, geometry::RayTargets::kStatic);
@@ -149,7 +97,6 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   frame_yaw_ = 0.0;
   frame_cos_ = 1.0;
   frame_sin_ = 0.0;
-  UpdateFrame();
   last_terms_ = RewardTerms{};
   info_ = EpisodeInfo{};
   info_.seed = seed;
@@ -162,6 +109,12 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   recent_count_ = 0;
   RememberPosition(state_.position);
   UpdateClearances();
+  if (estimating_) {
+    PerceiveEstimate();
+  } else {
+    PerceiveTruth();
+  }
+  UpdateFrame();
   info_.min_clearance_m = min_clearance_;
   RecordFinalState();
   reset_done_ = true;
@@ -243,11 +196,22 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
       }
     }
     const Eigen::Vector3d previous_position = state_.position;
-    state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt);
+    if (disturbed_) {
+      state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt,
+                                 Response());
+      if (wind_on_) disturbance_.AdvanceWind(config_.dt);
+    } else {
+      state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt);
+    }
     ++physics_steps_;
     // Time from the step count, not a running sum, so that it does not drift.
     world_.SetTime(physics_steps_ * config_.dt);
     UpdateClearances();
+    if (estimating_) {
+      history_[physics_steps_ % static_cast<int64_t>(history_.size())] = {state_.position,
+                                                                          ground_velocity()};
+      PerceiveEstimate();  // what the supervisor sees before the next substep
+    }
     goal_distance_ = (goal() - state_.position).norm();
     info_.path_length_m += (state_.position - previous_position).norm();
     info_.min_clearance_m = std::min(info_.min_clearance_m, min_clearance_);
@@ -304,6 +268,13 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
 
   info_.episode_return += result.reward;
   RecordFinalState();
+  if (estimating_) {
+    // A new decision: tracks are lost and regained, and the observation is a fresh estimate.
+    disturbance_.AdvanceTracks(moving_active_, static_cast<int>(scenario().obstacles().size()));
+    PerceiveEstimate();
+  } else {
+    PerceiveTruth();
+  }
   UpdateFrame();
 
   result.observation.resize(observation_dim());
@@ -365,117 +336,6 @@ void UavNavEnv::UpdateClearances() {
     }
   }
   min_clearance_ = num_nearest_ > 0 ? nearest_[0].distance_m : kInf;
-}
-
-policy::Observation UavNavEnv::CurrentObservation() const {
-  policy::Observation observation(observation_dim());
-  WriteObservation(&observation);
-  return observation;
-}
-
-void UavNavEnv::UpdateFrame() {
-  if (config_.observation != ObservationType::kEgocentric) return;
-  const Eigen::Vector3d to_goal = goal() - state_.position;
-  if (to_goal.head<2>().norm() >= 0.5) {
-    frame_yaw_ = std::atan2(to_goal.y(), to_goal.x());
-    frame_cos_ = std::cos(frame_yaw_);
-    frame_sin_ = std::sin(frame_yaw_);
-  }
-  const std::vector<Eigen::Vector3d>& directions = RayDirections();
-  frame_rays_.resize(directions.size());
-  for (size_t j = 0; j < directions.size(); ++j) frame_rays_[j] = FrameToWorld(directions[j]);
-}
-
-void UavNavEnv::WriteEgocentric(policy::Observation* out) const {
-  policy::Observation& o = *out;
-  const Eigen::Vector3d& p = state_.position;
-  const Eigen::Vector3d v = WorldToFrame(state_.velocity);
-  const Eigen::Vector3d to_goal = WorldToFrame(goal() - p);
-  const double d = to_goal.norm();
-  const Eigen::Vector3d direction = d > 1e-9 ? Eigen::Vector3d(to_goal / d) : Eigen::Vector3d::Zero();
-  for (int i = 0; i < 3; ++i) {
-    o[i] = Clip1(v[i] / kObservationSpeedScale);
-    o[3 + i] = Clip1(direction[i]);
-  }
-  o[6] = static_cast<float>(d / (d + 10.0));
-  const double inv_range = 1.0 / config_.sensing_range_m;
-  for (int k = 0; k < kNearestObstacles; ++k) {
-    const bool seen = k < num_moving_;
-    Eigen::Vector3d vector = Eigen::Vector3d::Ones(), relative = Eigen::Vector3d::Zero();
-    if (seen) {
-      vector = WorldToFrame(moving_[k].nearest_point - p) * inv_range;
-      relative = WorldToFrame(world_.ObstacleVelocity(moving_[k].obstacle) - state_.velocity) /
-                 kObservationSpeedScale;
-    }
-    for (int i = 0; i < 3; ++i) {
-      o[7 + 3 * k + i] = Clip1(vector[i]);
-      o[16 + 3 * k + i] = Clip1(relative[i]);
-    }
-  }
-  WriteRays(config_.observation == ObservationType::kEgocentric ? frame_rays_ : RayDirections(),
-            25, out);
-}
-
-void UavNavEnv::WriteObservation(policy::Observation* out) const {
-  if (config_.observation == ObservationType::kEgocentric ||
-      config_.observation == ObservationType::kEgocentricWorld) {
-    WriteEgocentric(out);
-    return;
-  }
-  policy::Observation& o = *out;
-  const Eigen::Vector3d& p = state_.position;
-  const Eigen::Vector3d& v = state_.velocity;
-  const Eigen::Vector3d scaled_position =
-      (p - scenario_->bounds_min()).cwiseProduct(position_scale_);
-  for (int i = 0; i < 3; ++i) {
-    o[i] = Clip1(scaled_position[i]);
-    o[3 + i] = Clip1(v[i] / kObservationSpeedScale);
-  }
-  if (config_.observation == ObservationType::kPaper15) {
-    WriteObstacles(nearest_.data(), num_nearest_, false, out);
-    return;
-  }
-  const Eigen::Vector3d to_goal = (goal() - p) * goal_scale_;
-  for (int i = 0; i < 3; ++i) o[15 + i] = Clip1(to_goal[i]);
-  if (config_.observation == ObservationType::kExtended27) {
-    WriteObstacles(nearest_.data(), num_nearest_, true, out);
-    return;
-  }
-
-  WriteObstacles(moving_.data(), num_moving_, true, out);
-  WriteRays(RayDirections(), 27, out);
-}
-
-void UavNavEnv::WriteObstacles(const geometry::ObstacleClearance* nearest, int n,
-                               bool velocities, policy::Observation* out) const {
-  policy::Observation& o = *out;
-  const Eigen::Vector3d& p = state_.position;
-  const double inv_range = 1.0 / config_.sensing_range_m;
-  for (int k = 0; k < kNearestObstacles; ++k) {
-    for (int i = 0; i < 3; ++i) {
-      o[6 + 3 * k + i] = k < n ? Clip1((nearest[k].nearest_point[i] - p[i]) * inv_range) : 1.0f;
-    }
-  }
-  if (!velocities) return;
-  for (int k = 0; k < kNearestObstacles; ++k) {
-    Eigen::Vector3d relative = Eigen::Vector3d::Zero();
-    if (k < n) relative = world_.ObstacleVelocity(nearest[k].obstacle) - state_.velocity;
-    for (int i = 0; i < 3; ++i) {
-      o[18 + 3 * k + i] = k < n ? Clip1(relative[i] / kObservationSpeedScale) : 0.0f;
-    }
-  }
-}
-
-void UavNavEnv::WriteRays(const std::vector<Eigen::Vector3d>& directions, int at,
-                          policy::Observation* out) const {
-  const Eigen::Vector3d& p = state_.position;
-  const double range = config_.ray_range_m;
-  std::array<double, kRayCount> ranges;
-  static_rays_.CastMany(p, directions, range, ranges.data());
-  for (int j = 0; j < kRayCount; ++j) {
-    const double walls = geometry::RayCastBoxInterior(volume_.min, volume_.max, p, directions[j], range);
-    (*out)[at + j] = Clip1(std::min(ranges[j], walls) / range);
-  }
 }
 
 }  // namespace uavnav::hybrid

@@ -200,7 +200,8 @@ py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
                    bool supervisor, const std::string& supervisor_config, int episodes,
                    uint64_t seed, int threads, bool reference,
                    const std::optional<std::vector<double>>& start,
-                   const std::optional<std::vector<double>>& goal) {
+                   const std::optional<std::vector<double>>& goal,
+                   const std::string& disturbances) {
   experiments::EvalOptions options;
   options.controller = controller;
   options.checkpoint = checkpoint;
@@ -215,13 +216,14 @@ py::tuple Evaluate(const std::string& controller, const std::string& checkpoint,
   options.reference = reference;
   options.start = PointArg(start, "evaluate", "start");
   options.goal = PointArg(goal, "evaluate", "goal");
+  options.disturbances = disturbances;
   const experiments::EvalRequest request = experiments::MakeEvalRequest(options, "evaluate");
   experiments::EvalRun run;
   try {
     py::gil_scoped_release release;
     run = experiments::RunEval(request);
   } catch (const std::exception& e) {
-    ThrowIfAnyMissing({checkpoint, scenario, env, supervisor_config}, e);
+    ThrowIfAnyMissing({checkpoint, scenario, env, supervisor_config, disturbances}, e);
     throw;
   }
   py::list list;
@@ -327,11 +329,27 @@ void BindTools(py::module_& m) {
       .def_readonly("max_steps", &hybrid::EnvConfig::max_steps)
       .def_readonly("action_repeat", &hybrid::EnvConfig::action_repeat)
       .def_readonly("uav_radius", &hybrid::EnvConfig::uav_radius_m)
-      .def_readonly("safety_distance", &hybrid::EnvConfig::safety_distance_m);
+      .def_readonly("safety_distance", &hybrid::EnvConfig::safety_distance_m)
+      .def_property_readonly(
+          "disturbances",
+          [](const hybrid::EnvConfig& c) { return hybrid::FieldValues(c.disturbances); },
+          "The disturbances block's settings that are on, as key -> text (empty: the perfect "
+          "simulator)");
   m.def("load_env_config", [](const std::string& path) {
     return LoadingFile(path, [&] { return hybrid::LoadEnvConfig(path); });
   }, py::arg("path"));
   m.def("env_config_from_yaml", &hybrid::EnvConfigFromYaml, py::arg("text"), py::arg("source"));
+  m.def("with_disturbances_file", [](hybrid::EnvConfig env, const std::string& path) {
+    env.disturbances = LoadingFile(path, [&] { return hybrid::LoadDisturbances(path); });
+    return env;
+  }, py::arg("env"), py::arg("path"), "`env` with its disturbances block replaced by a file's.");
+  m.def("with_disturbances_yaml", [](hybrid::EnvConfig env, const std::string& text,
+                                     const std::string& source) {
+    env.disturbances =
+        hybrid::DisturbancesFromYaml(core::LoadYamlText(text, source), source, "disturbances");
+    return env;
+  }, py::arg("env"), py::arg("text"), py::arg("source"),
+        "`env` with its disturbances block replaced by YAML (or JSON) text of the block.");
   m.def("apply_checkpoint_env", [](const hybrid::EnvConfig& env, const std::string& checkpoint) {
     const policy::CheckpointInfo info =
         LoadingFile(checkpoint, [&] { return policy::ReadCheckpointInfo(checkpoint); });
@@ -373,7 +391,8 @@ void BindTools(py::module_& m) {
   m.def("evaluate", &Evaluate, py::arg("controller"), py::arg("checkpoint"), py::arg("scenario"),
         py::arg("env"), py::arg("env_given"), py::arg("supervisor"), py::arg("supervisor_config"),
         py::arg("episodes"), py::arg("seed"), py::arg("threads"), py::arg("reference"),
-        py::arg("start") = py::none(), py::arg("goal") = py::none());
+        py::arg("start") = py::none(), py::arg("goal") = py::none(),
+        py::arg("disturbances") = "");
   m.def("train", &Train, py::arg("config"), py::arg("out"), py::arg("seed"), py::arg("resume"),
         py::arg("progress"));
   m.def("bench", &Bench, py::arg("config"), py::arg("out"), py::arg("threads"));

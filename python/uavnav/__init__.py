@@ -61,8 +61,9 @@ def _point(p):
     return None if p is None else [float(x) for x in p]
 
 
-def _env_config(env, checkpoint=None):
-    """None: configs/env/hybrid.yaml; a path; a dict of EnvConfig fields (others default)."""
+def _env_config(env, checkpoint=None, disturbances=None):
+    """None: configs/env/hybrid.yaml; a path; a dict of EnvConfig fields (others default).
+    disturbances: None (the env's block), a file or a dict of the block's keys (DESIGN §12)."""
     if env is None:
         config = _uavnav.load_env_config(data_path(_DEFAULT_ENV))
     elif isinstance(env, _uavnav.EnvConfig):
@@ -73,6 +74,10 @@ def _env_config(env, checkpoint=None):
         config = _uavnav.load_env_config(os.fspath(env))
     if checkpoint is not None:
         config = _uavnav.apply_checkpoint_env(config, os.fspath(checkpoint))
+    if isinstance(disturbances, dict):
+        config = _uavnav.with_disturbances_yaml(config, json.dumps(disturbances), "disturbances")
+    elif disturbances is not None:
+        config = _uavnav.with_disturbances_file(config, os.fspath(disturbances))
     return config
 
 
@@ -120,6 +125,9 @@ class UavNavEnv(_uavnav.Env, _EnvBase):
         start, goal: fly another mission, (x, y, z) in metres: replaces the scenario's start /
             goal (on a generator scenario its drawn mission, before sampling), checked as
             `uavnav eval --start/--goal` (inside the bounds, above min_altitude, 4 m clear).
+        disturbances: fly outside the perfect simulator (DESIGN §12, docs/disturbances.md): a
+            file (e.g. configs/disturbances/realistic.yaml) or a dict of the block's keys
+            ({"wind": 1.5, "latency": 1}), replacing the env's block, as `--disturbances`.
 
     reset(seed=S) flies the C++ episode S (UavNavEnv::Reset(S), the CLI's episode S); a later
     reset() without a seed continues S+1, S+2, ... (so reset(seed=1000000) and then reset()
@@ -135,13 +143,13 @@ class UavNavEnv(_uavnav.Env, _EnvBase):
     spec = None
 
     def __init__(self, scenario=None, env=None, supervisor=None, checkpoint=None,
-                 render_mode=None, start=None, goal=None):
+                 render_mode=None, start=None, goal=None, disturbances=None):
         if render_mode is not None:
             raise ValueError(f"render_mode: UavNavEnv does not render, got {render_mode!r}")
         self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
         if start is not None or goal is not None:
             self.scenario = self.scenario.with_mission(_point(start), _point(goal))
-        self.config = _env_config(env, checkpoint)
+        self.config = _env_config(env, checkpoint, disturbances)
         _uavnav.Env.__init__(self, self.scenario, self.config, _supervisor_config(supervisor))
         self.observation_space = _box((self.observation_dim,))
         self.action_space = _box((3,))
@@ -189,11 +197,11 @@ class VectorEnv(_uavnav.VectorEnv, _VectorBase):
     render_mode = None
 
     def __init__(self, num_envs, scenario=None, env=None, supervisor=None, checkpoint=None,
-                 threads=None, start=None, goal=None):
+                 threads=None, start=None, goal=None, disturbances=None):
         self.scenario = _scenario(scenario, _TRAIN_SCENARIO)
         if start is not None or goal is not None:
             self.scenario = self.scenario.with_mission(_point(start), _point(goal))
-        self.config = _env_config(env, checkpoint)
+        self.config = _env_config(env, checkpoint, disturbances)
         _uavnav.VectorEnv.__init__(self, int(num_envs), self.scenario, self.config,
                                    _supervisor_config(supervisor), _threads(threads, num_envs))
         self.single_observation_space = _box((self.observation_dim,))
@@ -251,7 +259,8 @@ def _eval_file(name, value, default=None):
 
 
 def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes=100,
-             seed=1000000, supervisor=False, threads=None, reference=True, start=None, goal=None):
+             seed=1000000, supervisor=False, threads=None, reference=True, start=None, goal=None,
+             disturbances=None):
     """`uavnav eval` as a function: the same library call (hybrid::RunEval) and the same JSON,
     as a dict {method, scenario, seed, reference_path_length, [reference], metrics,
     [supervisor]} plus "episodes", one dict per episode. Give a checkpoint or a baseline
@@ -261,7 +270,8 @@ def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes
     --env; a given env file is used as it is, as --env), supervisor: False/None (off), True
     (on, the built-in configs/supervisor.yaml values, as --supervisor on) or a supervisor
     config file (--supervisor-config), start / goal (x, y, z) another mission (--start,
-    --goal). Episode i is seeded seed + i; results do not depend on threads.
+    --goal), disturbances a disturbances file (--disturbances). Episode i is seeded seed + i;
+    results do not depend on threads.
     """
     if (checkpoint is None) == (controller is None):
         raise ValueError("evaluate: give exactly one of checkpoint and controller")
@@ -276,7 +286,8 @@ def evaluate(checkpoint=None, controller=None, scenario=None, env=None, episodes
         env=_eval_file("env", env, _DEFAULT_ENV), env_given=env is not None,
         supervisor=supervised, supervisor_config=supervisor_file,
         episodes=int(episodes), seed=int(seed), threads=_threads(threads, int(episodes)),
-        reference=bool(reference), start=_point(start), goal=_point(goal))
+        reference=bool(reference), start=_point(start), goal=_point(goal),
+        disturbances=_eval_file("disturbances", disturbances, None))
     result = json.loads(text)
     result["episodes"] = episode_list
     return result

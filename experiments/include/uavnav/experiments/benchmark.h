@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uavnav/experiments/evaluation.h"
+#include "uavnav/hybrid/disturbances.h"
 
 namespace uavnav::experiments {
 
@@ -42,6 +44,11 @@ struct BenchMethod {
    * many).
    */
   int episodes = 0;
+  /**
+   * Disturbances (DESIGN §12) replacing the env's block: YAML `disturbances:` holds a file
+   * (relative to the bench config) or the block inline, e.g. `{wind: 1.5}`; unset: the env's.
+   */
+  std::optional<hybrid::DisturbanceConfig> disturbances;
 };
 
 /** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */

@@ -34,6 +34,8 @@ struct EvalRequest {
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario, metres. */
   std::optional<Eigen::Vector3d> goal;
+  /** A disturbances file (hybrid::LoadDisturbances) replacing the env's block, or empty. */
+  std::string disturbances;
   /** Supervisor config YAML (empty: the built-in defaults); used with evaluation.supervisor. */
   std::string supervisor_config;
   /** Episodes, seed, threads, supervisor on/off, record_episodes (reference fields are set here).
@@ -71,6 +73,11 @@ struct EvalOptions {
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario (`--goal x,y,z`), metres. */
   std::optional<Eigen::Vector3d> goal;
+  /**
+   * A disturbances file (`--disturbances F.yaml`, DESIGN §12) replacing the env's
+   * `disturbances:` block (also a checkpoint's env), or empty.
+   */
+  std::string disturbances;
   /** Wrap the controller in the safety supervisor. */
   bool supervisor = false;
   /** Supervisor config YAML (empty: the built-in defaults). */

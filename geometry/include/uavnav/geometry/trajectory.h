@@ -99,6 +99,11 @@ class Trajectory {
   bool is_dynamic() const { return params_.type != TrajectoryType::kStatic; }
   /** The same motion with another phase offset. */
   Trajectory WithPhase(double phase_s) const;
+  /**
+   * The same curve flown `scale` times as fast (scale > 0): Position'(t) = Position(scale·t)
+   * for the current phase (the angular speed times scale, the phase divided by it).
+   */
+  Trajectory WithSpeedScale(double scale) const;
 
   /** The parameters it was made from. */
   const TrajectoryParams& params() const { return params_; }

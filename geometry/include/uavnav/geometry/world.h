@@ -62,6 +62,16 @@ class World {
   void SetEpisode(const EpisodeSample& sample);
   /** Moves every active obstacle to time t (seconds). */
   void SetTime(double t);
+  /**
+   * Until the next SetEpisode, the dynamic obstacles fly their trajectories `scale` times as
+   * fast (Trajectory::WithSpeedScale; scale > 0), positions and velocities alike.
+   * @throws ConfigError when scale is not a finite number > 0.
+   */
+  void SetObstacleSpeedScale(double scale);
+  /** Centre velocity of obstacle i at time t, m/s. */
+  Eigen::Vector3d ObstacleVelocityAt(int i, double t) const {
+    return trajectories_.at(i).Velocity(t);
+  }
 
   /** The current time t, seconds. */
   double time() const { return time_; }

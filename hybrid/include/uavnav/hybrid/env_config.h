@@ -8,6 +8,7 @@
 #include <string>
 
 #include "uavnav/core/enum_names.h"
+#include "uavnav/hybrid/disturbances.h"
 
 namespace uavnav::hybrid {
 
@@ -148,6 +149,11 @@ struct EnvConfig {
   double emergency_speed_mps = 2.5;
   /** Per-axis acceleration limit of the emergency maneuvers, m/s². */
   double emergency_accel_mps2 = 8.0;
+  /**
+   * Sensing noise, track loss, latency, vehicle lag, wind and obstacle speed (DESIGN §12), the
+   * `disturbances:` map; all off by default.
+   */
+  DisturbanceConfig disturbances;
 
   /**
    * Checks every field (finite, in range, min_vertical_speed ≤ 0 < max_vertical_speed,

@@ -65,6 +65,27 @@ struct FlightVolume {
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt);
 
+/** How a real vehicle departs from the ideal velocity loop (DESIGN §12); the ideal by default. */
+struct VehicleResponse {
+  /** τ of a first-order velocity response, seconds (0: the acceleration-limited step). */
+  double time_constant_s = 0.0;
+  /** Per-axis factor on the (clamped) command: the loop's gain error. */
+  Eigen::Vector3d gain = Eigen::Vector3d::Ones();
+  /** Wind, m/s: added to the velocity the position moves with (the loop does not reject it). */
+  Eigen::Vector3d wind = Eigen::Vector3d::Zero();
+};
+
+/**
+ * PredictKinematics with a vehicle response, per axis i:
+ *   c_i  = g_i · clamp(v_cmd_i, lo_i, hi_i)
+ *   v'_i = v_i + clamp((c_i − v_i)·(1 − exp(−dt/τ)), ±max_accel·dt)   (τ = 0: factor 1)
+ *   p'_i = p_i + (v'_i + w_i)·dt, clamped to the volume as there (the outward v' set to 0).
+ * With the default response it is PredictKinematics, bit for bit.
+ */
+UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
+                           const KinematicLimits& limits, const FlightVolume& volume, double dt,
+                           const VehicleResponse& response);
+
 /**
  * The paper's action mapping (§3.4): action a ∈ [-1, 1]³ (clipped first) to a velocity command
  * vx, vy = max_horizontal_speed·a_x,y; vz = min_vertical_speed + (max − min)·(a_z + 1)/2,

@@ -123,6 +123,48 @@ class UavNavEnv : public policy::Environment {
    */
   UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config);
 
+  /** One obstacle as the UAV perceives it (the truth, or with disturbances its estimate). */
+  struct PerceivedObstacle {
+    /** Index into Scenario::obstacles(). */
+    int obstacle = -1;
+    /** Clearance from the perceived UAV position to the obstacle at its perceived centre, m. */
+    double distance_m = 0.0;
+    /** The obstacle's nearest surface point from there, world frame. */
+    Eigen::Vector3d nearest_point = Eigen::Vector3d::Zero();
+    /** Its perceived centre, metres. */
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    /** Its perceived centre velocity, m/s. */
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  };
+  /**
+   * What the UAV knows at the current physics step: the observation is written from it (and,
+   * with SupervisorConfig's estimate view, the supervisor decides on it). Without disturbances
+   * (or with only vehicle and wind ones) it is the truth: the state, the nearest obstacles of
+   * the observation. With sensing disturbances (DisturbanceConfig::EstimatesState) it is the
+   * state `latency` physics steps ago plus noise, every seen obstacle from there (lost tracks
+   * left out, static obstacles exact), and each ray's noise.
+   */
+  struct Perception {
+    /** True when this is an estimate (sensing disturbances on), false for the truth. */
+    bool estimated = false;
+    /** Own position estimate, metres. */
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    /** Own velocity over ground estimate, m/s. */
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    /** Where the range sensor was when it measured (the delayed true position), metres. */
+    Eigen::Vector3d ray_origin = Eigen::Vector3d::Zero();
+    /** The observation's obstacles (the nearest moving ones for rays observations), ascending. */
+    std::array<PerceivedObstacle, kNearestObstacles> nearest{};
+    /** Valid entries of nearest. */
+    int num_nearest = 0;
+    /** Estimates only: every seen active obstacle, ascending distance. */
+    std::vector<PerceivedObstacle> obstacles;
+    /** Estimates only: the smallest perceived clearance (+inf if none), metres. */
+    double min_clearance_m = 0.0;
+    /** Noise on each ray's range, metres (zero without ray noise). */
+    std::array<double, kRayCount> ray_noise_m{};
+  };
+
   /** A physics substep's velocity command and the limits it is flown with. */
   struct SubstepCommand {
     /** Velocity command, m/s. */
@@ -269,6 +311,14 @@ class UavNavEnv : public policy::Environment {
   int64_t physics_steps() const { return physics_steps_; }
   /** True after Reset and before the episode ended. */
   bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
+  /** What the UAV knows now (the truth unless sensing disturbances are on). */
+  const Perception& perception() const { return perception_; }
+  /** This episode's disturbances (their drawn level, the wind now). */
+  const DisturbanceProcess& disturbance() const { return disturbance_; }
+  /** The velocity over ground, m/s: velocity() plus the wind. */
+  Eigen::Vector3d ground_velocity() const {
+    return wind_on_ ? Eigen::Vector3d(state_.velocity + disturbance_.wind()) : state_.velocity;
+  }
 
  private:
   void CheckCanStep() const;
@@ -282,10 +332,19 @@ class UavNavEnv : public policy::Environment {
   /** The flight volume and the observation scales of a scenario's (or a layout's) bounds. */
   void SetFlightVolume(const geometry::Scenario& scenario);
   void WriteObservation(policy::Observation* out) const;
-  // The obstacle block of the observation: vectors at [6, 15), and with `velocities` the
-  // relative velocities at [18, 27), for nearest[0..n).
-  void WriteObstacles(const geometry::ObstacleClearance* nearest, int n, bool velocities,
+  // The obstacle block of the observation for the perception's nearest obstacles: their
+  // vectors at [vectors_at, +9), their relative velocities at [velocities_at, +9) unless
+  // velocities_at < 0, both turned into the goal-aligned frame when `turned`.
+  void WriteObstacles(int vectors_at, int velocities_at, bool turned,
                       policy::Observation* out) const;
+  // Starts the episode's disturbances (Reset).
+  void ResetDisturbances(uint64_t seed);
+  // perception_ from the true state (no sensing disturbances).
+  void PerceiveTruth();
+  // perception_ as the estimate of the state `latency` physics steps ago, with noise.
+  void PerceiveEstimate();
+  // The vehicle response of the next physics substep (gain, lag, wind).
+  VehicleResponse Response() const;
   // The rays part of the `rays` observation at [27, 61) (at [at, at + kRayCount) in general),
   // cast along `directions`.
   void WriteRays(const std::vector<Eigen::Vector3d>& directions, int at,
@@ -325,6 +384,16 @@ class UavNavEnv : public policy::Environment {
   double frame_cos_ = 1.0;
   double frame_sin_ = 0.0;
   std::vector<Eigen::Vector3d> frame_rays_;
+  // Disturbances (DESIGN §12): the episode's processes; what is on; the true states of the
+  // last latency + 1 physics steps (ring, position and velocity over ground); the moving
+  // obstacles of the episode.
+  DisturbanceProcess disturbance_;
+  bool disturbed_ = false;   // any disturbance on
+  bool estimating_ = false;  // sensing disturbances on: perception_ is an estimate
+  bool wind_on_ = false;
+  std::vector<UavState> history_;
+  std::vector<int> moving_active_;
+  Perception perception_;
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;
