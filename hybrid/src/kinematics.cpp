@@ -4,6 +4,21 @@
 #include <cmath>
 
 namespace uavnav::hybrid {
+namespace {
+
+// Clamps axis i of p to the volume; the component of v pushing outward is stopped, the inward
+// one kept.
+void ClampToVolume(const FlightVolume& volume, int i, double* p, double* v) {
+  if (*p < volume.min[i]) {
+    *p = volume.min[i];
+    *v = std::max(*v, 0.0);
+  } else if (*p > volume.max[i]) {
+    *p = volume.max[i];
+    *v = std::min(*v, 0.0);
+  }
+}
+
+}  // namespace
 
 KinematicLimits KinematicLimits::Policy(const EnvConfig& config) {
   KinematicLimits limits;
@@ -29,7 +44,20 @@ bool KinematicLimits::valid() const {
 
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt) {
-  return PredictKinematics(state, velocity_command, limits, volume, dt, VehicleResponse());
+  UavState next;
+  const double max_dv = limits.max_accel_mps2 * dt;
+  const double h = limits.velocity.max_horizontal_speed_mps;
+  const double lo[3] = {-h, -h, limits.velocity.min_vertical_speed_mps};
+  const double hi[3] = {h, h, limits.velocity.max_vertical_speed_mps};
+  for (int i = 0; i < 3; ++i) {
+    const double command = std::clamp(velocity_command[i], lo[i], hi[i]);
+    double v = state.velocity[i] + std::clamp(command - state.velocity[i], -max_dv, max_dv);
+    double p = state.position[i] + v * dt;
+    ClampToVolume(volume, i, &p, &v);
+    next.position[i] = p;
+    next.velocity[i] = v;
+  }
+  return next;
 }
 
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
@@ -40,24 +68,13 @@ UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocit
   const double h = limits.velocity.max_horizontal_speed_mps;
   const double lo[3] = {-h, -h, limits.velocity.min_vertical_speed_mps};
   const double hi[3] = {h, h, limits.velocity.max_vertical_speed_mps};
-  const bool lag = response.time_constant_s > 0.0;
-  const double lag_factor = lag ? -std::expm1(-dt / response.time_constant_s) : 1.0;
+  // The fraction of the gap a first-order response closes in dt (1: the ideal step).
+  const double closes = response.time_constant_s > 0.0 ? -std::expm1(-dt / response.time_constant_s) : 1.0;
   for (int i = 0; i < 3; ++i) {
-    // The ideal response's arithmetic is kept exactly (×1 and +0 change no bit, but are skipped).
-    double command = std::clamp(velocity_command[i], lo[i], hi[i]);
-    if (response.gain[i] != 1.0) command *= response.gain[i];
-    double change = command - state.velocity[i];
-    if (lag) change *= lag_factor;
-    double v = state.velocity[i] + std::clamp(change, -max_dv, max_dv);
-    double p = state.position[i] + (response.wind[i] != 0.0 ? (v + response.wind[i]) * dt : v * dt);
-    // Clamp to the volume; the component pushing outward is stopped, the inward one kept.
-    if (p < volume.min[i]) {
-      p = volume.min[i];
-      v = std::max(v, 0.0);
-    } else if (p > volume.max[i]) {
-      p = volume.max[i];
-      v = std::min(v, 0.0);
-    }
+    const double command = response.gain[i] * std::clamp(velocity_command[i], lo[i], hi[i]);
+    double v = state.velocity[i] + std::clamp(closes * (command - state.velocity[i]), -max_dv, max_dv);
+    double p = state.position[i] + (v + response.wind[i]) * dt;
+    ClampToVolume(volume, i, &p, &v);
     next.position[i] = p;
     next.velocity[i] = v;
   }

@@ -80,7 +80,8 @@ struct VehicleResponse {
  *   c_i  = g_i · clamp(v_cmd_i, lo_i, hi_i)
  *   v'_i = v_i + clamp((c_i − v_i)·(1 − exp(−dt/τ)), ±max_accel·dt)   (τ = 0: factor 1)
  *   p'_i = p_i + (v'_i + w_i)·dt, clamped to the volume as there (the outward v' set to 0).
- * With the default response it is PredictKinematics, bit for bit.
+ * With the default response it is PredictKinematics up to rounding (the env calls the ideal
+ * one when no disturbance is on, so that envs without disturbances stay bit-identical).
  */
 UavState PredictKinematics(const UavState& state, const Eigen::Vector3d& velocity_command,
                            const KinematicLimits& limits, const FlightVolume& volume, double dt,
