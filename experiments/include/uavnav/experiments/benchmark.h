@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "uavnav/experiments/evaluation.h"
+#include "uavnav/hybrid/disturbances.h"
 
 namespace uavnav::experiments {
 
@@ -52,6 +53,11 @@ struct BenchMethod {
   std::optional<Eigen::Vector3d> start;
   /** Another goal for this method (YAML `goal: [x, y, z]`, metres); none: the scenario's. */
   std::optional<Eigen::Vector3d> goal;
+  /**
+   * Disturbances (DESIGN §12) replacing the env's block: YAML `disturbances:` holds a file
+   * (relative to the bench config) or the block inline, e.g. `{wind: 1.5}`; unset: the env's.
+   */
+  std::optional<hybrid::DisturbanceConfig> disturbances;
 };
 
 /** A benchmark run (configs/bench.yaml). Relative paths resolve against the file's folder. */
