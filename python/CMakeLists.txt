@@ -25,7 +25,7 @@ pybind11_add_module(uavnav_python MODULE
   src/module.cpp src/env_slot.cpp src/worker_pool.cpp src/env_outputs.cpp
   src/single_env_bindings.cpp src/vector_env_bindings.cpp src/policy_bindings.cpp
   src/tools_bindings.cpp src/conversions.cpp)
-target_link_libraries(uavnav_python PRIVATE uavnav::experiments uavnav_warnings)
+target_link_libraries(uavnav_python PRIVATE uavnav::experiments uavnav::core_yaml uavnav_warnings)
 target_include_directories(uavnav_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(package_dir ${PROJECT_BINARY_DIR}/python/uavnav)
 set_target_properties(uavnav_python PROPERTIES OUTPUT_NAME _uavnav

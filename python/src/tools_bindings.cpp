@@ -13,6 +13,7 @@
 
 #include "bindings.h"
 #include "conversions.h"
+#include "uavnav/core/yaml_reader.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/experiments/eval_run.h"
 #include "uavnav/experiments/evaluation.h"
