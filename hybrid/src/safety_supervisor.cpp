@@ -56,6 +56,7 @@ SafetySupervisor::SafetySupervisor(SupervisorConfig config) : config_(config) {
 
 void SafetySupervisor::Reset() {
   active_ = false;
+  tracks_.clear();
   ++stats_.episodes;
 }
 
@@ -97,19 +98,29 @@ double SafetySupervisor::PredictClearance(const UavNavEnv& env,
 }
 
 Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const {
-  const Eigen::Vector3d p = env.position();
+  const bool has_threat = env.num_nearest() > 0;
+  const geometry::ObstacleClearance& threat = env.nearest_clearances()[0];
+  return ManeuverCommandFrom(env, env.position(), env.velocity(), has_threat, threat.nearest_point,
+                             threat.distance_m, maneuver);
+}
+
+Eigen::Vector3d SafetySupervisor::ManeuverCommandFrom(const UavNavEnv& env, const Eigen::Vector3d& p,
+                                                      const Eigen::Vector3d& velocity,
+                                                      bool has_threat,
+                                                      const Eigen::Vector3d& threat_point,
+                                                      double threat_distance,
+                                                      Maneuver maneuver) const {
   // Away from the threat: from the nearest obstacle's nearest surface point to the UAV centre
   // (reversed when the centre itself is inside the obstacle).
   Eigen::Vector3d away = Eigen::Vector3d::UnitZ();
-  if (env.num_nearest() > 0) {
-    const geometry::ObstacleClearance& threat = env.nearest_clearances()[0];
-    const Eigen::Vector3d d = p - threat.nearest_point;
+  if (has_threat) {
+    const Eigen::Vector3d d = p - threat_point;
     if (d.norm() > 1e-9) {
       away = d.normalized();
-      if (threat.distance_m + env.config().uav_radius_m < 0) away = -away;
+      if (threat_distance + env.config().uav_radius_m < 0) away = -away;
     }
   }
-  Eigen::Vector3d heading(env.velocity().x(), env.velocity().y(), 0.0);
+  Eigen::Vector3d heading(velocity.x(), velocity.y(), 0.0);
   if (heading.norm() < 0.1)
     heading = Eigen::Vector3d(env.goal().x() - p.x(), env.goal().y() - p.y(), 0);
   heading =
@@ -140,6 +151,9 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver
 
 SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
                                             const Eigen::Ref<const policy::Action>& proposed) {
+  if (config_.view == SupervisorView::kEstimate && env.perception().estimated) {
+    return DecideOnEstimate(env, proposed);
+  }
   SupervisorDecision decision;
   const double safety = env.config().safety_distance_m;
   const double threshold = config_.trigger_ratio * safety;

@@ -20,6 +20,7 @@ const internal::YamlFields<SupervisorConfig>& Fields() {
           .Double("prediction_range", &SupervisorConfig::prediction_range_m)
           .Double("retreat_blend", &SupervisorConfig::retreat_blend)
           .Enum("prediction", &SupervisorConfig::prediction, PredictionModeNames())
+          .Enum("view", &SupervisorConfig::view, SupervisorViewNames())
           // The maneuvers' limits have one owner, the env config (DESIGN §3).
           .Retired("emergency_speed", kLimitsMoved)
           .Retired("emergency_accel", kLimitsMoved);
@@ -33,6 +34,12 @@ std::string Number(double x) {
 }
 
 }  // namespace
+
+const core::EnumNames<SupervisorView>& SupervisorViewNames() {
+  static const core::EnumNames<SupervisorView> names{{SupervisorView::kEstimate, "estimate"},
+                                                     {SupervisorView::kTruth, "truth"}};
+  return names;
+}
 
 const core::EnumNames<PredictionMode>& PredictionModeNames() {
   static const core::EnumNames<PredictionMode> names{
@@ -68,7 +75,10 @@ SupervisorConfig LoadSupervisorConfig(const std::string& path) {
 }
 
 std::map<std::string, std::string> FieldValues(const SupervisorConfig& config) {
-  return Fields().Values(config);
+  std::map<std::string, std::string> values = Fields().Values(config);
+  // The default view joins no fingerprint (supervised runs keep theirs from before it existed).
+  if (config.view == SupervisorView::kEstimate) values.erase("view");
+  return values;
 }
 
 }  // namespace uavnav::hybrid

@@ -142,6 +142,32 @@ class SafetySupervisor {
   // Obstacle centre at time offset dt from now under the prediction model.
   Eigen::Vector3d PredictCenter(const UavNavEnv& env, int obstacle, double dt) const;
 
+  // The decision on the estimate (safety_supervisor_estimate.cpp): the view of DESIGN §12.
+  SupervisorDecision DecideOnEstimate(const UavNavEnv& env,
+                                      const Eigen::Ref<const policy::Action>& proposed);
+  // The maneuver's command from the UAV at p with velocity v, the threat's nearest surface
+  // point `threat` at clearance threat_distance (none: has_threat false) and the goal.
+  Eigen::Vector3d ManeuverCommandFrom(const UavNavEnv& env, const Eigen::Vector3d& p,
+                                      const Eigen::Vector3d& v, bool has_threat,
+                                      const Eigen::Vector3d& threat, double threat_distance,
+                                      Maneuver maneuver) const;
+
+  // An obstacle as the estimate view knows it: its centre now (latency compensated, coasting
+  // while its track is lost), velocity and the margin its uncertainty asks for.
+  struct Track {
+    bool known = false;
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    double seen_at_s = 0.0;  // env time of the estimate it comes from
+  };
+  struct Believed {
+    int obstacle = -1;
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    double margin_m = 0.0;
+  };
+  std::vector<Track> tracks_;        // per obstacle, this episode
+  std::vector<Believed> believed_;   // scratch
   SupervisorConfig config_;
   SupervisorStats stats_;
   bool active_ = false;

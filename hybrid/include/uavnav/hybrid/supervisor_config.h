@@ -19,6 +19,21 @@ enum class PredictionMode {
   kOracle,
 };
 
+/** What the supervisor decides on when the env's disturbances make the UAV estimate (DESIGN §12). */
+enum class SupervisorView {
+  /**
+   * The estimate the policy reads too (UavNavEnv::perception()), compensated for its latency,
+   * with lost tracks coasting at their last velocity, and its trigger and predictions inflated
+   * by the uncertainty it is told (the level's σ, the velocity lag): what a real supervisor has.
+   */
+  kEstimate,
+  /** The true state whatever the disturbances (an oracle, for analysis). */
+  kTruth,
+};
+
+/** The view names of files: "estimate", "truth". */
+const core::EnumNames<SupervisorView>& SupervisorViewNames();
+
 /** The prediction names of files: "constant_velocity", "oracle". */
 const core::EnumNames<PredictionMode>& PredictionModeNames();
 /** "constant_velocity" or "oracle". */
@@ -40,6 +55,8 @@ struct SupervisorConfig {
   double prediction_range_m = 12.0;
   /** Weight of the retreat direction blended into the turn, dive and climb maneuvers. */
   double retreat_blend = 0.5;
+  /** With sensing disturbances: decide on the estimate (default) or on the truth. */
+  SupervisorView view = SupervisorView::kEstimate;
 
   /**
    * @throws geometry::ConfigError "<source>: <field>: <what>, got <value>" for the first bad
