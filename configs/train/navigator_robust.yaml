@@ -7,7 +7,11 @@
 name: navigator_robust_sac
 scenario: ../scenarios/missions_train.yaml
 env: ../env/navigator_robust.yaml
-episodes: 800
+# 400 episodes, not the navigator's 800: the shipped run was started with 800 and stopped after
+# episode 400 (its validation and checkpoint) to fit a session on two shared cores; the first
+# 400 episodes of a run do not depend on the total (exploration and learning rates decay per
+# episode, training runs in chunks of checkpoint_every), so this file makes the same model.
+episodes: 400
 checkpoint_every: 100
 validation_episodes: 30
 agent:
