@@ -150,6 +150,10 @@ DisturbanceConfig DisturbancesFromYaml(const YAML::Node& node, const std::string
   return config;
 }
 
+DisturbanceConfig DisturbancesFromYamlText(const std::string& text, const std::string& source) {
+  return DisturbancesFromYaml(core::LoadYamlText(text, source), source);
+}
+
 DisturbanceConfig LoadDisturbances(const std::string& path) {
   const YAML::Node root = internal::LoadYamlMapFile(path);
   if (root.IsMap() && root.size() == 1 && root["disturbances"]) {

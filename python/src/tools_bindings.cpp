@@ -345,8 +345,7 @@ void BindTools(py::module_& m) {
   }, py::arg("env"), py::arg("path"), "`env` with its disturbances block replaced by a file's.");
   m.def("with_disturbances_yaml", [](hybrid::EnvConfig env, const std::string& text,
                                      const std::string& source) {
-    env.disturbances =
-        hybrid::DisturbancesFromYaml(core::LoadYamlText(text, source), source, "disturbances");
+    env.disturbances = hybrid::DisturbancesFromYamlText(text, source);
     return env;
   }, py::arg("env"), py::arg("text"), py::arg("source"),
         "`env` with its disturbances block replaced by YAML (or JSON) text of the block.");

@@ -328,5 +328,53 @@ class Missions(unittest.TestCase):
                 self.assertIn(message, str(caught.exception))
 
 
+class Disturbances(unittest.TestCase):
+    """disturbances= (DESIGN §12) is the env file's block: the same flight as the C++ env with
+    the block in its file, bit for bit; a file or a dict; keyed errors."""
+
+    REALISTIC = os.path.join(os.path.dirname(TEST_SCENARIO), "..", "disturbances",
+                             "realistic.yaml")
+
+    def test_equal_to_the_cpp_env_with_the_block_in_its_file(self):
+        actions = fixed_actions(300, 5)
+        with tempfile.TemporaryDirectory() as tmp:
+            env_file = os.path.join(tmp, "disturbed.yaml")
+            with open(env_file, "w") as f:
+                f.write("action_repeat: 5\nobservation: rays\nmax_steps: 60\n"
+                        "disturbances: {position_noise: 0.1, latency: 2, wind: 0.75, "
+                        "wind_gust: 0.5, track_loss: 0.1, response_time: 0.3}\n")
+            trace = cpp_trace(TEST_SCENARIO, env_file, SUPERVISOR, 1000000, 2, actions)
+        env = uavnav.UavNavEnv(
+            scenario=TEST_SCENARIO, env={"action_repeat": 5, "observation": "rays", "max_steps": 60},
+            supervisor=SUPERVISOR,
+            disturbances={"position_noise": 0.1, "latency": 2, "wind": 0.75, "wind_gust": 0.5,
+                          "track_loss": 0.1, "response_time": 0.3})
+        self.assertEqual(env.config.disturbances["disturbances.latency"], "2")
+        for e, seed in enumerate((1000000, 1000001)):
+            reset_obs, steps = trace[seed]
+            obs, _ = env.reset(seed=seed)
+            np.testing.assert_array_equal(obs, reset_obs)
+            for k, expected in enumerate(steps):
+                obs, reward, _, _, info = env.step(actions[k % len(actions)])
+                np.testing.assert_array_equal(obs, expected["obs"], err_msg=f"seed {seed} step {k}")
+                self.assertEqual(reward, expected["reward"])
+                self.assertEqual(info["supervised"], expected["supervised"])
+
+    def test_a_file_and_the_perfect_default(self):
+        self.assertEqual(uavnav.UavNavEnv(scenario=TEST_SCENARIO).config.disturbances, {})
+        env = uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances=self.REALISTIC)
+        self.assertEqual(env.config.disturbances["disturbances.wind"], "0.75")
+        vec = uavnav.VectorEnv(2, scenario=TEST_SCENARIO, disturbances={"wind": 1.0})
+        self.assertEqual(vec.config.disturbances, {"disturbances.wind": "1"})
+
+    def test_bad_blocks_are_keyed_errors(self):
+        with self.assertRaisesRegex(ValueError, "disturbances.windy: unknown key"):
+            uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances={"windy": 1})
+        with self.assertRaisesRegex(ValueError, "disturbances.latency: must be a whole number"):
+            uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances={"latency": 0.5})
+        with self.assertRaisesRegex(ValueError, "no-such.yaml"):
+            uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances="no-such.yaml")
+
+
 if __name__ == "__main__":
     unittest.main()

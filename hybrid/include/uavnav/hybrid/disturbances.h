@@ -112,6 +112,8 @@ struct DisturbanceConfig {
  */
 DisturbanceConfig DisturbancesFromYaml(const YAML::Node& node, const std::string& source,
                                        const std::string& section = "disturbances");
+/** DisturbancesFromYaml for YAML (or JSON) text of the block; `source` names it in errors. */
+DisturbanceConfig DisturbancesFromYamlText(const std::string& text, const std::string& source);
 /**
  * Loads a disturbances file (e.g. configs/disturbances/realistic.yaml): a map with the block's
  * keys at the top level, or one key `disturbances:` holding them.
