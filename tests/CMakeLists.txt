@@ -29,6 +29,12 @@ foreach(module core geometry planning policy hybrid experiments apps)
   endif()
 endforeach()
 
+# tests/planning/motion_validator_test.cpp checks an internal OMPL class against OMPL's own.
+if(TARGET uavnav_planning_tests)
+  target_include_directories(uavnav_planning_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(uavnav_planning_tests PRIVATE ${OMPL_LIBRARIES})
+endif()
+
 # The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
 add_subdirectory(fuzz)
 

@@ -1,6 +1,6 @@
 #include "ompl_problem.h"
 
-#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -10,8 +10,10 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include <algorithm>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include "uavnav/core/random.h"
 
@@ -76,18 +78,30 @@ class ClearanceValidityChecker : public ob::StateValidityChecker {
   double required_m_;
 };
 
-/** The discrete motion check, plus: z may not decrease from s1 to s2. */
-class MonotoneAltitudeMotionValidator : public ob::DiscreteMotionValidator {
+/**
+ * OMPL's discrete motion check (DiscreteMotionValidator: the states at j / n of the motion, j =
+ * 1..n, n = the space's validSegmentCount, each valid when ClearanceAtLeast), answering the same
+ * for every motion but asking each state only about the obstacles whose bounding sphere comes
+ * within the required clearance of the segment (ClearanceField::NearSegment): most motions pass
+ * far from most obstacles. Optionally z may not decrease from s1 to s2 (climbing only).
+ * Not thread-safe (a scratch list; OMPL's planners here check motions on one thread).
+ */
+class ClearanceMotionValidator : public ob::MotionValidator {
  public:
-  explicit MonotoneAltitudeMotionValidator(const ob::SpaceInformationPtr& si)
-      : ob::DiscreteMotionValidator(si) {}
+  ClearanceMotionValidator(const ob::SpaceInformationPtr& si, const ClearanceField* field,
+                           double required_m, bool monotone_altitude)
+      : ob::MotionValidator(si),
+        space_(si->getStateSpace().get()),
+        field_(field),
+        required_m_(required_m),
+        monotone_altitude_(monotone_altitude) {}
+
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    if (Descends(s1, s2)) {
-      invalid_++;
-      return false;
-    }
-    return ob::DiscreteMotionValidator::checkMotion(s1, s2);
+    const bool valid = !Descends(s1, s2) && Check(s1, s2, nullptr);
+    (valid ? valid_ : invalid_)++;
+    return valid;
   }
+
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
     if (Descends(s1, s2)) {
@@ -97,13 +111,46 @@ class MonotoneAltitudeMotionValidator : public ob::DiscreteMotionValidator {
       invalid_++;
       return false;
     }
-    return ob::DiscreteMotionValidator::checkMotion(s1, s2, last_valid);
+    const bool valid = Check(s1, s2, &last_valid);
+    (valid ? valid_ : invalid_)++;
+    return valid;
   }
 
  private:
-  static bool Descends(const ob::State* s1, const ob::State* s2) {
-    return ToVector(s2).z() < ToVector(s1).z() - 1e-9;
+  bool Descends(const ob::State* s1, const ob::State* s2) const {
+    return monotone_altitude_ && ToVector(s2).z() < ToVector(s1).z() - 1e-9;
   }
+
+  // The states j / n, j = 1..n (s2 last), in order; on the first invalid one, `last_valid` (if
+  // given) gets the state before it, as DiscreteMotionValidator reports it.
+  bool Check(const ob::State* s1, const ob::State* s2,
+             std::pair<ob::State*, double>* last_valid) const {
+    field_->NearSegment(ToVector(s1), ToVector(s2), required_m_, &near_);
+    if (near_.empty()) return true;
+    const unsigned int n = std::max(1u, space_->validSegmentCount(s1, s2));
+    ob::State* test = si_->allocState();
+    bool valid = true;
+    unsigned int j = 1;
+    for (; j <= n && valid; ++j) {
+      // s2 itself rather than the interpolation at 1, which can round differently.
+      if (j < n) space_->interpolate(s1, s2, static_cast<double>(j) / n, test);
+      valid = field_->ClearanceAtLeast(ToVector(j < n ? test : s2), required_m_, near_);
+    }
+    si_->freeState(test);
+    if (!valid && last_valid != nullptr) {
+      last_valid->second = static_cast<double>(j - 2) / n;
+      if (last_valid->first != nullptr) {
+        space_->interpolate(s1, s2, last_valid->second, last_valid->first);
+      }
+    }
+    return valid;
+  }
+
+  const ob::StateSpace* space_;
+  const ClearanceField* field_;
+  double required_m_;
+  bool monotone_altitude_;
+  mutable std::vector<int> near_;
 };
 
 }  // namespace
@@ -159,9 +206,8 @@ OmplProblem MakeOmplProblem(const PlannerConfig& config, const Eigen::Vector3d& 
   problem.si = std::make_shared<ob::SpaceInformation>(space);
   const ob::SpaceInformationPtr& si = problem.si;
   si->setStateValidityChecker(std::make_shared<ClearanceValidityChecker>(si, field, required_m));
-  if (config.monotone_altitude) {
-    si->setMotionValidator(std::make_shared<MonotoneAltitudeMotionValidator>(si));
-  }
+  si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, field, required_m,
+                                                                    config.monotone_altitude));
   si->setStateValidityCheckingResolution(config.validity_resolution_m / space->getMaximumExtent());
   si->setup();
 

@@ -31,7 +31,25 @@ class ClearanceField {
    */
   bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const;
 
+  /**
+   * The obstacles that can matter along the segment a-b: those whose bounding sphere comes
+   * closer than required_m (plus 1e-9 m for rounding) to some point of it. Every other obstacle
+   * clears required_m at every point of the segment, so ClearanceAtLeast(p, required_m, *near)
+   * at a point p of the segment answers as ClearanceAtLeast(p, required_m). Reuses *near.
+   */
+  void NearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double required_m,
+                   std::vector<int>* near) const;
+  /**
+   * As ClearanceAtLeast(p, required_m), over the obstacles in `near` only (indices from
+   * NearSegment: the spheres first, then the static obstacles).
+   */
+  bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m,
+                        const std::vector<int>& near) const;
+
  private:
+  /** Lower bound of the clearance to obstacle `index` (NearSegment's numbering) at p, metres. */
+  double BoundingClearance(int index, const Eigen::Vector3d& p) const;
+
   const geometry::World* world_;
   std::vector<Eigen::Vector3d> static_centers_;
   std::vector<double> static_bounding_radii_;

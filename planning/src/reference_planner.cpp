@@ -71,6 +71,58 @@ bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_
   return true;
 }
 
+namespace {
+
+/** Distance from p to the segment a-b, metres. */
+double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       const Eigen::Vector3d& p) {
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double u = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + u * ab - p).norm();
+}
+
+}  // namespace
+
+double ClearanceField::BoundingClearance(int index, const Eigen::Vector3d& p) const {
+  const int num_spheres = static_cast<int>(spheres_.size());
+  if (index < num_spheres) return (p - spheres_[index].center).norm() - spheres_[index].radius_m;
+  const int i = index - num_spheres;
+  return (p - static_centers_[i]).norm() - static_bounding_radii_[i];
+}
+
+void ClearanceField::NearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 double required_m, std::vector<int>* near) const {
+  near->clear();
+  // 1e-9 m of slack: the segment's distance and a sample's may round differently.
+  const double reach = required_m + uav_radius_m_ + 1e-9;
+  for (size_t i = 0; i < spheres_.size(); ++i) {
+    if (SegmentDistance(a, b, spheres_[i].center) - spheres_[i].radius_m < reach) {
+      near->push_back(static_cast<int>(i));
+    }
+  }
+  for (size_t i = 0; i < static_centers_.size(); ++i) {
+    if (SegmentDistance(a, b, static_centers_[i]) - static_bounding_radii_[i] < reach) {
+      near->push_back(static_cast<int>(spheres_.size() + i));
+    }
+  }
+}
+
+bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m,
+                                      const std::vector<int>& near) const {
+  const int num_spheres = static_cast<int>(spheres_.size());
+  for (int index : near) {
+    const double bound = BoundingClearance(index, p) - uav_radius_m_;
+    if (index < num_spheres) {
+      if (bound < required_m) return false;  // a sphere's bound is its clearance
+      continue;
+    }
+    if (bound >= required_m) continue;
+    if (world_->ClearanceTo(index - num_spheres, p).distance_m < required_m) return false;
+  }
+  return true;
+}
+
 double ClearanceField::Clearance(const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity();
   const int num_static = world_->scenario().num_static();
