@@ -25,9 +25,9 @@ class ClearanceField {
   /** Smallest surface-to-surface clearance at p, metres (+inf with no obstacles). */
   double Clearance(const Eigen::Vector3d& p) const;
   /**
-   * Clearance(p) >= required_m, answered with exact queries only for obstacles whose bounding
-   * sphere is closer than required_m (the validity check: most samples are far from most
-   * obstacles).
+   * Clearance(p) >= required_m, answered with exact queries only for the static obstacles whose
+   * bounding sphere and bounding capsule (about a cylinder's axis, a box's longest edge) are
+   * both closer than required_m (the validity check: most samples are far from most obstacles).
    */
   bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const;
 
@@ -47,12 +47,18 @@ class ClearanceField {
                         const std::vector<int>& near) const;
 
  private:
-  /** Lower bound of the clearance to obstacle `index` (NearSegment's numbering) at p, metres. */
-  double BoundingClearance(int index, const Eigen::Vector3d& p) const;
+  /** Bounds of a static obstacle: its bounding sphere and a capsule that contains it. */
+  struct StaticBound {
+    Eigen::Vector3d center;
+    double bounding_radius_m = 0.0;
+    Eigen::Vector3d axis_start, axis_end;  // the capsule's axis segment
+    double capsule_radius_m = 0.0;
+  };
+  /** True when a bound alone shows that static obstacle i clears required_m at p. */
+  bool StaticBoundAtLeast(int i, const Eigen::Vector3d& p, double required_m) const;
 
   const geometry::World* world_;
-  std::vector<Eigen::Vector3d> static_centers_;
-  std::vector<double> static_bounding_radii_;
+  std::vector<StaticBound> statics_;
   double uav_radius_m_;
   std::vector<SphereObstacle> spheres_;
 };

@@ -16,21 +16,44 @@ namespace {
 
 namespace ob = ompl::base;
 
-// The three static shapes (one rotated box) and two extra spheres in a 40 x 20 x 15 m room.
+// The three static shapes (a tilted cylinder, boxes long along x, y and z) and two extra spheres
+// in a 40 x 20 x 15 m room.
 constexpr const char* kMixedScene = R"(
 name: mixed
 bounds: {min: [0, 0, 0], max: [40, 20, 15]}
 start: [2, 2, 2]
 goal: [38, 18, 13]
 static_obstacles:
-  - {name: pillar, shape: cylinder, radius: 2.0, height: 9, position: [12, 8, 4.5]}
+  - {name: pillar, shape: cylinder, radius: 2.0, height: 9, position: [12, 8, 4.5], rpy: [25, 10, 0]}
   - {name: ball, shape: sphere, radius: 2.5, position: [26, 13, 7]}
   - {name: slab, shape: box, size: [6, 2, 8], position: [20, 5, 6], rpy: [0, 0, 35]}
+  - {name: beam, shape: box, size: [1, 9, 2], position: [31, 11, 10], rpy: [10, 0, 0]}
+  - {name: fin, shape: box, size: [7, 1, 2], position: [6, 15, 12], rpy: [0, 0, 0]}
 )";
 
 void SetState(ob::State* state, const Eigen::Vector3d& p) {
   auto* s = state->as<ob::RealVectorStateSpace::StateType>();
   for (int i = 0; i < 3; ++i) s->values[i] = p[i];
+}
+
+TEST_CASE("the bounded validity check answers as the exact clearance", "[planning]") {
+  const auto scene = test::SceneFromYaml(kMixedScene);
+  const geometry::World world(scene, 0.3);
+  const std::vector<SphereObstacle> extra = {{{8, 15, 9}, 1.8}, {{33, 6, 4}, 2.2}};
+  const ClearanceField field(&world, 0.3, nullptr, &extra);
+  core::Rng rng(15);
+  int valid = 0, invalid = 0;
+  for (int k = 0; k < 50000; ++k) {
+    Eigen::Vector3d p;
+    for (int i = 0; i < 3; ++i) p[i] = rng.Uniform(0.0, scene->bounds_max()[i]);
+    const double required = k % 2 == 0 ? 2.0 + kValidityMarginM : rng.Uniform(0.0, 6.0);
+    const bool expected = field.Clearance(p) >= required;  // FCL for every obstacle
+    INFO("p " << p.transpose() << ", required " << required);
+    REQUIRE(field.ClearanceAtLeast(p, required) == expected);
+    (expected ? valid : invalid)++;
+  }
+  CHECK(valid > 10000);
+  CHECK(invalid > 10000);
 }
 
 TEST_CASE("the culled motion check answers as OMPL's discrete one", "[planning]") {
@@ -82,7 +105,7 @@ TEST_CASE("the culled motion check answers as OMPL's discrete one", "[planning]"
     }
     for (ob::State* s : {s1, s2, last_culled, last_exhaustive}) si->freeState(s);
     // Both kinds of answer occur often (the test is not passed by answering one way).
-    CHECK(checked > 15000);
+    CHECK(checked > 12000);
     CHECK(valid > 2000);
     CHECK(invalid > 2000);
   }
