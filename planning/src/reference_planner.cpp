@@ -99,6 +99,33 @@ bool ReferencePlanner::IsValid(const Eigen::Vector3d& p,
   return impl_->InBounds(p) && Clearance(p, extra) >= impl_->config.safety_distance_m;
 }
 
+bool ReferencePlanner::PathValid(const Path& path, const std::vector<SphereObstacle>& extra) const {
+  if (path.empty()) return false;
+  const PlannerConfig& config = impl_->config;
+  const ClearanceField field(&impl_->world, config.uav_radius_m, &impl_->frozen_dynamic, &extra);
+  const double required = config.safety_distance_m + kValidityMarginM;
+  for (const Eigen::Vector3d& p : path) {
+    if (!p.allFinite() || !impl_->InBounds(p)) return false;
+  }
+  if (!field.ClearanceAtLeast(path.front(), required)) return false;
+  std::vector<int> near;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector3d& a = path[i - 1];
+    const Eigen::Vector3d& b = path[i];
+    if (config.monotone_altitude && b.z() < a.z() - 1e-9) return false;
+    // The states OMPL's discrete motion check would ask about, each only about the obstacles
+    // that can reach the segment.
+    field.NearSegment(a, b, required, &near);
+    if (near.empty()) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / config.validity_resolution_m)));
+    for (int j = 1; j <= n; ++j) {
+      const Eigen::Vector3d q = j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
+      if (!field.ClearanceAtLeast(q, required, near)) return false;
+    }
+  }
+  return true;
+}
+
 double ReferencePlanner::PathClearance(const Path& path, const std::vector<SphereObstacle>& extra,
                                        double step_m) const {
   if (path.empty()) return std::numeric_limits<double>::quiet_NaN();

@@ -45,9 +45,13 @@ double SphereClearance(const Eigen::Vector3d& p, const SphereObstacle& s, double
 PlannerConfig DefaultTrackerInitialPlanner() {
   PlannerConfig config;
   config.planner = PlannerType::kRrtStar;
-  // An iteration budget, not the clock, so that every run (and every thread) flies the same
-  // path; the time limit only guards against a pathological scene.
-  config.max_iterations = 100000;  // ~0.5 s here; a first solution can take ~20 000
+  // Iteration counts, not the clock, so that every run (and every thread) flies the same path;
+  // the time limit only guards against a pathological scene. 2000 iterations after the first
+  // solution cost 0.1-0.4 s and come within 0-2 % of the length of 100 000 iterations (60-90 s
+  // with descents allowed, so that budget always ended on the 5 s guard, at a length that
+  // depended on the machine's load).
+  config.max_iterations = 100000;  // a first solution can take ~20 000
+  config.iterations_after_first_solution = 2000;
   config.time_limit_s = 5.0;
   config.safety_distance_m = 2.5;
   config.monotone_altitude = true;
@@ -80,6 +84,8 @@ void RrtStarTrackerConfig::Validate() const {
           replan_period_s);
   Require(std::isfinite(min_replan_interval_s) && min_replan_interval_s >= 0,
           "min_replan_interval_s", "must be >= 0", min_replan_interval_s);
+  Require(std::isfinite(failed_replan_interval_s) && failed_replan_interval_s >= 0,
+          "failed_replan_interval_s", "must be >= 0", failed_replan_interval_s);
   Require(std::isfinite(dynamic_margin_m) && dynamic_margin_m >= 0, "dynamic_margin_m",
           "must be >= 0", dynamic_margin_m);
   Require(std::isfinite(blocked_horizon_m) && blocked_horizon_m > 0, "blocked_horizon_m",
@@ -107,6 +113,7 @@ struct RrtStarTracker::Impl {
   double path_length = 0.0;
   double progress_m = 0.0;  // arc length of the UAV's projection on `path`
   double last_replan_t = 0.0;
+  bool last_replan_failed = false;
   uint32_t replan_count = 0;
   bool reset_called = false;
   RrtStarTrackerStats stats;
@@ -123,16 +130,24 @@ struct RrtStarTracker::Impl {
     progress_m = 0.0;
   }
 
+  // True when a frozen moving obstacle comes within the safety distance of the path at arc
+  // length s.
+  bool BlockedAt(double s, const std::vector<SphereObstacle>& spheres, double uav_radius) const {
+    const Eigen::Vector3d q = PathPointAt(path, s);
+    for (const SphereObstacle& sphere : spheres) {
+      if (SphereClearance(q, sphere, uav_radius) < config.replan_planner.safety_distance_m) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   // True when a frozen moving obstacle comes within the safety distance of the path ahead.
   bool Blocked(const std::vector<SphereObstacle>& spheres, double uav_radius) const {
     if (spheres.empty()) return false;
-    const double safety = config.replan_planner.safety_distance_m;
     const double end = std::min(path_length, progress_m + config.blocked_horizon_m);
     for (double s = progress_m;; s += config.blocked_check_step_m) {
-      const Eigen::Vector3d q = PathPointAt(path, std::min(s, end));
-      for (const SphereObstacle& sphere : spheres) {
-        if (SphereClearance(q, sphere, uav_radius) < safety) return true;
-      }
+      if (BlockedAt(std::min(s, end), spheres, uav_radius)) return true;
       if (s >= end) return false;
     }
   }
@@ -170,9 +185,19 @@ struct RrtStarTracker::Impl {
       }
     }
     query.extra_obstacles = std::move(spheres);
-    const PlanResult result = replanner.Plan(query);
-    if (result.solved()) {
-      prefix.insert(prefix.end(), result.waypoints.begin(), result.waypoints.end());
+    std::optional<Path> found;
+    if (config.reuse_path && replanner.PathValid({query.start, query.goal}, query.extra_obstacles)) {
+      found = Path{query.start, query.goal};
+      ++stats.direct_replans;
+    }
+    if (!found) {
+      const PlanResult result = replanner.Plan(query);
+      stats.replan_iterations += result.iterations;
+      if (result.solved()) found = result.waypoints;
+    }
+    last_replan_failed = !found;
+    if (found) {
+      prefix.insert(prefix.end(), found->begin(), found->end());
       SetPath(std::move(prefix));
     } else {
       ++stats.failed_replans;
@@ -201,6 +226,7 @@ RrtStarTracker::RrtStarTracker(RrtStarTracker&&) noexcept = default;
 RrtStarTracker& RrtStarTracker::operator=(RrtStarTracker&&) noexcept = default;
 
 const Path& RrtStarTracker::path() const { return impl_->path; }
+double RrtStarTracker::progress_m() const { return impl_->progress_m; }
 const Path& RrtStarTracker::static_path() const { return impl_->static_path; }
 const RrtStarTrackerStats& RrtStarTracker::stats() const { return impl_->stats; }
 const RrtStarTrackerConfig& RrtStarTracker::config() const { return impl_->config; }
@@ -232,6 +258,7 @@ void RrtStarTracker::Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& 
   m.goal = goal;
   m.SetPath(m.static_path);
   m.last_replan_t = 0.0;
+  m.last_replan_failed = false;
   m.replan_count = 0;
   m.stats = RrtStarTrackerStats{};
   m.stats.initial_plan_solved = m.static_solved;
@@ -256,9 +283,17 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   const bool blocked = m.Blocked(spheres, world.uav_radius());
   if (blocked) ++m.stats.blocked_steps;
   const double since = t - m.last_replan_t;
-  if (since >= c.replan_period_s - 1e-9 || (blocked && since >= c.min_replan_interval_s)) {
+  const bool replan =
+      c.reuse_path
+          ? blocked && since >= (m.last_replan_failed ? c.failed_replan_interval_s
+                                                      : c.min_replan_interval_s)
+          : since >= c.replan_period_s - 1e-9 || (blocked && since >= c.min_replan_interval_s);
+  if (replan) {
     m.Replan(t, p, spheres, world.uav_radius(), blocked);
-    m.progress_m = ProjectOntoPath(m.path, p, 0.0, c.lookahead_m + 3.0);
+    // A new path starts at the UAV (or just behind it); a kept one keeps its progress.
+    if (!c.reuse_path || !m.last_replan_failed) {
+      m.progress_m = ProjectOntoPath(m.path, p, 0.0, c.lookahead_m + 3.0);
+    }
   }
 
   // Pure pursuit at the speed limits, slowing down only in the last metres to the goal.

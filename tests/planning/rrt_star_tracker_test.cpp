@@ -12,21 +12,31 @@ namespace {
 using test::SceneFromYaml;
 
 TEST_CASE("the tracker reaches the goal in static scenes without violations", "[planning]") {
-  for (const char* yaml : {test::kPillarScene, test::kSlalomScene}) {
-    const auto scene = SceneFromYaml(yaml);
-    RrtStarTracker tracker(scene);
-    const test::Flight flight = test::Fly(tracker, scene);
-    INFO(scene->name() << ": steps " << flight.steps << ", min clearance "
-                       << flight.min_clearance_m);
-    CHECK(flight.reached);
-    CHECK(flight.min_clearance_m >= 2.0);
-    CHECK(flight.max_command_error <= 1e-12);
-    const RrtStarTrackerStats& stats = tracker.stats();
-    CHECK(stats.initial_plan_solved);
-    // At least one replan a second, none of them because of moving obstacles.
-    CHECK(stats.replans >= static_cast<int>(0.1 * flight.steps / 1.0) - 1);
-    CHECK(stats.blocked_replans == 0);
-    CHECK(stats.steps == flight.steps);
+  for (const bool reuse : {true, false}) {
+    for (const char* yaml : {test::kPillarScene, test::kSlalomScene}) {
+      const auto scene = SceneFromYaml(yaml);
+      RrtStarTrackerConfig config;
+      config.reuse_path = reuse;
+      RrtStarTracker tracker(scene, config);
+      const test::Flight flight = test::Fly(tracker, scene);
+      INFO(scene->name() << (reuse ? " reusing" : " replanning") << ": steps " << flight.steps
+                         << ", min clearance " << flight.min_clearance_m);
+      CHECK(flight.reached);
+      CHECK(flight.min_clearance_m >= 2.0);
+      CHECK(flight.max_command_error <= 1e-12);
+      const RrtStarTrackerStats& stats = tracker.stats();
+      CHECK(stats.initial_plan_solved);
+      CHECK(stats.blocked_replans == 0);
+      CHECK(stats.steps == flight.steps);
+      if (reuse) {
+        // Nothing ever blocks the static plan: it is flown to the end, never replanned.
+        CHECK(stats.replans == 0);
+        CHECK(tracker.path() == tracker.static_path());
+      } else {
+        // At least one replan a second, none of them because of moving obstacles.
+        CHECK(stats.replans >= static_cast<int>(0.1 * flight.steps / 1.0) - 1);
+      }
+    }
   }
 }
 
@@ -75,15 +85,26 @@ dynamic_obstacles:
   };
   double min_clearance = 0.0;
   SECTION("periodic replans see it") {
-    RrtStarTracker tracker(scene);
+    RrtStarTrackerConfig config;
+    config.reuse_path = false;
+    RrtStarTracker tracker(scene, config);
     CHECK(fly(tracker, &min_clearance));
     CHECK(min_clearance >= 2.0);
     CHECK(tracker.stats().failed_replans == 0);
   }
   SECTION("without periodic replans, the blocked path triggers one") {
     RrtStarTrackerConfig config;
+    config.reuse_path = false;
     config.replan_period_s = 1000.0;
     RrtStarTracker tracker(scene, config);
+    CHECK(fly(tracker, &min_clearance));
+    CHECK(min_clearance >= 2.0);
+    CHECK(tracker.stats().blocked_replans >= 1);
+    CHECK(tracker.stats().replans == tracker.stats().blocked_replans);
+    CHECK(tracker.stats().failed_replans == 0);
+  }
+  SECTION("reusing the path, the blocked path triggers one") {
+    RrtStarTracker tracker(scene);
     CHECK(fly(tracker, &min_clearance));
     CHECK(min_clearance >= 2.0);
     CHECK(tracker.stats().blocked_replans >= 1);

@@ -139,6 +139,15 @@ class ReferencePlanner {
   /** True when p is within the planning bounds and Clearance(p, extra) >= safety distance. */
   bool IsValid(const Eigen::Vector3d& p, const std::vector<SphereObstacle>& extra = {}) const;
   /**
+   * True when the polyline is one a Plan() of this planner could return: every waypoint within
+   * the planning bounds, the first one valid, and every segment passing the planner's motion
+   * check (its states every validity_resolution_m keep the safety distance plus the internal
+   * 2 mm margin to the static obstacles, the config's frozen ones and `extra`; no descending
+   * segment when monotone_altitude). False for an empty path. Cheap for segments far from every
+   * obstacle (bounding spheres first), e.g. to check whether a path is still clear.
+   */
+  bool PathValid(const Path& path, const std::vector<SphereObstacle>& extra = {}) const;
+  /**
    * Smallest Clearance along the polyline, sampled every step_m (every waypoint included);
    * +inf with no obstacles, NaN for an empty path.
    */

@@ -18,9 +18,10 @@ namespace uavnav::planning {
 
 /**
  * The tracker's default plan around the static obstacles (once per start/goal pair): RRT*,
- * 100 000 iterations (about 0.5 s; an iteration budget, so every run and thread flies the same
- * path), climbing only, 2.5 m planned clearance (0.5 m above the 2 m safety distance, so that
- * pure pursuit's corner cutting and the acceleration lag stay outside the safety distance).
+ * stopped 2000 iterations after the first solution (0.1-0.4 s; iteration counts, so every run
+ * and thread flies the same path; at most 100 000 iterations, a 5 s clock as a guard), climbing
+ * only, 2.5 m planned clearance (0.5 m above the 2 m safety distance, so that pure pursuit's
+ * corner cutting and the acceleration lag stay outside the safety distance).
  */
 PlannerConfig DefaultTrackerInitialPlanner();
 
@@ -42,10 +43,24 @@ struct RrtStarTrackerConfig {
   VelocityLimits limits;
   /** Pure-pursuit lookahead along the path, metres (> 0). */
   double lookahead_m = 2.0;
-  /** Periodic replanning interval, seconds (> 0; 1.0 = the required 1 Hz). */
+  /**
+   * Reuse what the last plan knows (issue 23): keep following the path while the blocking check
+   * (every Command) finds the next blocked_horizon_m clear, so no periodic replans; a blocked
+   * path is replaced by the straight line to the goal when that is clear, else by a new plan.
+   * false: replan every replan_period_s and when blocked, always with the planner (the tracker
+   * before issue 23).
+   */
+  bool reuse_path = true;
+  /** Periodic replanning interval without reuse_path, seconds (> 0; 1.0 = 1 Hz). */
   double replan_period_s = 1.0;
   /** Shortest interval between two replans triggered by a blocked path, seconds (>= 0). */
   double min_replan_interval_s = 0.3;
+  /**
+   * With reuse_path, shortest interval between a replan that found nothing and the next one,
+   * seconds (>= 0): a blocked path is otherwise retried at every Command.
+   */
+  double failed_replan_interval_s = 1.0;
+
   /** Inflation of a moving obstacle's bounding radius when frozen for planning, metres. */
   double dynamic_margin_m = 1.0;
   /** How far ahead along the path the blocking check looks, metres (> 0). */
@@ -69,8 +84,12 @@ struct RrtStarTrackerStats {
   int blocked_replans = 0;
   /** Replans that found no path (the previous path was kept). */
   int failed_replans = 0;
+  /** Replans answered by the straight line to the goal (reuse_path), no planner run. */
+  int direct_replans = 0;
   /** Steps on which the path ahead was blocked. */
   int blocked_steps = 0;
+  /** Planner iterations of the replans (all their planner runs). */
+  int64_t replan_iterations = 0;
   /** Wall time of the replans, seconds. */
   double replan_time_s = 0.0;
   /** Longest single replan, seconds. */
@@ -83,11 +102,15 @@ struct RrtStarTrackerStats {
 
 /**
  * A classic-planner baseline controller. Reset() plans once around the static obstacles
- * (cached across episodes with the same scenario, start and goal; a new layout is planned anew). Command() follows the current path by
- * pure pursuit at the speed limits and replans from the UAV's position every replan_period_s,
- * and sooner (at most every min_replan_interval_s) when a moving obstacle, frozen at its current
- * position and inflated by dynamic_margin_m, comes within the planner's safety distance of the
- * next blocked_horizon_m of path. A failed replan keeps the last good path.
+ * (cached across episodes with the same scenario, start and goal; a new layout is planned
+ * anew). Command() follows the current path by pure pursuit at the speed limits. At every
+ * Command it checks the next blocked_horizon_m of path against the moving obstacles, frozen at
+ * their current positions and inflated by dynamic_margin_m (the tracker's prediction): the path
+ * is blocked when one comes within the planner's safety distance of it. A blocked path is
+ * replanned (at most every min_replan_interval_s) around the static obstacles and the frozen
+ * ones: with reuse_path (the default) by the straight line to the goal when that is clear, else
+ * by a new path to the goal; without reuse_path also every replan_period_s, always by the
+ * planner. A failed replan keeps the last good path.
  *
  * Plans are climbing-only (PlannerConfig::monotone_altitude) by default, as the paper's UAV
  * cannot descend; hybrid's factory turns that off for an env whose envelope can descend.
@@ -143,6 +166,11 @@ class RrtStarTracker {
 
   /** The path being followed. */
   const Path& path() const;
+  /**
+   * Arc length along path() of the UAV's projection at the last Command, metres: the blocking
+   * check looks at [progress_m(), progress_m() + blocked_horizon_m].
+   */
+  double progress_m() const;
   /** The static plan made (or reused) by the last Reset. */
   const Path& static_path() const;
   /** This episode's counters. */
