@@ -1,5 +1,6 @@
 // Planning: reference-path quality (RRT* 0.5 s vs InformedRRT* 10 s, medians of 10 seeds, issue
-// 5) and the per-step cost of the two baseline controllers on the test scenario.
+// 5), the per-step cost of the two baseline controllers on the test scenario, and one decision of
+// the RRT* tracker as `uavnav eval` flies it in the generalist's env (issue 23).
 //
 // The quality runs take ~2 minutes, so they are registered only with
 // UAVNAV_BENCH_PLANNER_QUALITY=1 (scripts/bench_planners sets it).
@@ -13,6 +14,9 @@
 
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/world.h"
+#include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/uav_nav_env.h"
 #include "uavnav/planning/planner_benchmark.h"
 #include "uavnav/planning/potential_field.h"
 #include "uavnav/planning/rrt_star_tracker.h"
@@ -117,7 +121,56 @@ void BM_PotentialFieldStep(benchmark::State& state) {
   RunControllerSteps(state, field);
 }
 
+// One decision of the RRT* tracker as `uavnav eval --controller rrtstar_tracker --env
+// configs/env/general_rays.yaml --scenario configs/scenarios/generated_test.yaml` flies it (0.5 s
+// decisions over 0.1 s physics, descents allowed): Act + UavNavEnv::Step over consecutive
+// episodes from seed 1000000, each episode's Reset (a new layout's sampling and the tracker's
+// static plan) inside the timing as in eval's ms/step. reuse:1 is the default tracker, reuse:0
+// the same with reuse_path off (replans from scratch every second and when blocked).
+void BM_RrtStarTrackerDecision(benchmark::State& state) {
+  namespace hybrid = uavnav::hybrid;
+  static const auto scenario = std::make_shared<const Scenario>(
+      Scenario::LoadFile(UAVNAV_SOURCE_DIR "/configs/scenarios/generated_test.yaml"));
+  const hybrid::EnvConfig env_config =
+      hybrid::LoadEnvConfig(UAVNAV_SOURCE_DIR "/configs/env/general_rays.yaml");
+  const auto made = hybrid::MakeBaselineController("rrtstar_tracker", scenario, env_config);
+  planning::RrtStarTrackerConfig config =
+      dynamic_cast<const hybrid::RrtStarTrackerController&>(*made).tracker().config();
+  config.reuse_path = state.range(0) != 0;
+  hybrid::RrtStarTrackerController controller(scenario, config);
+  hybrid::UavNavEnv env(scenario, env_config);
+  uint64_t seed = 1000000;
+  int episodes = 0, successes = 0;
+  long long replans = 0, decisions = 0;
+  auto reset = [&] {
+    const uavnav::policy::Observation obs = env.Reset(seed);
+    controller.Reset(env, seed++);
+    ++episodes;
+    return obs;
+  };
+  uavnav::policy::Observation obs = reset();
+  for (auto _ : state) {
+    if (!env.running()) {
+      successes += env.episode_info().outcome == hybrid::Outcome::kSuccess;
+      replans += controller.tracker().stats().replans;
+      decisions += controller.tracker().stats().steps;
+      obs = reset();
+    }
+    obs = env.Step(controller.Act(env, obs)).observation;
+  }
+  state.counters["episodes_done"] = episodes - 1;
+  state.counters["success_fraction"] = static_cast<double>(successes) / std::max(1, episodes - 1);
+  state.counters["replans_per_decision"] =
+      static_cast<double>(replans) / std::max(1LL, decisions);
+}
+
 BENCHMARK(BM_RrtStarFirstSolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RrtStarTrackerDecision)
+    ->ArgName("reuse")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(5.0);
 BENCHMARK(BM_RrtStarTrackerStep)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_PotentialFieldStep)->Unit(benchmark::kMicrosecond);
 

@@ -40,6 +40,21 @@ double SphereClearance(const Eigen::Vector3d& p, const SphereObstacle& s, double
   return (p - s.center).norm() - s.radius_m - uav_radius;
 }
 
+/** The path from arc length s on: the point at s, then every later waypoint. */
+Path PathFrom(const Path& path, double s) {
+  Path tail{PathPointAt(path, s)};
+  double s0 = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    s0 += (path[i] - path[i - 1]).norm();
+    if (s0 > s) tail.push_back(path[i]);
+  }
+  return tail;
+}
+
+// Spacing of the points a shortcut may join, metres, and the least length it must save.
+constexpr double kShortcutSpacingM = 1.0;
+constexpr double kShortcutGainM = 0.5;
+
 }  // namespace
 
 PlannerConfig DefaultTrackerInitialPlanner() {
@@ -113,6 +128,7 @@ struct RrtStarTracker::Impl {
   double path_length = 0.0;
   double progress_m = 0.0;  // arc length of the UAV's projection on `path`
   double last_replan_t = 0.0;
+  double last_shortcut_t = 0.0;
   bool last_replan_failed = false;
   uint32_t replan_count = 0;
   bool reset_called = false;
@@ -150,6 +166,57 @@ struct RrtStarTracker::Impl {
       if (BlockedAt(std::min(s, end), spheres, uav_radius)) return true;
       if (s >= end) return false;
     }
+  }
+
+  // Reuses the remaining parts of the current and the static path: the straight connection from
+  // p to a later point of either (every kShortcutSpacingM, and the goal), then on along it, when
+  // the connection passes the planner's check and that path's next blocked_horizon_m is clear of
+  // the frozen obstacles; the shortest such path when it saves over kShortcutGainM. A detour
+  // around an obstacle that has moved on returns to the static plan. No planner run.
+  bool Shortcut(const Eigen::Vector3d& p, const std::vector<SphereObstacle>& spheres,
+                double uav_radius) {
+    struct Candidate {
+      double length_m;
+      const Path* source;
+      double s;
+    };
+    const double remaining = path_length - progress_m;
+    std::vector<Candidate> candidates;
+    const double static_length = PathLength(static_path);
+    const double static_s = ProjectOntoPath(static_path, p, 0.0, static_length);
+    for (const auto& [source, from, length] :
+         {std::make_tuple(&path, progress_m, path_length),
+          std::make_tuple(&static_path, static_s, static_length)}) {
+      for (double s = from + kShortcutSpacingM;; s += kShortcutSpacingM) {
+        const double at = std::min(s, length);
+        const double total = (PathPointAt(*source, at) - p).norm() + length - at;
+        if (total < remaining - kShortcutGainM) candidates.push_back({total, source, at});
+        if (at >= length) break;
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.length_m < b.length_m; });
+    for (const Candidate& c : candidates) {
+      Path next = PathFrom(*c.source, c.s);
+      next.insert(next.begin(), p);
+      // The rest must not be blocked right away (BlockedAt reads `path`: check on a copy).
+      const double end = std::min(c.length_m, (next[1] - p).norm() + config.blocked_horizon_m);
+      bool clear = true;
+      for (double s = (next[1] - p).norm(); s <= end && clear; s += config.blocked_check_step_m) {
+        const Eigen::Vector3d q = PathPointAt(next, s);
+        for (const SphereObstacle& sphere : spheres) {
+          if (SphereClearance(q, sphere, uav_radius) < config.replan_planner.safety_distance_m) {
+            clear = false;
+            break;
+          }
+        }
+      }
+      if (!clear || !replanner.PathValid({p, next[1]}, spheres)) continue;
+      SetPath(std::move(next));
+      ++stats.shortcuts;
+      return true;
+    }
+    return false;
   }
 
   // Replans from p; keeps the current path when that fails.
@@ -258,6 +325,7 @@ void RrtStarTracker::Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& 
   m.goal = goal;
   m.SetPath(m.static_path);
   m.last_replan_t = 0.0;
+  m.last_shortcut_t = 0.0;
   m.last_replan_failed = false;
   m.replan_count = 0;
   m.stats = RrtStarTrackerStats{};
@@ -273,7 +341,9 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   const Clock::time_point t0 = Clock::now();
   if (!m.reset_called) Reset(m.scenario->start(), m.scenario->goal());
   if (!p.allFinite()) return Eigen::Vector3d::Zero();
-  if (t < m.last_replan_t) m.last_replan_t = t;  // time went back: a new episode without Reset
+  if (t < m.last_replan_t || t < m.last_shortcut_t) {
+    m.last_replan_t = m.last_shortcut_t = t;  // time went back: a new episode without Reset
+  }
   ++m.stats.steps;
 
   // Progress along the path: the nearest point in a window ahead (never far backwards).
@@ -294,6 +364,10 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
     if (!c.reuse_path || !m.last_replan_failed) {
       m.progress_m = ProjectOntoPath(m.path, p, 0.0, c.lookahead_m + 3.0);
     }
+    m.last_shortcut_t = t;
+  } else if (c.reuse_path && !blocked && t - m.last_shortcut_t >= c.replan_period_s - 1e-9) {
+    m.last_shortcut_t = t;
+    if (m.Shortcut(p, spheres, world.uav_radius())) m.progress_m = 0.0;  // it starts at p
   }
 
   // Pure pursuit at the speed limits, slowing down only in the last metres to the goal.

@@ -1,6 +1,7 @@
 // RrtStarTracker's path reuse (issue 23): a path it keeps is clear of the frozen moving obstacles
-// ahead, a path it replans is clear of them all, and an obstacle moving onto the path makes it
-// replan; checked step by step in closed loop with closed-form distances.
+// ahead, a shortcut is shorter and clear, a path it replans is clear of them all, and an obstacle
+// moving onto the path makes it replan; checked step by step in closed loop with closed-form
+// distances.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -91,7 +92,7 @@ TEST_CASE("a kept path is clear ahead and a replanned one is clear of every froz
   geometry::World world(scene, kUavRadius);
   Eigen::Vector3d p = scene->start(), v = Eigen::Vector3d::Zero();
   tracker.Reset(p, scene->goal());
-  int kept = 0, replanned = 0, clear_replans = 0;
+  int kept = 0, replanned = 0, clear_replans = 0, shortcuts = 0;
   bool reached = false;
   for (int k = 0; k < 800 && !reached; ++k) {
     const double t = 0.1 * k;
@@ -99,19 +100,36 @@ TEST_CASE("a kept path is clear ahead and a replanned one is clear of every froz
     const std::vector<SphereObstacle> frozen = FrozenObstacles(world, config.dynamic_margin_m);
     const int replans_before = tracker.stats().replans;
     const int failed_before = tracker.stats().failed_replans;
+    const int shortcuts_before = tracker.stats().shortcuts;
     const Path before = tracker.path();
+    const double progress_before = tracker.progress_m();
     const Eigen::Vector3d command = tracker.Command(t, p, v, world);
     const Path& path = tracker.path();
     INFO("step " << k << ", UAV at " << p.transpose());
-    if (tracker.stats().replans == replans_before) {
-      // Kept: the path ahead keeps the safety distance from every frozen obstacle.
-      REQUIRE(path == before);
-      ++kept;
-      const double s = tracker.progress_m();
+    auto clear_ahead = [&](double s) {
       const Path ahead = SubPath(path, s, std::min(PathLength(path), s + config.blocked_horizon_m));
       for (const SphereObstacle& sphere : frozen) {
         CHECK(Clearance(ahead, sphere) >= safety - sampling_dip);
       }
+    };
+    if (tracker.stats().shortcuts > shortcuts_before) {
+      // A shortcut from the UAV onto a later point of a path: shorter than what was left, its
+      // straight connection clear of every frozen obstacle, and the path after it clear ahead.
+      REQUIRE(tracker.stats().replans == replans_before);
+      ++shortcuts;
+      REQUIRE(path.size() >= 2);
+      CHECK(path.front() == p);
+      CHECK(path.back() == scene->goal());
+      CHECK(PathLength(path) < PathLength(before) - progress_before);
+      for (const SphereObstacle& sphere : frozen) {
+        CHECK(Clearance({path[0], path[1]}, sphere) >= safety);
+      }
+      clear_ahead((path[1] - path[0]).norm());
+    } else if (tracker.stats().replans == replans_before) {
+      // Kept: the path ahead keeps the safety distance from every frozen obstacle.
+      REQUIRE(path == before);
+      ++kept;
+      clear_ahead(tracker.progress_m());
     } else if (tracker.stats().failed_replans == failed_before) {
       // Replanned: the whole new path keeps the safety distance from every frozen obstacle
       // except one whose inflated sphere covered an end point (the tracker shrinks that one).
@@ -136,9 +154,10 @@ TEST_CASE("a kept path is clear ahead and a replanned one is clear of every froz
   }
   CHECK(reached);
   const RrtStarTrackerStats& stats = tracker.stats();
-  INFO("kept " << kept << ", replanned " << replanned << ", direct " << stats.direct_replans);
-  // The scene exercises both answers, not one of them only.
+  INFO("kept " << kept << ", replanned " << replanned << ", shortcuts " << shortcuts);
+  // The scene exercises every answer, not one of them only.
   CHECK(kept > 100);
+  CHECK(shortcuts >= 1);
   CHECK(replanned >= 3);
   CHECK(clear_replans >= 1);
   CHECK(stats.replans == stats.blocked_replans);  // reuse: no periodic replans
@@ -187,7 +206,7 @@ dynamic_obstacles:
 
 TEST_CASE("the tracker replans when an obstacle moves onto its path", "[planning]") {
   // A sphere starts 11 m beside the straight path and slides onto it (a line_wave with no wave:
-  // start -> end over pi / 0.3 = 10.5 s), reaching it ahead of the UAV.
+  // start -> end over pi / 0.3 = 10.5 s), reaching it ahead of the UAV, then slides back off.
   const auto scene = test::SceneFromYaml(R"(
 name: intruder
 bounds: {min: [0, 0, 0], max: [40, 30, 15]}
@@ -206,7 +225,7 @@ dynamic_obstacles:
   const Path straight = tracker.path();
   REQUIRE(straight.size() == 2);  // nothing static in the way
   double first_replan_t = -1.0, min_clearance = 1e9;
-  bool reached = false;
+  bool reached = false, returned = false;
   for (int k = 0; k < 600 && !reached; ++k) {
     const double t = 0.1 * k;
     world.SetTime(t);
@@ -229,6 +248,9 @@ dynamic_obstacles:
       // Until then it keeps the straight path, and the obstacle is not yet on it.
       CHECK(tracker.path() == straight);
       CHECK_FALSE(blocked);
+    } else if (tracker.path().size() == 2 && tracker.path().back() == scene->goal()) {
+      // Once the obstacle has slid back off the line, a shortcut drops the detour.
+      returned = true;
     }
     test::KinematicStep(command, 0.1, 4.0, *scene, &p, &v);
     world.SetTime(t + 0.1);
@@ -238,6 +260,8 @@ dynamic_obstacles:
   }
   // The obstacle reaches the line after the UAV has flown some seconds: a kept path first.
   CHECK(first_replan_t > 2.0);
+  CHECK(returned);
+  CHECK(tracker.stats().shortcuts >= 1);
   CHECK(reached);
   CHECK(min_clearance >= 2.0);
   CHECK(tracker.stats().failed_replans == 0);

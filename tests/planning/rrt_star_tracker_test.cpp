@@ -29,9 +29,9 @@ TEST_CASE("the tracker reaches the goal in static scenes without violations", "[
       CHECK(stats.blocked_replans == 0);
       CHECK(stats.steps == flight.steps);
       if (reuse) {
-        // Nothing ever blocks the static plan: it is flown to the end, never replanned.
+        // Nothing ever blocks the static plan: no planner runs after Reset.
         CHECK(stats.replans == 0);
-        CHECK(tracker.path() == tracker.static_path());
+        CHECK(stats.replan_iterations == 0);
       } else {
         // At least one replan a second, none of them because of moving obstacles.
         CHECK(stats.replans >= static_cast<int>(0.1 * flight.steps / 1.0) - 1);

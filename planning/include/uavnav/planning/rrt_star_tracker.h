@@ -45,13 +45,14 @@ struct RrtStarTrackerConfig {
   double lookahead_m = 2.0;
   /**
    * Reuse what the last plan knows (issue 23): keep following the path while the blocking check
-   * (every Command) finds the next blocked_horizon_m clear, so no periodic replans; a blocked
-   * path is replaced by the straight line to the goal when that is clear, else by a new plan.
-   * false: replan every replan_period_s and when blocked, always with the planner (the tracker
-   * before issue 23).
+   * (every Command) finds the next blocked_horizon_m clear, so no periodic planner runs; every
+   * replan_period_s try a shortcut instead (a straight connection onto a later point of the
+   * current or the static path, when clear and shorter); a blocked path is replaced by the
+   * straight line to the goal when that is clear, else by a new plan. false: replan with the
+   * planner every replan_period_s and when blocked (the tracker before issue 23).
    */
   bool reuse_path = true;
-  /** Periodic replanning interval without reuse_path, seconds (> 0; 1.0 = 1 Hz). */
+  /** Periodic replanning interval (with reuse_path: of the shortcut tries), seconds (> 0). */
   double replan_period_s = 1.0;
   /** Shortest interval between two replans triggered by a blocked path, seconds (>= 0). */
   double min_replan_interval_s = 0.3;
@@ -86,6 +87,8 @@ struct RrtStarTrackerStats {
   int failed_replans = 0;
   /** Replans answered by the straight line to the goal (reuse_path), no planner run. */
   int direct_replans = 0;
+  /** Paths shortened by a shortcut onto the current or the static path (reuse_path). */
+  int shortcuts = 0;
   /** Steps on which the path ahead was blocked. */
   int blocked_steps = 0;
   /** Planner iterations of the replans (all their planner runs). */
@@ -109,8 +112,10 @@ struct RrtStarTrackerStats {
  * is blocked when one comes within the planner's safety distance of it. A blocked path is
  * replanned (at most every min_replan_interval_s) around the static obstacles and the frozen
  * ones: with reuse_path (the default) by the straight line to the goal when that is clear, else
- * by a new path to the goal; without reuse_path also every replan_period_s, always by the
- * planner. A failed replan keeps the last good path.
+ * by a new path to the goal, and every replan_period_s a shortcut may shorten the path (a detour
+ * around an obstacle that has moved on returns to the static plan) without running the planner;
+ * without reuse_path the planner also runs every replan_period_s. A failed replan keeps the last
+ * good path.
  *
  * Plans are climbing-only (PlannerConfig::monotone_altitude) by default, as the paper's UAV
  * cannot descend; hybrid's factory turns that off for an env whose envelope can descend.
