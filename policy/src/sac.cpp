@@ -1,4 +1,10 @@
+// GCC 12.1-12.2 warns "'__Y' is used uninitialized" inside the AVX-512 intrinsics that Eigen's
+// vectorised exp/log expand to, depending on inlining (GCC bug 105593, fixed in 12.3): a false
+// positive, silenced for the headers of this file only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include "uavnav/policy/sac.h"
+#pragma GCC diagnostic pop
 
 #include <cmath>
 #include <stdexcept>
@@ -22,7 +28,7 @@ void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool de
 
 void SacAgent::SetUpdateThreads(int threads) {
   Agent::SetUpdateThreads(threads);
-  learner_.SetParallelCritics(threads == 2);
+  learner_.SetThreads(threads);
 }
 
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {

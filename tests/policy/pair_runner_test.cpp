@@ -2,8 +2,11 @@
 #include "uavnav/policy/pair_runner.h"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace uavnav::policy {
 namespace {
@@ -19,6 +22,23 @@ TEST_CASE("PairRunner runs both tasks, serial or on the helper thread", "[thread
     CHECK(done[0] == 100);
     CHECK(done[1] == 100);
   }
+}
+
+TEST_CASE("PairRunner wakes a helper that went to sleep, and hands over memory", "[threads]") {
+  PairRunner runner;
+  runner.SetParallel(true);
+  std::vector<int> data(1000, 0);
+  for (int round = 0; round < 20; ++round) {
+    // Each task writes its half; the caller then reads both halves.
+    auto task = [&](int i) {
+      for (int k = i * 500; k < (i + 1) * 500; ++k) data[static_cast<size_t>(k)] += k;
+    };
+    runner.Run(task);
+    // Longer than the spin: the helper (and then the caller) sleep on the condition variable.
+    if (round % 5 == 0)
+      std::this_thread::sleep_for(std::chrono::microseconds(3 * PairRunner::kSpinMicroseconds));
+  }
+  for (int k = 0; k < 1000; ++k) CHECK(data[static_cast<size_t>(k)] == 20 * k);
 }
 
 TEST_CASE("PairRunner hands either task's exception to the caller (no std::terminate)", "[threads]") {

@@ -171,8 +171,11 @@ TEST_CASE("A warmup policy replaces the random actions before learning starts", 
   CHECK(differing > 90);
 }
 
-TEST_CASE("Two update threads give bit-identical training", "[trainer][determinism]") {
-  for (const char* algorithm : {"sac", "td3"}) {
+// SAC's two-thread update is deterministic but sums differently (tests/policy/sac_threads_test);
+// TD3 and DDPG update on one thread whatever the setting.
+TEST_CASE("TD3 and DDPG train bit-identically with one or two update threads",
+          "[trainer][determinism]") {
+  for (const char* algorithm : {"td3", "ddpg"}) {
     INFO(algorithm);
     uint32_t checksum[2] = {0, 0};
     for (int threads : {1, 2}) {

@@ -44,32 +44,51 @@ class Adam {
    */
   void StepAndTrack(const VectorX<Scalar>& grad, double learning_rate, VectorX<Scalar>* params,
                     double tau, VectorX<Scalar>* target) {
-    UAVNAV_DEMAND(grad.size() == m_.size() && params->size() == m_.size() &&
-                             (target == nullptr || target->size() == m_.size()),
-                         "Adam step with a vector of the wrong size");
+    const StepCoefficients c = BeginStep(learning_rate, tau);
+    StepRange(c, grad, nullptr, params, target, 0, m_.size());
+  }
+
+  /** The scalars of one step, shared by the StepRange() calls that make it up. */
+  struct StepCoefficients {
+    Scalar b1, b2, step, inv_sqrt_bc2, eps, tau;
+  };
+
+  /**
+   * Counts one step and returns its coefficients; the step itself is then one StepRange() per
+   * part of the vector (the parts may run on different threads). StepAndTrack() is
+   * BeginStep() plus StepRange() over everything.
+   */
+  StepCoefficients BeginStep(double learning_rate, double tau) {
     ++steps_;
     const double bc1 = 1.0 - std::pow(config_.beta1, static_cast<double>(steps_));
     const double bc2 = 1.0 - std::pow(config_.beta2, static_cast<double>(steps_));
-    const Scalar b1 = static_cast<Scalar>(config_.beta1);
-    const Scalar b2 = static_cast<Scalar>(config_.beta2);
-    const Scalar step = static_cast<Scalar>(learning_rate / bc1);
-    const Scalar inv_sqrt_bc2 = static_cast<Scalar>(1.0 / std::sqrt(bc2));
-    const Scalar eps = static_cast<Scalar>(config_.epsilon);
-    const Scalar t = static_cast<Scalar>(tau);
-    // Chunks small enough to stay in L1 between the vectorised passes.
-    constexpr Eigen::Index kChunk = 1024;
-    for (Eigen::Index begin = 0; begin < m_.size(); begin += kChunk) {
-      const Eigen::Index n = std::min(kChunk, m_.size() - begin);
-      auto g = grad.segment(begin, n).array();
-      auto m = m_.segment(begin, n).array();
-      auto v = v_.segment(begin, n).array();
-      auto p = params->segment(begin, n).array();
-      m = b1 * m + (Scalar(1) - b1) * g;
-      v = b2 * v + (Scalar(1) - b2) * g.square();
-      p -= step * m / (v.sqrt() * inv_sqrt_bc2 + eps);
-      if (target != nullptr) {
-        auto q = target->segment(begin, n).array();
-        q = t * p + (Scalar(1) - t) * q;
+    return {static_cast<Scalar>(config_.beta1), static_cast<Scalar>(config_.beta2),
+            static_cast<Scalar>(learning_rate / bc1), static_cast<Scalar>(1.0 / std::sqrt(bc2)),
+            static_cast<Scalar>(config_.epsilon), static_cast<Scalar>(tau)};
+  }
+
+  /**
+   * The step of BeginStep() on entries [begin, begin + count), with the gradient `grad` (plus
+   * `grad2` when not null: the sum of two partial gradients, formed in the same pass). Chunks
+   * of kChunk entries from `begin`: with `begin` a multiple of the SIMD width, every entry gets
+   * the arithmetic it gets in a whole-vector step. No allocation.
+   */
+  void StepRange(const StepCoefficients& c, const VectorX<Scalar>& grad,
+                 const VectorX<Scalar>* grad2, VectorX<Scalar>* params, VectorX<Scalar>* target,
+                 Eigen::Index begin, Eigen::Index count) {
+    UAVNAV_DEMAND(grad.size() == m_.size() && params->size() == m_.size() &&
+                      (grad2 == nullptr || grad2->size() == m_.size()) &&
+                      (target == nullptr || target->size() == m_.size()),
+                  "Adam step with a vector of the wrong size");
+    UAVNAV_DEMAND(begin >= 0 && count >= 0 && begin + count <= m_.size(), "Adam step range");
+    const Eigen::Index end = begin + count;
+    for (Eigen::Index first = begin; first < end; first += kChunk) {
+      const Eigen::Index n = std::min(kChunk, end - first);
+      if (grad2 == nullptr) {
+        Chunk(c, grad.segment(first, n).array(), first, n, params, target);
+      } else {
+        Chunk(c, grad.segment(first, n).array() + grad2->segment(first, n).array(), first, n,
+              params, target);
       }
     }
   }
@@ -88,6 +107,24 @@ class Adam {
   void set_steps(int64_t steps) { steps_ = steps; }
 
  private:
+  // Chunks small enough to stay in L1 between the vectorised passes.
+  static constexpr Eigen::Index kChunk = 1024;
+
+  template <typename Gradient>
+  void Chunk(const StepCoefficients& c, const Gradient& g, Eigen::Index first, Eigen::Index n,
+             VectorX<Scalar>* params, VectorX<Scalar>* target) {
+    auto m = m_.segment(first, n).array();
+    auto v = v_.segment(first, n).array();
+    auto p = params->segment(first, n).array();
+    m = c.b1 * m + (Scalar(1) - c.b1) * g;
+    v = c.b2 * v + (Scalar(1) - c.b2) * g.square();
+    p -= c.step * m / (v.sqrt() * c.inv_sqrt_bc2 + c.eps);
+    if (target != nullptr) {
+      auto q = target->segment(first, n).array();
+      q = c.tau * p + (Scalar(1) - c.tau) * q;
+    }
+  }
+
   AdamConfig config_;
   VectorX<Scalar> m_;
   VectorX<Scalar> v_;

@@ -4,7 +4,10 @@
  * Runs two independent tasks at once: one on a helper thread, one on the caller.
  */
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -13,12 +16,19 @@ namespace uavnav::policy {
 
 /**
  * Runs task(0) and task(1), either both on the calling thread (serial, the default) or task(0)
- * on a persistent helper thread while the caller runs task(1). Used for SAC's two critics, whose
- * work per update is independent; the results are bit-identical either way, because each task
- * does the same operations in the same order. Run() does not allocate. Not copyable.
+ * on a persistent helper thread while the caller runs task(1). Used by SAC's two-thread update,
+ * whose halves of a batch are independent until their gradients are summed.
+ *
+ * A hand-over costs about a microsecond when both threads are on their own cores: the waiting
+ * side spins for up to kSpinMicroseconds (a SAC update hands over a few times per millisecond)
+ * before it sleeps on a condition variable, so an idle helper (between training chunks,
+ * during validation) takes no CPU time. Run() does not allocate. Not copyable.
  */
 class PairRunner {
  public:
+  /** How long a waiting thread spins before it sleeps, microseconds. */
+  static constexpr int kSpinMicroseconds = 200;
+
   PairRunner() = default;
   ~PairRunner() { SetParallel(false); }
   PairRunner(const PairRunner&) = delete;
@@ -28,15 +38,12 @@ class PairRunner {
   void SetParallel(bool parallel) {
     if (parallel == helper_.joinable()) return;
     if (parallel) {
-      stop_ = false;
+      stop_.store(false);
       helper_ = std::thread([this] { Loop(); });
       return;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_one();
+    stop_.store(true);
+    Notify(&helper_sleeping_, &wake_);
     helper_.join();
   }
   /** Whether a helper thread runs task(0). */
@@ -50,50 +57,75 @@ class PairRunner {
       task(1);
       return;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      context_ = &task;
-      call_ = [](void* context, int i) { (*static_cast<Task*>(context))(i); };
-      error_ = nullptr;
-      pending_ = true;
-    }
-    wake_.notify_one();
+    context_ = &task;
+    call_ = [](void* context, int i) { (*static_cast<Task*>(context))(i); };
+    error_ = nullptr;
+    const uint64_t ticket = posted_.load(std::memory_order_relaxed) + 1;
+    posted_.store(ticket);  // publishes context_, call_ and error_ to the helper
+    Notify(&helper_sleeping_, &wake_);
     std::exception_ptr mine;
     try {
       task(1);
     } catch (...) {
       mine = std::current_exception();
     }
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return !pending_; });
+    Wait([&] { return finished_.load(std::memory_order_acquire) == ticket; }, &caller_sleeping_,
+         &done_);
     if (error_) std::rethrow_exception(error_);
     if (mine) std::rethrow_exception(mine);
   }
 
  private:
   void Loop() {
-    std::unique_lock<std::mutex> lock(mutex_);
+    uint64_t seen = 0;
     for (;;) {
-      wake_.wait(lock, [this] { return pending_ || stop_; });
-      if (stop_) return;
-      lock.unlock();
-      std::exception_ptr error;
+      Wait([&] { return posted_.load(std::memory_order_acquire) != seen || stop_.load(); },
+           &helper_sleeping_, &wake_);
+      if (stop_.load()) return;
+      seen = posted_.load(std::memory_order_acquire);
       try {
         call_(context_, 0);
       } catch (...) {
-        error = std::current_exception();
+        error_ = std::current_exception();
       }
-      lock.lock();
-      error_ = error;
-      pending_ = false;
-      done_.notify_one();
+      finished_.store(seen);  // publishes error_ to the caller
+      Notify(&caller_sleeping_, &done_);
     }
+  }
+
+  // Spins until ready() or kSpinMicroseconds have passed, then sleeps on `cv` until ready().
+  // `sleeping` is set (seq_cst) before the predicate is checked under the lock; Notify() reads
+  // it (seq_cst) after the state change, so one of the two always sees the other.
+  template <typename Ready>
+  void Wait(Ready ready, std::atomic<bool>* sleeping, std::condition_variable* cv) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicroseconds);
+    for (int i = 1;; ++i) {
+      if (ready()) return;
+      Pause();
+      if (i % 64 == 0 && std::chrono::steady_clock::now() > until) break;
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    sleeping->store(true);
+    cv->wait(lock, ready);
+    sleeping->store(false);
+  }
+  // Wakes the other side if it sleeps (after the caller changed the state it waits on).
+  void Notify(std::atomic<bool>* sleeping, std::condition_variable* cv) {
+    if (!sleeping->load()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    cv->notify_one();
+  }
+  static void Pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
   }
 
   std::thread helper_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  bool pending_ = false, stop_ = false;
+  std::atomic<uint64_t> posted_{0}, finished_{0};
+  std::atomic<bool> stop_{false}, helper_sleeping_{false}, caller_sleeping_{false};
   void* context_ = nullptr;
   void (*call_)(void*, int) = nullptr;
   std::exception_ptr error_;

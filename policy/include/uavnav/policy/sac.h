@@ -26,7 +26,7 @@ class SacAgent : public Agent {
                Eigen::Ref<Action> action) override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
   bool ParametersFinite() const override;
-  /** 2: the two critics run on two threads (bit-identical results). */
+  /** 2: the batch's two halves run on two threads (deterministic; see SacLearner::SetThreads). */
   void SetUpdateThreads(int threads) override;
 
   /** The underlying networks and optimisers (read-only). */
