@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "progress.h"
 #include "uavnav/experiments/training.h"
+#include "uavnav/geometry/config_error.h"
 
 namespace uavnav::apps {
 
@@ -18,16 +19,27 @@ void AddTrainCommand(CLI::App& app) {
   struct Args {
     std::string config, out;
     long long seed = -1;
+    int threads = 0;
     bool resume = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--config", a->config, "Training config YAML (configs/train/*.yaml)")->required();
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--seed", a->seed, "Override the config's trainer.seed (>= 0)");
+  cmd->add_option("--threads", a->threads,
+                  "Threads per SAC update, 1 or 2 (overrides trainer.update_threads; the same "
+                  "seed and count repeat bit for bit, 1 and 2 give different runs)");
   cmd->add_flag("--resume", a->resume, "Continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {
-    const experiments::TrainingConfig config = experiments::LoadTrainingConfig(a->config);
+    experiments::TrainingConfig config = experiments::LoadTrainingConfig(a->config);
+    if (a->threads != 0) {
+      if (a->threads != 1 && a->threads != 2) {
+        throw geometry::ConfigError("command line", "--threads",
+                                    "must be 1 or 2, got " + std::to_string(a->threads));
+      }
+      config.trainer.update_threads = a->threads;
+    }
     // A line that rewrites itself on a terminal, 20 lines in a log file; the time left
     // extrapolates this process's episodes per second (a resumed run starts the clock afresh).
     ProgressPrinter printer("train", a->quiet, 20);

@@ -78,6 +78,8 @@ TEST_CASE("Bad input exits 2 with one line naming the problem", "[cli]") {
       {"scene --scenario configs/scenarios/generated_test.yaml --seed -1",
        "command line: --seed: must be >= 0, got -1"},
       {"teleport", "teleport"},
+      {"train --config configs/train/navigator_sac.yaml --out /nonexistent/run --threads 3",
+       "command line: --threads: must be 1 or 2, got 3"},
       {"eval --controller teleport --episodes 1", "unknown controller 'teleport'"},
       {"eval --controller straight --start 20,22 --episodes 1", "--start: expected x,y,z"},
       {"eval --controller straight --goal 70,22,15 --episodes 1 --no-reference",

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "test_files.h"
 #include "uavnav/experiments/eval_run.h"
@@ -171,6 +172,27 @@ TEST_CASE("Resuming equals training straight through, bit for bit", "[training]"
     // Same episodes and returns; wall_seconds (the last column) differ.
     CHECK(la[i].substr(0, la[i].rfind(',')) == lb[i].substr(0, lb[i].rfind(',')));
   }
+}
+
+TEST_CASE("Two update threads: the same seed gives the same files, bit for bit",
+          "[training][threads]") {
+  const std::string dir = TempDir("threads");
+  TrainingConfig config = LoadTrainingConfig(WriteSmallConfig(dir, 4));
+  config.trainer.update_threads = 2;
+  Train(config, dir + "/a", -1, false);
+  Train(config, dir + "/b", -1, false);
+  const auto a = TrainingOutputs::In(dir + "/a"), b = TrainingOutputs::In(dir + "/b");
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(bytes(a.final_model) == bytes(b.final_model));
+  CHECK(!bytes(a.final_model).empty());
+  const auto la = Lines(a.log_csv), lb = Lines(b.log_csv);
+  REQUIRE(la.size() == 5);
+  REQUIRE(la.size() == lb.size());
+  for (size_t i = 0; i < la.size(); ++i)
+    CHECK(la[i].substr(0, la[i].rfind(',')) == lb[i].substr(0, lb[i].rfind(',')));
 }
 
 TEST_CASE("Validation logs every checkpoint and keeps the best policy", "[training]") {
