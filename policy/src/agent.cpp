@@ -185,6 +185,10 @@ UpdateInfo Agent::Update(const ReplayBuffer& replay, Rng& rng) {
   if (replay.observation_dim() != observation_dim_ || replay.action_dim() != action_dim_) {
     throw std::logic_error("Agent::Update: replay buffer dimensions differ from the agent's");
   }
+  return UpdateFromReplay(replay, rng);
+}
+
+UpdateInfo Agent::UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) {
   replay.Sample(rng, &batch_);
   return UpdateOnBatch(batch_, rng);
 }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "uavnav/core/demand.h"
 #include "uavnav/policy/checkpoint.h"
 
 namespace uavnav::policy {
@@ -55,6 +56,29 @@ void ReplayBuffer::Sample(Rng& rng, TransitionBatch<float>* batch) const {
   }
   for (int j = 0; j < n; ++j) {
     const auto i = static_cast<Eigen::Index>(rng.UniformInt(static_cast<uint64_t>(size_)));
+    batch->observation.col(j) = observation_.col(i);
+    batch->action.col(j) = action_.col(i);
+    batch->reward(j) = reward_(i);
+    batch->next_observation.col(j) = next_observation_.col(i);
+    batch->terminated(j) = terminated_(i);
+  }
+}
+
+void ReplayBuffer::SampleSlots(Rng& rng, int count, std::vector<int>* slots) const {
+  if (size_ == 0) throw std::logic_error("ReplayBuffer::SampleSlots: the buffer is empty");
+  slots->resize(static_cast<size_t>(count));
+  for (int& slot : *slots) slot = static_cast<int>(rng.UniformInt(static_cast<uint64_t>(size_)));
+}
+
+void ReplayBuffer::Gather(const std::vector<int>& slots, int begin, int count,
+                          TransitionBatch<float>* batch) const {
+  UAVNAV_DEMAND(begin >= 0 && count >= 0 && begin + count <= batch->size() &&
+                    static_cast<size_t>(begin + count) <= slots.size() &&
+                    batch->observation.rows() == observation_.rows() &&
+                    batch->action.rows() == action_.rows(),
+                "ReplayBuffer::Gather: batch or slots of the wrong shape");
+  for (int j = begin; j < begin + count; ++j) {
+    const Eigen::Index i = slots[static_cast<size_t>(j)];
     batch->observation.col(j) = observation_.col(i);
     batch->action.col(j) = action_.col(i);
     batch->reward(j) = reward_(i);

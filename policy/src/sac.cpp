@@ -31,6 +31,16 @@ void SacAgent::SetUpdateThreads(int threads) {
   learner_.SetThreads(threads);
 }
 
+UpdateInfo SacAgent::UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) {
+  if (learner_.threads() == 1) return Agent::UpdateFromReplay(replay, rng);
+  // Sample()'s draws, then each thread copies the transitions of its half of the batch.
+  replay.SampleSlots(rng, config_.batch_size, &slots_);
+  learner_.DrawNoise(rng);
+  const SacLosses losses = learner_.ComputeGradients(
+      batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); });
+  return Finish(losses);
+}
+
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
   if (batch.size() != config_.batch_size) {
     throw std::invalid_argument("SacAgent::UpdateOnBatch: batch of " +
@@ -38,7 +48,10 @@ UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng
                                 std::to_string(config_.batch_size));
   }
   learner_.DrawNoise(rng);
-  const SacLosses losses = learner_.ComputeGradients(batch);
+  return Finish(learner_.ComputeGradients(batch));
+}
+
+UpdateInfo SacAgent::Finish(const SacLosses& losses) {
   // Check before any parameter changes, so a divergence leaves the last good state intact.
   if (!std::isfinite(losses.critic)) ThrowDiverged("critic loss", losses.critic);
   if (!std::isfinite(losses.actor)) ThrowDiverged("actor loss", losses.actor);

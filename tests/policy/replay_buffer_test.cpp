@@ -1,6 +1,7 @@
 #include "uavnav/policy/replay_buffer.h"
 
 #include <catch2/catch.hpp>
+#include <vector>
 
 namespace uavnav::policy {
 namespace {
@@ -52,6 +53,26 @@ TEST_CASE("Replay sampling copies whole transitions", "[replay]") {
     CHECK(batch.next_observation(1, j) == 2 * v);
     CHECK(batch.terminated(j) == (static_cast<int>(v) % 2 == 0 ? 1.0f : 0.0f));
   }
+}
+
+TEST_CASE("SampleSlots then Gather in pieces equals Sample", "[replay]") {
+  ReplayBuffer buffer(10, 2, 1);
+  for (int i = 0; i < 13; ++i) AddNumbered(&buffer, i % 10);
+  Rng a(3), b(3);
+  TransitionBatch<float> whole(2, 1, 33), pieces(2, 1, 33);
+  buffer.Sample(a, &whole);
+  std::vector<int> slots;
+  buffer.SampleSlots(b, 33, &slots);
+  buffer.Gather(slots, 20, 13, &pieces);
+  buffer.Gather(slots, 0, 20, &pieces);
+  CHECK(a.NextU64() == b.NextU64());  // the same draws
+  CHECK(pieces.observation == whole.observation);
+  CHECK(pieces.action == whole.action);
+  CHECK(pieces.reward == whole.reward);
+  CHECK(pieces.next_observation == whole.next_observation);
+  CHECK(pieces.terminated == whole.terminated);
+  ReplayBuffer empty(4, 2, 1);
+  CHECK_THROWS_WITH(empty.SampleSlots(b, 3, &slots), "ReplayBuffer::SampleSlots: the buffer is empty");
 }
 
 TEST_CASE("Replay sampling is uniform (chi-square, fixed seed)", "[replay]") {

@@ -8,6 +8,7 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #include "test_helpers.h"
+#include "uavnav/policy/agent.h"
 #include "uavnav/policy/sac_learner.h"
 #include "uavnav/policy/trainer.h"
 #pragma GCC diagnostic pop
@@ -121,6 +122,33 @@ TEST_CASE("Adam split into ranges is bit-identical to the whole-vector step", "[
   CHECK(t_split == t_whole);
   CHECK(split.m() == whole.m());
   CHECK(split.v() == whole.v());
+}
+
+TEST_CASE("A two-thread update gathering its halves equals one on a sampled batch",
+          "[sac][threads]") {
+  Rng fill(6);
+  ReplayBuffer replay(500, 3, 1);
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::VectorXf s = RandomMatrix(3, 1, fill).cast<float>();
+    const Eigen::VectorXf a = RandomMatrix(1, 1, fill).cast<float>();
+    replay.Add(s, a, fill.Normal(), s * 0.9f, i % 7 == 0);
+  }
+  AgentConfig c;
+  c.actor_hidden = c.critic_hidden = {32, 32};
+  c.batch_size = 48;
+  Rng init_a(2), init_b(2);
+  auto gathering = MakeAgent(c, 3, 1, init_a), sampled = MakeAgent(c, 3, 1, init_b);
+  gathering->SetUpdateThreads(2);
+  sampled->SetUpdateThreads(2);
+  Rng rng_a(9), rng_b(9);
+  TransitionBatch<float> batch(3, 1, 48);
+  for (int step = 0; step < 5; ++step) {
+    gathering->Update(replay, rng_a);  // SampleSlots, then each thread gathers its half
+    replay.Sample(rng_b, &batch);
+    sampled->UpdateOnBatch(batch, rng_b);
+  }
+  CHECK(gathering->StateChecksum() == sampled->StateChecksum());
+  CHECK(rng_a.NextU64() == rng_b.NextU64());
 }
 
 // SAC on Pendulum for 1000 steps with `threads`, returning the agent's state checksum.

@@ -187,6 +187,13 @@ class Agent {
   virtual void WritePolicyState(BinaryWriter* out) const = 0;
   /** Reads what WritePolicyState wrote. */
   virtual void ReadPolicyState(BinaryReader* in) = 0;
+  /**
+   * Update() after its checks: draws the minibatch from `replay` with `rng` and updates on it
+   * (the default: ReplayBuffer::Sample into batch_, then UpdateOnBatch). An algorithm may fill
+   * the batch its own way (SAC with two threads gathers each half on its own thread), with the
+   * same draws from `rng`.
+   */
+  virtual UpdateInfo UpdateFromReplay(const ReplayBuffer& replay, Rng& rng);
   /** Throws the divergence error for the current update step. */
   [[noreturn]] void ThrowDiverged(const char* what, double value) const;
 

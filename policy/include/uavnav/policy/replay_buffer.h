@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 #include "uavnav/policy/mlp.h"
 #include "uavnav/policy/random.h"
@@ -64,6 +65,21 @@ class ReplayBuffer {
    * @throws std::logic_error when the buffer is empty.
    */
   void Sample(Rng& rng, TransitionBatch<float>* batch) const;
+
+  /**
+   * Sample() in two parts, for filling a batch from several threads: the slots, drawn from
+   * `rng` as Sample() draws them (`count` of them into `slots`; no allocation once it has the
+   * capacity), then Gather() copies some of them into batch columns.
+   * @throws std::logic_error when the buffer is empty.
+   */
+  void SampleSlots(Rng& rng, int count, std::vector<int>* slots) const;
+  /**
+   * Copies the transitions in slots[begin, begin + count) into columns [begin, begin + count) of
+   * `batch` (which must have the buffer's dimensions and at least begin + count columns).
+   * Different column ranges may be gathered concurrently. No allocation.
+   */
+  void Gather(const std::vector<int>& slots, int begin, int count,
+              TransitionBatch<float>* batch) const;
 
   /**
    * Keeps the first `n` transitions added for good: once full, Add cycles over the slots

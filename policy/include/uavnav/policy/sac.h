@@ -4,6 +4,8 @@
  * Soft Actor-Critic agent (paper §2.2, Eqs. 1-7; Table 2 defaults).
  */
 
+#include <vector>
+
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/sac_learner.h"
 
@@ -33,13 +35,18 @@ class SacAgent : public Agent {
   const SacLearner<float>& learner() const { return learner_; }
 
  protected:
+  UpdateInfo UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) override;
   void WriteState(BinaryWriter* out) const override;
   void ReadState(BinaryReader* in) override;
   void WritePolicyState(BinaryWriter* out) const override;
   void ReadPolicyState(BinaryReader* in) override;
 
  private:
+  // The divergence checks and the Adam steps after ComputeGradients.
+  UpdateInfo Finish(const SacLosses& losses);
+
   SacLearner<float> learner_;
+  std::vector<int> slots_;  // the replay slots of a two-thread update's batch
 };
 
 }  // namespace uavnav::policy

@@ -156,13 +156,24 @@ class SacLearner {
    * gradients into actor_grad, critic_grad[0..1] and log_alpha_grad. Changes no parameter.
    */
   SacLosses ComputeGradients(const TransitionBatch<Scalar>& batch) {
+    return ComputeGradients(batch, [](int, int) {});
+  }
+  /**
+   * ComputeGradients(batch), calling `gather(begin, count)` first for the columns each thread
+   * then reads (all of them with one thread, a half each with two, on that thread): e.g. to copy
+   * them into `batch`, which the caller owns.
+   */
+  template <typename Gather>
+  SacLosses ComputeGradients(const TransitionBatch<Scalar>& batch, Gather&& gather) {
     UAVNAV_DEMAND(batch.size() == batch_, "batch of the wrong size");
     const Scalar a = alpha();
     if (threads_ == 1) {
+      gather(0, batch_);
       ShardGradients(shards_[0], batch, noise_, &actor_grad, {&critic_grad[0], &critic_grad[1]});
     } else {
       auto half = [&](int t) {
         Shard& shard = shards_[t];
+        gather(shard.begin, shard.size);
         FillShardNoise(&shard);
         if (t == 0) {
           ShardGradients(shard, batch, shard.noise, &actor_grad, {&critic_grad[0], &critic_grad[1]});
