@@ -37,6 +37,7 @@ class Pendulum : public policy::Environment {
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 20000;
+  const int threads = argc > 2 ? std::atoi(argv[2]) : 2;  // per update: 1 or 2
   Pendulum env;
   policy::AgentConfig agent_config;  // SAC, 2x256, Table 2 defaults
   agent_config.actor_lr = agent_config.critic_lr = agent_config.alpha_lr = 1e-3;
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   policy::TrainerConfig config;
   config.exploration.epsilon_initial = 0.1;
   config.lr_schedule.type = "constant";
+  config.update_threads = threads;
   policy::Trainer trainer(config, env.observation_dim(), env.action_dim());
   trainer.Train(env, *agent, {steps}, [](const policy::EpisodeStats& s) {
     if (s.episode % 10 == 9)

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file
- * Runs two independent tasks at once: one on a helper thread, one on the caller.
+ * Runs two independent tasks at once: on a helper thread and on the caller.
  */
 
 #include <atomic>
@@ -15,14 +15,16 @@
 namespace uavnav::policy {
 
 /**
- * Runs task(0) and task(1), either both on the calling thread (serial, the default) or task(0)
- * on a persistent helper thread while the caller runs task(1). Used by SAC's two-thread update,
+ * Runs task(0) and task(1), either both on the calling thread (serial, the default) or on the
+ * caller and a persistent helper thread, each taking the next task not yet taken: when the
+ * helper is late (its core busy with another process), the caller runs both rather than wait.
+ * Tasks must therefore not depend on which thread runs them. Used by SAC's two-thread update,
  * whose halves of a batch are independent until their gradients are summed.
  *
- * A hand-over costs about a microsecond when both threads are on their own cores: the waiting
- * side spins for up to kSpinMicroseconds (a SAC update hands over a few times per millisecond)
- * before it sleeps on a condition variable, so an idle helper (between training chunks,
- * during validation) takes no CPU time. Run() does not allocate. Not copyable.
+ * A hand-over costs about a microsecond when both threads have their own cores: a waiting
+ * thread spins for up to kSpinMicroseconds (a SAC update hands over a few times per
+ * millisecond) before it sleeps on a condition variable, so an idle helper (between training
+ * chunks, during validation) takes no CPU time. Run() does not allocate. Not copyable.
  */
 class PairRunner {
  public:
@@ -46,10 +48,13 @@ class PairRunner {
     Notify(&helper_sleeping_, &wake_);
     helper_.join();
   }
-  /** Whether a helper thread runs task(0). */
+  /** Whether a helper thread shares the tasks. */
   bool parallel() const { return helper_.joinable(); }
 
-  /** Runs task(0) and task(1) and returns when both are done; rethrows the first exception. */
+  /**
+   * Runs task(0) and task(1) and returns when both are done. When a task throws, the
+   * exception of the lower-numbered throwing task is rethrown (after both have finished).
+   */
   template <typename Task>
   void Run(Task& task) {
     if (!parallel()) {
@@ -59,37 +64,44 @@ class PairRunner {
     }
     context_ = &task;
     call_ = [](void* context, int i) { (*static_cast<Task*>(context))(i); };
-    error_ = nullptr;
-    const uint64_t ticket = posted_.load(std::memory_order_relaxed) + 1;
-    posted_.store(ticket);  // publishes context_, call_ and error_ to the helper
+    errors_[0] = errors_[1] = nullptr;
+    completed_.store(0);
+    ++ticket_;
+    claims_.store(ticket_ << 2);  // publishes the task; no part taken yet
     Notify(&helper_sleeping_, &wake_);
-    std::exception_ptr mine;
-    try {
-      task(1);
-    } catch (...) {
-      mine = std::current_exception();
+    Work(ticket_);
+    Wait([this] { return completed_.load() == 2; }, &caller_sleeping_, &done_);
+    for (const std::exception_ptr& error : errors_) {
+      if (error) std::rethrow_exception(error);
     }
-    Wait([&] { return finished_.load(std::memory_order_acquire) == ticket; }, &caller_sleeping_,
-         &done_);
-    if (error_) std::rethrow_exception(error_);
-    if (mine) std::rethrow_exception(mine);
   }
 
  private:
+  // Takes and runs the parts of `ticket` that nobody has taken yet. claims_ holds the ticket
+  // (high bits) and the number of parts taken (low two bits).
+  void Work(uint64_t ticket) {
+    uint64_t claims = claims_.load();
+    while ((claims >> 2) == ticket && (claims & 3) < 2) {
+      if (!claims_.compare_exchange_weak(claims, claims + 1)) continue;
+      const int part = static_cast<int>(claims & 3);
+      try {
+        call_(context_, part);
+      } catch (...) {
+        errors_[part] = std::current_exception();
+      }
+      if (completed_.fetch_add(1) + 1 == 2) Notify(&caller_sleeping_, &done_);
+      claims = claims_.load();
+    }
+  }
+
   void Loop() {
     uint64_t seen = 0;
     for (;;) {
-      Wait([&] { return posted_.load(std::memory_order_acquire) != seen || stop_.load(); },
-           &helper_sleeping_, &wake_);
+      Wait([&] { return (claims_.load() >> 2) != seen || stop_.load(); }, &helper_sleeping_,
+           &wake_);
       if (stop_.load()) return;
-      seen = posted_.load(std::memory_order_acquire);
-      try {
-        call_(context_, 0);
-      } catch (...) {
-        error_ = std::current_exception();
-      }
-      finished_.store(seen);  // publishes error_ to the caller
-      Notify(&caller_sleeping_, &done_);
+      seen = claims_.load() >> 2;
+      Work(seen);
     }
   }
 
@@ -98,7 +110,8 @@ class PairRunner {
   // it (seq_cst) after the state change, so one of the two always sees the other.
   template <typename Ready>
   void Wait(Ready ready, std::atomic<bool>* sleeping, std::condition_variable* cv) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicroseconds);
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinMicroseconds);
     for (int i = 1;; ++i) {
       if (ready()) return;
       Pause();
@@ -124,11 +137,13 @@ class PairRunner {
   std::thread helper_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  std::atomic<uint64_t> posted_{0}, finished_{0};
+  uint64_t ticket_ = 0;  // the caller's count of Run() calls
+  std::atomic<uint64_t> claims_{0};
+  std::atomic<int> completed_{0};
   std::atomic<bool> stop_{false}, helper_sleeping_{false}, caller_sleeping_{false};
   void* context_ = nullptr;
   void (*call_)(void*, int) = nullptr;
-  std::exception_ptr error_;
+  std::exception_ptr errors_[2];
 };
 
 }  // namespace uavnav::policy
