@@ -4,6 +4,8 @@
  * Soft Actor-Critic agent (paper §2.2, Eqs. 1-7; Table 2 defaults).
  */
 
+#include <vector>
+
 #include "uavnav/policy/agent.h"
 #include "uavnav/policy/sac_learner.h"
 
@@ -26,20 +28,25 @@ class SacAgent : public Agent {
                Eigen::Ref<Action> action) override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
   bool ParametersFinite() const override;
-  /** 2: the two critics run on two threads (bit-identical results). */
+  /** 2: the batch's two halves run on two threads (deterministic; see SacLearner::SetThreads). */
   void SetUpdateThreads(int threads) override;
 
   /** The underlying networks and optimisers (read-only). */
   const SacLearner<float>& learner() const { return learner_; }
 
  protected:
+  UpdateInfo UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) override;
   void WriteState(BinaryWriter* out) const override;
   void ReadState(BinaryReader* in) override;
   void WritePolicyState(BinaryWriter* out) const override;
   void ReadPolicyState(BinaryReader* in) override;
 
  private:
+  // The divergence checks and the Adam steps after ComputeGradients.
+  UpdateInfo Finish(const SacLosses& losses);
+
   SacLearner<float> learner_;
+  std::vector<int> slots_;  // the replay slots of a two-thread update's batch
 };
 
 }  // namespace uavnav::policy
