@@ -2,7 +2,9 @@
 // one core). Random actions from a fixed-seed generator, drawn before timing; the env is reset
 // (next seed) whenever an episode ends. BM_EnvStep_Rays: the same with the `rays` observation
 // (34 ray casts against the 5 static obstacles and the walls, and the 3 nearest moving ones).
-// BM_EnvStepInTurn: 64 of BM_EnvStep's envs stepped in turn, on one thread and on two.
+// BM_EnvStepExhaustive: BM_EnvStep with every exact clearance computed each physics step
+// (UavNavEnv::set_exhaustive_clearances), the same states and outputs: what culling saves
+// (DESIGN §8: BM_EnvStep ≤ 0.5 × this). BM_EnvStepInTurn: 64 of BM_EnvStep's envs stepped in turn, on one thread and on two.
 // BM_EnvReset: UavNavEnv::Reset on a fixed scenario (paper_test: subset and phases only, the
 // World kept) and on the generator generated_test.yaml, where a new layout (seed +=
 // episodes_per_layout) builds a new World: sampling, constraint checks and the OMPL path check;
@@ -26,7 +28,8 @@ using uavnav::hybrid::UavNavEnv;
 
 // Steps `envs` envs in turn with random actions until the benchmark stops (each thread of a
 // multi-threaded run its own envs, seeds apart).
-void RunEnvSteps(benchmark::State& state, const EnvConfig& config, int envs = 1) {
+void RunEnvSteps(benchmark::State& state, const EnvConfig& config, int envs = 1,
+                 bool exhaustive = false) {
   auto scenario =
       std::make_shared<const uavnav::geometry::Scenario>(uavnav::geometry::Scenario::LoadFile(
           std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
@@ -34,6 +37,7 @@ void RunEnvSteps(benchmark::State& state, const EnvConfig& config, int envs = 1)
   uint64_t seed = static_cast<uint64_t>(state.thread_index()) * 1000000;
   for (int i = 0; i < envs; ++i) {
     env.push_back(std::make_unique<UavNavEnv>(scenario, config));
+    env.back()->set_exhaustive_clearances(exhaustive);
     env.back()->Reset(seed + static_cast<uint64_t>(i));
   }
   seed += static_cast<uint64_t>(envs) - 1;  // the last seed used
@@ -70,6 +74,13 @@ void BM_EnvStep(benchmark::State& state) {
   RunEnvSteps(state, config);
 }
 BENCHMARK(BM_EnvStep)->Arg(0)->Arg(1)->ArgName("extended27");
+
+void BM_EnvStepExhaustive(benchmark::State& state) {
+  EnvConfig config;  // as BM_EnvStep
+  if (state.range(0) == 1) config.observation = uavnav::hybrid::ObservationType::kExtended27;
+  RunEnvSteps(state, config, 1, true);
+}
+BENCHMARK(BM_EnvStepExhaustive)->Arg(0)->Arg(1)->ArgName("extended27");
 
 // A VectorEnv's work without Python: 64 envs stepped in turn, on one thread and shared out
 // between two (each its 32; items_per_second counts both). What the Python VectorEnv(64) can

@@ -49,6 +49,57 @@ Trajectory Trajectory::WithPhase(double phase_s) const {
   return copy;
 }
 
+Eigen::Vector3d Trajectory::SweepCenter() const {
+  if (params_.type == TrajectoryType::kLineWave) {
+    return 0.5 * (params_.segment_start_m + params_.segment_end_m);
+  }
+  return params_.center_m;
+}
+
+double Trajectory::SweepRadius() const {
+  const TrajectoryParams& q = params_;
+  switch (q.type) {
+    case TrajectoryType::kStatic:
+      return 0.0;
+    case TrajectoryType::kCircular:
+      return std::abs(q.radius_m);
+    case TrajectoryType::kHelix:
+      return std::hypot(q.radius_m, q.vertical_amplitude_m);
+    case TrajectoryType::kLissajous:
+      return q.amplitude_m.norm();
+    case TrajectoryType::kAsymmetric:
+      return q.semi_axes_m.cwiseAbs().maxCoeff();
+    case TrajectoryType::kLineWave:
+      return 0.5 * (q.segment_end_m - q.segment_start_m).norm() + std::abs(q.wave_amplitude_m);
+    case TrajectoryType::kVertical:
+      return std::abs(q.vertical_amplitude_m);
+  }
+  return 0.0;
+}
+
+double Trajectory::SpeedBound() const {
+  const TrajectoryParams& q = params_;
+  const double w = std::abs(q.angular_speed_radps);
+  switch (q.type) {
+    case TrajectoryType::kStatic:
+      return 0.0;
+    case TrajectoryType::kCircular:
+      return w * std::abs(q.radius_m);
+    case TrajectoryType::kHelix:
+      return w * std::hypot(q.radius_m, q.vertical_cycles * q.vertical_amplitude_m);
+    case TrajectoryType::kLissajous:
+      return w * q.multipliers.cast<double>().cwiseProduct(q.amplitude_m).norm();
+    case TrajectoryType::kAsymmetric:
+      return w * (1.0 + std::abs(q.asymmetry)) * q.semi_axes_m.cwiseAbs().maxCoeff();
+    case TrajectoryType::kLineWave:
+      return w * (0.5 * (q.segment_end_m - q.segment_start_m).norm() +
+                  std::abs(q.wave_cycles * q.wave_amplitude_m));
+    case TrajectoryType::kVertical:
+      return w * std::abs(q.vertical_amplitude_m);
+  }
+  return 0.0;
+}
+
 Eigen::Vector3d Trajectory::Position(double t) const {
   const TrajectoryParams& q = params_;
   const double w = q.angular_speed_radps;

@@ -3,28 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <utility>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
 
 #include "uavnav/geometry/config_error.h"
+#include "world_impl.h"
 
 namespace uavnav::geometry {
-
-// FCL objects: one geometry per obstacle (shared by copies of the World), the UAV sphere, and
-// the cached pose of every obstacle at the current time.
-struct World::Impl {
-  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometries;
-  std::shared_ptr<fcl::Sphered> uav;
-  std::vector<fcl::Transform3d> poses;
-  fcl::DistanceRequestd request;
-};
-
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) {
+std::shared_ptr<const fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) {
   switch (shape.type) {
     case ShapeType::kSphere:
       return std::make_shared<fcl::Sphered>(shape.radius_m);
@@ -36,6 +28,51 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) {
   return nullptr;
 }
 
+// Half extents of the world-frame box containing the shape turned by `rotation`.
+Eigen::Vector3d WorldHalfExtents(const Shape& shape, const Eigen::Matrix3d& rotation) {
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      return Eigen::Vector3d::Constant(shape.radius_m);
+    case ShapeType::kBox:
+      return rotation.cwiseAbs() * (0.5 * shape.box_size_m);
+    case ShapeType::kCylinder: {
+      // Along world axis j: the axis' share of the half height plus the rim's reach.
+      Eigen::Vector3d e;
+      for (int j = 0; j < 3; ++j) {
+        const double a = std::abs(rotation(j, 2));
+        e[j] = a * 0.5 * shape.height_m + shape.radius_m * std::sqrt(std::max(0.0, 1.0 - a * a));
+      }
+      return e;
+    }
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+double InnerRadius(const Shape& shape) {
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      return shape.radius_m;
+    case ShapeType::kBox:
+      return 0.5 * shape.box_size_m.minCoeff();
+    case ShapeType::kCylinder:
+      return std::min(shape.radius_m, 0.5 * shape.height_m);
+  }
+  return 0.0;
+}
+
+std::shared_ptr<const ObstacleGeometry> BuildObstacleGeometry(const Scenario& scenario) {
+  auto g = std::make_shared<ObstacleGeometry>();
+  for (const Obstacle& obstacle : scenario.obstacles()) {
+    g->shapes.push_back(MakeGeometry(obstacle.shape));
+    g->outer_radius_m.push_back(obstacle.shape.BoundingRadius());
+    g->inner_radius_m.push_back(InnerRadius(obstacle.shape));
+    g->half_extents_m.push_back(WorldHalfExtents(obstacle.shape, obstacle.rotation));
+    g->sweep_center_m.push_back(obstacle.trajectory.SweepCenter());
+    g->sweep_radius_m.push_back(obstacle.trajectory.SweepRadius());
+  }
+  return g;
+}
+
 fcl::Transform3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& center) {
   fcl::Transform3d pose = fcl::Transform3d::Identity();
   pose.linear() = rotation;
@@ -44,6 +81,38 @@ fcl::Transform3d Pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& ce
 }
 
 }  // namespace
+
+std::shared_ptr<const ObstacleGeometry> SharedObstacleGeometry(
+    const std::shared_ptr<const Scenario>& scenario) {
+  // Weak entries: a scenario's geometry lives as long as a World uses it. An expired weak_ptr
+  // keeps its control block, so a new scenario at a reused address never matches an old entry.
+  struct Entry {
+    std::weak_ptr<const Scenario> scenario;
+    std::weak_ptr<const ObstacleGeometry> geometry;
+  };
+  static std::mutex* const mutex = new std::mutex;  // never destroyed: Worlds may outlive statics
+  static std::vector<Entry>* const cache = new std::vector<Entry>;
+  const std::lock_guard<std::mutex> lock(*mutex);
+  std::shared_ptr<const ObstacleGeometry> found;
+  for (size_t k = 0; k < cache->size();) {
+    Entry& e = (*cache)[k];
+    std::shared_ptr<const ObstacleGeometry> g = e.geometry.lock();
+    if (!g || e.scenario.expired()) {
+      e = std::move(cache->back());
+      cache->pop_back();
+      continue;
+    }
+    if (!e.scenario.owner_before(scenario) && !scenario.owner_before(e.scenario) &&
+        e.scenario.lock().get() == scenario.get()) {
+      found = std::move(g);
+    }
+    ++k;
+  }
+  if (found) return found;
+  found = BuildObstacleGeometry(*scenario);
+  cache->push_back(Entry{scenario, found});
+  return found;
+}
 
 double SignedDistanceToShape(const Obstacle& obstacle, const Eigen::Vector3d& center,
                              const Eigen::Vector3d& p, Eigen::Vector3d* nearest_surface_point) {
@@ -111,14 +180,21 @@ World::World(std::shared_ptr<const Scenario> scenario, double uav_radius_m)
                       "must be finite and >= 0, got " + std::to_string(uav_radius_m));
   }
   const auto& obstacles = scenario_->obstacles();
-  for (const Obstacle& obstacle : obstacles) {
-    impl_->geometries.push_back(MakeGeometry(obstacle.shape));
-    trajectories_.push_back(obstacle.trajectory);
-  }
+  for (const Obstacle& obstacle : obstacles) trajectories_.push_back(obstacle.trajectory);
+  impl_->geometry = SharedObstacleGeometry(scenario_);
   impl_->uav = std::make_shared<fcl::Sphered>(uav_radius_);
   impl_->request.enable_nearest_points = true;
   impl_->poses.resize(obstacles.size());
   centers_.resize(obstacles.size());
+  posed_.assign(obstacles.size(), 0);
+  rank_.assign(obstacles.size(), -1);
+  // Obstacles that never move are posed once (a phase does not move a static trajectory).
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    if (trajectories_[i].is_dynamic()) continue;
+    centers_[i] = trajectories_[i].Position(0.0);
+    impl_->poses[i] = Pose(obstacles[i].rotation, centers_[i]);
+    posed_[i] = 1;
+  }
   SetEpisode(AllObstaclesSample(*scenario_));
 }
 
@@ -127,7 +203,10 @@ World::World(const World& other)
     : scenario_(other.scenario_),
       uav_radius_(other.uav_radius_),
       time_(other.time_),
+      exhaustive_(other.exhaustive_),
       active_(other.active_),
+      rank_(other.rank_),
+      posed_(other.posed_),
       trajectories_(other.trajectories_),
       centers_(other.centers_),
       impl_(std::make_unique<Impl>(*other.impl_)) {}
@@ -163,19 +242,18 @@ void World::SetEpisode(const EpisodeSample& sample) {
     trajectories_[i] = s.obstacles()[i].trajectory.WithPhase(sample.phase_s[j]);
   }
   for (int i = 0; i < s.num_static(); ++i) trajectories_[i] = s.obstacles()[i].trajectory;
+  std::fill(rank_.begin(), rank_.end(), -1);
+  for (size_t k = 0; k < active_.size(); ++k) rank_[active_[k]] = static_cast<int>(k);
   SetTime(0.0);
 }
 
-void World::SetTime(double t) {
-  time_ = t;
-  const auto& obstacles = scenario_->obstacles();
-  for (size_t i = 0; i < obstacles.size(); ++i) {
-    centers_[i] = trajectories_[i].Position(t);
-    impl_->poses[i] = Pose(obstacles[i].rotation, centers_[i]);
-  }
-}
+// Moving obstacles' centres are evaluated where a query needs them (the culled ones skip the
+// trajectories of obstacles that cannot matter); the values are the same.
+void World::SetTime(double t) { time_ = t; }
 
-Eigen::Vector3d World::ObstaclePosition(int i) const { return centers_.at(i); }
+Eigen::Vector3d World::ObstaclePosition(int i) const {
+  return posed_.at(i) ? centers_[i] : trajectories_[i].Position(time_);
+}
 
 Eigen::Vector3d World::ObstacleVelocity(int i) const { return trajectories_.at(i).Velocity(time_); }
 
@@ -185,7 +263,8 @@ ObstacleClearance World::ClearanceToAtCenter(int i, const Eigen::Vector3d& p,
 }
 
 ObstacleClearance World::ClearanceTo(int i, const Eigen::Vector3d& p) const {
-  return Query(i, p, centers_.at(i), impl_->poses[i]);
+  if (!posed_.at(i)) return ClearanceToAt(i, p, time_);
+  return Query(i, p, centers_[i], impl_->poses[i]);
 }
 
 ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center,
@@ -195,7 +274,7 @@ ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vec
   fcl::Transform3d uav_pose = fcl::Transform3d::Identity();
   uav_pose.translation() = p;
   fcl::DistanceResultd result;
-  fcl::distance(impl_->geometries[i].get(), pose,
+  fcl::distance(impl_->geometry->shapes[i].get(), pose,
                 impl_->uav.get(), uav_pose, impl_->request, result);
   if (result.min_distance > 0) {
     out.distance_m = result.min_distance;
@@ -210,39 +289,6 @@ ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vec
 
 ObstacleClearance World::ClearanceToAt(int i, const Eigen::Vector3d& p, double t) const {
   return ClearanceToAtCenter(i, p, trajectories_.at(i).Position(t));
-}
-
-void World::Clearances(const Eigen::Vector3d& p, std::vector<ObstacleClearance>* out) const {
-  out->resize(active_.size());
-  for (size_t k = 0; k < active_.size(); ++k) (*out)[k] = ClearanceTo(active_[k], p);
-}
-
-double World::MinClearance(const Eigen::Vector3d& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (int i : active_) best = std::min(best, ClearanceTo(i, p).distance_m);
-  return best;
-}
-
-double World::MinClearanceAt(const Eigen::Vector3d& p, double t) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (int i : active_) best = std::min(best, ClearanceToAt(i, p, t).distance_m);
-  return best;
-}
-
-int World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) const {
-  // Insertion into a sorted prefix of length n <= k: k is tiny (3) and so is active_ (≈12).
-  int n = 0;
-  for (int i : active_) {
-    const ObstacleClearance c = ClearanceTo(i, p);
-    int pos = n;
-    while (pos > 0 && out[pos - 1].distance_m > c.distance_m) {
-      if (pos < k) out[pos] = out[pos - 1];
-      --pos;
-    }
-    if (pos < k) out[pos] = c;
-    if (n < k) ++n;
-  }
-  return n;
 }
 
 }  // namespace uavnav::geometry

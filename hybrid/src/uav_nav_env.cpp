@@ -333,36 +333,16 @@ void UavNavEnv::RememberPosition(const Eigen::Vector3d& p) {
   recent_count_ = std::min(recent_count_ + 1, config_.hover_window);
 }
 
-namespace {
-
-// Inserts c into the ascending list out[0..*n) of at most k entries (World::NearestK's rule).
-void InsertNearest(const geometry::ObstacleClearance& c, int k, geometry::ObstacleClearance* out,
-                   int* n) {
-  int pos = *n;
-  while (pos > 0 && out[pos - 1].distance_m > c.distance_m) {
-    if (pos < k) out[pos] = out[pos - 1];
-    --pos;
-  }
-  if (pos < k) out[pos] = c;
-  if (*n < k) ++*n;
-}
-
-}  // namespace
-
 void UavNavEnv::UpdateClearances() {
+  // Culled unless a test or benchmark asks for every exact clearance: the lists are the same.
+  world_.set_exhaustive(exhaustive_clearances_);
   if (!ReadsMovingObstacles()) {
     num_nearest_ = world_.NearestK(state_.position, kNearestObstacles, nearest_.data());
   } else {
-    // One clearance pass feeds both lists: all obstacles (reward, supervisor) and the moving
-    // ones (the observation).
-    const auto& obstacles = scenario().obstacles();  // the current layout's
-    num_nearest_ = 0;
-    num_moving_ = 0;
-    for (int i : world_.active()) {
-      const geometry::ObstacleClearance c = world_.ClearanceTo(i, state_.position);
-      InsertNearest(c, kNearestObstacles, nearest_.data(), &num_nearest_);
-      if (obstacles[i].dynamic) InsertNearest(c, kNearestObstacles, moving_.data(), &num_moving_);
-    }
+    // One pass feeds both lists: all obstacles (reward, supervisor) and the moving ones (the
+    // observation).
+    world_.NearestK(state_.position, kNearestObstacles, nearest_.data(), &num_nearest_,
+                    moving_.data(), &num_moving_);
   }
   min_clearance_ = num_nearest_ > 0 ? nearest_[0].distance_m : kInf;
 }

@@ -98,6 +98,42 @@ TEST_CASE("Positions are continuous: small steps move by at most v_max * dt", "[
   }
 }
 
+TEST_CASE("The sweep sphere holds every position and the speed bound every speed",
+          "[trajectory]") {
+  // Sampled over a period at every phase: the bounds hold, and are nearly reached for the
+  // kinds whose bound is attained (a bound far above the truth would cull nothing).
+  for (const Trajectory& tr : AllKinds()) {
+    INFO(ToString(tr.params().type));
+    const double period = tr.is_dynamic() ? tr.period_s() : 1.0;
+    double reach = 0.0, speed = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+      const double t = k * period / 20000;
+      reach = std::max(reach, (tr.Position(t) - tr.SweepCenter()).norm());
+      speed = std::max(speed, tr.Velocity(t).norm());
+    }
+    CHECK(reach <= tr.SweepRadius() + 1e-12);
+    CHECK(speed <= tr.SpeedBound() + 1e-12);
+    const TrajectoryType type = tr.params().type;
+    if (type == TrajectoryType::kCircular || type == TrajectoryType::kAsymmetric ||
+        type == TrajectoryType::kVertical) {
+      CHECK(reach >= 0.999 * tr.SweepRadius());
+    }
+    if (type == TrajectoryType::kCircular || type == TrajectoryType::kVertical) {
+      CHECK(speed >= 0.999 * tr.SpeedBound());
+    }
+    if (!tr.is_dynamic()) {
+      CHECK(tr.SweepRadius() == 0.0);
+      CHECK(tr.SpeedBound() == 0.0);
+      CHECK(tr.SweepCenter() == tr.params().center_m);
+    }
+  }
+  // Closed forms: the helix of AllKinds (r 2.5, A 2, 2 cycles, |ω| 0.3), the segment's midpoint.
+  const std::vector<Trajectory> all = AllKinds();
+  CHECK(all[2].SweepRadius() == Approx(std::sqrt(2.5 * 2.5 + 2.0 * 2.0)));
+  CHECK(all[2].SpeedBound() == Approx(0.3 * std::sqrt(2.5 * 2.5 + 4.0 * 4.0)));
+  CHECK(all[5].SweepCenter().isApprox(Eigen::Vector3d(37.5, 36.5, 8.5)));
+}
+
 TEST_CASE("A phase offset shifts time", "[trajectory]") {
   for (const Trajectory& tr : AllKinds()) {
     const Trajectory shifted = tr.WithPhase(tr.params().phase_s + 2.5);

@@ -99,6 +99,23 @@ class Trajectory {
   bool is_dynamic() const { return params_.type != TrajectoryType::kStatic; }
   /** The same motion with another phase offset. */
   Trajectory WithPhase(double phase_s) const;
+  /**
+   * Centre of a sphere that contains Position(t) for every t and every phase, metres (the
+   * motion's centre; the segment's midpoint for line_wave; the position when static).
+   */
+  Eigen::Vector3d SweepCenter() const;
+  /**
+   * Radius of that sphere, metres, from the parameters in closed form: circular r, helix
+   * √(r² + A²), lissajous |amplitude|, asymmetric max(a, b), line_wave |B − A|/2 + |W|,
+   * vertical |A|, static 0.
+   */
+  double SweepRadius() const;
+  /**
+   * An upper bound on |Velocity(t)| over all t, m/s, in closed form: circular |rω|, helix
+   * |ω|·√(r² + (nA)²), lissajous |ω|·|(m_i a_i)|, asymmetric |ω|(1 + |k|)·max(a, b),
+   * line_wave |ω|(|B − A|/2 + n|W|), vertical |Aω|, static 0.
+   */
+  double SpeedBound() const;
 
   /** The parameters it was made from. */
   const TrajectoryParams& params() const { return params_; }

@@ -34,6 +34,20 @@ struct ObstacleClearance {
  * Separated pairs are answered by `fcl::distance` (closed forms for sphere–sphere/box/cylinder,
  * NOTES.md). FCL reports every overlap (and exact touching) as -1 without a depth, so overlaps
  * are answered by the shapes' analytic signed distance. Const methods are thread-safe.
+ *
+ * Culling: NearestK and MinClearance(At) compute exact clearances only for obstacles that can
+ * be among the answer. Each obstacle has a cheap lower bound (ClearanceLowerBound: the signed
+ * distance to its bounding sphere about the centre and to its world-frame bounding box, both
+ * convex supersets of the shape, less the UAV radius and 1 µm of slack for rounding);
+ * obstacles are visited in ascending bound and one whose bound exceeds the k-th clearance
+ * found so far is skipped. Answers are bit-identical to computing every clearance
+ * (set_exhaustive(true), kept for tests and benchmarks), ties included (active() order).
+ *
+ * Obstacles whose trajectory is static are posed once at construction. A moving obstacle's
+ * bound starts from the sphere containing its whole motion (Trajectory::SweepRadius), so that
+ * the culled queries evaluate the trajectories only of obstacles that can matter. The FCL
+ * shapes are built once per Scenario and shared by every World on it (and their copies): they
+ * are immutable.
  */
 class World {
  public:
@@ -60,7 +74,10 @@ class World {
    *   carries a layout other than this World's scenario.
    */
   void SetEpisode(const EpisodeSample& sample);
-  /** Moves every active obstacle to time t (seconds). */
+  /**
+   * Moves every active obstacle to time t (seconds). A moving obstacle's centre is evaluated
+   * from its trajectory by each query that needs it (the same value every time).
+   */
   void SetTime(double t);
 
   /** The current time t, seconds. */
@@ -96,10 +113,39 @@ class World {
   /** Smallest clearance to an active obstacle at time t. */
   double MinClearanceAt(const Eigen::Vector3d& p, double t) const;
   /**
-   * The k active obstacles of smallest clearance, ascending, written to out[0..n); returns n =
-   * min(k, active count).
+   * The k active obstacles of smallest clearance, ascending (ties in active() order), written
+   * to out[0..n); returns n = min(k, active count).
    */
   int NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) const;
+  /**
+   * NearestK over the active obstacles into all[0..*num_all) and, from the same clearances,
+   * over the active moving ones (Obstacle::dynamic) into moving[0..*num_moving); each list
+   * ascending (ties in active() order) with at most k entries.
+   */
+  void NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* all, int* num_all,
+                ObstacleClearance* moving, int* num_moving) const;
+
+  /**
+   * A lower bound on ClearanceToAtCenter(i, p, center).distance_m, metres, at a small fraction
+   * of its cost: the larger signed distance from p to the sphere about the centre that bounds
+   * the shape and to the shape's world-frame bounding box, less the UAV radius and 1 µm.
+   */
+  double ClearanceLowerBound(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
+  /**
+   * An upper bound on ClearanceToAtCenter(i, p, center).distance_m, metres: the distance from
+   * p to the centre less the radius of a sphere about the centre inside the shape, less the
+   * UAV radius, plus 1 µm.
+   */
+  double ClearanceUpperBound(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
+
+  /**
+   * For tests and benchmarks: with `on`, NearestK and MinClearance(At) compute the exact
+   * clearance to every active obstacle (no culling), as before culling existed. The answers
+   * are the same either way. Copies keep the setting; off by default.
+   */
+  void set_exhaustive(bool on) { exhaustive_ = on; }
+  /** Whether queries compute every exact clearance (set_exhaustive). */
+  bool exhaustive() const { return exhaustive_; }
 
  private:
   struct Impl;
@@ -107,12 +153,22 @@ class World {
   ObstacleClearance Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center,
                           const Eigen::Isometry3d& pose) const;
 
+  // Visits the active obstacles in ascending lower bound (a moving one's first from its sweep,
+  // then from its centre at time_) and computes the exact clearance of those that can enter
+  // `all` (or, with `moving`, the moving list); the lists as NearestK's.
+  // Moving obstacles at time t.
+  void CulledNearestK(const Eigen::Vector3d& p, double t, int k, ObstacleClearance* all,
+                      int* num_all, ObstacleClearance* moving, int* num_moving) const;
+
   std::shared_ptr<const Scenario> scenario_;
   double uav_radius_ = 0.0;
   double time_ = 0.0;
+  bool exhaustive_ = false;
   std::vector<int> active_;
+  std::vector<int> rank_;                    // per obstacle: position in active_, else -1
+  std::vector<char> posed_;                  // per obstacle: does not move, centre and pose kept
   std::vector<Trajectory> trajectories_;     // per obstacle, with this episode's phase
-  std::vector<Eigen::Vector3d> centers_;     // per obstacle at time_
+  std::vector<Eigen::Vector3d> centers_;     // per obstacle that does not move
   std::unique_ptr<Impl> impl_;               // FCL geometry
 };
 

@@ -42,8 +42,8 @@ struct RewardTerms {
  * One env step is one decision: the action a ∈ [-1, 1]³ (entries outside are clipped) → velocity
  * command (ActionToVelocity), held for n = action_repeat physics substeps of dt. Each substep
  * runs the acceleration-limited response and clamps (PredictKinematics), moves the obstacles to
- * the new time and makes one clearance pass (World::NearestK with k = 3), which feeds the
- * collision and safety tests, the reward and (after the last substep) the observation. With
+ * the new time and makes one clearance pass (World::NearestK with k = 3, exact clearances only
+ * for the obstacles that can be among the 3 nearest), which feeds the collision and safety tests, the reward and (after the last substep) the observation. With
  * n = 1 a decision is one physics step.
  *
  * Observation (every component clipped to [-1, 1]; L = bounds_max − bounds_min):
@@ -270,6 +270,13 @@ class UavNavEnv : public policy::Environment {
   /** True after Reset and before the episode ended. */
   bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
 
+  /**
+   * For tests and benchmarks: with `on`, every physics step computes the exact clearance to
+   * every active obstacle (geometry::World::set_exhaustive), as before culling. Observations,
+   * rewards and episode info are bit-identical either way; off by default.
+   */
+  void set_exhaustive_clearances(bool on) { exhaustive_clearances_ = on; }
+
  private:
   void CheckCanStep() const;
   // One decision of action_repeat substeps of `command`, each offered to `hook` if set.
@@ -317,6 +324,7 @@ class UavNavEnv : public policy::Environment {
   // `rays` only: the nearest moving obstacles at the current state, ascending clearance.
   int num_moving_ = 0;
   std::array<geometry::ObstacleClearance, kNearestObstacles> moving_{};
+  bool exhaustive_clearances_ = false;  // set_exhaustive_clearances
   // `rays` only: the static obstacles of the current episode, prepared for ray casts.
   geometry::RayScene static_rays_;
   // egocentric: the goal-aligned frame's heading, its cosine and sine, and the ray directions
