@@ -1,5 +1,6 @@
 #include "uavnav/policy/replay_buffer.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -54,13 +55,24 @@ void ReplayBuffer::Sample(Rng& rng, TransitionBatch<float>* batch) const {
   if (batch->observation.rows() != observation_.rows() || batch->action.rows() != action_.rows()) {
     *batch = TransitionBatch<float>(observation_dim(), action_dim(), n);
   }
-  for (int j = 0; j < n; ++j) {
-    const auto i = static_cast<Eigen::Index>(rng.UniformInt(static_cast<uint64_t>(size_)));
-    batch->observation.col(j) = observation_.col(i);
-    batch->action.col(j) = action_.col(i);
-    batch->reward(j) = reward_(i);
-    batch->next_observation.col(j) = next_observation_.col(i);
-    batch->terminated(j) = terminated_(i);
+  // In blocks: draw the block's slots, prefetch them all, then copy (see Gather).
+  constexpr int kBlock = 32;
+  Eigen::Index slots[kBlock];
+  for (int first = 0; first < n; first += kBlock) {
+    const int count = std::min(kBlock, n - first);
+    for (int k = 0; k < count; ++k) {
+      slots[k] = static_cast<Eigen::Index>(rng.UniformInt(static_cast<uint64_t>(size_)));
+      Prefetch(slots[k]);
+    }
+    for (int k = 0; k < count; ++k) {
+      const int j = first + k;
+      const Eigen::Index i = slots[k];
+      batch->observation.col(j) = observation_.col(i);
+      batch->action.col(j) = action_.col(i);
+      batch->reward(j) = reward_(i);
+      batch->next_observation.col(j) = next_observation_.col(i);
+      batch->terminated(j) = terminated_(i);
+    }
   }
 }
 
@@ -77,7 +89,13 @@ void ReplayBuffer::Gather(const std::vector<int>& slots, int begin, int count,
                     batch->observation.rows() == observation_.rows() &&
                     batch->action.rows() == action_.rows(),
                 "ReplayBuffer::Gather: batch or slots of the wrong shape");
-  for (int j = begin; j < begin + count; ++j) {
+  // The slots are scattered over megabytes: ask for the cache lines kAhead slots ahead of the
+  // copy, so that the misses overlap instead of coming one after the other.
+  constexpr int kAhead = 16;
+  const int end = begin + count;
+  for (int j = begin; j < std::min(end, begin + kAhead); ++j) Prefetch(slots[static_cast<size_t>(j)]);
+  for (int j = begin; j < end; ++j) {
+    if (j + kAhead < end) Prefetch(slots[static_cast<size_t>(j + kAhead)]);
     const Eigen::Index i = slots[static_cast<size_t>(j)];
     batch->observation.col(j) = observation_.col(i);
     batch->action.col(j) = action_.col(i);
@@ -85,6 +103,16 @@ void ReplayBuffer::Gather(const std::vector<int>& slots, int begin, int count,
     batch->next_observation.col(j) = next_observation_.col(i);
     batch->terminated(j) = terminated_(i);
   }
+}
+
+void ReplayBuffer::Prefetch(Eigen::Index slot) const {
+  for (const Eigen::MatrixXf* m : {&observation_, &action_, &next_observation_}) {
+    const float* first = m->data() + slot * m->rows();
+    __builtin_prefetch(first);
+    __builtin_prefetch(first + m->rows() - 1);
+  }
+  __builtin_prefetch(reward_.data() + slot);
+  __builtin_prefetch(terminated_.data() + slot);
 }
 
 void ReplayBuffer::Write(BinaryWriter* out) const {

@@ -118,6 +118,9 @@ class ReplayBuffer {
   void Read(BinaryReader* in);
 
  private:
+  // Prefetches the cache lines of the transition in `slot`.
+  void Prefetch(Eigen::Index slot) const;
+
   int capacity_;
   int keep_first_ = 0;
   int size_ = 0;
