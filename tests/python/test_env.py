@@ -372,7 +372,7 @@ class Disturbances(unittest.TestCase):
             uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances={"windy": 1})
         with self.assertRaisesRegex(ValueError, "disturbances.latency: must be a whole number"):
             uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances={"latency": 0.5})
-        with self.assertRaisesRegex(ValueError, "no-such.yaml"):
+        with self.assertRaisesRegex(FileNotFoundError, "no-such.yaml"):
             uavnav.UavNavEnv(scenario=TEST_SCENARIO, disturbances="no-such.yaml")
 
 
