@@ -128,20 +128,20 @@ std::map<std::string, std::string> FieldValues(const DisturbanceConfig& config);
 
 /** One episode's disturbances: every range drawn to a value. */
 struct DisturbanceLevel {
-  double position_noise_m = 0.0;
-  double velocity_noise_mps = 0.0;
-  double obstacle_position_noise_m = 0.0;
-  double obstacle_velocity_noise_mps = 0.0;
-  double ray_noise_m = 0.0;
-  double track_loss = 0.0;
-  int latency_steps = 0;
-  double response_time_s = 0.0;
+  double position_noise_m = 0.0;  ///< σ own position, m
+  double velocity_noise_mps = 0.0;  ///< σ own velocity, m/s
+  double obstacle_position_noise_m = 0.0;  ///< σ moving obstacles' positions, m
+  double obstacle_velocity_noise_mps = 0.0;  ///< σ moving obstacles' velocities, m/s
+  double ray_noise_m = 0.0;  ///< σ each ray, m
+  double track_loss = 0.0;  ///< probability per decision that a track is lost
+  int latency_steps = 0;  ///< latency, physics steps
+  double response_time_s = 0.0;  ///< τ of the velocity response, s
   /** The command's per-axis gain factors. */
   Eigen::Vector3d command_gain = Eigen::Vector3d::Ones();
   /** The mean wind vector, m/s. */
   Eigen::Vector3d mean_wind = Eigen::Vector3d::Zero();
-  double wind_gust_mps = 0.0;
-  double obstacle_speed_scale = 1.0;
+  double wind_gust_mps = 0.0;  ///< stationary σ of the gusts, m/s
+  double obstacle_speed_scale = 1.0;  ///< moving obstacles' speed factor
 };
 
 /**

@@ -50,7 +50,12 @@ class Adam {
 
   /** The scalars of one step, shared by the StepRange() calls that make it up. */
   struct StepCoefficients {
-    Scalar b1, b2, step, inv_sqrt_bc2, eps, tau;
+    Scalar b1;            ///< β1
+    Scalar b2;            ///< β2
+    Scalar step;          ///< the learning rate over the first moment's bias correction
+    Scalar inv_sqrt_bc2;  ///< 1 / √(the second moment's bias correction)
+    Scalar eps;           ///< ε
+    Scalar tau;           ///< the target's Polyak factor
   };
 
   /**
