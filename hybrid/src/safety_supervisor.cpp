@@ -4,18 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "supervisor_internal.h"
 
 namespace uavnav::hybrid {
-namespace {
 
-constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
-                                                Maneuver::kDive, Maneuver::kTilt, Maneuver::kClimb};
-
-bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
-  return (p.array() >= volume.min.array()).all() && (p.array() <= volume.max.array()).all();
-}
-
-}  // namespace
+using internal::Inside;
+using internal::kManeuvers;
 
 const core::EnumNames<Maneuver>& ManeuverNames() {
   static const core::EnumNames<Maneuver> names{{Maneuver::kLeftTurn, "left_turn"},

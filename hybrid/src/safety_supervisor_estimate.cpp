@@ -18,17 +18,12 @@
 
 #include "uavnav/hybrid/safety_supervisor.h"
 
+#include "supervisor_internal.h"
+
 namespace uavnav::hybrid {
-namespace {
 
-constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
-                                                Maneuver::kDive, Maneuver::kTilt, Maneuver::kClimb};
-
-bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
-  return (p.array() >= volume.min.array()).all() && (p.array() <= volume.max.array()).all();
-}
-
-}  // namespace
+using internal::Inside;
+using internal::kManeuvers;
 
 SupervisorDecision SafetySupervisor::DecideOnEstimate(
     const UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed) {

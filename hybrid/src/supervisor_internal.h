@@ -1,0 +1,22 @@
+#pragma once
+// Internal: what both of the supervisor's views (safety_supervisor.cpp, the truth;
+// safety_supervisor_estimate.cpp, the estimate) share.
+
+#include <Eigen/Core>
+
+#include "uavnav/hybrid/kinematics.h"
+#include "uavnav/hybrid/safety_supervisor.h"
+
+namespace uavnav::hybrid::internal {
+
+// The maneuvers in the order they are tried (and reported in predicted_clearance).
+inline constexpr Maneuver kManeuvers[kNumManeuvers] = {Maneuver::kLeftTurn, Maneuver::kRightTurn,
+                                                       Maneuver::kDive, Maneuver::kTilt,
+                                                       Maneuver::kClimb};
+
+// Whether p lies in the flight volume (faces included).
+inline bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
+  return (p.array() >= volume.min.array()).all() && (p.array() <= volume.max.array()).all();
+}
+
+}  // namespace uavnav::hybrid::internal
