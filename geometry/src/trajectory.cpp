@@ -54,6 +54,8 @@ Trajectory Trajectory::WithSpeedScale(double scale) const {
   copy.params_.angular_speed_radps *= scale;
   copy.params_.phase_s /= scale;
   return copy;
+}
+
 Eigen::Vector3d Trajectory::SweepCenter() const {
   if (params_.type == TrajectoryType::kLineWave) {
     return 0.5 * (params_.segment_start_m + params_.segment_end_m);
