@@ -107,7 +107,10 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       if (m.disturbances) r.env.disturbances = *m.disturbances;
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
-      r.evaluation.episodes = m.episodes > 0 ? m.episodes : config.episodes;
+      // A method's own count is of the suite's first episodes; a smaller suite (bench
+      // --episodes) caps it.
+      r.evaluation.episodes =
+          m.episodes > 0 ? std::min(m.episodes, config.episodes) : config.episodes;
       r.evaluation.seed = config.seed;
       r.evaluation.threads = threads;
       r.evaluation.supervisor = m.supervisor;
