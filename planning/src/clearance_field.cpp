@@ -59,8 +59,7 @@ ClearanceField::ClearanceField(const geometry::World* world, double uav_radius_m
   }
 }
 
-bool ClearanceField::StaticBoundAtLeast(int i, const Eigen::Vector3d& p,
-                                        double required_m) const {
+bool ClearanceField::StaticBoundAtLeast(int i, const Eigen::Vector3d& p, double required_m) const {
   const StaticBound& b = statics_[i];
   // The bounding sphere's clearance is a lower bound of the shape's, and so is the capsule's.
   if ((p - b.center).norm() - b.bounding_radius_m - uav_radius_m_ >= required_m) return true;

@@ -65,9 +65,9 @@ TEST_CASE("the culled motion check answers as OMPL's discrete one", "[planning]"
   for (const bool monotone : {false, true}) {
     PlannerConfig config;
     config.monotone_altitude = monotone;
-    const internal::OmplProblem problem = internal::MakeOmplProblem(
-        config, scene->bounds_min(), scene->bounds_max(), &field, required, scene->start(),
-        scene->goal(), 1);
+    const internal::OmplProblem problem =
+        internal::MakeOmplProblem(config, scene->bounds_min(), scene->bounds_max(), &field,
+                                  required, scene->start(), scene->goal(), 1);
     const ob::SpaceInformationPtr& si = problem.si;
     const ob::DiscreteMotionValidator exhaustive(si);
     core::Rng rng(monotone ? 17 : 16);

@@ -18,8 +18,8 @@ constexpr double kUavRadius = 0.3;
 double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                        const Eigen::Vector3d& p) {
   const Eigen::Vector3d ab = b - a;
-  const double u = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                                        : 0.0;
+  const double u =
+      ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
   return (a + u * ab - p).norm();
 }
 
@@ -28,7 +28,8 @@ std::vector<SphereObstacle> FrozenObstacles(const geometry::World& world, double
   std::vector<SphereObstacle> spheres;
   for (int i : world.active()) {
     const geometry::Obstacle& o = world.scenario().obstacles()[i];
-    if (o.dynamic) spheres.push_back({world.ObstaclePosition(i), o.shape.BoundingRadius() + margin_m});
+    if (o.dynamic)
+      spheres.push_back({world.ObstaclePosition(i), o.shape.BoundingRadius() + margin_m});
   }
   return spheres;
 }
@@ -138,11 +139,9 @@ TEST_CASE("a kept path is clear ahead and a replanned one is clear of every froz
       REQUIRE(path.back() == scene->goal());
       int checked = 0;
       for (const SphereObstacle& sphere : frozen) {
-        const bool covers_end = (p - sphere.center).norm() - sphere.radius_m - kUavRadius <
-                                    safety + 0.01 ||
-                                (scene->goal() - sphere.center).norm() - sphere.radius_m -
-                                        kUavRadius <
-                                    safety + 0.01;
+        const bool covers_end =
+            (p - sphere.center).norm() - sphere.radius_m - kUavRadius < safety + 0.01 ||
+            (scene->goal() - sphere.center).norm() - sphere.radius_m - kUavRadius < safety + 0.01;
         if (covers_end) continue;
         ++checked;
         CHECK(Clearance(path, sphere) >= safety);
@@ -163,8 +162,7 @@ TEST_CASE("a kept path is clear ahead and a replanned one is clear of every froz
   CHECK(stats.replans == stats.blocked_replans);  // reuse: no periodic replans
 }
 
-TEST_CASE("a blocked path becomes the straight line to the goal when that is clear",
-          "[planning]") {
+TEST_CASE("a blocked path becomes the straight line to the goal when that is clear", "[planning]") {
   // A moving obstacle parked on the straight static path at x = 20: it blocks x in [14.7, 25.3]
   // (1.5 + 1 m inflated, + 0.3 m UAV, + 2.5 m safety).
   const auto scene = test::SceneFromYaml(R"(
