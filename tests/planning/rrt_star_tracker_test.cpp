@@ -148,6 +148,10 @@ TEST_CASE("bad tracker configs are refused with the nested field", "[planning]")
   config.lookahead_m = -1;
   REQUIRE_THROWS_WITH(RrtStarTracker(scene, config),
                       "RrtStarTrackerConfig: lookahead_m: must be > 0, got -1");
+  config = RrtStarTrackerConfig{};
+  config.failed_replan_interval_s = -0.5;
+  REQUIRE_THROWS_WITH(RrtStarTracker(scene, config),
+                      "RrtStarTrackerConfig: failed_replan_interval_s: must be >= 0, got -0.5");
   REQUIRE_THROWS_AS(RrtStarTracker(nullptr), geometry::ConfigError);
 }
 
