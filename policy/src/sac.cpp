@@ -36,8 +36,10 @@ UpdateInfo SacAgent::UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) {
   // Sample()'s draws, then each thread copies the transitions of its half of the batch.
   replay.SampleSlots(rng, config_.batch_size, &slots_);
   learner_.DrawNoise(rng);
+  // The halves' gradients are added in ApplyGradients' pass (Finish).
   const SacLosses losses = learner_.ComputeGradients(
-      batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); });
+      batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); },
+      /*sum_halves=*/false);
   return Finish(losses);
 }
 

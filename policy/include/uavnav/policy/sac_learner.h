@@ -161,10 +161,13 @@ class SacLearner {
   /**
    * ComputeGradients(batch), calling `gather(begin, count)` first for the columns each thread
    * then reads (all of them with one thread, a half each with two, on that thread): e.g. to copy
-   * them into `batch`, which the caller owns.
+   * them into `batch`, which the caller owns. With two threads and `sum_halves` false, the
+   * halves' gradients are left apart (actor_grad and critic_grad then hold the first half's)
+   * for the next ApplyGradients, which adds them in its own pass over memory.
    */
   template <typename Gather>
-  SacLosses ComputeGradients(const TransitionBatch<Scalar>& batch, Gather&& gather) {
+  SacLosses ComputeGradients(const TransitionBatch<Scalar>& batch, Gather&& gather,
+                             bool sum_halves = true) {
     UAVNAV_DEMAND(batch.size() == batch_, "batch of the wrong size");
     const Scalar a = alpha();
     if (threads_ == 1) {
@@ -183,6 +186,7 @@ class SacLearner {
         }
       };
       runner_->Run(half);
+      halves_apart_ = !sum_halves;
       // The gradient is the sum of the halves', each half of the vectors on its own thread.
       auto sum = [&](int t) {
         for (auto [total, part] : {std::pair{&actor_grad, &partial_actor_grad_},
@@ -192,7 +196,7 @@ class SacLearner {
           total->segment(begin, count) += part->segment(begin, count);
         }
       };
-      runner_->Run(sum);
+      if (sum_halves) runner_->Run(sum);
     }
     SacLosses losses;
     double min_q_sum = 0.0;
@@ -225,15 +229,19 @@ class SacLearner {
           critic_opt[0].BeginStep(config_.critic_lr * lr_scale, config_.tau),
           critic_opt[1].BeginStep(config_.critic_lr * lr_scale, config_.tau)};
       const Step actor_step = actor_opt.BeginStep(config_.actor_lr * lr_scale, 0.0);
+      // The second half's gradients, when ComputeGradients left them apart.
+      const bool apart = halves_apart_;
+      halves_apart_ = false;
       auto step = [&](int t) {
         for (int j = 0; j < 2; ++j) {
           const auto [begin, count] = Half(critic_grad[j].size(), t);
-          critic_opt[j].StepRange(critic_step[j], critic_grad[j], nullptr,
+          critic_opt[j].StepRange(critic_step[j], critic_grad[j],
+                                  apart ? &partial_critic_grad_[j] : nullptr,
                                   &critic[j].parameters(), &target[j].parameters(), begin, count);
         }
         const auto [begin, count] = Half(actor_grad.size(), t);
-        actor_opt.StepRange(actor_step, actor_grad, nullptr, &actor.parameters(), nullptr, begin,
-                            count);
+        actor_opt.StepRange(actor_step, actor_grad, apart ? &partial_actor_grad_ : nullptr,
+                            &actor.parameters(), nullptr, begin, count);
       };
       runner_->Run(step);
     }
@@ -457,6 +465,7 @@ class SacLearner {
   int act_dim_;
   int batch_;
   int threads_ = 1;
+  bool halves_apart_ = false;  // ComputeGradients left the halves' gradients for ApplyGradients
 
  public:
   Mlp<Scalar> actor;                           ///< π: s -> [μ; log σ]
