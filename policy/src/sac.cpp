@@ -36,11 +36,7 @@ UpdateInfo SacAgent::UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) {
   // Sample()'s draws, then each thread copies the transitions of its half of the batch.
   replay.SampleSlots(rng, config_.batch_size, &slots_);
   learner_.DrawNoise(rng);
-  // The halves' gradients are added in ApplyGradients' pass (Finish).
-  const SacLosses losses = learner_.ComputeGradients(
-      batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); },
-      /*sum_halves=*/false);
-  return Finish(losses);
+  return Step(batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); });
 }
 
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
@@ -50,15 +46,18 @@ UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng
                                 std::to_string(config_.batch_size));
   }
   learner_.DrawNoise(rng);
-  return Finish(learner_.ComputeGradients(batch));
+  return Step(batch, [](int, int) {});
 }
 
-UpdateInfo SacAgent::Finish(const SacLosses& losses) {
-  // Check before any parameter changes, so a divergence leaves the last good state intact.
-  if (!std::isfinite(losses.critic)) ThrowDiverged("critic loss", losses.critic);
-  if (!std::isfinite(losses.actor)) ThrowDiverged("actor loss", losses.actor);
-  if (!std::isfinite(losses.alpha)) ThrowDiverged("alpha loss", losses.alpha);
-  learner_.ApplyGradients(learning_rate_scale_);
+template <typename Gather>
+UpdateInfo SacAgent::Step(const TransitionBatch<float>& batch, Gather gather) {
+  // Checked before any parameter changes, so a divergence leaves the last good state intact.
+  auto accept = [this](const SacLosses& losses) {
+    if (!std::isfinite(losses.critic)) ThrowDiverged("critic loss", losses.critic);
+    if (!std::isfinite(losses.actor)) ThrowDiverged("actor loss", losses.actor);
+    if (!std::isfinite(losses.alpha)) ThrowDiverged("alpha loss", losses.alpha);
+  };
+  const SacLosses losses = learner_.Update(batch, gather, learning_rate_scale_, accept);
   ++update_steps_;
   UpdateInfo info;
   info.critic_loss = losses.critic;

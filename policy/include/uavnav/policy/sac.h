@@ -42,8 +42,10 @@ class SacAgent : public Agent {
   void ReadPolicyState(BinaryReader* in) override;
 
  private:
-  // The divergence checks and the Adam steps after ComputeGradients.
-  UpdateInfo Finish(const SacLosses& losses);
+  // The update on `batch` (gather: see SacLearner::ComputeGradients), with the divergence
+  // checks before any parameter changes.
+  template <typename Gather>
+  UpdateInfo Step(const TransitionBatch<float>& batch, Gather gather);
 
   SacLearner<float> learner_;
   std::vector<int> slots_;  // the replay slots of a two-thread update's batch
