@@ -15,11 +15,12 @@
 namespace uavnav::policy {
 
 /**
- * Runs task(0) and task(1), either both on the calling thread (serial, the default) or on the
- * caller and a persistent helper thread, each taking the next task not yet taken: when the
- * helper is late (its core busy with another process), the caller runs both rather than wait.
- * Tasks must therefore not depend on which thread runs them. Used by SAC's two-thread update,
- * whose halves of a batch are independent until their gradients are summed.
+ * Runs task(0) and task(1), either both on the calling thread (serial, the default) or task(0)
+ * on the caller and task(1) on a persistent helper thread, so that the data of each task stays
+ * in one core's caches from one Run to the next. When the helper is late (its core busy with
+ * another process), the caller runs task(1) too rather than wait, so tasks must not depend on
+ * which thread runs them. Used by SAC's two-thread update (a critic, or half the batch of the
+ * actor, a task).
  *
  * A hand-over costs about a microsecond when both threads have their own cores: a waiting
  * thread spins for up to kSpinMicroseconds (a SAC update hands over a few times per
@@ -67,9 +68,10 @@ class PairRunner {
     errors_[0] = errors_[1] = nullptr;
     completed_.store(0);
     ++ticket_;
-    claims_.store(ticket_ << 2);  // publishes the task; no part taken yet
+    claims_.store(ticket_ << 2 | 1);  // publishes the task; part 0 is the caller's
     Notify(&helper_sleeping_, &wake_);
-    Work(ticket_);
+    RunPart(0);
+    TakePart1(ticket_);
     Wait([this] { return completed_.load() == 2; }, &caller_sleeping_, &done_);
     for (const std::exception_ptr& error : errors_) {
       if (error) std::rethrow_exception(error);
@@ -77,21 +79,24 @@ class PairRunner {
   }
 
  private:
-  // Takes and runs the parts of `ticket` that nobody has taken yet. claims_ holds the ticket
-  // (high bits) and the number of parts taken (low two bits).
-  void Work(uint64_t ticket) {
+  // claims_ holds the ticket (high bits) and one bit per part taken (low two bits).
+  // Runs part 1 of `ticket` unless somebody took it already.
+  void TakePart1(uint64_t ticket) {
     uint64_t claims = claims_.load();
-    while ((claims >> 2) == ticket && (claims & 3) < 2) {
-      if (!claims_.compare_exchange_weak(claims, claims + 1)) continue;
-      const int part = static_cast<int>(claims & 3);
-      try {
-        call_(context_, part);
-      } catch (...) {
-        errors_[part] = std::current_exception();
+    while ((claims >> 2) == ticket && (claims & 2) == 0) {
+      if (claims_.compare_exchange_weak(claims, claims | 2)) {
+        RunPart(1);
+        return;
       }
-      if (completed_.fetch_add(1) + 1 == 2) Notify(&caller_sleeping_, &done_);
-      claims = claims_.load();
     }
+  }
+  void RunPart(int part) {
+    try {
+      call_(context_, part);
+    } catch (...) {
+      errors_[part] = std::current_exception();
+    }
+    if (completed_.fetch_add(1) + 1 == 2) Notify(&caller_sleeping_, &done_);
   }
 
   void Loop() {
@@ -101,7 +106,7 @@ class PairRunner {
            &wake_);
       if (stop_.load()) return;
       seen = claims_.load() >> 2;
-      Work(seen);
+      TakePart1(seen);
     }
   }
 
