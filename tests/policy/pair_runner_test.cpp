@@ -17,10 +17,16 @@ TEST_CASE("PairRunner runs both tasks, serial or on the helper thread", "[thread
     runner.SetParallel(parallel);
     CHECK(runner.parallel() == parallel);
     int done[2] = {0, 0};
-    auto task = [&](int i) { ++done[i]; };
+    int task0_elsewhere = 0;
+    const std::thread::id caller = std::this_thread::get_id();
+    auto task = [&](int i) {
+      ++done[i];
+      if (i == 0 && std::this_thread::get_id() != caller) ++task0_elsewhere;
+    };
     for (int round = 0; round < 100; ++round) runner.Run(task);
     CHECK(done[0] == 100);
     CHECK(done[1] == 100);
+    CHECK(task0_elsewhere == 0);  // task 0 always runs on the caller (its data stays there)
   }
 }
 
@@ -47,13 +53,13 @@ TEST_CASE("PairRunner hands either task's exception to the caller (no std::termi
     PairRunner runner;
     runner.SetParallel(parallel);
     for (int bad : {0, 1}) {
-      // task(0) runs on the helper thread when parallel, task(1) on the caller.
+      // task(0) runs on the caller, task(1) on the helper thread when parallel.
       auto task = [bad](int i) {
         if (i == bad) throw std::runtime_error("critic " + std::to_string(i) + " failed");
       };
       CHECK_THROWS_WITH(runner.Run(task), "critic " + std::to_string(bad) + " failed");
     }
-    // Both throw: the helper's (task 0) is reported first; the runner still works afterwards.
+    // Both throw: task 0's (the lower) is reported; the runner still works afterwards.
     auto both = [](int i) { throw std::runtime_error("task " + std::to_string(i)); };
     CHECK_THROWS_WITH(runner.Run(both), "task 0");
     int done = 0;
