@@ -69,6 +69,14 @@ std::shared_ptr<const ObstacleGeometry> BuildObstacleGeometry(const Scenario& sc
     g->half_extents_m.push_back(WorldHalfExtents(obstacle.shape, obstacle.rotation));
     g->sweep_center_m.push_back(obstacle.trajectory.SweepCenter());
     g->sweep_radius_m.push_back(obstacle.trajectory.SweepRadius());
+    g->speed_bound_mps.push_back(obstacle.trajectory.SpeedBound());
+    const Eigen::Vector3d& e = g->half_extents_m.back();
+    const double outer = g->outer_radius_m.back();
+    g->cheap_bound.push_back(outer <= e.minCoeff() ? CheapBound::kSphere
+                             : e.norm() <= outer   ? CheapBound::kBox
+                                                   : CheapBound::kBoth);
+    g->shape.push_back(obstacle.shape);
+    g->to_local.push_back(obstacle.rotation.transpose());
   }
   return g;
 }
@@ -204,6 +212,7 @@ World::World(const World& other)
       uav_radius_(other.uav_radius_),
       time_(other.time_),
       exhaustive_(other.exhaustive_),
+      max_speed_bound_(other.max_speed_bound_),
       active_(other.active_),
       rank_(other.rank_),
       posed_(other.posed_),
@@ -243,7 +252,11 @@ void World::SetEpisode(const EpisodeSample& sample) {
   }
   for (int i = 0; i < s.num_static(); ++i) trajectories_[i] = s.obstacles()[i].trajectory;
   std::fill(rank_.begin(), rank_.end(), -1);
-  for (size_t k = 0; k < active_.size(); ++k) rank_[active_[k]] = static_cast<int>(k);
+  max_speed_bound_ = 0.0;
+  for (size_t k = 0; k < active_.size(); ++k) {
+    rank_[active_[k]] = static_cast<int>(k);
+    max_speed_bound_ = std::max(max_speed_bound_, impl_->geometry->speed_bound_mps[active_[k]]);
+  }
   SetTime(0.0);
 }
 

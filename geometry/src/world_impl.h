@@ -16,8 +16,20 @@
 
 namespace uavnav::geometry {
 
-/** Added to every bound so that the bound's and FCL's rounding (≈ 1e-14 m) never cross it. */
+/**
+ * Taken off every lower bound (added to upper ones) so that rounding never crosses it: the
+ * bounds' and FCL's own rounding is ≈ 1e-14 m, and FCL's closed forms agree with the analytic
+ * signed distance to within 3.6e-14 m (5.3 M random queries near every obstacle of paper_test
+ * and 20 generated and mission layouts).
+ */
 inline constexpr double kBoundSlackM = 1e-6;
+
+/** Which of the cheap bounds ShapeDistanceLowerBound needs for a shape. */
+enum class CheapBound : char {
+  kSphere,  ///< the bounding sphere lies inside the box: its bound is the larger (spheres)
+  kBox,     ///< the box lies inside the bounding sphere (axis-aligned boxes)
+  kBoth,    ///< neither (turned boxes, cylinders): the larger of the two
+};
 
 /**
  * What a Scenario's obstacles need for queries and never changes: built once per Scenario and
@@ -37,6 +49,13 @@ struct ObstacleGeometry {
   std::vector<Eigen::Vector3d> sweep_center_m;
   /** Its radius, metres (0 for an obstacle that does not move). */
   std::vector<double> sweep_radius_m;
+  /** An upper bound on the centre's speed, m/s (Trajectory::SpeedBound). */
+  std::vector<double> speed_bound_mps;
+  /** Which cheap bound to take. */
+  std::vector<CheapBound> cheap_bound;
+  /** The shape (local frame) and the world-to-local rotation, for the analytic distance. */
+  std::vector<Shape> shape;
+  std::vector<Eigen::Matrix3d> to_local;
 };
 
 /** The scenario's ObstacleGeometry, built on first use and shared while any World holds it. */
@@ -57,10 +76,30 @@ struct World::Impl {
  * convex supersets of a shape that is star-shaped about its centre.
  */
 inline double ShapeDistanceLowerBound(const ObstacleGeometry& g, int i, const Eigen::Vector3d& d) {
-  const double sphere = d.norm() - g.outer_radius_m[i];
+  const CheapBound kind = g.cheap_bound[i];
+  const double sphere = kind == CheapBound::kBox ? -1e300 : d.norm() - g.outer_radius_m[i];
+  if (kind == CheapBound::kSphere) return sphere;
   const Eigen::Vector3d q = d.cwiseAbs() - g.half_extents_m[i];
   const double box = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
   return std::max(sphere, box);
+}
+
+/**
+ * The analytic signed distance from p to obstacle i's surface, d = p − centre: what
+ * SignedDistanceToShape computes, without the nearest point (a sphere's is its cheap bound).
+ */
+inline double ShapeSignedDistance(const ObstacleGeometry& g, int i, const Eigen::Vector3d& d) {
+  const Shape& shape = g.shape[i];
+  if (shape.type == ShapeType::kSphere) return d.norm() - shape.radius_m;
+  const Eigen::Vector3d q = g.to_local[i] * d;
+  Eigen::Vector2d e;
+  if (shape.type == ShapeType::kBox) {
+    const Eigen::Vector3d excess = q.cwiseAbs() - 0.5 * shape.box_size_m;
+    return excess.cwiseMax(0.0).norm() + std::min(excess.maxCoeff(), 0.0);
+  }
+  e << std::sqrt(q.x() * q.x() + q.y() * q.y()) - shape.radius_m,
+      std::abs(q.z()) - 0.5 * shape.height_m;
+  return e.cwiseMax(0.0).norm() + std::min(e.maxCoeff(), 0.0);
 }
 
 }  // namespace uavnav::geometry

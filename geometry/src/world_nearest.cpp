@@ -12,12 +12,16 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// How a candidate's bound was made, loosest first: from its motion's sweep sphere (its centre
+// not evaluated yet), from the cheap bound at its centre, from the analytic distance.
+enum class Stage : char { kSweep, kCheap, kTight };
+
 // An obstacle waiting for its exact clearance: its lower bound, its position in active(), and
-// whether the bound is from its centre (else from its whole motion's sweep).
+// how the bound was made.
 struct Candidate {
   double bound;
   int rank;
-  bool at_center;
+  Stage stage;
 };
 
 // Room for the usual obstacle counts on the stack; more spill to the heap (const queries
@@ -86,9 +90,22 @@ double World::ClearanceLowerBound(int i, const Eigen::Vector3d& p,
   return ShapeDistanceLowerBound(*impl_->geometry, i, p - center) - uav_radius_ - kBoundSlackM;
 }
 
+double World::TightClearanceLowerBound(int i, const Eigen::Vector3d& p,
+                                       const Eigen::Vector3d& center) const {
+  return ShapeSignedDistance(*impl_->geometry, i, p - center) - uav_radius_ - kBoundSlackM;
+}
+
 double World::ClearanceUpperBound(int i, const Eigen::Vector3d& p,
                                   const Eigen::Vector3d& center) const {
   return (p - center).norm() - impl_->geometry->inner_radius_m.at(i) - uav_radius_ + kBoundSlackM;
+}
+
+double World::SweepLowerBound(int i, const Eigen::Vector3d& p, double extrapolation_s) const {
+  const ObstacleGeometry& g = *impl_->geometry;
+  if (posed_.at(i)) return ClearanceLowerBound(i, p, centers_[i]);
+  const double reach = g.sweep_radius_m[i] + extrapolation_s * g.speed_bound_mps[i];
+  return (p - g.sweep_center_m[i]).norm() - reach - g.outer_radius_m[i] - uav_radius_ -
+         kBoundSlackM;
 }
 
 void World::Clearances(const Eigen::Vector3d& p, std::vector<ObstacleClearance>* out) const {
@@ -157,42 +174,43 @@ void World::CulledNearestK(const Eigen::Vector3d& p, double t, int k, ObstacleCl
   Eigen::Vector3d* centers = buffer.centers();
   for (size_t r = 0; r < n; ++r) {
     const int i = active_[r];
-    // A moving obstacle is somewhere in its sweep sphere: a bound without its trajectory.
-    const double bound =
-        posed_[i] ? ShapeDistanceLowerBound(geometry, i, p - centers_[i])
-                  : (p - geometry.sweep_center_m[i]).norm() - geometry.sweep_radius_m[i] -
-                        geometry.outer_radius_m[i];
-    pool[r] = {bound - reach, static_cast<int>(r), posed_[i] != 0};
+    // A moving obstacle is somewhere in its sweep sphere: a bound without its trajectory. A
+    // sphere's cheap bound is already its analytic distance.
+    const Stage stage = !posed_[i] ? Stage::kSweep
+                        : geometry.shape[i].type == ShapeType::kSphere ? Stage::kTight
+                                                                        : Stage::kCheap;
+    pool[r] = {SweepLowerBound(i, p, 0.0), static_cast<int>(r), stage};
+    if (posed_[i]) centers[r] = centers_[i];
   }
   // Best first: take the smallest bound left. An obstacle is needed while its bound does not
   // exceed the k-th clearance found so far of a list it could enter; the bounds taken ascend,
-  // so once neither list can take one, none can.
+  // so once neither list can take one, none can. A loose bound is made tight (and put back)
+  // before the exact clearance is computed.
   size_t left = n;
   while (left > 0) {
     size_t best = 0;
     for (size_t r = 1; r < left; ++r) {
       if (pool[r].bound < pool[best].bound) best = r;
     }
-    const Candidate c = pool[best];
+    Candidate& c = pool[best];
     const int i = active_[c.rank];
     const bool for_all = !(c.bound > KthDistance(all, *num_all, k));
     const bool for_moving = moving && !(c.bound > KthDistance(moving, *num_moving, k));
     if (!for_all && !for_moving) break;
     if (!for_all && !obstacles[i].dynamic) {
-      pool[best] = pool[--left];
+      c = pool[--left];
       continue;
     }
-    if (!c.at_center) {
-      // Its centre now, and the tighter bound from there back into the pool.
-      centers[c.rank] = trajectories_[i].Position(t);
-      pool[best].bound = ShapeDistanceLowerBound(geometry, i, p - centers[c.rank]) - reach;
-      pool[best].at_center = true;
+    if (c.stage != Stage::kTight) {
+      if (c.stage == Stage::kSweep) centers[c.rank] = trajectories_[i].Position(t);
+      c.bound = ShapeSignedDistance(geometry, i, p - centers[c.rank]) - reach;
+      c.stage = Stage::kTight;
       continue;
     }
-    pool[best] = pool[--left];
-    const ObstacleClearance exact =
-        posed_[i] ? Query(i, p, centers_[i], impl_->poses[i])
-                  : ClearanceToAtCenter(i, p, centers[c.rank]);
+    const int rank = c.rank;
+    c = pool[--left];
+    const ObstacleClearance exact = posed_[i] ? Query(i, p, centers_[i], impl_->poses[i])
+                                              : ClearanceToAtCenter(i, p, centers[rank]);
     InsertRanked(exact, rank_, k, all, num_all);
     if (moving && obstacles[i].dynamic) InsertRanked(exact, rank_, k, moving, num_moving);
   }

@@ -65,34 +65,52 @@ Eigen::Vector3d SafetySupervisor::PredictCenter(const UavNavEnv& env, int obstac
   if (config_.prediction == PredictionMode::kOracle) {
     return world.trajectory(obstacle).Position(world.time() + dt);
   }
-  return world.ObstaclePosition(obstacle) + dt * world.ObstacleVelocity(obstacle);
+  return Extrapolate(world.ObstaclePosition(obstacle), world.ObstacleVelocity(obstacle), dt);
 }
 
-double SafetySupervisor::PredictClearance(const UavNavEnv& env,
-                                          const Eigen::Vector3d& velocity_command, int steps,
-                                          const KinematicLimits& limits,
-                                          bool* leaves_volume) const {
+Eigen::Vector3d SafetySupervisor::Extrapolate(const Eigen::Vector3d& position,
+                                              const Eigen::Vector3d& velocity, double dt) {
+  return position + dt * velocity;
+}
+
+bool SafetySupervisor::PredictPath(const UavNavEnv& env, const Eigen::Vector3d& velocity_command,
+                                   int steps, const KinematicLimits& limits,
+                                   Eigen::Vector3d* path) const {
   const double dt = env.config().dt;
   const FlightVolume& volume = env.flight_volume();
   FlightVolume unbounded;
   unbounded.min = Eigen::Vector3d::Constant(-1e9);
   unbounded.max = Eigen::Vector3d::Constant(1e9);
   UavState state = env.state();
-  double best = std::numeric_limits<double>::infinity();
   bool leaves = false;
   for (int k = 1; k <= steps; ++k) {
-    // Where the command would take the UAV without the clamps tells whether it leaves.
-    leaves |=
-        !Inside(volume, PredictKinematics(state, velocity_command, limits, unbounded, dt).position);
+    const UavState previous = state;
     state = PredictKinematics(state, velocity_command, limits, volume, dt);
+    path[k - 1] = state.position;
+    // Where the command would take the UAV without the clamps tells whether it leaves. Both
+    // steps do the same arithmetic until a clamp, so a position strictly inside was not
+    // clamped and the unclamped one is inside too; only one on the boundary needs the check.
+    const bool on_boundary = (state.position.array() == volume.min.array()).any() ||
+                             (state.position.array() == volume.max.array()).any();
+    if (on_boundary) {
+      leaves |= !Inside(volume,
+                        PredictKinematics(previous, velocity_command, limits, unbounded, dt).position);
+    }
+  }
+  return leaves;
+}
+
+double SafetySupervisor::PredictClearance(const UavNavEnv& env, const Eigen::Vector3d* path,
+                                          int steps) const {
+  const double dt = env.config().dt;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= steps; ++k) {
     for (int i : nearby_) {
-      const double c = env.world()
-                           .ClearanceToAtCenter(i, state.position, PredictCenter(env, i, k * dt))
-                           .distance_m;
+      const double c =
+          env.world().ClearanceToAtCenter(i, path[k - 1], PredictCenter(env, i, k * dt)).distance_m;
       best = std::min(best, c);
     }
   }
-  if (leaves_volume) *leaves_volume = leaves;
   return best;
 }
 
@@ -138,6 +156,33 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver
   return env.config().emergency_speed_mps * direction.normalized();
 }
 
+int SafetySupervisor::ChooseManeuverExhaustive(
+    const UavNavEnv& env, const std::array<Eigen::Vector3d, kNumManeuvers>& commands, int steps,
+    SupervisorDecision* decision) {
+  const geometry::World& world = env.world();
+  // Only obstacles that can come near within the horizon take part in the predictions.
+  nearby_.clear();
+  for (int i : world.active()) {
+    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range_m)
+      nearby_.push_back(i);
+  }
+  paths_.resize(steps);
+  int best = -1, best_any = -1;
+  for (int k = 0; k < kNumManeuvers; ++k) {
+    const bool leaves = PredictPath(env, commands[k], steps, env.emergency_limits(), paths_.data());
+    decision->predicted_clearance[k] = PredictClearance(env, paths_.data(), steps);
+    if (best_any < 0 ||
+        decision->predicted_clearance[k] > decision->predicted_clearance[best_any]) {
+      best_any = k;
+    }
+    if (!leaves &&
+        (best < 0 || decision->predicted_clearance[k] > decision->predicted_clearance[best])) {
+      best = k;
+    }
+  }
+  return best < 0 ? best_any : best;  // every maneuver leaves the flight volume: least bad
+}
+
 SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
                                             const Eigen::Ref<const policy::Action>& proposed) {
   SupervisorDecision decision;
@@ -158,14 +203,20 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
     const UavState next =
         PredictKinematics(env.state(), env.ActionToVelocityCommand(clipped), env.policy_limits(),
                           env.flight_volume(), env.config().dt);
-    double next_clearance = std::numeric_limits<double>::infinity();
-    for (int i : world.active()) {
-      next_clearance = std::min(
-          next_clearance,
-          world.ClearanceToAtCenter(i, next.position, PredictCenter(env, i, env.config().dt))
-              .distance_m);
+    bool below = false;
+    if (exhaustive_) {
+      double next_clearance = std::numeric_limits<double>::infinity();
+      for (int i : world.active()) {
+        next_clearance = std::min(
+            next_clearance,
+            world.ClearanceToAtCenter(i, next.position, PredictCenter(env, i, env.config().dt))
+                .distance_m);
+      }
+      below = next_clearance < threshold;
+    } else {
+      below = PredictedBelow(env, next.position, threshold);
     }
-    if (next_clearance < threshold) decision.trigger = Trigger::kPredicted;
+    if (below) decision.trigger = Trigger::kPredicted;
   }
   if (decision.trigger == Trigger::kNone) {
     active_ = false;
@@ -174,29 +225,16 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   decision.intervention_started = !active_;
   active_ = true;
 
-  // Only obstacles that can come near within the horizon take part in the predictions.
-  nearby_.clear();
-  for (int i : world.active()) {
-    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range_m)
-      nearby_.push_back(i);
-  }
   const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / env.config().dt)));
-  const KinematicLimits& limits = env.emergency_limits();
-  int best = -1, best_any = -1;
   std::array<Eigen::Vector3d, kNumManeuvers> commands;
-  for (int k = 0; k < kNumManeuvers; ++k) {
-    bool leaves = false;
-    commands[k] = ManeuverCommand(env, kManeuvers[k]);
-    decision.predicted_clearance[k] = PredictClearance(env, commands[k], steps, limits, &leaves);
-    if (best_any < 0 || decision.predicted_clearance[k] > decision.predicted_clearance[best_any]) {
-      best_any = k;
-    }
-    if (!leaves &&
-        (best < 0 || decision.predicted_clearance[k] > decision.predicted_clearance[best])) {
-      best = k;
-    }
+  for (int k = 0; k < kNumManeuvers; ++k) commands[k] = ManeuverCommand(env, kManeuvers[k]);
+  int best = -1;
+  if (exhaustive_) {
+    best = ChooseManeuverExhaustive(env, commands, steps, &decision);
+  } else {
+    FindNearby(env);
+    best = ChooseManeuver(env, commands, steps, &decision);
   }
-  if (best < 0) best = best_any;  // every maneuver leaves the flight volume: least bad
   decision.maneuver = kManeuvers[best];
   decision.velocity_command = commands[best];
   decision.chosen_clearance = decision.predicted_clearance[best];

@@ -36,12 +36,15 @@ struct ObstacleClearance {
  * are answered by the shapes' analytic signed distance. Const methods are thread-safe.
  *
  * Culling: NearestK and MinClearance(At) compute exact clearances only for obstacles that can
- * be among the answer. Each obstacle has a cheap lower bound (ClearanceLowerBound: the signed
- * distance to its bounding sphere about the centre and to its world-frame bounding box, both
- * convex supersets of the shape, less the UAV radius and 1 µm of slack for rounding);
- * obstacles are visited in ascending bound and one whose bound exceeds the k-th clearance
- * found so far is skipped. Answers are bit-identical to computing every clearance
- * (set_exhaustive(true), kept for tests and benchmarks), ties included (active() order).
+ * be among the answer. Each obstacle has a lower bound, made tighter only while it can still
+ * matter: from the sphere holding its whole motion (SweepLowerBound, no trajectory evaluated),
+ * then the cheap bound at its centre (ClearanceLowerBound: the signed distance to its bounding
+ * sphere about the centre and to its world-frame bounding box, both convex supersets of the
+ * shape), then the analytic distance (TightClearanceLowerBound); each less the UAV radius and
+ * 1 µm of slack for rounding. Obstacles are visited smallest bound first and one whose bound
+ * exceeds the k-th clearance found so far is skipped. Answers are bit-identical to computing
+ * every clearance (set_exhaustive(true), kept for tests and benchmarks), ties included
+ * (active() order).
  *
  * Obstacles whose trajectory is static are posed once at construction. A moving obstacle's
  * bound starts from the sphere containing its whole motion (Trajectory::SweepRadius), so that
@@ -93,6 +96,13 @@ class World {
   /** The trajectory of obstacle i with this episode's phase. */
   const Trajectory& trajectory(int i) const { return trajectories_[i]; }
 
+  /**
+   * An upper bound on the centre speed of every active obstacle, m/s (the largest
+   * Trajectory::SpeedBound; 0 when none moves): no centre moves farther than this times dt in
+   * dt, nor does a constant-velocity extrapolation over dt.
+   */
+  double max_speed_bound() const { return max_speed_bound_; }
+
   /** Centre of obstacle i at the current time. */
   Eigen::Vector3d ObstaclePosition(int i) const;
   /** Centre velocity of obstacle i at the current time, m/s. */
@@ -132,11 +142,29 @@ class World {
    */
   double ClearanceLowerBound(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
   /**
+   * A lower bound on ClearanceToAtCenter(i, p, center).distance_m as tight as it: the analytic
+   * signed distance to the shape (SignedDistanceToShape's) less the UAV radius and 1 µm, which
+   * FCL's closed forms match to ≈ 4e-14 m. A few times ClearanceLowerBound's cost for a box or
+   * cylinder (a rotation, no FCL call); the same for a sphere.
+   */
+  double TightClearanceLowerBound(int i, const Eigen::Vector3d& p,
+                                  const Eigen::Vector3d& center) const;
+  /**
    * An upper bound on ClearanceToAtCenter(i, p, center).distance_m, metres: the distance from
    * p to the centre less the radius of a sphere about the centre inside the shape, less the
    * UAV radius, plus 1 µm.
    */
   double ClearanceUpperBound(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center) const;
+
+  /**
+   * A lower bound on the clearance from p to obstacle i wherever its trajectory can put it,
+   * metres: centred at Position(t) + s·Velocity(t) for any time t and any 0 ≤ s ≤
+   * extrapolation_s (0: anywhere on its path; dt: a constant-velocity prediction dt ahead).
+   * Needs no trajectory evaluation: the sweep sphere (Trajectory::SweepRadius) grown by
+   * extrapolation_s · Trajectory::SpeedBound, then as ClearanceLowerBound. For an obstacle that
+   * does not move, ClearanceLowerBound at its centre.
+   */
+  double SweepLowerBound(int i, const Eigen::Vector3d& p, double extrapolation_s) const;
 
   /**
    * For tests and benchmarks: with `on`, NearestK and MinClearance(At) compute the exact
@@ -164,6 +192,7 @@ class World {
   double uav_radius_ = 0.0;
   double time_ = 0.0;
   bool exhaustive_ = false;
+  double max_speed_bound_ = 0.0;
   std::vector<int> active_;
   std::vector<int> rank_;                    // per obstacle: position in active_, else -1
   std::vector<char> posed_;                  // per obstacle: does not move, centre and pose kept

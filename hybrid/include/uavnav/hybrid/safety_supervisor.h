@@ -45,7 +45,13 @@ struct SupervisorDecision {
   Maneuver maneuver = Maneuver::kTilt;
   /** Its velocity command (emergency limits), m/s. */
   Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();
-  /** Predicted minimum clearance over the horizon of every maneuver, metres. */
+  /**
+   * Predicted minimum clearance over the horizon of every maneuver, metres: exact for the
+   * chosen one. A maneuver whose prediction fell to the best one's so far stops there (it
+   * cannot win) and reports the value reached, between its exact one and the chosen one's; a
+   * maneuver that would leave the flight volume while another would not is not predicted
+   * (NaN). With SafetySupervisor::set_exhaustive, every entry is exact.
+   */
   std::array<double, kNumManeuvers> predicted_clearance{};
   /** The chosen maneuver's predicted minimum clearance, metres. */
   double chosen_clearance = 0.0;
@@ -99,6 +105,17 @@ struct SupervisorStats {
  * A maneuver whose predicted path would leave the bounds or go below the altitude floor is
  * only chosen when every maneuver would.
  *
+ * Culling (the decisions are those of computing every clearance, set_exhaustive): an obstacle
+ * is skipped wherever a lower bound shows that it cannot change the outcome —
+ * geometry::World::SweepLowerBound (the sphere holding its whole motion, grown by its speed
+ * bound for a constant-velocity prediction; no trajectory evaluated) for the predicted trigger
+ * and for prediction_range, then World::ClearanceLowerBound at its centre; in the maneuver
+ * predictions, a bound over the whole horizon (its current bound less the UAV's and the
+ * obstacle's largest predicted displacements), then per predicted step, smallest bound first,
+ * so that the minimum is found with few exact queries. A maneuver stops as soon as it falls to
+ * the best one so far, and maneuvers leaving the flight volume are not predicted while another
+ * stays inside.
+ *
  * One instance per env (it holds the hysteresis state); not thread-safe.
  */
 class SafetySupervisor {
@@ -133,19 +150,64 @@ class SafetySupervisor {
   void ResetStats() { stats_ = SupervisorStats{}; }
   /** Whether the supervisor currently holds control. */
   bool active() const { return active_; }
+  /**
+   * For tests and benchmarks: with `on`, every prediction computes the clearance to every
+   * obstacle it considers at every step (no culling, no early stop), as before culling. The
+   * trigger, maneuver, command, chosen clearance and fallback are the same either way; only
+   * SupervisorDecision::predicted_clearance of maneuvers that cannot win differs.
+   */
+  void set_exhaustive(bool on) { exhaustive_ = on; }
+  /** Whether predictions compute every clearance (set_exhaustive). */
+  bool exhaustive() const { return exhaustive_; }
 
  private:
-  // The minimum clearance to the obstacles in nearby_ over `steps` steps of the command;
-  // sets *leaves_volume when the unclamped path would leave the flight volume.
-  double PredictClearance(const UavNavEnv& env, const Eigen::Vector3d& velocity_command, int steps,
-                          const KinematicLimits& limits, bool* leaves_volume) const;
+  // The UAV positions after 1..steps steps of the command at `limits`, into path[0..steps);
+  // whether the unclamped path would leave the flight volume.
+  bool PredictPath(const UavNavEnv& env, const Eigen::Vector3d& velocity_command, int steps,
+                   const KinematicLimits& limits, Eigen::Vector3d* path) const;
+  // The minimum clearance to the obstacles in nearby_ along path[0..steps), every one.
+  double PredictClearance(const UavNavEnv& env, const Eigen::Vector3d* path, int steps) const;
   // Obstacle centre at time offset dt from now under the prediction model.
   Eigen::Vector3d PredictCenter(const UavNavEnv& env, int obstacle, double dt) const;
+  // The constant-velocity model: one function for every caller, so that every prediction of a
+  // centre rounds alike.
+  static Eigen::Vector3d Extrapolate(const Eigen::Vector3d& position,
+                                     const Eigen::Vector3d& velocity, double dt);
+
+  // As ChooseManeuver, every clearance computed (set_exhaustive; the pre-culling code).
+  int ChooseManeuverExhaustive(const UavNavEnv& env,
+                               const std::array<Eigen::Vector3d, kNumManeuvers>& commands,
+                               int steps, SupervisorDecision* decision);
+  // The culled paths (supervisor_culling.cpp). Whether any active obstacle moved dt ahead
+  // comes below `threshold` of `next`.
+  bool PredictedBelow(const UavNavEnv& env, const Eigen::Vector3d& next, double threshold) const;
+  // nearby_: the active obstacles whose current clearance is below prediction_range.
+  void FindNearby(const UavNavEnv& env);
+  // Predicts the maneuvers' commands for `steps` steps into the decision's
+  // predicted_clearance; returns the index of the maneuver to fly.
+  int ChooseManeuver(const UavNavEnv& env,
+                     const std::array<Eigen::Vector3d, kNumManeuvers>& commands, int steps,
+                     SupervisorDecision* decision);
+  // The smallest clearance along maneuver m's predicted path (paths_), or, once it is known to
+  // be at or below `to_beat`, the value reached.
+  double PathClearance(const UavNavEnv& env, int m, int steps, double to_beat);
 
   SupervisorConfig config_;
   SupervisorStats stats_;
   bool active_ = false;
+  bool exhaustive_ = false;
   std::vector<int> nearby_;  // obstacles considered in predictions (scratch)
+  // Scratch of the culled predictions: per nearby obstacle, its centre now, its lower bound
+  // now and its largest predicted displacement; its predicted centres by step (row-major
+  // [obstacle][step]); per maneuver the predicted UAV positions [maneuver][step] and the
+  // largest displacement.
+  std::vector<Eigen::Vector3d> nearby_centers_;
+  std::vector<double> nearby_bounds_;
+  std::vector<double> nearby_drifts_;
+  std::vector<Eigen::Vector3d> predicted_centers_;
+  std::vector<Eigen::Vector3d> paths_;
+  std::array<double, kNumManeuvers> path_drifts_{};
+  std::vector<double> scratch_bounds_;
 };
 
 }  // namespace uavnav::hybrid
