@@ -85,6 +85,16 @@ inline double ShapeDistanceLowerBound(const ObstacleGeometry& g, int i, const Ei
 }
 
 /**
+ * Lower bound on the signed distance from p to obstacle i's surface wherever its moving centre
+ * is: within its sweep sphere grown by extrapolation_s times its speed bound.
+ */
+inline double SweepDistanceLowerBound(const ObstacleGeometry& g, int i, const Eigen::Vector3d& p,
+                                      double extrapolation_s) {
+  const double reach = g.sweep_radius_m[i] + extrapolation_s * g.speed_bound_mps[i];
+  return (p - g.sweep_center_m[i]).norm() - reach - g.outer_radius_m[i];
+}
+
+/**
  * The analytic signed distance from p to obstacle i's surface, d = p − centre: what
  * SignedDistanceToShape computes, without the nearest point (a sphere's is its cheap bound).
  */

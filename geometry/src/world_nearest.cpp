@@ -102,10 +102,9 @@ double World::ClearanceUpperBound(int i, const Eigen::Vector3d& p,
 
 double World::SweepLowerBound(int i, const Eigen::Vector3d& p, double extrapolation_s) const {
   const ObstacleGeometry& g = *impl_->geometry;
-  if (posed_.at(i)) return ClearanceLowerBound(i, p, centers_[i]);
-  const double reach = g.sweep_radius_m[i] + extrapolation_s * g.speed_bound_mps[i];
-  return (p - g.sweep_center_m[i]).norm() - reach - g.outer_radius_m[i] - uav_radius_ -
-         kBoundSlackM;
+  const double distance = posed_.at(i) ? ShapeDistanceLowerBound(g, i, p - centers_[i])
+                                       : SweepDistanceLowerBound(g, i, p, extrapolation_s);
+  return distance - uav_radius_ - kBoundSlackM;
 }
 
 void World::Clearances(const Eigen::Vector3d& p, std::vector<ObstacleClearance>* out) const {
@@ -179,8 +178,13 @@ void World::CulledNearestK(const Eigen::Vector3d& p, double t, int k, ObstacleCl
     const Stage stage = !posed_[i] ? Stage::kSweep
                         : geometry.shape[i].type == ShapeType::kSphere ? Stage::kTight
                                                                         : Stage::kCheap;
-    pool[r] = {SweepLowerBound(i, p, 0.0), static_cast<int>(r), stage};
-    if (posed_[i]) centers[r] = centers_[i];
+    if (posed_[i]) {
+      centers[r] = centers_[i];
+      pool[r] = {ShapeDistanceLowerBound(geometry, i, p - centers_[i]) - reach,
+                 static_cast<int>(r), stage};
+    } else {
+      pool[r] = {SweepDistanceLowerBound(geometry, i, p, 0.0) - reach, static_cast<int>(r), stage};
+    }
   }
   // Best first: take the smallest bound left. An obstacle is needed while its bound does not
   // exceed the k-th clearance found so far of a list it could enter; the bounds taken ascend,
