@@ -71,6 +71,9 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   if (shard.count > 1 && !options.record.empty()) {
     throw name.Error("record", "not with " + name("shard") + " (record an unsharded eval)");
   }
+  if (options.env_given && options.env.empty()) {
+    throw name.Error("env", "expected an env config file, got ''");
+  }
   // Refuse an unwritable output before the evaluation, not after it.
   name.RequireFolder("episodes_csv", options.episodes_csv);
   name.RequireFolder("out", options.out);
@@ -91,6 +94,7 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   request.env_given = options.env_given;
   request.start = options.start;
   request.goal = options.goal;
+  request.disturbances = options.disturbances;
   request.supervisor_config = options.supervisor_config;
   request.evaluation.episodes = options.episodes;
   request.evaluation.seed = options.seed;
@@ -127,10 +131,15 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
     scenario = std::make_shared<const geometry::Scenario>(
         scenario->WithMission(request.start, request.goal));
   }
-  hybrid::EnvConfig env = hybrid::LoadEnvConfig(request.env);
+  // No file: the built-in configs/env/hybrid.yaml, so that eval runs from any folder.
+  hybrid::EnvConfig env =
+      request.env.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(request.env);
   // A checkpoint's env settings apply unless the env file was chosen.
   const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
       request.controller, request.checkpoint, scenario, &env, !request.env_given);
+  if (!request.disturbances.empty()) {
+    env.disturbances = hybrid::LoadDisturbances(request.disturbances);
+  }
   EvaluationConfig config = request.evaluation;
   if (config.supervisor && !request.supervisor_config.empty()) {
     config.supervisor_config = hybrid::LoadSupervisorConfig(request.supervisor_config);
@@ -152,13 +161,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   if (!request.out.empty()) {
     fingerprint =
         EvalFingerprint(request.scenario, env, request.controller, request.checkpoint, config);
-    // Shards of another mission of the same file are another evaluation.
-    const auto point = [](const std::optional<Eigen::Vector3d>& p) {
-      return p ? nlohmann::ordered_json{p->x(), p->y(), p->z()} : nlohmann::ordered_json(nullptr);
-    };
-    if (request.start || request.goal) {
-      fingerprint["mission"] = {{"start", point(request.start)}, {"goal", point(request.goal)}};
-    }
+    AddMissionFingerprint(request.start, request.goal, &fingerprint);
   }
   out.shard =
       EvaluateShard(scenario, env, *flyer, config, request.shard, fingerprint, out.name, progress);

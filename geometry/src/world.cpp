@@ -264,6 +264,19 @@ void World::SetEpisode(const EpisodeSample& sample) {
 // trajectories of obstacles that cannot matter); the values are the same.
 void World::SetTime(double t) { time_ = t; }
 
+void World::SetObstacleSpeedScale(double scale) {
+  if (!std::isfinite(scale) || !(scale > 0.0)) {
+    throw ConfigError(scenario_->source(), "obstacle speed scale",
+                      "must be a finite number > 0, got " + std::to_string(scale));
+  }
+  const Scenario& s = *scenario_;
+  for (int j = 0; j < s.num_dynamic(); ++j) {
+    const int i = s.dynamic_index(j);
+    trajectories_[i] = trajectories_[i].WithSpeedScale(scale);
+  }
+  SetTime(time_);
+}
+
 Eigen::Vector3d World::ObstaclePosition(int i) const {
   return posed_.at(i) ? centers_[i] : trajectories_[i].Position(time_);
 }

@@ -41,47 +41,6 @@ void QuietOmplOnce() {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-// ClearanceField
-
-ClearanceField::ClearanceField(const geometry::World* world, double uav_radius_m,
-                               const std::vector<SphereObstacle>* frozen,
-                               const std::vector<SphereObstacle>* extra)
-    : world_(world), uav_radius_m_(uav_radius_m) {
-  for (const auto* list : {frozen, extra}) {
-    if (list != nullptr) spheres_.insert(spheres_.end(), list->begin(), list->end());
-  }
-  const auto& obstacles = world_->scenario().obstacles();
-  for (int i = 0; i < world_->scenario().num_static(); ++i) {
-    static_centers_.push_back(world_->ObstaclePosition(i));
-    static_bounding_radii_.push_back(obstacles[i].shape.BoundingRadius());
-  }
-}
-
-bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const {
-  for (const SphereObstacle& s : spheres_) {
-    if ((p - s.center).norm() - s.radius_m - uav_radius_m_ < required_m) return false;
-  }
-  for (size_t i = 0; i < static_centers_.size(); ++i) {
-    // The bounding sphere's clearance is a lower bound of the shape's.
-    if ((p - static_centers_[i]).norm() - static_bounding_radii_[i] - uav_radius_m_ >= required_m) {
-      continue;
-    }
-    if (world_->ClearanceTo(static_cast<int>(i), p).distance_m < required_m) return false;
-  }
-  return true;
-}
-
-double ClearanceField::Clearance(const Eigen::Vector3d& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  const int num_static = world_->scenario().num_static();
-  for (int i = 0; i < num_static; ++i) best = std::min(best, world_->ClearanceTo(i, p).distance_m);
-  for (const SphereObstacle& s : spheres_) {
-    best = std::min(best, (p - s.center).norm() - s.radius_m - uav_radius_m_);
-  }
-  return best;
-}
-
-// ---------------------------------------------------------------------------------------------
 // ReferencePlanner
 
 struct ReferencePlanner::Impl {
@@ -138,6 +97,33 @@ double ReferencePlanner::Clearance(const Eigen::Vector3d& p,
 bool ReferencePlanner::IsValid(const Eigen::Vector3d& p,
                                const std::vector<SphereObstacle>& extra) const {
   return impl_->InBounds(p) && Clearance(p, extra) >= impl_->config.safety_distance_m;
+}
+
+bool ReferencePlanner::PathValid(const Path& path, const std::vector<SphereObstacle>& extra) const {
+  if (path.empty()) return false;
+  const PlannerConfig& config = impl_->config;
+  const ClearanceField field(&impl_->world, config.uav_radius_m, &impl_->frozen_dynamic, &extra);
+  const double required = config.safety_distance_m + kValidityMarginM;
+  for (const Eigen::Vector3d& p : path) {
+    if (!p.allFinite() || !impl_->InBounds(p)) return false;
+  }
+  if (!field.ClearanceAtLeast(path.front(), required)) return false;
+  std::vector<int> near;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector3d& a = path[i - 1];
+    const Eigen::Vector3d& b = path[i];
+    if (config.monotone_altitude && b.z() < a.z() - 1e-9) return false;
+    // The states OMPL's discrete motion check would ask about, each only about the obstacles
+    // that can reach the segment.
+    field.NearSegment(a, b, required, &near);
+    if (near.empty()) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / config.validity_resolution_m)));
+    for (int j = 1; j <= n; ++j) {
+      const Eigen::Vector3d q = j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
+      if (!field.ClearanceAtLeast(q, required, near)) return false;
+    }
+  }
+  return true;
 }
 
 double ReferencePlanner::PathClearance(const Path& path, const std::vector<SphereObstacle>& extra,

@@ -40,14 +40,33 @@ double SphereClearance(const Eigen::Vector3d& p, const SphereObstacle& s, double
   return (p - s.center).norm() - s.radius_m - uav_radius;
 }
 
+/** The path from arc length s on: the point at s, then every later waypoint. */
+Path PathFrom(const Path& path, double s) {
+  Path tail{PathPointAt(path, s)};
+  double s0 = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    s0 += (path[i] - path[i - 1]).norm();
+    if (s0 > s) tail.push_back(path[i]);
+  }
+  return tail;
+}
+
+// Spacing of the points a shortcut may join, metres, and the least length it must save.
+constexpr double kShortcutSpacingM = 1.0;
+constexpr double kShortcutGainM = 0.5;
+
 }  // namespace
 
 PlannerConfig DefaultTrackerInitialPlanner() {
   PlannerConfig config;
   config.planner = PlannerType::kRrtStar;
-  // An iteration budget, not the clock, so that every run (and every thread) flies the same
-  // path; the time limit only guards against a pathological scene.
-  config.max_iterations = 100000;  // ~0.5 s here; a first solution can take ~20 000
+  // Iteration counts, not the clock, so that every run (and every thread) flies the same path;
+  // the time limit only guards against a pathological scene. 2000 iterations after the first
+  // solution cost 0.1-0.4 s and come within 0-2 % of the length of 100 000 iterations (60-90 s
+  // with descents allowed, so that budget always ended on the 5 s guard, at a length that
+  // depended on the machine's load).
+  config.max_iterations = 100000;  // a first solution can take ~20 000
+  config.iterations_after_first_solution = 2000;
   config.time_limit_s = 5.0;
   config.safety_distance_m = 2.5;
   config.monotone_altitude = true;
@@ -80,6 +99,8 @@ void RrtStarTrackerConfig::Validate() const {
           replan_period_s);
   Require(std::isfinite(min_replan_interval_s) && min_replan_interval_s >= 0,
           "min_replan_interval_s", "must be >= 0", min_replan_interval_s);
+  Require(std::isfinite(failed_replan_interval_s) && failed_replan_interval_s >= 0,
+          "failed_replan_interval_s", "must be >= 0", failed_replan_interval_s);
   Require(std::isfinite(dynamic_margin_m) && dynamic_margin_m >= 0, "dynamic_margin_m",
           "must be >= 0", dynamic_margin_m);
   Require(std::isfinite(blocked_horizon_m) && blocked_horizon_m > 0, "blocked_horizon_m",
@@ -107,6 +128,8 @@ struct RrtStarTracker::Impl {
   double path_length = 0.0;
   double progress_m = 0.0;  // arc length of the UAV's projection on `path`
   double last_replan_t = 0.0;
+  double last_shortcut_t = 0.0;
+  bool last_replan_failed = false;
   uint32_t replan_count = 0;
   bool reset_called = false;
   RrtStarTrackerStats stats;
@@ -123,18 +146,77 @@ struct RrtStarTracker::Impl {
     progress_m = 0.0;
   }
 
+  // True when a frozen moving obstacle comes within the safety distance of the path at arc
+  // length s.
+  bool BlockedAt(double s, const std::vector<SphereObstacle>& spheres, double uav_radius) const {
+    const Eigen::Vector3d q = PathPointAt(path, s);
+    for (const SphereObstacle& sphere : spheres) {
+      if (SphereClearance(q, sphere, uav_radius) < config.replan_planner.safety_distance_m) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   // True when a frozen moving obstacle comes within the safety distance of the path ahead.
   bool Blocked(const std::vector<SphereObstacle>& spheres, double uav_radius) const {
     if (spheres.empty()) return false;
-    const double safety = config.replan_planner.safety_distance_m;
     const double end = std::min(path_length, progress_m + config.blocked_horizon_m);
     for (double s = progress_m;; s += config.blocked_check_step_m) {
-      const Eigen::Vector3d q = PathPointAt(path, std::min(s, end));
-      for (const SphereObstacle& sphere : spheres) {
-        if (SphereClearance(q, sphere, uav_radius) < safety) return true;
-      }
+      if (BlockedAt(std::min(s, end), spheres, uav_radius)) return true;
       if (s >= end) return false;
     }
+  }
+
+  // Reuses the remaining parts of the current and the static path: the straight connection from
+  // p to a later point of either (every kShortcutSpacingM, and the goal), then on along it, when
+  // the connection passes the planner's check and that path's next blocked_horizon_m is clear of
+  // the frozen obstacles; the shortest such path when it saves over kShortcutGainM. A detour
+  // around an obstacle that has moved on returns to the static plan. No planner run.
+  bool Shortcut(const Eigen::Vector3d& p, const std::vector<SphereObstacle>& spheres,
+                double uav_radius) {
+    struct Candidate {
+      double length_m;
+      const Path* source;
+      double s;
+    };
+    const double remaining = path_length - progress_m;
+    std::vector<Candidate> candidates;
+    const double static_length = PathLength(static_path);
+    const double static_s = ProjectOntoPath(static_path, p, 0.0, static_length);
+    for (const auto& [source, from, length] :
+         {std::make_tuple(&path, progress_m, path_length),
+          std::make_tuple(&static_path, static_s, static_length)}) {
+      for (double s = from + kShortcutSpacingM;; s += kShortcutSpacingM) {
+        const double at = std::min(s, length);
+        const double total = (PathPointAt(*source, at) - p).norm() + length - at;
+        if (total < remaining - kShortcutGainM) candidates.push_back({total, source, at});
+        if (at >= length) break;
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.length_m < b.length_m; });
+    for (const Candidate& c : candidates) {
+      Path next = PathFrom(*c.source, c.s);
+      next.insert(next.begin(), p);
+      // The rest must not be blocked right away (BlockedAt reads `path`: check on a copy).
+      const double end = std::min(c.length_m, (next[1] - p).norm() + config.blocked_horizon_m);
+      bool clear = true;
+      for (double s = (next[1] - p).norm(); s <= end && clear; s += config.blocked_check_step_m) {
+        const Eigen::Vector3d q = PathPointAt(next, s);
+        for (const SphereObstacle& sphere : spheres) {
+          if (SphereClearance(q, sphere, uav_radius) < config.replan_planner.safety_distance_m) {
+            clear = false;
+            break;
+          }
+        }
+      }
+      if (!clear || !replanner.PathValid({p, next[1]}, spheres)) continue;
+      SetPath(std::move(next));
+      ++stats.shortcuts;
+      return true;
+    }
+    return false;
   }
 
   // Replans from p; keeps the current path when that fails.
@@ -170,9 +252,19 @@ struct RrtStarTracker::Impl {
       }
     }
     query.extra_obstacles = std::move(spheres);
-    const PlanResult result = replanner.Plan(query);
-    if (result.solved()) {
-      prefix.insert(prefix.end(), result.waypoints.begin(), result.waypoints.end());
+    std::optional<Path> found;
+    if (config.reuse_path && replanner.PathValid({query.start, query.goal}, query.extra_obstacles)) {
+      found = Path{query.start, query.goal};
+      ++stats.direct_replans;
+    }
+    if (!found) {
+      const PlanResult result = replanner.Plan(query);
+      stats.replan_iterations += result.iterations;
+      if (result.solved()) found = result.waypoints;
+    }
+    last_replan_failed = !found;
+    if (found) {
+      prefix.insert(prefix.end(), found->begin(), found->end());
       SetPath(std::move(prefix));
     } else {
       ++stats.failed_replans;
@@ -201,6 +293,7 @@ RrtStarTracker::RrtStarTracker(RrtStarTracker&&) noexcept = default;
 RrtStarTracker& RrtStarTracker::operator=(RrtStarTracker&&) noexcept = default;
 
 const Path& RrtStarTracker::path() const { return impl_->path; }
+double RrtStarTracker::progress_m() const { return impl_->progress_m; }
 const Path& RrtStarTracker::static_path() const { return impl_->static_path; }
 const RrtStarTrackerStats& RrtStarTracker::stats() const { return impl_->stats; }
 const RrtStarTrackerConfig& RrtStarTracker::config() const { return impl_->config; }
@@ -232,6 +325,8 @@ void RrtStarTracker::Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& 
   m.goal = goal;
   m.SetPath(m.static_path);
   m.last_replan_t = 0.0;
+  m.last_shortcut_t = 0.0;
+  m.last_replan_failed = false;
   m.replan_count = 0;
   m.stats = RrtStarTrackerStats{};
   m.stats.initial_plan_solved = m.static_solved;
@@ -246,7 +341,9 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   const Clock::time_point t0 = Clock::now();
   if (!m.reset_called) Reset(m.scenario->start(), m.scenario->goal());
   if (!p.allFinite()) return Eigen::Vector3d::Zero();
-  if (t < m.last_replan_t) m.last_replan_t = t;  // time went back: a new episode without Reset
+  if (t < m.last_replan_t || t < m.last_shortcut_t) {
+    m.last_replan_t = m.last_shortcut_t = t;  // time went back: a new episode without Reset
+  }
   ++m.stats.steps;
 
   // Progress along the path: the nearest point in a window ahead (never far backwards).
@@ -256,9 +353,21 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   const bool blocked = m.Blocked(spheres, world.uav_radius());
   if (blocked) ++m.stats.blocked_steps;
   const double since = t - m.last_replan_t;
-  if (since >= c.replan_period_s - 1e-9 || (blocked && since >= c.min_replan_interval_s)) {
+  const bool replan =
+      c.reuse_path
+          ? blocked && since >= (m.last_replan_failed ? c.failed_replan_interval_s
+                                                      : c.min_replan_interval_s)
+          : since >= c.replan_period_s - 1e-9 || (blocked && since >= c.min_replan_interval_s);
+  if (replan) {
     m.Replan(t, p, spheres, world.uav_radius(), blocked);
-    m.progress_m = ProjectOntoPath(m.path, p, 0.0, c.lookahead_m + 3.0);
+    // A new path starts at the UAV (or just behind it); a kept one keeps its progress.
+    if (!c.reuse_path || !m.last_replan_failed) {
+      m.progress_m = ProjectOntoPath(m.path, p, 0.0, c.lookahead_m + 3.0);
+    }
+    m.last_shortcut_t = t;
+  } else if (c.reuse_path && !blocked && t - m.last_shortcut_t >= c.replan_period_s - 1e-9) {
+    m.last_shortcut_t = t;
+    if (m.Shortcut(p, spheres, world.uav_radius())) m.progress_m = 0.0;  // it starts at p
   }
 
   // Pure pursuit at the speed limits, slowing down only in the last metres to the goal.

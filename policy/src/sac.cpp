@@ -1,4 +1,10 @@
+// GCC 12.1-12.2 warns "'__Y' is used uninitialized" inside the AVX-512 intrinsics that Eigen's
+// vectorised exp/log expand to, depending on inlining (GCC bug 105593, fixed in 12.3): a false
+// positive, silenced for the headers of this file only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include "uavnav/policy/sac.h"
+#pragma GCC diagnostic pop
 
 #include <cmath>
 #include <stdexcept>
@@ -22,7 +28,17 @@ void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool de
 
 void SacAgent::SetUpdateThreads(int threads) {
   Agent::SetUpdateThreads(threads);
-  learner_.SetParallelCritics(threads == 2);
+  learner_.SetThreads(threads);
+}
+
+UpdateInfo SacAgent::UpdateFromReplay(const ReplayBuffer& replay, Rng& rng) {
+  if (learner_.threads() == 1) return Agent::UpdateFromReplay(replay, rng);
+  // Sample()'s draws, then each thread copies the transitions of its half of the batch.
+  replay.SampleSlots(rng, config_.batch_size, &slots_);
+  learner_.DrawNoise(rng);
+  const SacLosses losses = learner_.ComputeGradients(
+      batch_, [&](int begin, int count) { replay.Gather(slots_, begin, count, &batch_); });
+  return Finish(losses);
 }
 
 UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
@@ -32,7 +48,10 @@ UpdateInfo SacAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng
                                 std::to_string(config_.batch_size));
   }
   learner_.DrawNoise(rng);
-  const SacLosses losses = learner_.ComputeGradients(batch);
+  return Finish(learner_.ComputeGradients(batch));
+}
+
+UpdateInfo SacAgent::Finish(const SacLosses& losses) {
   // Check before any parameter changes, so a divergence leaves the last good state intact.
   if (!std::isfinite(losses.critic)) ThrowDiverged("critic loss", losses.critic);
   if (!std::isfinite(losses.actor)) ThrowDiverged("actor loss", losses.actor);

@@ -26,7 +26,7 @@ struct EvalRequest {
   std::string checkpoint;
   /** Scenario YAML file. */
   std::string scenario;
-  /** Env config YAML file. */
+  /** Env config YAML file; empty: hybrid::BuiltInHybridEnvConfig() (configs/env/hybrid.yaml). */
   std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
@@ -34,6 +34,8 @@ struct EvalRequest {
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario, metres. */
   std::optional<Eigen::Vector3d> goal;
+  /** A disturbances file (hybrid::LoadDisturbances) replacing the env's block, or empty. */
+  std::string disturbances;
   /** Supervisor config YAML (empty: the built-in defaults); used with evaluation.supervisor. */
   std::string supervisor_config;
   /** Episodes, seed, threads, supervisor on/off, record_episodes (reference fields are set here).
@@ -63,14 +65,22 @@ struct EvalOptions {
   std::string checkpoint;
   /** Scenario YAML file. */
   std::string scenario = "configs/scenarios/paper_test.yaml";
-  /** Env config YAML file. */
-  std::string env = "configs/env/hybrid.yaml";
+  /**
+   * Env config YAML file; empty (the default): the built-in values of configs/env/hybrid.yaml
+   * (hybrid::BuiltInHybridEnvConfig), whatever the working directory.
+   */
+  std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
   /** Another start for the scenario (`--start x,y,z`), metres. */
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario (`--goal x,y,z`), metres. */
   std::optional<Eigen::Vector3d> goal;
+  /**
+   * A disturbances file (`--disturbances F.yaml`, DESIGN §12) replacing the env's
+   * `disturbances:` block (also a checkpoint's env), or empty.
+   */
+  std::string disturbances;
   /** Wrap the controller in the safety supervisor. */
   bool supervisor = false;
   /** Supervisor config YAML (empty: the built-in defaults). */

@@ -100,6 +100,11 @@ class Trajectory {
   /** The same motion with another phase offset. */
   Trajectory WithPhase(double phase_s) const;
   /**
+   * The same curve flown `scale` times as fast (scale > 0): Position'(t) = Position(scale·t)
+   * for the current phase (the angular speed times scale, the phase divided by it).
+   */
+  Trajectory WithSpeedScale(double scale) const;
+  /**
    * Centre of a sphere that contains Position(t) for every t and every phase, metres (the
    * motion's centre; the segment's midpoint for line_wave; the position when static).
    */

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "uavnav/core/enum_names.h"
+#include "uavnav/hybrid/disturbances.h"
 
 namespace uavnav::hybrid {
 
@@ -148,6 +149,11 @@ struct EnvConfig {
   double emergency_speed_mps = 2.5;
   /** Per-axis acceleration limit of the emergency maneuvers, m/s². */
   double emergency_accel_mps2 = 8.0;
+  /**
+   * Sensing noise, track loss, latency, vehicle lag, wind and obstacle speed (DESIGN §12), the
+   * `disturbances:` map; all off by default.
+   */
+  DisturbanceConfig disturbances;
 
   /**
    * Checks every field (finite, in range, min_vertical_speed ≤ 0 < max_vertical_speed,
@@ -166,6 +172,13 @@ struct EnvConfig {
  * out of range.
  */
 EnvConfig LoadEnvConfig(const std::string& path);
+
+/**
+ * The values of configs/env/hybrid.yaml (EnvConfig's defaults with goal_reward difference): the
+ * env `uavnav eval` flies without --env, from any working directory (a test keeps the file and
+ * these values equal).
+ */
+EnvConfig BuiltInHybridEnvConfig();
 
 /** Same as LoadEnvConfig for YAML text; `source` names it in error messages. */
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source);
