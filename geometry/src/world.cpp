@@ -212,6 +212,7 @@ World::World(const World& other)
       uav_radius_(other.uav_radius_),
       time_(other.time_),
       exhaustive_(other.exhaustive_),
+      speed_scale_(other.speed_scale_),
       max_speed_bound_(other.max_speed_bound_),
       active_(other.active_),
       rank_(other.rank_),
@@ -252,6 +253,7 @@ void World::SetEpisode(const EpisodeSample& sample) {
   }
   for (int i = 0; i < s.num_static(); ++i) trajectories_[i] = s.obstacles()[i].trajectory;
   std::fill(rank_.begin(), rank_.end(), -1);
+  speed_scale_ = 1.0;
   max_speed_bound_ = 0.0;
   for (size_t k = 0; k < active_.size(); ++k) {
     rank_[active_[k]] = static_cast<int>(k);
@@ -274,6 +276,9 @@ void World::SetObstacleSpeedScale(double scale) {
     const int i = s.dynamic_index(j);
     trajectories_[i] = trajectories_[i].WithSpeedScale(scale);
   }
+  // The paths (and their sweep spheres) stay; the speeds, and so their bounds, scale.
+  speed_scale_ *= scale;
+  max_speed_bound_ *= scale;
   SetTime(time_);
 }
 

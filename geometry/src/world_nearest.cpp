@@ -103,7 +103,7 @@ double World::ClearanceUpperBound(int i, const Eigen::Vector3d& p,
 double World::SweepLowerBound(int i, const Eigen::Vector3d& p, double extrapolation_s) const {
   const ObstacleGeometry& g = *impl_->geometry;
   const double distance = posed_.at(i) ? ShapeDistanceLowerBound(g, i, p - centers_[i])
-                                       : SweepDistanceLowerBound(g, i, p, extrapolation_s);
+                                       : SweepDistanceLowerBound(g, i, p, extrapolation_s * speed_scale_);
   return distance - uav_radius_ - kBoundSlackM;
 }
 

@@ -82,6 +82,38 @@ TEST_CASE("The culling bounds enclose the exact clearance", "[world][culling]") 
   CHECK(inside > 1000);  // the centres of many samples were inside an obstacle
 }
 
+TEST_CASE("Sweep bounds hold anywhere on the paths, extrapolated, at scaled speeds",
+          "[world][culling]") {
+  // SweepLowerBound(i, p, s) bounds the clearance to obstacle i centred at Position(t) +
+  // s'·Velocity(t) for any t and 0 <= s' <= s; max_speed_bound() bounds every speed. With the
+  // obstacles three times as fast, both must grow (the paths, and the sweep spheres, do not).
+  test::Rng rng(2303);
+  int tight = 0;
+  for (const auto& scenario : Scenarios()) {
+    World world(scenario, 0.3);
+    for (const double scale : {1.0, 3.0}) {
+      world.SetEpisode(SampleEpisode(*scenario, 7));
+      if (scale != 1.0) world.SetObstacleSpeedScale(scale);
+      for (int trial = 0; trial < 300; ++trial) {
+        world.SetTime(rng.Uniform(0, 300));
+        const Eigen::Vector3d p = RandomPoint(world, rng);
+        const double ahead = rng.Uniform(0, 5);
+        for (int i : world.active()) {
+          const Eigen::Vector3d v = world.ObstacleVelocity(i);
+          CHECK(v.norm() <= world.max_speed_bound() + 1e-12);
+          const Eigen::Vector3d c = world.ObstaclePosition(i) + ahead * v;
+          const double exact = world.ClearanceToAtCenter(i, p, c).distance_m;
+          const double bound = world.SweepLowerBound(i, p, ahead);
+          CHECK(bound <= exact);
+          CHECK(world.SweepLowerBound(i, p, 0.0) <= world.ClearanceTo(i, p).distance_m);
+          tight += bound > exact - 1.0;
+        }
+      }
+    }
+  }
+  CHECK(tight > 1000);  // often within a metre: a bound that holds by being useless would not
+}
+
 TEST_CASE("Culled nearest lists and minima equal the exhaustive ones bit for bit",
           "[world][culling]") {
   test::Rng rng(2302);

@@ -61,11 +61,14 @@ struct Coverage {
 // Flies `decisions` decisions in both envs; episodes in turn: uniform random actions, toward
 // the goal with noise, toward one of the obstacles with noise (close passes, contacts).
 Coverage FlySideBySide(const std::string& scenario_file, const std::string& env_file,
-                       uint64_t first_seed, int decisions) {
+                       uint64_t first_seed, int decisions, bool disturbed = false) {
   const auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(
       std::string(UAVNAV_SOURCE_DIR "/configs/scenarios/") + scenario_file));
-  const EnvConfig config =
-      LoadEnvConfig(std::string(UAVNAV_SOURCE_DIR "/configs/env/") + env_file);
+  EnvConfig config = LoadEnvConfig(std::string(UAVNAV_SOURCE_DIR "/configs/env/") + env_file);
+  if (disturbed) {
+    config.disturbances =
+        LoadDisturbances(UAVNAV_SOURCE_DIR "/configs/disturbances/realistic.yaml");
+  }
   UavNavEnv culled(scenario, config), exhaustive(scenario, config);
   exhaustive.set_exhaustive_clearances(true);
   std::mt19937_64 rng(first_seed);
@@ -135,6 +138,22 @@ TEST_CASE("Culled clearances fly mission layouts bit for bit", "[env][culling]")
     INFO(env_file);
     const Coverage c = FlySideBySide("missions_test.yaml", env_file, 2000000, 2500);
     CHECK(c.in_caution_band > 50);
+  }
+}
+
+TEST_CASE("Culled clearances fly disturbed episodes bit for bit", "[env][culling]") {
+  // Noise, latency, lag, wind and obstacles 25 % faster than their files (realistic.yaml).
+  struct Case {
+    const char* scenario;
+    const char* env;
+    uint64_t seed;
+  };
+  for (const Case& c : {Case{"paper_test.yaml", "hybrid.yaml", 100},
+                        Case{"generated_test.yaml", "general_rays.yaml", 1000000},
+                        Case{"missions_test.yaml", "navigator.yaml", 2000000}}) {
+    INFO(c.scenario << " " << c.env);
+    const Coverage coverage = FlySideBySide(c.scenario, c.env, c.seed, 2000, true);
+    CHECK(coverage.in_caution_band > 50);
   }
 }
 

@@ -76,8 +76,14 @@ void CheckSame(const SupervisorDecision& a, const SupervisorDecision& b, Coverag
 // the culled one's decision is flown. Actions: toward the goal or toward an obstacle with
 // noise (many takeovers), occasionally NaN.
 Coverage FlyBoth(const std::string& scenario_file, const std::string& env_file,
-                 const SupervisorConfig& config, uint64_t first_seed, int decisions) {
-  UavNavEnv env(Load(scenario_file), Env(env_file));
+                 const SupervisorConfig& config, uint64_t first_seed, int decisions,
+                 bool disturbed = false) {
+  EnvConfig env_config = Env(env_file);
+  if (disturbed) {
+    env_config.disturbances =
+        LoadDisturbances(UAVNAV_SOURCE_DIR "/configs/disturbances/realistic.yaml");
+  }
+  UavNavEnv env(Load(scenario_file), env_config);
   SafetySupervisor culled(config), exhaustive(config);
   exhaustive.set_exhaustive(true);
   std::mt19937_64 rng(first_seed);
@@ -129,10 +135,15 @@ TEST_CASE("Culled supervisor decisions equal the exhaustive ones", "[supervisor]
   SupervisorConfig long_horizon;
   long_horizon.horizon_s = 2.0;
   long_horizon.retreat_blend = 0.0;
+  // On the truth with realistic disturbances: wind and lag move the UAV, the obstacles fly
+  // 25 % faster than their files (the speed bounds must follow).
+  SupervisorConfig truth;
+  truth.view = SupervisorView::kTruth;
   struct Case {
     const char* scenario;
     const char* env;
     SupervisorConfig config;
+    bool disturbed = false;
   };
   const Case cases[] = {
       {"paper_test.yaml", "hybrid.yaml", SupervisorConfig{}},
@@ -143,11 +154,13 @@ TEST_CASE("Culled supervisor decisions equal the exhaustive ones", "[supervisor]
       {"generated_test.yaml", "hybrid.yaml", oracle},
       {"missions_test.yaml", "navigator.yaml", SupervisorConfig{}},
       {"missions_test.yaml", "navigator_world.yaml", short_range},
+      {"paper_test.yaml", "hybrid.yaml", truth, true},
+      {"generated_test.yaml", "general_rays.yaml", truth, true},
   };
   Coverage total;
   for (const Case& c : cases) {
     INFO(c.scenario << " " << c.env);
-    const Coverage one = FlyBoth(c.scenario, c.env, c.config, 500, 1500);
+    const Coverage one = FlyBoth(c.scenario, c.env, c.config, 500, 1500, c.disturbed);
     CHECK(one.supervised > 100);
     total.supervised += one.supervised;
     total.predicted += one.predicted;

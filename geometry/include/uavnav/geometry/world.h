@@ -108,8 +108,9 @@ class World {
 
   /**
    * An upper bound on the centre speed of every active obstacle, m/s (the largest
-   * Trajectory::SpeedBound; 0 when none moves): no centre moves farther than this times dt in
-   * dt, nor does a constant-velocity extrapolation over dt.
+   * Trajectory::SpeedBound, times SetObstacleSpeedScale's factor; 0 when none moves): no
+   * centre moves farther than this times dt in dt, nor does a constant-velocity extrapolation
+   * over dt.
    */
   double max_speed_bound() const { return max_speed_bound_; }
 
@@ -171,7 +172,8 @@ class World {
    * metres: centred at Position(t) + s·Velocity(t) for any time t and any 0 ≤ s ≤
    * extrapolation_s (0: anywhere on its path; dt: a constant-velocity prediction dt ahead).
    * Needs no trajectory evaluation: the sweep sphere (Trajectory::SweepRadius) grown by
-   * extrapolation_s · Trajectory::SpeedBound, then as ClearanceLowerBound. For an obstacle that
+   * extrapolation_s · Trajectory::SpeedBound (times SetObstacleSpeedScale's factor), then as
+   * ClearanceLowerBound. For an obstacle that
    * does not move, ClearanceLowerBound at its centre.
    */
   double SweepLowerBound(int i, const Eigen::Vector3d& p, double extrapolation_s) const;
@@ -202,7 +204,8 @@ class World {
   double uav_radius_ = 0.0;
   double time_ = 0.0;
   bool exhaustive_ = false;
-  double max_speed_bound_ = 0.0;
+  double speed_scale_ = 1.0;      // SetObstacleSpeedScale's factors since SetEpisode
+  double max_speed_bound_ = 0.0;  // over the active obstacles, speed_scale_ applied
   std::vector<int> active_;
   std::vector<int> rank_;                    // per obstacle: position in active_, else -1
   std::vector<char> posed_;                  // per obstacle: does not move, centre and pose kept
