@@ -44,6 +44,9 @@ TEST_CASE("supervisor estimate view: a noiseless estimate decides as the truth",
   for (uint64_t seed = 0; seed < 12; ++seed) {
     SafetySupervisor on_estimate(View(SupervisorView::kEstimate));
     SafetySupervisor on_truth(View(SupervisorView::kTruth));
+    // The estimate view predicts every maneuver in full; the truth view's culling leaves the
+    // clearances of maneuvers that cannot win inexact (set_exhaustive), so compare those.
+    on_truth.set_exhaustive(true);
     env.Reset(seed);
     on_estimate.Reset();
     on_truth.Reset();
