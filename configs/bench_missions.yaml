@@ -7,8 +7,8 @@
 # Like for like: the navigator and the navigator_env/* baselines fly the same env
 # (configs/env/navigator.yaml: 0.5 s decisions over 0.1 s physics, |vx|, |vy| <= 1.5 m/s,
 # vz in [-0.75, 0.75] m/s); general/* flies its own env (general_rays.yaml, the same decision
-# interval and action limits). The RRT* tracker replans from scratch (about 30 ms a decision
-# here) and flies the suite's first 100 episodes only (its row says so; issue #23 is its cost).
+# interval and action limits). The RRT* tracker reuses its path between decisions (issue #23:
+# under 1 ms a decision) and flies every episode, as every other method.
 scenario: scenarios/missions_test.yaml
 episodes: 2000
 seed: 1000000
@@ -16,7 +16,11 @@ supervisor: supervisor.yaml
 methods:
   - {name: navigator/sac, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
   - {name: navigator/sac+supervisor, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
+  # The robust navigator (issue #24): the navigator's recipe with disturbances drawn per episode
+  # (configs/train/navigator_robust.yaml), here in the perfect simulator.
+  - {name: navigator_robust/sac, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
+  - {name: navigator_robust/sac+supervisor, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
   - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
-  - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml, episodes: 100}
+  - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml}
   - {name: navigator_env/potential_field, controller: potential_field, env: env/navigator.yaml}
   - {name: navigator_env/potential_field+supervisor, controller: potential_field, env: env/navigator.yaml, supervisor: true}
