@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "uavnav/experiments/benchmark.h"
@@ -55,8 +56,18 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
-  // Reference length per layout index (deterministic, so whichever thread plans it first).
+  // Reference length per layout index (deterministic, so whichever thread plans it first). A
+  // layout another thread is planning is not planned twice nor waited for: the episode is
+  // deferred (its reference filled in after the flights) and the thread flies on, so the two
+  // threads plan different layouts side by side.
   std::map<uint64_t, double> references;
+  std::set<uint64_t> planning;
+  struct Deferred {
+    int episode;
+    uint64_t layout;
+    std::shared_ptr<const geometry::Scenario> scene;  // for a recorded episode's waypoints
+  };
+  std::vector<Deferred> deferred;
   std::mutex reference_mutex;
   const bool per_layout = config.reference_per_layout;
 
@@ -91,18 +102,24 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
         const uint64_t layout = env.layout_index();
         std::unique_lock<std::mutex> lock(reference_mutex);
         auto found = references.find(layout);
-        if (found == references.end()) {
-          lock.unlock();
-          const double length = ReferencePathLength(env.scenario_ptr(), env_config);
-          lock.lock();
-          found = references.emplace(layout, length).first;
-        }
-        result.episodes[i].reference_path_length_m = found->second;
-        // A recorded episode shows its layout's reference (the same plan, remembered).
-        if (record) {
-          lock.unlock();
-          result.recordings[i].reference_path_m =
-              ReferenceWaypoints(env.scenario_ptr(), env_config);
+        if (found == references.end() && planning.count(layout)) {
+          deferred.push_back({i, layout, record ? env.scenario_ptr() : nullptr});
+        } else {
+          if (found == references.end()) {
+            planning.insert(layout);
+            lock.unlock();
+            const double length = ReferencePathLength(env.scenario_ptr(), env_config);
+            lock.lock();
+            planning.erase(layout);
+            found = references.emplace(layout, length).first;
+          }
+          result.episodes[i].reference_path_length_m = found->second;
+          // A recorded episode shows its layout's reference (the same plan, remembered).
+          if (record) {
+            lock.unlock();
+            result.recordings[i].reference_path_m =
+                ReferenceWaypoints(env.scenario_ptr(), env_config);
+          }
         }
       }
       const int finished = ++done;
@@ -134,6 +151,12 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
     }
     for (auto& t : pool) t.join();
     if (first_error) std::rethrow_exception(first_error);
+  }
+  for (const Deferred& d : deferred) {  // planned by the other thread meanwhile
+    result.episodes[d.episode].reference_path_length_m = references.at(d.layout);
+    if (d.scene) {
+      result.recordings[d.episode].reference_path_m = ReferenceWaypoints(d.scene, env_config);
+    }
   }
   double total_seconds = 0;
   long long total_steps = 0;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -124,6 +125,37 @@ TEST_CASE("A recording of a generated suite survives JSON and a file as version 
   const std::string path = testing::TempDir("recording_scenes") + "/gen.json";
   SaveRecording(back, path);
   CHECK(ToJson(LoadRecording(path)).dump() == text);
+}
+
+TEST_CASE("Two threads on one layout: the episodes deferred while the other plans get its reference",
+          "[recording]") {
+  // Episodes 1000020..1000039 are layouts 100002 and 100003, ten each: with two threads both
+  // meet a layout the other is planning (the deferred branch of Evaluate), so every episode and
+  // recording must be filled in after the flights, from the plan of its own layout.
+  const auto file = Load("generated_test.yaml");
+  EvaluationConfig config;
+  config.episodes = 20;
+  config.seed = 1000020;
+  config.threads = 2;
+  config.record_episodes = 20;
+  config.reference_per_layout = true;
+  hybrid::StraightController controller;
+  const hybrid::EnvConfig env;
+  const EvaluationResult r = Evaluate(file, env, controller, config);
+  const geometry::LayoutPathCheck check = planning::MakeLayoutPathCheck();
+  std::map<uint64_t, planning::PlanResult> plans;  // planned here, not read from the cache
+  for (int i = 0; i < 20; ++i) {
+    const uint64_t index = geometry::LayoutIndex(*file, r.episodes[i].seed);
+    if (!plans.count(index)) {
+      plans.emplace(index, PlanReferencePath(geometry::SampleLayout(*file, index, check), env));
+    }
+    const planning::PlanResult& plan = plans.at(index);
+    REQUIRE(plan.solved());
+    INFO("episode " << i);
+    CHECK(r.episodes[i].reference_path_length_m == plan.length_m);
+    CHECK(r.recordings[i].reference_path_m == plan.waypoints);
+  }
+  CHECK(plans.size() == 2);
 }
 
 TEST_CASE("A recorded episode of a layout carries its layout's reference path", "[recording]") {
