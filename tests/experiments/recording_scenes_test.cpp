@@ -127,21 +127,28 @@ TEST_CASE("A recording of a generated suite survives JSON and a file as version 
   CHECK(ToJson(LoadRecording(path)).dump() == text);
 }
 
+// Two threads over `episodes` episodes from `seed`, every one recorded, each layout's own
+// reference, the straight flyer in the default env.
+EvaluationResult FlyRecordedLayouts(const std::shared_ptr<const geometry::Scenario>& file,
+                                    int episodes, uint64_t seed) {
+  EvaluationConfig config;
+  config.episodes = episodes;
+  config.seed = seed;
+  config.threads = 2;
+  config.record_episodes = episodes;
+  config.reference_per_layout = true;
+  hybrid::StraightController controller;
+  return Evaluate(file, hybrid::EnvConfig{}, controller, config);
+}
+
 TEST_CASE("Two threads on one layout: the episodes deferred while the other plans get its reference",
           "[recording]") {
   // Episodes 1000020..1000039 are layouts 100002 and 100003, ten each: with two threads both
   // meet a layout the other is planning (the deferred branch of Evaluate), so every episode and
   // recording must be filled in after the flights, from the plan of its own layout.
   const auto file = Load("generated_test.yaml");
-  EvaluationConfig config;
-  config.episodes = 20;
-  config.seed = 1000020;
-  config.threads = 2;
-  config.record_episodes = 20;
-  config.reference_per_layout = true;
-  hybrid::StraightController controller;
   const hybrid::EnvConfig env;
-  const EvaluationResult r = Evaluate(file, env, controller, config);
+  const EvaluationResult r = FlyRecordedLayouts(file, 20, 1000020);
   const geometry::LayoutPathCheck check = planning::MakeLayoutPathCheck();
   std::map<uint64_t, planning::PlanResult> plans;  // planned here, not read from the cache
   for (int i = 0; i < 20; ++i) {
@@ -160,15 +167,8 @@ TEST_CASE("Two threads on one layout: the episodes deferred while the other plan
 
 TEST_CASE("A recorded episode of a layout carries its layout's reference path", "[recording]") {
   const auto file = Load("generated_test.yaml");
-  EvaluationConfig config;
-  config.episodes = 2;
-  config.seed = 1000009;  // layouts 100000 and 100001
-  config.threads = 2;
-  config.record_episodes = 2;
-  config.reference_per_layout = true;
-  hybrid::StraightController controller;
   const hybrid::EnvConfig env;
-  const EvaluationResult r = Evaluate(file, env, controller, config);
+  const EvaluationResult r = FlyRecordedLayouts(file, 2, 1000009);  // layouts 100000, 100001
   Recording rec = MakeRecording(*file, env, {});
   rec.episodes = r.recordings;
   const geometry::LayoutPathCheck check = planning::MakeLayoutPathCheck();
