@@ -1,13 +1,13 @@
 // World's culled queries (NearestK, MinClearance, MinClearanceAt) against the same World with
 // every exact clearance computed (set_exhaustive), bit for bit, over random points and times on
 // the shipped scenarios and layouts; the bounds they cull with against the exact clearance.
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "same_bits.h"
 #include "test_support.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/layout.h"
@@ -16,13 +16,11 @@
 namespace uavnav::geometry {
 namespace {
 
-bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using testing::SameBits;
 
 bool Same(const ObstacleClearance& a, const ObstacleClearance& b) {
   return a.obstacle == b.obstacle && SameBits(a.distance_m, b.distance_m) &&
-         SameBits(a.nearest_point.x(), b.nearest_point.x()) &&
-         SameBits(a.nearest_point.y(), b.nearest_point.y()) &&
-         SameBits(a.nearest_point.z(), b.nearest_point.z());
+         testing::SameVector(a.nearest_point, b.nearest_point);
 }
 
 // The shipped fixed scenario and a few layouts of each generator (the layout path check, an

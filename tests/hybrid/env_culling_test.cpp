@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "same_bits.h"
 #include "uavnav/core/random.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/uav_nav_env.h"
@@ -15,10 +16,7 @@
 namespace uavnav::hybrid {
 namespace {
 
-template <typename T>
-bool SameBits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+using testing::SameBits;
 
 bool SameObservation(const policy::Observation& a, const policy::Observation& b) {
   return a.size() == b.size() &&

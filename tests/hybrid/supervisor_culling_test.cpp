@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "same_bits.h"
 #include "uavnav/core/random.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/safety_supervisor.h"
@@ -18,14 +19,8 @@
 namespace uavnav::hybrid {
 namespace {
 
-template <typename T>
-bool SameBits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
-bool SameVector(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y()) && SameBits(a.z(), b.z());
-}
+using testing::SameBits;
+using testing::SameVector;
 
 std::shared_ptr<const geometry::Scenario> Load(const std::string& file) {
   return std::make_shared<const geometry::Scenario>(
