@@ -2,18 +2,16 @@
 # missions_train.yaml, the egocentric observation, Table 2 hyperparameters, no
 # demonstrations) trained in configs/env/navigator_robust.yaml, where every episode draws its
 # sensing noise, track loss, latency, velocity lag, gain error, wind and obstacle speed from
-# ranges (domain randomization). Validation flies the same randomized env (seeds 500000+i);
-# best_model.ckpt is chosen on it only. Shipped as models/navigator_robust_sac.ckpt.
+# ranges (domain randomization). Validation flies the same randomized env (seeds 500000+i,
+# each with its own draw); best_model.ckpt is chosen on it only. Shipped as models/navigator_robust_sac.ckpt.
 name: navigator_robust_sac
 scenario: ../scenarios/missions_train.yaml
 env: ../env/navigator_robust.yaml
-# 400 episodes, not the navigator's 800: the shipped run was started with 800 and stopped after
-# episode 400 (its validation and checkpoint) to fit a session on two shared cores; the first
-# 400 episodes of a run do not depend on the total (exploration and learning rates decay per
-# episode, training runs in chunks of checkpoint_every), so this file makes the same model.
-episodes: 400
-checkpoint_every: 100
-validation_episodes: 30
+# The navigator's schedule: 1500 episodes, 1000 validation episodes every 50 (navigator_sac.yaml
+# says why 1000, not 30).
+episodes: 1500
+checkpoint_every: 50
+validation_episodes: 1000
 agent:
   algorithm: sac
   actor_hidden: [256, 256]

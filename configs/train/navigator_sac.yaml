@@ -2,15 +2,17 @@
 # of every kind (configs/scenarios/missions_train.yaml: a new area, mission and layout every 10
 # episodes, obstacle counts per 100 m of mission) with the `egocentric` observation
 # (configs/env/navigator.yaml: goal-aligned frame, no absolute position, no bounds size), the
-# paper's networks, Table 2 hyperparameters and exploration, no demonstrations. Validation: 30
-# episodes (seeds 500000+i: layouts 50000+ of the training stream, which training never flies)
-# every 100 episodes; best_model.ckpt is chosen on them only.
+# paper's networks, Table 2 hyperparameters and exploration, no demonstrations. Validation: 1000
+# episodes (seeds 500000+i: 100 layouts 50000+ of the training stream, which training never
+# flies) every 50 episodes; best_model.ckpt is chosen on them only. 1000, not 30: validation
+# success moves by 2-5 points between checkpoints 50 episodes apart and 30 episodes cannot tell
+# 96 % from 99 % (docs/training.md, "Choosing the navigator"); 1000 cost about 3 s a time.
 name: navigator_sac
 scenario: ../scenarios/missions_train.yaml
 env: ../env/navigator.yaml
-episodes: 800
-checkpoint_every: 100
-validation_episodes: 30
+episodes: 1500
+checkpoint_every: 50
+validation_episodes: 1000
 agent:
   algorithm: sac
   actor_hidden: [256, 256]
