@@ -14,6 +14,7 @@
 
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/world.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/uav_nav_env.h"
@@ -144,7 +145,7 @@ void BM_RrtStarTrackerDecision(benchmark::State& state) {
   long long replans = 0, decisions = 0;
   auto reset = [&] {
     const uavnav::policy::Observation obs = env.Reset(seed);
-    controller.Reset(env, seed++);
+    hybrid::ResetIn(controller, env, seed++);
     ++episodes;
     return obs;
   };
@@ -156,7 +157,7 @@ void BM_RrtStarTrackerDecision(benchmark::State& state) {
       decisions += controller.tracker().stats().steps;
       obs = reset();
     }
-    obs = env.Step(controller.Act(env, obs)).observation;
+    obs = env.Step(hybrid::ActIn(controller, env, obs)).observation;
   }
   state.counters["episodes_done"] = episodes - 1;
   state.counters["success_fraction"] = static_cast<double>(successes) / std::max(1, episodes - 1);

@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "uavnav/hybrid/controller.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 
 namespace {
 
@@ -35,8 +35,8 @@ void RunStraightFlyer(benchmark::State& state, bool exhaustive) {
       obs = env.Reset(++seed);
       supervisor.Reset();
     }
-    const policy::Action a = straight.Act(env, obs);
-    obs = supervised ? supervisor.Step(env, a).observation : env.Step(a).observation;
+    const policy::Action a = hybrid::ActIn(straight, env, obs);
+    obs = supervised ? hybrid::SupervisedStep(env, supervisor, a).observation : env.Step(a).observation;
     benchmark::DoNotOptimize(obs.data());
   }
   state.SetItemsProcessed(state.iterations());

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "uavnav/experiments/benchmark.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -73,25 +74,22 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
 
   auto worker = [&](int w) {
     hybrid::UavNavEnv env(scenario, env_config);
-    std::unique_ptr<hybrid::Controller> own = controller.Clone();
-    std::unique_ptr<hybrid::SafetySupervisor> supervisor;
-    if (config.supervisor)
-      supervisor = std::make_unique<hybrid::SafetySupervisor>(config.supervisor_config);
+    // Every method flies through the flight stack, on what the UAV perceives.
+    std::optional<hybrid::SupervisorConfig> supervisor;
+    if (config.supervisor) supervisor = config.supervisor_config;
+    hybrid::FlightStack stack(controller.Clone(), supervisor);
     EpisodeRecorder recorder;
     for (int i = next++; i < config.episodes; i = next++) {
       const uint64_t seed = config.seed + static_cast<uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
-      policy::Observation obs = env.Reset(seed);
-      own->Reset(env, seed);
-      if (supervisor) supervisor->Reset();
+      env.Reset(seed);
+      hybrid::ResetFlight(env, stack, seed);
       // Recording costs one branch per step when off.
       const bool record = i < static_cast<int>(result.recordings.size());
       if (record) recorder.Begin(env, seed);
       hybrid::SupervisorDecision decision;
       while (env.running()) {
-        const policy::Action action = own->Act(env, obs);
-        obs = supervisor ? supervisor->Step(env, action, record ? &decision : nullptr).observation
-                         : env.Step(action).observation;
+        hybrid::FlyDecision(env, stack, record ? &decision : nullptr);
         if (record) recorder.Record(env, supervisor ? &decision : nullptr);
       }
       if (record) result.recordings[i] = recorder.Finish(env);
@@ -128,7 +126,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
         progress(finished, config.episodes);
       }
     }
-    if (supervisor) stats[w] = supervisor->stats();
+    if (stack.supervisor()) stats[w] = stack.supervisor()->stats();
   };
   if (threads == 1) {
     worker(0);

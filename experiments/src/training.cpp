@@ -16,6 +16,7 @@
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
@@ -120,8 +121,8 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
     demonstrator = hybrid::MakeBaselineController(config.warmup_controller, scenario, env_config);
     warmup = [&env, &demonstrator](const policy::Observation& obs,
                                    Eigen::Ref<policy::Action> action) {
-      if (env.steps() == 0) demonstrator->Reset(env, env.episode_info().seed);
-      action = demonstrator->Act(env, obs);
+      if (env.steps() == 0) hybrid::ResetIn(*demonstrator, env, env.episode_info().seed);
+      action = hybrid::ActIn(*demonstrator, env, obs);
     };
   }
   // The best validation so far decides which policy best_model.ckpt holds.

@@ -38,11 +38,40 @@ VehicleResponse UavNavEnv::Response() const {
   return response;
 }
 
-void UavNavEnv::PerceiveTruth() {
-  Perception& seen = perception_;
+const PerceivedState& UavNavEnv::true_perception() const {
+  if (truth_stale_) PerceiveTruth();
+  // Evaluating every moving obstacle is only needed by the state's readers, not the observation.
+  if (tracks_stale_) {
+    geometry::TrackAll(world_, &truth_.tracks);
+    tracks_stale_ = false;
+  }
+  return truth_;
+}
+
+const PerceivedState& UavNavEnv::observed_state() const {
+  if (estimating_) return perception_;
+  if (truth_stale_) PerceiveTruth();
+  return truth_;
+}
+
+void UavNavEnv::PerceiveTruth() const {
+  PerceivedState& seen = truth_;
+  seen.time_s = world_.time();
   seen.estimated = false;
   seen.position = state_.position;
   seen.velocity = ground_velocity();
+  seen.goal = goal();
+  seen.map = &world_;
+  seen.num_closest = num_nearest_;
+  for (int k = 0; k < num_nearest_; ++k) {
+    PerceivedObstacle& q = seen.closest[k];
+    q.obstacle = nearest_[k].obstacle;
+    q.distance_m = nearest_[k].distance_m;
+    q.nearest_point = nearest_[k].nearest_point;
+    q.center = world_.ObstaclePosition(q.obstacle);
+    q.velocity = world_.ObstacleVelocity(q.obstacle);
+  }
+  seen.min_clearance_m = min_clearance_;
   seen.ray_origin = state_.position;
   const bool moving = ReadsMovingObstacles();
   const geometry::ObstacleClearance* list = moving ? moving_.data() : nearest_.data();
@@ -55,30 +84,45 @@ void UavNavEnv::PerceiveTruth() {
     q.center = world_.ObstaclePosition(q.obstacle);
     q.velocity = world_.ObstacleVelocity(q.obstacle);
   }
-  seen.obstacles.clear();
-  seen.min_clearance_m = min_clearance_;
+  seen.ray_noise_m.fill(0.0);
+  seen.uncertainty = SensingUncertainty{};
+  truth_stale_ = false;
 }
 
 void UavNavEnv::PerceiveEstimate() {
   const DisturbanceLevel& level = disturbance_.level();
-  Perception& seen = perception_;
+  PerceivedState& seen = perception_;
   // The sensors report the state of `latency` physics steps ago (the start before t = 0).
-  const int64_t step = physics_steps_ - std::min<int64_t>(level.latency_steps, physics_steps_);
+  const int64_t delay = std::min<int64_t>(level.latency_steps, physics_steps_);
+  const int64_t step = physics_steps_ - delay;
   const UavState& past = history_[step % static_cast<int64_t>(history_.size())];
   const double t = static_cast<double>(step) * config_.dt;
+  seen.time_s = world_.time();
   seen.estimated = true;
+  seen.goal = goal();
+  seen.map = &world_;
   seen.ray_origin = past.position;
   seen.position = past.position + disturbance_.Noise(level.position_noise_m);
   seen.velocity = past.velocity + disturbance_.Noise(level.velocity_noise_mps);
-  seen.obstacles.clear();
+  seen.uncertainty.latency_s = static_cast<double>(delay) * config_.dt;
+  seen.uncertainty.position_noise_m = level.position_noise_m;
+  seen.uncertainty.velocity_noise_mps = level.velocity_noise_mps;
+  seen.uncertainty.obstacle_position_noise_m = level.obstacle_position_noise_m;
+  seen.uncertainty.obstacle_velocity_noise_mps = level.obstacle_velocity_noise_mps;
+  seen.uncertainty.response_time_s = level.response_time_s;
+  seen_.clear();
+  seen.tracks.clear();
   const auto& obstacles = scenario().obstacles();
   for (int i : world_.active()) {
     PerceivedObstacle q;
     q.obstacle = i;
     if (obstacles[i].dynamic) {
       if (disturbance_.Lost(i)) continue;
-      q.center = world_.trajectory(i).Position(t) + disturbance_.Noise(level.obstacle_position_noise_m);
-      q.velocity = world_.ObstacleVelocityAt(i, t) + disturbance_.Noise(level.obstacle_velocity_noise_mps);
+      q.center =
+          world_.trajectory(i).Position(t) + disturbance_.Noise(level.obstacle_position_noise_m);
+      q.velocity =
+          world_.ObstacleVelocityAt(i, t) + disturbance_.Noise(level.obstacle_velocity_noise_mps);
+      seen.tracks.push_back({i, q.center, q.velocity, seen.uncertainty.latency_s});
     } else {
       q.center = world_.ObstaclePosition(i);  // the map: exact
       q.velocity.setZero();
@@ -86,17 +130,22 @@ void UavNavEnv::PerceiveEstimate() {
     const geometry::ObstacleClearance c = world_.ClearanceToAtCenter(i, seen.position, q.center);
     q.distance_m = c.distance_m;
     q.nearest_point = c.nearest_point;
-    seen.obstacles.push_back(q);
+    seen_.push_back(q);
   }
-  std::stable_sort(seen.obstacles.begin(), seen.obstacles.end(),
+  std::stable_sort(seen_.begin(), seen_.end(),
                    [](const PerceivedObstacle& a, const PerceivedObstacle& b) {
                      return a.distance_m < b.distance_m;
                    });
-  seen.min_clearance_m = seen.obstacles.empty() ? std::numeric_limits<double>::infinity()
-                                                : seen.obstacles.front().distance_m;
+  seen.min_clearance_m =
+      seen_.empty() ? std::numeric_limits<double>::infinity() : seen_.front().distance_m;
+  seen.num_closest = 0;
+  for (const PerceivedObstacle& q : seen_) {
+    if (seen.num_closest == kNearestObstacles) break;
+    seen.closest[seen.num_closest++] = q;
+  }
   const bool moving_only = ReadsMovingObstacles();
   seen.num_nearest = 0;
-  for (const PerceivedObstacle& q : seen.obstacles) {
+  for (const PerceivedObstacle& q : seen_) {
     if (seen.num_nearest == kNearestObstacles) break;
     if (!moving_only || obstacles[q.obstacle].dynamic) seen.nearest[seen.num_nearest++] = q;
   }

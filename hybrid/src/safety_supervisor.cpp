@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "supervisor_internal.h"
+#include "uavnav/core/demand.h"
 
 namespace uavnav::hybrid {
 
@@ -48,19 +49,27 @@ SafetySupervisor::SafetySupervisor(SupervisorConfig config) : config_(config) {
   config_.Validate();
 }
 
+Eigen::Vector3d ProposedVelocity(const ActionFrame& frame, const EnvConfig& config,
+                                 const Eigen::Ref<const policy::Action>& action) {
+  if (action.size() != 3 || !action.allFinite()) {
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
+  return frame.ActionToVelocityCommand(config, Eigen::Vector3f(action.head<3>()));
+}
+
 void SafetySupervisor::Reset() {
   active_ = false;
   tracks_.clear();
   ++stats_.episodes;
 }
 
-Eigen::Vector3d SafetySupervisor::PredictCenter(const UavNavEnv& env, int obstacle,
+Eigen::Vector3d SafetySupervisor::PredictCenter(const PerceivedState& state, const Known& obstacle,
                                                 double dt) const {
-  const geometry::World& world = env.world();
   if (config_.prediction == PredictionMode::kOracle) {
-    return world.trajectory(obstacle).Position(world.time() + dt);
+    // Analysis only: the map's true trajectory (the simulator's; a vehicle has none).
+    return state.map->trajectory(obstacle.obstacle).Position(state.time_s + dt);
   }
-  return Extrapolate(world.ObstaclePosition(obstacle), world.ObstacleVelocity(obstacle), dt);
+  return Extrapolate(obstacle.center, obstacle.velocity, dt);
 }
 
 Eigen::Vector3d SafetySupervisor::Extrapolate(const Eigen::Vector3d& position,
@@ -68,15 +77,15 @@ Eigen::Vector3d SafetySupervisor::Extrapolate(const Eigen::Vector3d& position,
   return position + dt * velocity;
 }
 
-bool SafetySupervisor::PredictPath(const UavNavEnv& env, const Eigen::Vector3d& velocity_command,
-                                   int steps, const KinematicLimits& limits,
-                                   Eigen::Vector3d* path) const {
-  const double dt = env.config().dt;
-  const FlightVolume& volume = env.flight_volume();
+bool SafetySupervisor::PredictPath(const UavState& start, const FlightContext& context,
+                                   const Eigen::Vector3d& velocity_command, int steps,
+                                   const KinematicLimits& limits, Eigen::Vector3d* path) const {
+  const double dt = context.config.dt;
+  const FlightVolume& volume = context.volume;
   FlightVolume unbounded;
   unbounded.min = Eigen::Vector3d::Constant(-1e9);
   unbounded.max = Eigen::Vector3d::Constant(1e9);
-  UavState state = env.state();
+  UavState state = start;
   bool leaves = false;
   for (int k = 1; k <= steps; ++k) {
     const UavState previous = state;
@@ -95,28 +104,18 @@ bool SafetySupervisor::PredictPath(const UavNavEnv& env, const Eigen::Vector3d& 
   return leaves;
 }
 
-double SafetySupervisor::PredictClearance(const UavNavEnv& env, const Eigen::Vector3d* path,
-                                          int steps) const {
-  const double dt = env.config().dt;
-  double best = std::numeric_limits<double>::infinity();
-  for (int k = 1; k <= steps; ++k) {
-    for (int i : nearby_) {
-      const double c =
-          env.world().ClearanceToAtCenter(i, path[k - 1], PredictCenter(env, i, k * dt)).distance_m;
-      best = std::min(best, c);
-    }
-  }
-  return best;
+Eigen::Vector3d SafetySupervisor::ManeuverCommand(const PerceivedState& state,
+                                                  const FlightContext& context,
+                                                  Maneuver maneuver) const {
+  const bool has_threat = state.num_closest > 0;
+  const PerceivedObstacle& threat = state.closest[0];
+  return ManeuverCommandFrom(state, context, state.position, state.velocity, has_threat,
+                             threat.nearest_point, threat.distance_m, maneuver);
 }
 
-Eigen::Vector3d SafetySupervisor::ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const {
-  const bool has_threat = env.num_nearest() > 0;
-  const geometry::ObstacleClearance& threat = env.nearest_clearances()[0];
-  return ManeuverCommandFrom(env, env.position(), env.velocity(), has_threat, threat.nearest_point,
-                             threat.distance_m, maneuver);
-}
-
-Eigen::Vector3d SafetySupervisor::ManeuverCommandFrom(const UavNavEnv& env, const Eigen::Vector3d& p,
+Eigen::Vector3d SafetySupervisor::ManeuverCommandFrom(const PerceivedState& state,
+                                                      const FlightContext& context,
+                                                      const Eigen::Vector3d& p,
                                                       const Eigen::Vector3d& velocity,
                                                       bool has_threat,
                                                       const Eigen::Vector3d& threat_point,
@@ -129,12 +128,12 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommandFrom(const UavNavEnv& env, cons
     const Eigen::Vector3d d = p - threat_point;
     if (d.norm() > 1e-9) {
       away = d.normalized();
-      if (threat_distance + env.config().uav_radius_m < 0) away = -away;
+      if (threat_distance + context.config.uav_radius_m < 0) away = -away;
     }
   }
   Eigen::Vector3d heading(velocity.x(), velocity.y(), 0.0);
   if (heading.norm() < 0.1)
-    heading = Eigen::Vector3d(env.goal().x() - p.x(), env.goal().y() - p.y(), 0);
+    heading = Eigen::Vector3d(state.goal.x() - p.x(), state.goal.y() - p.y(), 0);
   heading =
       heading.norm() > 1e-9 ? Eigen::Vector3d(heading.normalized()) : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(heading);
@@ -158,24 +157,38 @@ Eigen::Vector3d SafetySupervisor::ManeuverCommandFrom(const UavNavEnv& env, cons
       break;
   }
   if (direction.norm() < 1e-9) direction = away;
-  return env.config().emergency_speed_mps * direction.normalized();
+  return context.config.emergency_speed_mps * direction.normalized();
 }
 
 int SafetySupervisor::ChooseManeuverExhaustive(
-    const UavNavEnv& env, const std::array<Eigen::Vector3d, kNumManeuvers>& commands, int steps,
+    const PerceivedState& state, const FlightContext& context,
+    const std::array<Eigen::Vector3d, kNumManeuvers>& commands, int steps,
     SupervisorDecision* decision) {
-  const geometry::World& world = env.world();
+  const geometry::World& map = *state.map;
+  const double dt = context.config.dt;
   // Only obstacles that can come near within the horizon take part in the predictions.
   nearby_.clear();
-  for (int i : world.active()) {
-    if (world.ClearanceTo(i, env.position()).distance_m < config_.prediction_range_m)
-      nearby_.push_back(i);
-  }
+  ForEachKnown(state, [&](const Known& q) {
+    if (map.ClearanceToAtCenter(q.obstacle, state.position, q.center).distance_m <
+        config_.prediction_range_m) {
+      nearby_.push_back(q);
+    }
+  });
   paths_.resize(steps);
+  const UavState start{state.position, state.velocity};
   int best = -1, best_any = -1;
   for (int k = 0; k < kNumManeuvers; ++k) {
-    const bool leaves = PredictPath(env, commands[k], steps, env.emergency_limits(), paths_.data());
-    decision->predicted_clearance[k] = PredictClearance(env, paths_.data(), steps);
+    const bool leaves =
+        PredictPath(start, context, commands[k], steps, context.emergency_limits, paths_.data());
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int n = 1; n <= steps; ++n) {
+      for (const Known& q : nearby_) {
+        lowest = std::min(lowest, map.ClearanceToAtCenter(q.obstacle, paths_[n - 1],
+                                                          PredictCenter(state, q, n * dt))
+                                      .distance_m);
+      }
+    }
+    decision->predicted_clearance[k] = lowest;
     if (best_any < 0 ||
         decision->predicted_clearance[k] > decision->predicted_clearance[best_any]) {
       best_any = k;
@@ -188,41 +201,47 @@ int SafetySupervisor::ChooseManeuverExhaustive(
   return best < 0 ? best_any : best;  // every maneuver leaves the flight volume: least bad
 }
 
-SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
-                                            const Eigen::Ref<const policy::Action>& proposed) {
-  if (config_.view == SupervisorView::kEstimate && env.perception().estimated) {
-    return DecideOnEstimate(env, proposed);
-  }
-  SupervisorDecision decision;
-  const double safety = env.config().safety_distance_m;
-  const double threshold = config_.trigger_ratio * safety;
-  const double clearance = env.min_clearance();
-  const geometry::World& world = env.world();
+SupervisorDecision SafetySupervisor::Decide(const PerceivedState& state,
+                                            const FlightContext& context,
+                                            const Eigen::Vector3d& proposed_velocity) {
+  UAVNAV_DEMAND(state.map != nullptr, "SafetySupervisor::Decide: the perceived state has no map");
+  if (state.estimated) return DecideOnEstimate(state, context, proposed_velocity);
+  return DecideOnTruth(state, context, proposed_velocity);
+}
 
-  if (proposed.size() != env.action_dim() || !proposed.allFinite()) {
+SupervisorDecision SafetySupervisor::DecideOnTruth(const PerceivedState& state,
+                                                   const FlightContext& context,
+                                                   const Eigen::Vector3d& proposed_velocity) {
+  SupervisorDecision decision;
+  const double safety = context.config.safety_distance_m;
+  const double threshold = config_.trigger_ratio * safety;
+  const double clearance = state.min_clearance_m;
+  const geometry::World& map = *state.map;
+  const UavState now{state.position, state.velocity};
+
+  if (!proposed_velocity.allFinite()) {
     decision.trigger = Trigger::kNonFiniteAction;
   } else if (clearance < threshold) {
     decision.trigger = Trigger::kClearance;
   } else if (active_ && clearance <= safety) {
     decision.trigger = Trigger::kHysteresis;
   } else {
-    // One step of the proposed action, obstacles moved by the prediction model.
-    const Eigen::Vector3f clipped = proposed.head<3>().cwiseMax(-1.0f).cwiseMin(1.0f);
-    const UavState next =
-        PredictKinematics(env.state(), env.ActionToVelocityCommand(clipped), env.policy_limits(),
-                          env.flight_volume(), env.config().dt);
+    // One step of the proposed command, obstacles moved by the prediction model.
+    const UavState next = PredictKinematics(now, proposed_velocity, context.policy_limits,
+                                            context.volume, context.config.dt);
     bool below = false;
     if (exhaustive_) {
       double next_clearance = std::numeric_limits<double>::infinity();
-      for (int i : world.active()) {
+      ForEachKnown(state, [&](const Known& q) {
         next_clearance = std::min(
             next_clearance,
-            world.ClearanceToAtCenter(i, next.position, PredictCenter(env, i, env.config().dt))
+            map.ClearanceToAtCenter(q.obstacle, next.position,
+                                    PredictCenter(state, q, context.config.dt))
                 .distance_m);
-      }
+      });
       below = next_clearance < threshold;
     } else {
-      below = PredictedBelow(env, next.position, threshold);
+      below = PredictedBelow(state, context, next.position, threshold);
     }
     if (below) decision.trigger = Trigger::kPredicted;
   }
@@ -233,15 +252,16 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   decision.intervention_started = !active_;
   active_ = true;
 
-  const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / env.config().dt)));
+  const int steps =
+      std::max(1, static_cast<int>(std::lround(config_.horizon_s / context.config.dt)));
   std::array<Eigen::Vector3d, kNumManeuvers> commands;
-  for (int k = 0; k < kNumManeuvers; ++k) commands[k] = ManeuverCommand(env, kManeuvers[k]);
+  for (int k = 0; k < kNumManeuvers; ++k) commands[k] = ManeuverCommand(state, context, kManeuvers[k]);
   int best = -1;
   if (exhaustive_) {
-    best = ChooseManeuverExhaustive(env, commands, steps, &decision);
+    best = ChooseManeuverExhaustive(state, context, commands, steps, &decision);
   } else {
-    FindNearby(env);
-    best = ChooseManeuver(env, commands, steps, &decision);
+    FindNearby(state);
+    best = ChooseManeuver(state, context, commands, steps, &decision);
   }
   decision.maneuver = kManeuvers[best];
   decision.velocity_command = commands[best];
@@ -250,42 +270,23 @@ SupervisorDecision SafetySupervisor::Decide(const UavNavEnv& env,
   return decision;
 }
 
-policy::StepResult SafetySupervisor::Step(UavNavEnv& env,
-                                          const Eigen::Ref<const policy::Action>& proposed,
-                                          SupervisorDecision* decision_out) {
-  // The supervisor decides before every physics substep of the decision (action_repeat).
-  const policy::Action held = proposed;
-  int interventions = 0;
-  bool supervised = false;
-  SupervisorDecision reported;
-  const UavNavEnv::SubstepHook hook = [&](const UavNavEnv& e, UavNavEnv::SubstepCommand* command) {
-    const SupervisorDecision decision = Decide(e, held);
-    if (decision.supervising()) {
-      command->velocity = decision.velocity_command;
-      command->limits = e.emergency_limits();
-      supervised = true;
-      interventions += decision.intervention_started;
-      ++stats_.supervised_steps;
-      stats_.interventions += decision.intervention_started;
-      ++stats_.maneuver_steps[static_cast<int>(decision.maneuver)];
-      ++stats_.trigger_steps[static_cast<int>(decision.trigger)];
-      stats_.fallbacks += decision.fallback;
-    }
-    if (decision.supervising() || !reported.supervising()) reported = decision;
-    ++stats_.steps;
-    stats_.min_clearance_m = std::min(stats_.min_clearance_m, e.min_clearance());
-  };
-  policy::StepResult result;
-  if (held.size() == env.action_dim() && held.allFinite()) {
-    result = env.Step(held, hook);
-  } else {
-    // Every substep triggers (kNonFiniteAction): the hook replaces this placeholder command.
-    result = env.StepVelocityCommand(Eigen::Vector3d::Zero(), env.policy_limits(), hook);
+SupervisorDecision SafetySupervisor::Supervise(const PerceivedState& state,
+                                               const FlightContext& context,
+                                               const Eigen::Vector3d& proposed_velocity) {
+  const SupervisorDecision decision = Decide(state, context, proposed_velocity);
+  if (decision.supervising()) {
+    ++stats_.supervised_steps;
+    stats_.interventions += decision.intervention_started;
+    ++stats_.maneuver_steps[static_cast<int>(decision.maneuver)];
+    ++stats_.trigger_steps[static_cast<int>(decision.trigger)];
+    stats_.fallbacks += decision.fallback;
   }
-  if (supervised) env.RecordSupervisedStep(interventions);
-  stats_.min_clearance_m = std::min(stats_.min_clearance_m, env.min_clearance());
-  if (decision_out) *decision_out = reported;
-  return result;
+  ++stats_.steps;
+  return decision;
+}
+
+void SafetySupervisor::ObserveClearance(double clearance_m) {
+  stats_.min_clearance_m = std::min(stats_.min_clearance_m, clearance_m);
 }
 
 }  // namespace uavnav::hybrid

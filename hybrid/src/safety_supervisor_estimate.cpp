@@ -1,6 +1,6 @@
 // The safety supervisor on the estimate (DESIGN §12): what it would have on a real UAV.
 //
-// It reads UavNavEnv::perception() (the estimate the policy reads), never the truth, and:
+// It reads the PerceivedState (the estimate the policy reads), never the truth, and:
 //  - compensates the latency it is told: the UAV and every obstacle moved forward by
 //    latency · dt at their estimated velocities;
 //  - keeps a track per obstacle: a lost one coasts at its last velocity from where it was last
@@ -16,43 +16,51 @@
 #include <cmath>
 #include <limits>
 
-#include "uavnav/hybrid/safety_supervisor.h"
-
 #include "supervisor_internal.h"
+#include "uavnav/hybrid/safety_supervisor.h"
 
 namespace uavnav::hybrid {
 
 using internal::Inside;
 using internal::kManeuvers;
 
-SupervisorDecision SafetySupervisor::DecideOnEstimate(
-    const UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed) {
-  const UavNavEnv::Perception& seen = env.perception();
-  const DisturbanceLevel& level = env.disturbance().level();
-  const geometry::World& world = env.world();  // shapes and the map only, never positions
-  const double dt = env.config().dt;
-  const double now = env.time();
-  const double latency_s = std::min<double>(level.latency_steps, env.physics_steps()) * dt;
+SupervisorDecision SafetySupervisor::DecideOnEstimate(const PerceivedState& state,
+                                                      const FlightContext& context,
+                                                      const Eigen::Vector3d& proposed_velocity) {
+  const SensingUncertainty& told_level = state.uncertainty;
+  const geometry::World& world = *state.map;  // shapes and the static map only
+  const double dt = context.config.dt;
+  const double now = state.time_s;
+  const double latency_s = told_level.latency_s;
 
   // Own state now: the estimate moved on by the latency.
   UavState self;
-  self.position = seen.position + latency_s * seen.velocity;
-  self.velocity = seen.velocity;
-  // The tracks: refreshed where seen, coasting where lost.
-  tracks_.resize(env.scenario().obstacles().size());
-  for (const UavNavEnv::PerceivedObstacle& q : seen.obstacles) {
-    tracks_[q.obstacle] = {true, q.center, q.velocity, now - latency_s};
+  self.position = state.position + latency_s * state.velocity;
+  self.velocity = state.velocity;
+  // The tracks: the map's static obstacles exact, tracked ones refreshed where seen, coasting
+  // where lost.
+  const auto& obstacles = world.scenario().obstacles();
+  tracks_.resize(obstacles.size());
+  for (int i : world.active()) {
+    if (!obstacles[i].dynamic) {
+      tracks_[i] = {true, world.ObstaclePosition(i), Eigen::Vector3d::Zero(), now - latency_s};
+    }
   }
-  const double lag_m = level.response_time_s * self.velocity.norm();
+  for (const geometry::TrackedObstacle& q : state.tracks) {
+    tracks_.at(q.obstacle) = {true, q.center, q.velocity, now - q.age_s};
+  }
+  const double lag_m = told_level.response_time_s * self.velocity.norm();
   believed_.clear();
   for (int i : world.active()) {
     const Track& t = tracks_[i];
     if (!t.known) continue;  // never seen yet: nothing to go on
     const double age = now - t.seen_at_s;
-    const bool moving = env.scenario().obstacles()[i].dynamic;
+    const bool moving = obstacles[i].dynamic;
     const double obstacle_sigma =
-        moving ? level.obstacle_position_noise_m + age * level.obstacle_velocity_noise_mps : 0.0;
-    const double own_sigma = level.position_noise_m + latency_s * level.velocity_noise_mps;
+        moving ? told_level.obstacle_position_noise_m + age * told_level.obstacle_velocity_noise_mps
+               : 0.0;
+    const double own_sigma =
+        told_level.position_noise_m + latency_s * told_level.velocity_noise_mps;
     Believed b;
     b.obstacle = i;
     b.center = t.center + age * t.velocity;
@@ -67,13 +75,14 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(
   };
 
   SupervisorDecision decision;
-  const double safety = env.config().safety_distance_m;
+  const double safety = context.config.safety_distance_m;
   const double threshold = config_.trigger_ratio * safety;
   double current = std::numeric_limits<double>::infinity();
   const Believed* threat = nullptr;
   geometry::ObstacleClearance threat_clearance;
   for (const Believed& b : believed_) {
-    const geometry::ObstacleClearance c = world.ClearanceToAtCenter(b.obstacle, self.position, b.center);
+    const geometry::ObstacleClearance c =
+        world.ClearanceToAtCenter(b.obstacle, self.position, b.center);
     if (c.distance_m - b.margin_m < current) {
       current = c.distance_m - b.margin_m;
       threat = &b;
@@ -81,19 +90,19 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(
     }
   }
   VehicleResponse told;
-  told.time_constant_s = level.response_time_s;
-  if (proposed.size() != env.action_dim() || !proposed.allFinite()) {
+  told.time_constant_s = told_level.response_time_s;
+  if (!proposed_velocity.allFinite()) {
     decision.trigger = Trigger::kNonFiniteAction;
   } else if (current < threshold) {
     decision.trigger = Trigger::kClearance;
   } else if (active_ && current <= safety) {
     decision.trigger = Trigger::kHysteresis;
   } else {
-    const Eigen::Vector3f clipped = proposed.head<3>().cwiseMax(-1.0f).cwiseMin(1.0f);
-    const UavState next = PredictKinematics(self, env.ActionToVelocityCommand(clipped),
-                                            env.policy_limits(), env.flight_volume(), dt, told);
+    const UavState next =
+        PredictKinematics(self, proposed_velocity, context.policy_limits, context.volume, dt, told);
     double next_clearance = std::numeric_limits<double>::infinity();
-    for (const Believed& b : believed_) next_clearance = std::min(next_clearance, clearance(b, next.position, dt));
+    for (const Believed& b : believed_)
+      next_clearance = std::min(next_clearance, clearance(b, next.position, dt));
     if (next_clearance < threshold) decision.trigger = Trigger::kPredicted;
   }
   if (decision.trigger == Trigger::kNone) {
@@ -109,24 +118,26 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(
     if (clearance(b, self.position, 0.0) < config_.prediction_range_m) nearby.push_back(&b);
   }
   const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon_s / dt)));
-  const KinematicLimits& limits = env.emergency_limits();
-  const FlightVolume& volume = env.flight_volume();
+  const KinematicLimits& limits = context.emergency_limits;
+  const FlightVolume& volume = context.volume;
   FlightVolume unbounded;
   unbounded.min = Eigen::Vector3d::Constant(-1e9);
   unbounded.max = Eigen::Vector3d::Constant(1e9);
   int best = -1, best_any = -1;
   std::array<Eigen::Vector3d, kNumManeuvers> commands;
   for (int k = 0; k < kNumManeuvers; ++k) {
-    commands[k] = ManeuverCommandFrom(env, self.position, self.velocity, threat != nullptr,
-                                      threat_clearance.nearest_point, threat_clearance.distance_m,
-                                      kManeuvers[k]);
+    commands[k] = ManeuverCommandFrom(state, context, self.position, self.velocity,
+                                      threat != nullptr, threat_clearance.nearest_point,
+                                      threat_clearance.distance_m, kManeuvers[k]);
     UavState state = self;
     double worst = std::numeric_limits<double>::infinity();
     bool leaves = false;
     for (int n = 1; n <= steps; ++n) {
-      leaves |= !Inside(volume, PredictKinematics(state, commands[k], limits, unbounded, dt, told).position);
+      leaves |= !Inside(
+          volume, PredictKinematics(state, commands[k], limits, unbounded, dt, told).position);
       state = PredictKinematics(state, commands[k], limits, volume, dt, told);
-      for (const Believed* b : nearby) worst = std::min(worst, clearance(*b, state.position, n * dt));
+      for (const Believed* b : nearby)
+        worst = std::min(worst, clearance(*b, state.position, n * dt));
     }
     decision.predicted_clearance[k] = worst;
     if (best_any < 0 || worst > decision.predicted_clearance[best_any]) best_any = k;

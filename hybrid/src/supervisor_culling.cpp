@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "supervisor_internal.h"
 #include "uavnav/hybrid/safety_supervisor.h"
 
 namespace uavnav::hybrid {
@@ -24,102 +25,113 @@ int SmallestBelow(const double* values, int n, double limit) {
 
 }  // namespace
 
-bool SafetySupervisor::PredictedBelow(const UavNavEnv& env, const Eigen::Vector3d& next,
-                                      double threshold) const {
-  const geometry::World& world = env.world();
-  const double dt = env.config().dt;
+bool SafetySupervisor::PredictedBelow(const PerceivedState& state, const FlightContext& context,
+                                      const Eigen::Vector3d& next, double threshold) const {
+  const geometry::World& map = *state.map;
+  const double dt = context.config.dt;
+  const bool oracle = config_.prediction == PredictionMode::kOracle;
+  // How far an obstacle's predicted centre can be from where it is now: its tracked velocity
+  // over dt (the oracle: the map's trajectory speed bound).
+  double max_speed = 0.0;
+  if (oracle) {
+    max_speed = map.max_speed_bound();
+  } else {
+    for (const geometry::TrackedObstacle& t : state.tracks) {
+      max_speed = std::max(max_speed, t.velocity.norm());
+    }
+  }
   // An obstacle's predicted clearance is at least its clearance now less how far the UAV and
-  // (by either prediction model) the obstacle can move in dt: clearance is 1-Lipschitz in the
-  // UAV-to-centre vector. The env knows its nearest obstacles' clearances exactly; every other
-  // one is at least as far as the last of them.
-  const double reach = (next - env.position()).norm() + dt * world.max_speed_bound() +
-                       2 * kPredictionSlackM;
-  const int listed = env.num_nearest();
-  const auto& nearest = env.nearest_clearances();
-  const auto below = [&](int i) {
-    const Eigen::Vector3d center = PredictCenter(env, i, dt);
-    if (world.TightClearanceLowerBound(i, next, center) >= threshold) return false;
-    return world.ClearanceToAtCenter(i, next, center).distance_m < threshold;
+  // the obstacle can move in dt: clearance is 1-Lipschitz in the UAV-to-centre vector. The
+  // state lists its nearest obstacles exactly; every other one is at least as far as the last.
+  const double reach = (next - state.position).norm() + dt * max_speed + 2 * kPredictionSlackM;
+  const int listed = state.num_closest;
+  const auto& nearest = state.closest;
+  const auto below = [&](const Known& q) {
+    const Eigen::Vector3d center = PredictCenter(state, q, dt);
+    if (map.TightClearanceLowerBound(q.obstacle, next, center) >= threshold) return false;
+    return map.ClearanceToAtCenter(q.obstacle, next, center).distance_m < threshold;
   };
   for (int k = 0; k < listed; ++k) {
-    if (nearest[k].distance_m - reach < threshold && below(nearest[k].obstacle)) return true;
+    if (nearest[k].distance_m - reach < threshold &&
+        below(Known{nearest[k].obstacle, nearest[k].center, nearest[k].velocity})) {
+      return true;
+    }
   }
-  if (listed < UavNavEnv::kNearestObstacles || nearest[listed - 1].distance_m - reach >= threshold) {
-    return false;  // every active obstacle is listed, or the others are too far
+  if (listed < kObservedObstacles || nearest[listed - 1].distance_m - reach >= threshold) {
+    return false;  // every known obstacle is listed, or the others are too far
   }
-  const double extrapolation = config_.prediction == PredictionMode::kOracle ? 0.0 : dt;
-  for (int i : world.active()) {
-    bool is_listed = false;
-    for (int k = 0; k < listed; ++k) is_listed |= nearest[k].obstacle == i;
-    if (is_listed || world.SweepLowerBound(i, next, extrapolation) >= threshold) continue;
-    if (below(i)) return true;
-  }
-  return false;
+  bool found = false;
+  ForEachKnown(state, [&](const Known& q) {
+    if (found) return;
+    for (int k = 0; k < listed; ++k) {
+      if (nearest[k].obstacle == q.obstacle) return;
+    }
+    // A bound at its centre now, less its displacement (the oracle: its whole path's sphere).
+    const double bound = oracle ? map.SweepLowerBound(q.obstacle, next, 0.0)
+                                : map.ClearanceLowerBound(q.obstacle, next, q.center) -
+                                      dt * q.velocity.norm() - kPredictionSlackM;
+    if (bound >= threshold) return;
+    found = below(q);
+  });
+  return found;
 }
 
-void SafetySupervisor::FindNearby(const UavNavEnv& env) {
-  const geometry::World& world = env.world();
-  const Eigen::Vector3d& p = env.position();
+void SafetySupervisor::FindNearby(const PerceivedState& state) {
+  const geometry::World& map = *state.map;
+  const Eigen::Vector3d& p = state.position;
   const double range = config_.prediction_range_m;
   nearby_.clear();
-  nearby_centers_.clear();
   nearby_bounds_.clear();
-  // Beyond the env's nearest obstacles, every one is at least as far as the last of them.
-  const int listed = env.num_nearest();
-  const bool others_far = listed < UavNavEnv::kNearestObstacles ||
-                          env.nearest_clearances()[listed - 1].distance_m >= range;
-  for (int i : world.active()) {
+  // Beyond the state's nearest obstacles, every one is at least as far as the last of them.
+  const int listed = state.num_closest;
+  const bool others_far =
+      listed < kObservedObstacles || state.closest[listed - 1].distance_m >= range;
+  ForEachKnown(state, [&](const Known& q) {
     if (others_far) {
       bool is_listed = false;
-      for (int k = 0; k < listed; ++k) is_listed |= env.nearest_clearances()[k].obstacle == i;
-      if (!is_listed) continue;
+      for (int k = 0; k < listed; ++k) is_listed |= state.closest[k].obstacle == q.obstacle;
+      if (!is_listed) return;
     }
-    if (world.SweepLowerBound(i, p, 0.0) >= range) continue;
-    const Eigen::Vector3d center = world.ObstaclePosition(i);
-    const double lower = world.TightClearanceLowerBound(i, p, center);
-    if (lower >= range) continue;
+    if (map.ClearanceLowerBound(q.obstacle, p, q.center) >= range) return;
+    const double lower = map.TightClearanceLowerBound(q.obstacle, p, q.center);
+    if (lower >= range) return;
     // Near for sure below the upper bound; otherwise the exact clearance decides.
-    if (!(world.ClearanceUpperBound(i, p, center) < range) &&
-        !(world.ClearanceTo(i, p).distance_m < range)) {
-      continue;
+    if (!(map.ClearanceUpperBound(q.obstacle, p, q.center) < range) &&
+        !(map.ClearanceToAtCenter(q.obstacle, p, q.center).distance_m < range)) {
+      return;
     }
-    nearby_.push_back(i);
-    nearby_centers_.push_back(center);
+    nearby_.push_back(q);
     nearby_bounds_.push_back(lower);
-  }
+  });
 }
 
-int SafetySupervisor::ChooseManeuver(const UavNavEnv& env,
+int SafetySupervisor::ChooseManeuver(const PerceivedState& state, const FlightContext& context,
                                      const std::array<Eigen::Vector3d, kNumManeuvers>& commands,
                                      int steps, SupervisorDecision* decision) {
-  const geometry::World& world = env.world();
-  const double dt = env.config().dt;
+  const double dt = context.config.dt;
   const size_t n = nearby_.size();
   // The obstacles' predicted centres, once for every maneuver, and how far each moves.
   predicted_centers_.resize(static_cast<size_t>(steps) * n);
   nearby_drifts_.assign(n, 0.0);
   for (size_t j = 0; j < n; ++j) {
-    const int i = nearby_[j];
-    const bool oracle = config_.prediction == PredictionMode::kOracle;
-    const Eigen::Vector3d velocity = oracle ? Eigen::Vector3d::Zero() : world.ObstacleVelocity(i);
     for (int k = 1; k <= steps; ++k) {
-      const Eigen::Vector3d c = oracle ? PredictCenter(env, i, k * dt)
-                                       : Extrapolate(nearby_centers_[j], velocity, k * dt);
+      const Eigen::Vector3d c = PredictCenter(state, nearby_[j], k * dt);
       predicted_centers_[j * static_cast<size_t>(steps) + (k - 1)] = c;
-      nearby_drifts_[j] = std::max(nearby_drifts_[j], (c - nearby_centers_[j]).norm());
+      nearby_drifts_[j] = std::max(nearby_drifts_[j], (c - nearby_[j].center).norm());
     }
   }
   // Every maneuver's path (needed to know which stay inside) and its largest displacement.
+  const UavState start{state.position, state.velocity};
   paths_.resize(static_cast<size_t>(kNumManeuvers) * steps);
   std::array<bool, kNumManeuvers> leaves{};
   bool any_inside = false;
   for (int m = 0; m < kNumManeuvers; ++m) {
     Eigen::Vector3d* path = paths_.data() + static_cast<size_t>(m) * steps;
-    leaves[m] = PredictPath(env, commands[m], steps, env.emergency_limits(), path);
+    leaves[m] = PredictPath(start, context, commands[m], steps, context.emergency_limits, path);
     any_inside |= !leaves[m];
     path_drifts_[m] = 0.0;
     for (int k = 0; k < steps; ++k) {
-      path_drifts_[m] = std::max(path_drifts_[m], (path[k] - env.position()).norm());
+      path_drifts_[m] = std::max(path_drifts_[m], (path[k] - state.position).norm());
     }
   }
   // The first largest predicted clearance among the maneuvers that stay inside (all of them
@@ -131,7 +143,7 @@ int SafetySupervisor::ChooseManeuver(const UavNavEnv& env,
       continue;
     }
     const double to_beat = best < 0 ? -kInf : decision->predicted_clearance[best];
-    decision->predicted_clearance[m] = PathClearance(env, m, steps, to_beat);
+    decision->predicted_clearance[m] = PathClearance(state, m, steps, to_beat);
     if (best < 0 || decision->predicted_clearance[m] > decision->predicted_clearance[best]) {
       best = m;
     }
@@ -139,8 +151,9 @@ int SafetySupervisor::ChooseManeuver(const UavNavEnv& env,
   return best;
 }
 
-double SafetySupervisor::PathClearance(const UavNavEnv& env, int m, int steps, double to_beat) {
-  const geometry::World& world = env.world();
+double SafetySupervisor::PathClearance(const PerceivedState& state, int m, int steps,
+                                       double to_beat) {
+  const geometry::World& map = *state.map;
   const int n = static_cast<int>(nearby_.size());
   const Eigen::Vector3d* path = paths_.data() + static_cast<size_t>(m) * steps;
   // scratch: [0, n) the obstacles' bounds over the whole horizon (the bound now less both
@@ -155,14 +168,14 @@ double SafetySupervisor::PathClearance(const UavNavEnv& env, int m, int steps, d
   // clearance found.
   for (int j; (j = SmallestBelow(horizon, n, lowest)) >= 0;) {
     horizon[j] = kInf;
-    const int i = nearby_[j];
+    const int i = nearby_[j].obstacle;
     const Eigen::Vector3d* centers = predicted_centers_.data() + static_cast<size_t>(j) * steps;
     for (int k = 0; k < steps; ++k) {
-      per_step[k] = world.TightClearanceLowerBound(i, path[k], centers[k]);
+      per_step[k] = map.TightClearanceLowerBound(i, path[k], centers[k]);
     }
     for (int k; (k = SmallestBelow(per_step, steps, lowest)) >= 0;) {
       per_step[k] = kInf;
-      lowest = std::min(lowest, world.ClearanceToAtCenter(i, path[k], centers[k]).distance_m);
+      lowest = std::min(lowest, map.ClearanceToAtCenter(i, path[k], centers[k]).distance_m);
       if (lowest <= to_beat) return lowest;  // cannot win: stop
     }
   }

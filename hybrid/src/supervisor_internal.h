@@ -20,3 +20,20 @@ inline bool Inside(const FlightVolume& volume, const Eigen::Vector3d& p) {
 }
 
 }  // namespace uavnav::hybrid::internal
+
+namespace uavnav::hybrid {
+
+template <typename Visit>
+void SafetySupervisor::ForEachKnown(const PerceivedState& state, Visit visit) {
+  const geometry::World& map = *state.map;
+  const auto& obstacles = map.scenario().obstacles();
+  for (int i : map.active()) {
+    if (obstacles[i].dynamic) continue;
+    visit(Known{i, map.ObstaclePosition(i), Eigen::Vector3d::Zero()});
+  }
+  for (const geometry::TrackedObstacle& t : state.tracks) {
+    visit(Known{t.obstacle, t.center, t.velocity});
+  }
+}
+
+}  // namespace uavnav::hybrid

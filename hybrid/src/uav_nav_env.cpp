@@ -38,34 +38,21 @@ UavNavEnv::UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConf
       config_(Validated(config)),
       path_check_(planning::MakeLayoutPathCheck()),
       world_(scenario_, config_.uav_radius_m),
-      policy_limits_(KinematicLimits::Policy(config_)),
-      emergency_limits_(KinematicLimits::Emergency(config_)) {
+      builder_(config_) {
   SetFlightVolume(*scenario_);
   recent_positions_.assign(config_.hover_window, Eigen::Vector3d::Zero());
 }
 
 void UavNavEnv::SetFlightVolume(const geometry::Scenario& scenario) {
-  volume_.min = scenario.bounds_min();
-  volume_.max = scenario.bounds_max();
-  volume_.min.z() = std::max(volume_.min.z(), scenario.min_altitude());
-  const Eigen::Vector3d size = scenario.bounds_max() - scenario.bounds_min();
-  position_scale_ = size.cwiseInverse();
-  goal_scale_ = 1.0 / size.maxCoeff();
+  context_ = FlightContext::For(config_, scenario);
+  // The observation's origin is the file's bounds (a layout's own area only scales it).
+  context_.observation_origin = scenario_->bounds_min();
 }
 
-int UavNavEnv::observation_dim() const {
-  switch (config_.observation) {
-    case ObservationType::kPaper15:
-      return 15;
-    case ObservationType::kExtended27:
-      return 27;
-    case ObservationType::kRays:
-      return 27 + kRayCount;
-    case ObservationType::kEgocentric:
-    case ObservationType::kEgocentricWorld:
-      return 25 + kRayCount;
-  }
-  return 0;
+policy::Observation UavNavEnv::CurrentObservation() const {
+  policy::Observation observation(observation_dim());
+  WriteObservation(&observation);
+  return observation;
 }
 
 policy::Observation UavNavEnv::Reset(uint64_t seed) {
@@ -86,17 +73,11 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   }
   world_.SetTime(0.0);
   ResetDisturbances(seed);
-  // Static obstacles do not move: prepare their ray geometry once per episode.
-  if (ReadsRays(config_.observation)) {
-    static_rays_ = geometry::RayScene::FromWorld(world_, geometry::RayTargets::kStatic);
-  }
+  builder_.Reset(world_, context_);
   physics_steps_ = 0;
   state_.position = scenario().start();
   state_.velocity.setZero();
   goal_distance_ = (goal() - state_.position).norm();
-  frame_yaw_ = 0.0;
-  frame_cos_ = 1.0;
-  frame_sin_ = 0.0;
   last_terms_ = RewardTerms{};
   info_ = EpisodeInfo{};
   info_.seed = seed;
@@ -109,12 +90,8 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   recent_count_ = 0;
   RememberPosition(state_.position);
   UpdateClearances();
-  if (estimating_) {
-    PerceiveEstimate();
-  } else {
-    PerceiveTruth();
-  }
-  UpdateFrame();
+  if (estimating_) PerceiveEstimate();
+  builder_.UpdateFrame(observed_state());
   info_.min_clearance_m = min_clearance_;
   RecordFinalState();
   reset_done_ = true;
@@ -145,7 +122,8 @@ policy::StepResult UavNavEnv::Step(const Eigen::Ref<const policy::Action>& actio
     throw std::invalid_argument("UavNavEnv::Step: action has a non-finite entry");
   }
   CheckCanStep();
-  const SubstepCommand command{ActionToVelocityCommand(Eigen::Vector3f(action)), policy_limits_};
+  const SubstepCommand command{ActionToVelocityCommand(Eigen::Vector3f(action)),
+                               context_.policy_limits};
   return Advance(command, hook ? &hook : nullptr);
 }
 
@@ -197,11 +175,12 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
     }
     const Eigen::Vector3d previous_position = state_.position;
     if (disturbed_) {
-      state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt,
-                                 Response());
+      state_ = PredictKinematics(state_, substep.velocity, substep.limits, context_.volume,
+                                 config_.dt, Response());
       if (wind_on_) disturbance_.AdvanceWind(config_.dt);
     } else {
-      state_ = PredictKinematics(state_, substep.velocity, substep.limits, volume_, config_.dt);
+      state_ = PredictKinematics(state_, substep.velocity, substep.limits, context_.volume,
+                                 config_.dt);
     }
     ++physics_steps_;
     // Time from the step count, not a running sum, so that it does not drift.
@@ -272,10 +251,8 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
     // A new decision: tracks are lost and regained, and the observation is a fresh estimate.
     disturbance_.AdvanceTracks(moving_active_, static_cast<int>(scenario().obstacles().size()));
     PerceiveEstimate();
-  } else {
-    PerceiveTruth();
   }
-  UpdateFrame();
+  builder_.UpdateFrame(observed_state());
 
   result.observation.resize(observation_dim());
   WriteObservation(&result.observation);
@@ -316,6 +293,8 @@ void UavNavEnv::UpdateClearances() {
                     moving_.data(), &num_moving_);
   }
   min_clearance_ = num_nearest_ > 0 ? nearest_[0].distance_m : kInf;
+  truth_stale_ = true;
+  tracks_stale_ = true;
 }
 
 }  // namespace uavnav::hybrid

@@ -63,9 +63,16 @@ void PotentialField::Reset(const Eigen::Vector3d& /*start*/, const Eigen::Vector
   goal_ = goal;
 }
 
+Eigen::Vector3d PotentialField::Command(double t, const Eigen::Vector3d& p,
+                                        const Eigen::Vector3d& v, const geometry::World& world) const {
+  return Command(t, p, v, world, geometry::TrackAll(world));
+}
+
 Eigen::Vector3d PotentialField::Command(double /*t*/, const Eigen::Vector3d& p,
                                         const Eigen::Vector3d& /*v*/,
-                                        const geometry::World& world) const {
+                                        const geometry::World& map,
+                                        const std::vector<geometry::TrackedObstacle>& tracks) const {
+  const geometry::World& world = map;
   const PotentialFieldConfig& c = config_;
   if (!p.allFinite()) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d to_goal = goal_ - p;
@@ -79,16 +86,29 @@ Eigen::Vector3d PotentialField::Command(double /*t*/, const Eigen::Vector3d& p,
     Eigen::Vector3d normal;
     double margin_m;
   };
+  // The map's static obstacles, then the tracks (World::Clearances' order when every moving
+  // obstacle is tracked).
   std::vector<geometry::ObstacleClearance> clearances;
-  world.Clearances(p, &clearances);
+  std::vector<Eigen::Vector3d> centers;
+  const auto& obstacles = map.scenario().obstacles();
+  for (int i : map.active()) {
+    if (obstacles[i].dynamic) continue;
+    clearances.push_back(map.ClearanceTo(i, p));
+    centers.push_back(map.ObstaclePosition(i));
+  }
+  for (const geometry::TrackedObstacle& track : tracks) {
+    clearances.push_back(map.ClearanceToAtCenter(track.obstacle, p, track.center));
+    centers.push_back(track.center);
+  }
   std::vector<Influence> influences;
-  for (const geometry::ObstacleClearance& oc : clearances) {
+  for (size_t n = 0; n < clearances.size(); ++n) {
+    const geometry::ObstacleClearance& oc = clearances[n];
     const double margin = oc.distance_m - c.safety_distance_m;
     // Outward normal: from the nearest surface point to the UAV centre, unless the centre is
     // inside the obstacle, where that direction flips; then away from the obstacle's centre.
     Eigen::Vector3d normal = p - oc.nearest_point;
     if (oc.distance_m + world.uav_radius() <= 1e-6 || normal.norm() < 1e-9) {
-      normal = p - world.ObstaclePosition(oc.obstacle);
+      normal = p - centers[n];
     }
     if (normal.norm() < 1e-9) normal = Eigen::Vector3d::UnitZ();
     normal.normalize();

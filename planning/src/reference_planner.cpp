@@ -251,6 +251,18 @@ std::vector<SphereObstacle> DynamicObstaclesAsSpheres(const geometry::World& wor
   return spheres;
 }
 
+std::vector<SphereObstacle> TracksAsSpheres(const geometry::Scenario& scenario,
+                                            const std::vector<geometry::TrackedObstacle>& tracks,
+                                            double margin_m) {
+  std::vector<SphereObstacle> spheres;
+  spheres.reserve(tracks.size());
+  const auto& obstacles = scenario.obstacles();
+  for (const geometry::TrackedObstacle& track : tracks) {
+    spheres.push_back({track.center, obstacles.at(track.obstacle).shape.BoundingRadius() + margin_m});
+  }
+  return spheres;
+}
+
 const core::EnumNames<PlanStatus>& PlanStatusNames() {
   static const core::EnumNames<PlanStatus> names{{PlanStatus::kSolved, "solved"},
                                                  {PlanStatus::kApproximate, "approximate"},

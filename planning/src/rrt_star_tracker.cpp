@@ -334,8 +334,15 @@ void RrtStarTracker::Reset(const Eigen::Vector3d& start, const Eigen::Vector3d& 
 }
 
 Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
+                                        const Eigen::Vector3d& v, const geometry::World& world) {
+  return Command(t, p, v, world, geometry::TrackAll(world));
+}
+
+Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
                                         const Eigen::Vector3d& /*v*/,
-                                        const geometry::World& world) {
+                                        const geometry::World& map,
+                                        const std::vector<geometry::TrackedObstacle>& tracks) {
+  const geometry::World& world = map;  // the UAV radius and the shapes only
   Impl& m = *impl_;
   const RrtStarTrackerConfig& c = m.config;
   const Clock::time_point t0 = Clock::now();
@@ -349,7 +356,7 @@ Eigen::Vector3d RrtStarTracker::Command(double t, const Eigen::Vector3d& p,
   // Progress along the path: the nearest point in a window ahead (never far backwards).
   m.progress_m = ProjectOntoPath(m.path, p, m.progress_m - 0.5, m.progress_m + c.lookahead_m + 3.0);
 
-  const std::vector<SphereObstacle> spheres = DynamicObstaclesAsSpheres(world, c.dynamic_margin_m);
+  const std::vector<SphereObstacle> spheres = TracksAsSpheres(map.scenario(), tracks, c.dynamic_margin_m);
   const bool blocked = m.Blocked(spheres, world.uav_radius());
   if (blocked) ++m.stats.blocked_steps;
   const double since = t - m.last_replan_t;

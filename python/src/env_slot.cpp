@@ -9,7 +9,7 @@ EnvSlot::EnvSlot(std::shared_ptr<const geometry::Scenario> scenario,
                  const hybrid::EnvConfig& config,
                  const std::optional<hybrid::SupervisorConfig>& supervisor, uint64_t stride)
     : env_(std::move(scenario), config), stride_(stride) {
-  if (supervisor) supervisor_ = std::make_unique<hybrid::SafetySupervisor>(*supervisor);
+  if (supervisor) stack_ = std::make_unique<hybrid::FlightStack>(nullptr, *supervisor);
 }
 
 uint64_t EnvSlot::Reset(std::optional<uint64_t> seed) {
@@ -22,7 +22,7 @@ uint64_t EnvSlot::Reset(std::optional<uint64_t> seed) {
     seed = *next_seed_;
   }
   env_.Reset(*seed);
-  if (supervisor_) supervisor_->Reset();
+  if (stack_) hybrid::ResetFlight(env_, *stack_, *seed);
   next_seed_ = *seed + stride_;
   was_reset_ = true;
   return *seed;
@@ -32,9 +32,9 @@ StepReport EnvSlot::Step(const float* action, float* observation) {
   std::memcpy(action_.data(), action, 3 * sizeof(float));
   StepReport report;
   policy::StepResult result;
-  if (supervisor_) {
+  if (stack_) {
     hybrid::SupervisorDecision decision;
-    result = supervisor_->Step(env_, action_, &decision);
+    result = hybrid::FlyAction(env_, *stack_, action_, &decision);
     report.supervised = decision.supervising();
     report.maneuver = decision.maneuver;
     report.trigger = decision.trigger;

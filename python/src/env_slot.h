@@ -5,7 +5,7 @@
 #include <memory>
 #include <optional>
 
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::python {
@@ -55,13 +55,16 @@ class EnvSlot {
 
   hybrid::UavNavEnv& env() { return env_; }
   const hybrid::UavNavEnv& env() const { return env_; }
-  const hybrid::SafetySupervisor* supervisor() const { return supervisor_.get(); }
+  const hybrid::SafetySupervisor* supervisor() const {
+    return stack_ ? stack_->supervisor() : nullptr;
+  }
   /** True once Reset was called. */
   bool was_reset() const { return was_reset_; }
 
  private:
   hybrid::UavNavEnv env_;
-  std::unique_ptr<hybrid::SafetySupervisor> supervisor_;
+  // With a supervisor: the flight stack flying Python's actions (no controller of its own).
+  std::unique_ptr<hybrid::FlightStack> stack_;
   uint64_t stride_;
   std::optional<uint64_t> next_seed_;
   bool was_reset_ = false;

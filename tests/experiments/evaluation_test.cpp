@@ -99,10 +99,10 @@ TEST_CASE("Bad evaluation settings are refused", "[evaluation]") {
 class FailingController : public hybrid::Controller {
  public:
   std::string name() const override { return "failing"; }
-  void Reset(const hybrid::UavNavEnv&, uint64_t) override {
+  void Reset(const hybrid::PerceivedState&, const hybrid::FlightContext&, uint64_t) override {
     throw std::invalid_argument("failing: bad input met on a worker");
   }
-  policy::Action Act(const hybrid::UavNavEnv&, const policy::Observation&) override {
+  policy::Action Act(const hybrid::ControlInput&) override {
     return policy::Action::Zero(3);
   }
   std::unique_ptr<hybrid::Controller> Clone() const override {

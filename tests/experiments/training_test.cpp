@@ -11,6 +11,7 @@
 #include "test_files.h"
 #include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/policy_controller.h"
@@ -268,11 +269,11 @@ TEST_CASE("rays: a trained checkpoint carries the observation and flies it", "[t
   auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(
       std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
   hybrid::UavNavEnv env(scenario, env_config);
-  controller.Reset(env, 11);
+  hybrid::ResetIn(controller, env, 11);
   policy::Observation o = env.Reset(11);
   REQUIRE(o.size() == controller.agent().observation_dim());
   for (int step = 0; step < 5 && env.running(); ++step) {
-    const policy::Action a = controller.Act(env, o);
+    const policy::Action a = hybrid::ActIn(controller, env, o);
     REQUIRE(a.allFinite());
     o = env.Step(a).observation;
   }
@@ -307,9 +308,9 @@ TEST_CASE("A navigator trains on the missions suite and flies a mission it is gi
   hybrid::UavNavEnv flight(paper, env);
   policy::Observation o = flight.Reset(1000000);
   CHECK(flight.position() == Eigen::Vector3d(50, 10, 5));
-  controller.Reset(flight, 1000000);
+  hybrid::ResetIn(controller, flight, 1000000);
   for (int step = 0; step < 5 && flight.running(); ++step)
-    o = flight.Step(controller.Act(flight, o)).observation;
+    o = flight.Step(hybrid::ActIn(controller, flight, o)).observation;
   CHECK(flight.steps() >= 1);
 }
 

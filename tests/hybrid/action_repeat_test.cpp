@@ -13,7 +13,7 @@
 #include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/kinematics.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::hybrid {
@@ -167,7 +167,7 @@ TEST_CASE("The supervisor decides before every substep of a decision", "[env][re
   SafetySupervisor once{SupervisorConfig{}};
   coarse.Reset(0);
   once.Reset();
-  once.Step(coarse, kStill);
+  SupervisedStep(coarse, once, kStill);
   CHECK(once.stats().steps == 1);
   CHECK(once.stats().supervised_steps == 0);
 
@@ -178,7 +178,7 @@ TEST_CASE("The supervisor decides before every substep of a decision", "[env][re
   fine.Reset(0);
   every.Reset();
   SupervisorDecision decision;
-  every.Step(fine, kStill, &decision);
+  SupervisedStep(fine, every, kStill, &decision);
   CHECK(every.stats().steps == fine.physics_steps());
   CHECK(every.stats().supervised_steps >= 1);
   CHECK(every.stats().interventions >= 1);

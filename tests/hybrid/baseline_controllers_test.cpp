@@ -1,5 +1,6 @@
 // The baseline controllers built by name for an env: they command within that env's velocity
 // envelope (one vocabulary, planning::VelocityLimits, taken from the EnvConfig).
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/baseline_controllers.h"
 
 #include <algorithm>
@@ -26,10 +27,10 @@ Flight FlyBaseline(const std::string& name, const EnvConfig& config) {
   UavNavEnv env(scene, config);
   std::unique_ptr<Controller> controller = MakeBaselineController(name, scene, config);
   policy::Observation obs = env.Reset(0);
-  controller->Reset(env, 0);
+  hybrid::ResetIn(*controller, env, 0);
   Flight flight;
   while (env.running()) {
-    obs = env.Step(controller->Act(env, obs)).observation;
+    obs = env.Step(hybrid::ActIn(*controller, env, obs)).observation;
     flight.lowest_z = std::min(flight.lowest_z, env.position().z());
   }
   flight.outcome = env.episode_info().outcome;

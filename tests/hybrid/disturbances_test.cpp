@@ -196,12 +196,14 @@ TEST_CASE("disturbances: track loss follows its process; static obstacles are ne
   REQUIRE(decisions == 8000);
   CHECK(static_cast<double>(lost) / decisions == Approx(expected).margin(0.03));
 
-  // paper_test's static obstacles stay in the perception with p = 1.
+  // With p = 1 every track is lost; paper_test's static obstacles (the map) stay perceived.
   UavNavEnv always(PaperTest(), WithBlock("{track_loss: 1}", ObservationType::kExtended27));
   always.Reset(3);
-  int statics = 0;
-  for (const auto& q : always.perception().obstacles) statics += !PaperTest()->obstacles()[q.obstacle].dynamic;
-  CHECK(statics == PaperTest()->num_static());
+  CHECK(always.perception().tracks.empty());
+  REQUIRE(always.perception().num_closest > 0);
+  for (int k = 0; k < always.perception().num_closest; ++k) {
+    CHECK(!PaperTest()->obstacles()[always.perception().closest[k].obstacle].dynamic);
+  }
 }
 
 TEST_CASE("disturbances: a first-order lag follows its closed form", "[env][disturbances]") {

@@ -14,7 +14,7 @@
 #include "same_bits.h"
 #include "uavnav/core/random.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 
 namespace uavnav::hybrid {
 namespace {
@@ -95,8 +95,8 @@ Coverage FlyBoth(const std::string& scenario_file, const std::string& env_file,
   reset();
   policy::Action action(3);
   const UavNavEnv::SubstepHook hook = [&](const UavNavEnv& e, UavNavEnv::SubstepCommand* cmd) {
-    const SupervisorDecision a = culled.Decide(e, action);
-    const SupervisorDecision b = exhaustive.Decide(e, action);
+    const SupervisorDecision a = hybrid::DecideIn(e, culled, action);
+    const SupervisorDecision b = hybrid::DecideIn(e, exhaustive, action);
     CheckSame(a, b, &coverage);
     if (a.supervising()) {
       cmd->velocity = a.velocity_command;
@@ -188,8 +188,8 @@ TEST_CASE("Supervised episodes fly the same with and without culling", "[supervi
     const Eigen::Vector3d to_goal = env_a.goal() - env_a.position();
     const policy::Action action = env_a.VelocityCommandToAction(2.0 * to_goal.normalized());
     SupervisorDecision da, db;
-    const policy::StepResult a = culled.Step(env_a, action, &da);
-    const policy::StepResult b = exhaustive.Step(env_b, action, &db);
+    const policy::StepResult a = SupervisedStep(env_a, culled, action, &da);
+    const policy::StepResult b = SupervisedStep(env_b, exhaustive, action, &db);
     REQUIRE(std::memcmp(a.observation.data(), b.observation.data(),
                         sizeof(float) * a.observation.size()) == 0);
     REQUIRE(SameBits(a.reward, b.reward));

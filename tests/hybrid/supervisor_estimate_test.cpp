@@ -10,7 +10,7 @@
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::hybrid {
@@ -54,8 +54,8 @@ TEST_CASE("supervisor estimate view: a noiseless estimate decides as the truth",
     REQUIRE(env.perception().position == env.position());
     for (int t = 0; t < 400 && env.running(); ++t) {
       const policy::Action a = TowardGoal(env);
-      const SupervisorDecision e = on_estimate.Decide(env, a);
-      const SupervisorDecision truth = on_truth.Decide(env, a);
+      const SupervisorDecision e = hybrid::DecideIn(env, on_estimate, a);
+      const SupervisorDecision truth = hybrid::DecideIn(env, on_truth, a);
       ++compared;
       REQUIRE(e.trigger == truth.trigger);
       if (!truth.supervising()) {
@@ -94,8 +94,8 @@ TEST_CASE("supervisor estimate view: uncertainty makes it take over earlier, nev
     on_truth.Reset();
     for (int t = 0; t < 400 && env.running(); ++t) {
       const policy::Action a = TowardGoal(env);
-      const SupervisorDecision e = on_estimate.Decide(env, a);
-      const SupervisorDecision truth = on_truth.Decide(env, a);
+      const SupervisorDecision e = hybrid::DecideIn(env, on_estimate, a);
+      const SupervisorDecision truth = hybrid::DecideIn(env, on_truth, a);
       if (truth.trigger == Trigger::kClearance) {
         ++truth_triggers;
         missed += !e.supervising();

@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "uavnav/hybrid/controller.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 
 namespace uavnav::hybrid {
 namespace {
@@ -52,17 +52,17 @@ EpisodeTrace Fly(std::shared_ptr<const geometry::Scenario> scene, Controller& co
                  SafetySupervisor* supervisor, EnvConfig config = EnvConfig{}) {
   UavNavEnv env(scene, config);
   policy::Observation obs = env.Reset(0);
-  controller.Reset(env, 0);
+  hybrid::ResetIn(controller, env, 0);
   if (supervisor) supervisor->Reset();
   EpisodeTrace trace;
   trace.min_clearance = env.min_clearance();
   while (env.running()) {
-    const policy::Action action = controller.Act(env, obs);
+    const policy::Action action = hybrid::ActIn(controller, env, obs);
     policy::StepResult r;
     if (supervisor) {
       SupervisorDecision d;
       trace.clearance_before.push_back(env.min_clearance());
-      r = supervisor->Step(env, action, &d);
+      r = hybrid::SupervisedStep(env, *supervisor, action, &d);
       trace.decisions.push_back(d);
     } else {
       r = env.Step(action);
@@ -171,13 +171,13 @@ TEST_CASE("The trigger fires just below the threshold and not at it", "[supervis
   REQUIRE(at.min_clearance() == 1.625);
   SafetySupervisor supervisor(sc);
   supervisor.Reset();
-  CHECK(supervisor.Decide(at, still).trigger == Trigger::kNone);
+  CHECK(hybrid::DecideIn(at, supervisor, still).trigger == Trigger::kNone);
 
   UavNavEnv below(StillScene(16.876), config);  // 1 mm closer
   below.Reset(0);
   REQUIRE(below.min_clearance() < 1.625);
   supervisor.Reset();
-  const SupervisorDecision d = supervisor.Decide(below, still);
+  const SupervisorDecision d = hybrid::DecideIn(below, supervisor, still);
   CHECK(d.trigger == Trigger::kClearance);
   CHECK(d.intervention_started);
   CHECK(d.maneuver != Maneuver::kDive);  // every maneuver is safe; all keep a margin
@@ -198,7 +198,7 @@ TEST_CASE("Control is handed back only above the safety distance (hysteresis)", 
   for (int k = 0; k < 30 && env.running(); ++k) {
     before.push_back(env.min_clearance());
     SupervisorDecision d;
-    supervisor.Step(env, still, &d);
+    hybrid::SupervisedStep(env, supervisor, still, &d);
     triggers.push_back(d.trigger);
   }
   REQUIRE(triggers.front() == Trigger::kClearance);
@@ -240,7 +240,7 @@ TEST_CASE("A NaN or Inf action is replaced by a maneuver; the state stays finite
     policy::Action a(3);
     a << 0.2f, bad, 0.0f;
     SupervisorDecision d;
-    const policy::StepResult r = supervisor.Step(env, a, &d);
+    const policy::StepResult r = hybrid::SupervisedStep(env, supervisor, a, &d);
     CHECK(d.trigger == Trigger::kNonFiniteAction);
     CHECK(r.observation.allFinite());
     CHECK(env.position().allFinite());
@@ -264,7 +264,7 @@ TEST_CASE("The maneuvers fly the env's emergency limits, their one owner", "[sup
       SafetySupervisor supervisor{SupervisorConfig{}};
       supervisor.Reset();
       SupervisorDecision d;
-      supervisor.Step(env, still, &d);
+      hybrid::SupervisedStep(env, supervisor, still, &d);
       REQUIRE(d.supervising());
       CHECK(d.velocity_command.norm() == Approx(speed));
       // From rest, one 0.1 s step: each axis reaches the command, at most accel · dt.

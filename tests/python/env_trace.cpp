@@ -16,7 +16,7 @@
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/env_config.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace {
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       for (size_t k = 0; env.running(); ++k) {
         const policy::Action& a = actions[k % actions.size()];
         hybrid::SupervisorDecision decision;
-        const policy::StepResult r = supervisor ? supervisor->Step(env, a, &decision) : env.Step(a);
+        const policy::StepResult r = supervisor ? hybrid::SupervisedStep(env, *supervisor, a, &decision) : env.Step(a);
         std::printf("%llu %zu %a %d %d %d %d", static_cast<unsigned long long>(seed), k, r.reward,
                     r.terminated, r.truncated, decision.supervising(),
                     decision.supervising() ? static_cast<int>(decision.maneuver) : -1);

@@ -13,7 +13,7 @@
 
 #include "uavnav/experiments/recording.h"
 #include "uavnav/hybrid/controller.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 
 namespace uavnav::experiments {
 

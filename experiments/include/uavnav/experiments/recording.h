@@ -27,7 +27,7 @@
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/episode_info.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/planning/path.h"
 
 namespace uavnav::experiments {

@@ -9,19 +9,23 @@
 #include <vector>
 
 #include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/env_config.h"
 #include "uavnav/planning/potential_field.h"
 #include "uavnav/planning/rrt_star_tracker.h"
 
 namespace uavnav::hybrid {
 
-/** planning::PotentialField flying through the policy's action space. */
+/**
+ * planning::PotentialField flying through the policy's action space, on the perceived state:
+ * the map's static obstacles and the tracked moving ones, from the own-state estimate.
+ */
 class PotentialFieldController : public Controller {
  public:
   /** @throws geometry::ConfigError for an invalid config. */
   explicit PotentialFieldController(planning::PotentialFieldConfig config = {});
   std::string name() const override { return "potential_field"; }
-  void Reset(const UavNavEnv& env, uint64_t seed) override;
-  policy::Action Act(const UavNavEnv& env, const policy::Observation& observation) override;
+  void Reset(const PerceivedState& state, const FlightContext& context, uint64_t seed) override;
+  policy::Action Act(const ControlInput& input) override;
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<PotentialFieldController>(*this);
   }
@@ -31,20 +35,22 @@ class PotentialFieldController : public Controller {
 };
 
 /**
- * planning::RrtStarTracker: plans around the static obstacles once per start/goal, follows
- * the path by pure pursuit, replans around the moving obstacles at >= 1 Hz or when blocked.
+ * planning::RrtStarTracker: plans around the map's static obstacles once per start/goal,
+ * follows the path by pure pursuit from the own-state estimate, replans around the tracked
+ * moving obstacles at >= 1 Hz or when blocked.
  */
 class RrtStarTrackerController : public Controller {
  public:
   /**
-   * The tracker on `scenario`; each Reset moves it onto the env's current scenario (layout).
+   * The tracker on `scenario`; each Reset moves it onto the perceived map's scenario (the env's
+   * current layout).
    * @throws geometry::ConfigError for a bad config or a null scenario.
    */
   RrtStarTrackerController(std::shared_ptr<const geometry::Scenario> scenario,
                            planning::RrtStarTrackerConfig config = {});
   std::string name() const override { return "rrtstar_tracker"; }
-  void Reset(const UavNavEnv& env, uint64_t seed) override;
-  policy::Action Act(const UavNavEnv& env, const policy::Observation& observation) override;
+  void Reset(const PerceivedState& state, const FlightContext& context, uint64_t seed) override;
+  policy::Action Act(const ControlInput& input) override;
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<RrtStarTrackerController>(*this);
   }

@@ -25,8 +25,12 @@ class PolicyController : public Controller {
   explicit PolicyController(const std::string& checkpoint_path, bool deterministic = true);
 
   std::string name() const override { return agent_->algorithm(); }
-  void Reset(const UavNavEnv& env, uint64_t seed) override;
-  policy::Action Act(const UavNavEnv& env, const policy::Observation& observation) override;
+  /**
+   * @throws std::invalid_argument naming the file when the agent's observation size is not the
+   * context's observation type's.
+   */
+  void Reset(const PerceivedState& state, const FlightContext& context, uint64_t seed) override;
+  policy::Action Act(const ControlInput& input) override;
   /** Loads the checkpoint again: agents keep per-instance workspaces. */
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<PolicyController>(path_, deterministic_);

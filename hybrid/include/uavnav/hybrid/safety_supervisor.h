@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "uavnav/core/enum_names.h"
+#include "uavnav/hybrid/perceived_state.h"
 #include "uavnav/hybrid/supervisor_config.h"
-#include "uavnav/hybrid/uav_nav_env.h"
+#include "uavnav/policy/environment.h"
 
 namespace uavnav::hybrid {
 
@@ -86,11 +87,21 @@ struct SupervisorStats {
 };
 
 /**
- * Wraps any controller's proposed action (DESIGN §6). Each step, it takes over when
+ * The world-frame velocity command of a controller's action in `frame` (ActionFrame::
+ * ActionToVelocityCommand), or NaN on every axis when the action has a non-finite entry or not
+ * 3 entries: what the supervisor's non-finite trigger reads.
+ */
+Eigen::Vector3d ProposedVelocity(const ActionFrame& frame, const EnvConfig& config,
+                                 const Eigen::Ref<const policy::Action>& action);
+
+/**
+ * Wraps any controller's proposed command (DESIGN §6), deciding from a PerceivedState only (no
+ * simulator: the env, the flight stack and the ROS node hand it what the UAV knows). Each
+ * physics step, it takes over when
  *  - the current clearance is below trigger_ratio × safety_distance (1.6 m by default), or
  *  - flying the proposed action for one step would end below that, with obstacles moved by the
  *    prediction model, or
- *  - the proposed action is not finite;
+ *  - the proposed command is not finite (a NaN or Inf action);
  * and keeps control until the clearance exceeds the safety distance again (hysteresis).
  *
  * In control, it predicts each of the five maneuvers — left turn, right turn, dive, tilt
@@ -101,15 +112,18 @@ struct SupervisorStats {
  * direction when nearly still) and ℓ = ẑ × h (left):
  *   left = ℓ + b·n, right = −ℓ + b·n, dive = −ẑ + b·n, climb = ẑ + b·n, tilt = n,
  * each normalised and flown at the env's emergency_speed (b = retreat_blend) within its
- * emergency limits (UavNavEnv::emergency_limits(): ±emergency_speed per axis, emergency_accel).
+ * emergency limits (FlightContext::emergency_limits: ±emergency_speed per axis, emergency_accel).
  * A maneuver whose predicted path would leave the bounds or go below the altitude floor is
  * only chosen when every maneuver would.
  *
+ * On the truth (PerceivedState::estimated false) the obstacles are the map's static ones and the
+ * tracks, at their perceived centres and velocities; on an estimate, see the estimate view
+ * (SupervisorView::kEstimate, safety_supervisor_estimate.cpp).
+ *
  * Culling (the decisions are those of computing every clearance, set_exhaustive): an obstacle
- * is skipped wherever a lower bound shows that it cannot change the outcome —
- * geometry::World::SweepLowerBound (the sphere holding its whole motion, grown by its speed
- * bound for a constant-velocity prediction; no trajectory evaluated) for the predicted trigger
- * and for prediction_range, then World::ClearanceLowerBound at its centre; in the maneuver
+ * is skipped wherever a lower bound shows that it cannot change the outcome — the state's
+ * nearest obstacles bound every other one; World::ClearanceLowerBound at its centre less its
+ * displacement over the step for the predicted trigger and for prediction_range; in the maneuver
  * predictions, a bound over the whole horizon (its current bound less the UAV's and the
  * obstacle's largest predicted displacements), then per predicted step, smallest bound first,
  * so that the minimum is found with few exact queries. A maneuver stops as soon as it falls to
@@ -123,24 +137,23 @@ class SafetySupervisor {
   /** @throws geometry::ConfigError when config is invalid. */
   explicit SafetySupervisor(SupervisorConfig config);
 
-  /** Clears the hysteresis state; call after every env.Reset. */
+  /** Clears the hysteresis state and the tracks' memory; call at the start of every flight. */
   void Reset();
-  /** Decides for the env's current state and the controller's proposed action. */
-  SupervisorDecision Decide(const UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed);
   /**
-   * One env decision of the proposed action, with the supervisor deciding before every physics
-   * substep (action_repeat of them): each substep flies either the proposed action or the chosen
-   * maneuver (emergency limits). Records the decision as supervised in the env's episode info
-   * when any substep was, and updates stats() per substep.
-   * @param env the env to step.
-   * @param proposed the controller's action for this decision.
-   * @param decision the last substep decision that supervised, else the last one.
+   * Decides for the perceived state and the controller's proposed world-frame velocity
+   * command (ProposedVelocity: NaN entries for a non-finite action).
    */
-  policy::StepResult Step(UavNavEnv& env, const Eigen::Ref<const policy::Action>& proposed,
-                          SupervisorDecision* decision = nullptr);
+  SupervisorDecision Decide(const PerceivedState& state, const FlightContext& context,
+                            const Eigen::Vector3d& proposed_velocity);
+  /** Decide, counted in stats() (one physics step; the step's clearance: ObserveClearance). */
+  SupervisorDecision Supervise(const PerceivedState& state, const FlightContext& context,
+                               const Eigen::Vector3d& proposed_velocity);
+  /** Counts a clearance the flight reached (stats().min_clearance_m), metres. */
+  void ObserveClearance(double clearance_m);
 
-  /** The velocity command of a maneuver in the env's current state. */
-  Eigen::Vector3d ManeuverCommand(const UavNavEnv& env, Maneuver maneuver) const;
+  /** The velocity command of a maneuver in the perceived state. */
+  Eigen::Vector3d ManeuverCommand(const PerceivedState& state, const FlightContext& context,
+                                  Maneuver maneuver) const;
 
   /** The validated configuration. */
   const SupervisorConfig& config() const { return config_; }
@@ -161,46 +174,61 @@ class SafetySupervisor {
   bool exhaustive() const { return exhaustive_; }
 
  private:
-  // The UAV positions after 1..steps steps of the command at `limits`, into path[0..steps);
-  // whether the unclamped path would leave the flight volume.
-  bool PredictPath(const UavNavEnv& env, const Eigen::Vector3d& velocity_command, int steps,
+  // A known obstacle of the truth view: the map's static ones and the tracks.
+  struct Known {
+    int obstacle = -1;
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  };
+  // Calls visit(Known) for every known obstacle of the state: the map's static obstacles in
+  // active() order, then the tracks in their order (the env's active() order).
+  template <typename Visit>
+  static void ForEachKnown(const PerceivedState& state, Visit visit);
+
+  // The UAV positions after 1..steps steps of the command at `limits` from `start`, into
+  // path[0..steps); whether the unclamped path would leave the flight volume.
+  bool PredictPath(const UavState& start, const FlightContext& context,
+                   const Eigen::Vector3d& velocity_command, int steps,
                    const KinematicLimits& limits, Eigen::Vector3d* path) const;
-  // The minimum clearance to the obstacles in nearby_ along path[0..steps), every one.
-  double PredictClearance(const UavNavEnv& env, const Eigen::Vector3d* path, int steps) const;
   // Obstacle centre at time offset dt from now under the prediction model.
-  Eigen::Vector3d PredictCenter(const UavNavEnv& env, int obstacle, double dt) const;
+  Eigen::Vector3d PredictCenter(const PerceivedState& state, const Known& obstacle,
+                                double dt) const;
   // The constant-velocity model: one function for every caller, so that every prediction of a
   // centre rounds alike.
   static Eigen::Vector3d Extrapolate(const Eigen::Vector3d& position,
                                      const Eigen::Vector3d& velocity, double dt);
 
+  // The decision on the truth (PerceivedState::estimated false).
+  SupervisorDecision DecideOnTruth(const PerceivedState& state, const FlightContext& context,
+                                   const Eigen::Vector3d& proposed_velocity);
   // As ChooseManeuver, every clearance computed (set_exhaustive; the pre-culling code).
-  int ChooseManeuverExhaustive(const UavNavEnv& env,
+  int ChooseManeuverExhaustive(const PerceivedState& state, const FlightContext& context,
                                const std::array<Eigen::Vector3d, kNumManeuvers>& commands,
                                int steps, SupervisorDecision* decision);
-  // The culled paths (supervisor_culling.cpp). Whether any active obstacle moved dt ahead
+  // The culled paths (supervisor_culling.cpp). Whether any known obstacle moved dt ahead
   // comes below `threshold` of `next`.
-  bool PredictedBelow(const UavNavEnv& env, const Eigen::Vector3d& next, double threshold) const;
-  // nearby_: the active obstacles whose current clearance is below prediction_range.
-  void FindNearby(const UavNavEnv& env);
+  bool PredictedBelow(const PerceivedState& state, const FlightContext& context,
+                      const Eigen::Vector3d& next, double threshold) const;
+  // nearby_: the known obstacles whose current clearance is below prediction_range.
+  void FindNearby(const PerceivedState& state);
   // Predicts the maneuvers' commands for `steps` steps into the decision's
   // predicted_clearance; returns the index of the maneuver to fly.
-  int ChooseManeuver(const UavNavEnv& env,
+  int ChooseManeuver(const PerceivedState& state, const FlightContext& context,
                      const std::array<Eigen::Vector3d, kNumManeuvers>& commands, int steps,
                      SupervisorDecision* decision);
   // The smallest clearance along maneuver m's predicted path (paths_), or, once it is known to
   // be at or below `to_beat`, the value reached.
-  double PathClearance(const UavNavEnv& env, int m, int steps, double to_beat);
+  double PathClearance(const PerceivedState& state, int m, int steps, double to_beat);
 
   // The decision on the estimate (safety_supervisor_estimate.cpp): the view of DESIGN §12.
-  SupervisorDecision DecideOnEstimate(const UavNavEnv& env,
-                                      const Eigen::Ref<const policy::Action>& proposed);
+  SupervisorDecision DecideOnEstimate(const PerceivedState& state, const FlightContext& context,
+                                      const Eigen::Vector3d& proposed_velocity);
   // The maneuver's command from the UAV at p with velocity v, the threat's nearest surface
   // point `threat` at clearance threat_distance (none: has_threat false) and the goal.
-  Eigen::Vector3d ManeuverCommandFrom(const UavNavEnv& env, const Eigen::Vector3d& p,
-                                      const Eigen::Vector3d& v, bool has_threat,
-                                      const Eigen::Vector3d& threat, double threat_distance,
-                                      Maneuver maneuver) const;
+  Eigen::Vector3d ManeuverCommandFrom(const PerceivedState& state, const FlightContext& context,
+                                      const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                                      bool has_threat, const Eigen::Vector3d& threat,
+                                      double threat_distance, Maneuver maneuver) const;
 
   // An obstacle as the estimate view knows it: its centre now (latency compensated, coasting
   // while its track is lost), velocity and the margin its uncertainty asks for.
@@ -208,7 +236,7 @@ class SafetySupervisor {
     bool known = false;
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-    double seen_at_s = 0.0;  // env time of the estimate it comes from
+    double seen_at_s = 0.0;  // state time of the estimate it comes from
   };
   struct Believed {
     int obstacle = -1;
@@ -222,12 +250,11 @@ class SafetySupervisor {
   SupervisorStats stats_;
   bool active_ = false;
   bool exhaustive_ = false;
-  std::vector<int> nearby_;  // obstacles considered in predictions (scratch)
-  // Scratch of the culled predictions: per nearby obstacle, its centre now, its lower bound
-  // now and its largest predicted displacement; its predicted centres by step (row-major
+  std::vector<Known> nearby_;  // obstacles considered in predictions (scratch)
+  // Scratch of the culled predictions: per nearby obstacle, its lower bound now and its
+  // largest predicted displacement; its predicted centres by step (row-major
   // [obstacle][step]); per maneuver the predicted UAV positions [maneuver][step] and the
   // largest displacement.
-  std::vector<Eigen::Vector3d> nearby_centers_;
   std::vector<double> nearby_bounds_;
   std::vector<double> nearby_drifts_;
   std::vector<Eigen::Vector3d> predicted_centers_;

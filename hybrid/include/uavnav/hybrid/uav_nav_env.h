@@ -17,6 +17,8 @@
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/episode_info.h"
 #include "uavnav/hybrid/kinematics.h"
+#include "uavnav/hybrid/observation_builder.h"
+#include "uavnav/hybrid/perceived_state.h"
 #include "uavnav/policy/environment.h"
 
 namespace uavnav::hybrid {
@@ -93,18 +95,22 @@ struct RewardTerms {
  * same substep as d < success_radius counts as a collision (no bonus). A terminal decision at
  * max_steps is terminated, not truncated; otherwise decision max_steps is truncated (timeout).
  *
+ * What the UAV knows is a PerceivedState (perception()): the truth, or with sensing
+ * disturbances the estimate. The observation is written from it by an ObservationBuilder — the
+ * one a FlightStack uses too — so the simulator, the flight stack and the ROS node read alike.
+ *
  * Not thread-safe (one env per thread); const accessors can be read between steps.
  */
 class UavNavEnv : public policy::Environment {
  public:
   /** The observation's velocity normaliser, m/s (the policy's per-axis horizontal limit). */
-  static constexpr double kObservationSpeedScale = 1.5;
+  static constexpr double kObservationSpeedScale = ObservationBuilder::kSpeedScale;
   /** Obstacles in the observation. */
-  static constexpr int kNearestObstacles = 3;
+  static constexpr int kNearestObstacles = kObservedObstacles;
   /** Rays of the `rays` observation: 16 horizontal + 2 × 8 at ±35° elevation + up + down. */
-  static constexpr int kRayCount = 34;
+  static constexpr int kRayCount = hybrid::kRayCount;
   /** Elevation of the two inclined rings of rays, degrees. */
-  static constexpr double kRayElevationDeg = 35.0;
+  static constexpr double kRayElevationDeg = ObservationBuilder::kRayElevationDeg;
 
   /**
    * The `rays` observation's unit directions, world frame, in observation order: 16 horizontal
@@ -112,7 +118,9 @@ class UavNavEnv : public policy::Environment {
    * 8 at −35° at azimuth 45°·k; +z; −z. World frame, not the UAV's: the UAV is a point mass
    * without a heading, and the position, velocity and goal vector are in the world frame too.
    */
-  static const std::vector<Eigen::Vector3d>& RayDirections();
+  static const std::vector<Eigen::Vector3d>& RayDirections() {
+    return ObservationBuilder::RayDirections();
+  }
 
   /**
    * @param scenario the obstacles, bounds, start and goal (shared, never modified); with a
@@ -124,46 +132,17 @@ class UavNavEnv : public policy::Environment {
   UavNavEnv(std::shared_ptr<const geometry::Scenario> scenario, EnvConfig config);
 
   /** One obstacle as the UAV perceives it (the truth, or with disturbances its estimate). */
-  struct PerceivedObstacle {
-    /** Index into Scenario::obstacles(). */
-    int obstacle = -1;
-    /** Clearance from the perceived UAV position to the obstacle at its perceived centre, m. */
-    double distance_m = 0.0;
-    /** The obstacle's nearest surface point from there, world frame. */
-    Eigen::Vector3d nearest_point = Eigen::Vector3d::Zero();
-    /** Its perceived centre, metres. */
-    Eigen::Vector3d center = Eigen::Vector3d::Zero();
-    /** Its perceived centre velocity, m/s. */
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  };
+  using PerceivedObstacle = hybrid::PerceivedObstacle;
   /**
-   * What the UAV knows at the current physics step: the observation is written from it (and,
-   * with SupervisorConfig's estimate view, the supervisor decides on it). Without disturbances
-   * (or with only vehicle and wind ones) it is the truth: the state, the nearest obstacles of
-   * the observation. With sensing disturbances (DisturbanceConfig::EstimatesState) it is the
-   * state `latency` physics steps ago plus noise, every seen obstacle from there (lost tracks
-   * left out, static obstacles exact), and each ray's noise.
+   * What the UAV knows at the current physics step (PerceivedState): the observation is written
+   * from it, every controller and (with SupervisorConfig's estimate view) the supervisor decide
+   * on it. Without disturbances (or with only vehicle and wind ones) it is the truth: the
+   * state, every active moving obstacle tracked exactly, the nearest obstacles of the clearance
+   * pass. With sensing disturbances (DisturbanceConfig::EstimatesState) it is the state
+   * `latency` physics steps ago plus noise, every seen moving obstacle from there (lost tracks
+   * left out; the static map exact), and each ray's noise.
    */
-  struct Perception {
-    /** True when this is an estimate (sensing disturbances on), false for the truth. */
-    bool estimated = false;
-    /** Own position estimate, metres. */
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();
-    /** Own velocity over ground estimate, m/s. */
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-    /** Where the range sensor was when it measured (the delayed true position), metres. */
-    Eigen::Vector3d ray_origin = Eigen::Vector3d::Zero();
-    /** The observation's obstacles (the nearest moving ones for rays observations), ascending. */
-    std::array<PerceivedObstacle, kNearestObstacles> nearest{};
-    /** Valid entries of nearest. */
-    int num_nearest = 0;
-    /** Estimates only: every seen active obstacle, ascending distance. */
-    std::vector<PerceivedObstacle> obstacles;
-    /** Estimates only: the smallest perceived clearance (+inf if none), metres. */
-    double min_clearance_m = 0.0;
-    /** Noise on each ray's range, metres (zero without ray noise). */
-    std::array<double, kRayCount> ray_noise_m{};
-  };
+  using Perception = PerceivedState;
 
   /** A physics substep's velocity command and the limits it is flown with. */
   struct SubstepCommand {
@@ -179,8 +158,8 @@ class UavNavEnv : public policy::Environment {
    */
   using SubstepHook = std::function<void(const UavNavEnv& env, SubstepCommand* command)>;
 
-  /** 15 (paper15), 27 (extended27) or 61 (rays). */
-  int observation_dim() const override;
+  /** 15 (paper15), 27 (extended27), 61 (rays) or 59 (egocentric, egocentric_world). */
+  int observation_dim() const override { return builder_.dim(); }
   /** 3: (a_x, a_y, a_z). */
   int action_dim() const override { return 3; }
 
@@ -236,24 +215,24 @@ class UavNavEnv : public policy::Environment {
    * world frame (the goal-aligned frame of `egocentric`; the identity for the others).
    */
   Eigen::Vector3d ActionToVelocityCommand(const Eigen::Vector3f& action) const {
-    return FrameToWorld(ActionToVelocity(config_, action));
+    return builder_.frame().ActionToVelocityCommand(config_, action);
   }
   /** The inverse: a world-frame velocity command as this env's action. */
   Eigen::Vector3f VelocityCommandToAction(const Eigen::Vector3d& velocity) const {
-    return VelocityToAction(config_, WorldToFrame(velocity));
+    return builder_.frame().VelocityCommandToAction(config_, velocity);
   }
   /**
    * Heading of the observation's horizontal frame, radians from +x toward +y: the direction
    * to the goal (`egocentric`; held while the goal is within 0.5 m horizontally), else 0.
    */
-  double frame_yaw() const { return frame_yaw_; }
+  double frame_yaw() const { return builder_.frame().yaw(); }
+  /** The observation's frame. */
+  const ActionFrame& frame() const { return builder_.frame(); }
   /** A frame vector in world coordinates (turned about z by frame_yaw()). */
-  Eigen::Vector3d FrameToWorld(const Eigen::Vector3d& v) const {
-    return {frame_cos_ * v.x() - frame_sin_ * v.y(), frame_sin_ * v.x() + frame_cos_ * v.y(), v.z()};
-  }
+  Eigen::Vector3d FrameToWorld(const Eigen::Vector3d& v) const { return builder_.frame().ToWorld(v); }
   /** A world vector in the observation's frame. */
   Eigen::Vector3d WorldToFrame(const Eigen::Vector3d& v) const {
-    return {frame_cos_ * v.x() + frame_sin_ * v.y(), -frame_sin_ * v.x() + frame_cos_ * v.y(), v.z()};
+    return builder_.frame().FromWorld(v);
   }
 
   /** Simulated time, seconds (physics substeps · dt). */
@@ -288,11 +267,13 @@ class UavNavEnv : public policy::Environment {
   /** The settings. */
   const EnvConfig& config() const { return config_; }
   /** Where the UAV centre may be (bounds, floor at min_altitude). */
-  const FlightVolume& flight_volume() const { return volume_; }
+  const FlightVolume& flight_volume() const { return context_.volume; }
   /** The policy's command limits. */
-  const KinematicLimits& policy_limits() const { return policy_limits_; }
+  const KinematicLimits& policy_limits() const { return context_.policy_limits; }
   /** Emergency maneuvers' command limits. */
-  const KinematicLimits& emergency_limits() const { return emergency_limits_; }
+  const KinematicLimits& emergency_limits() const { return context_.emergency_limits; }
+  /** The flight's fixed facts (settings, flight volume, limits) for a FlightStack. */
+  const FlightContext& flight_context() const { return context_; }
   /** Minimum clearance at the current state (+inf with no active obstacle), metres. */
   double min_clearance() const { return min_clearance_; }
   /** Number of valid entries of nearest_clearances() (≤ kNearestObstacles). */
@@ -312,7 +293,16 @@ class UavNavEnv : public policy::Environment {
   /** True after Reset and before the episode ended. */
   bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
   /** What the UAV knows now (the truth unless sensing disturbances are on). */
-  const Perception& perception() const { return perception_; }
+  const PerceivedState& perception() const {
+    return estimating_ ? perception_ : true_perception();
+  }
+  /**
+   * The truth as a PerceivedState (own state exact, every active moving obstacle tracked
+   * exactly, the clearance pass's nearest lists), whatever the disturbances: what the UAV
+   * knows without them, and the oracle view of SupervisorView::kTruth under them. Filled when
+   * first asked for after each physics step.
+   */
+  const PerceivedState& true_perception() const;
   /** This episode's disturbances (their drawn level, the wind now). */
   const DisturbanceProcess& disturbance() const { return disturbance_; }
   /** The velocity over ground, m/s: velocity() plus the wind. */
@@ -336,30 +326,19 @@ class UavNavEnv : public policy::Environment {
   void RememberPosition(const Eigen::Vector3d& p);
   // Copies the position and goal distance into info_ (after Reset and every step).
   void RecordFinalState();
-  /** The flight volume and the observation scales of a scenario's (or a layout's) bounds. */
+  /** The flight context of a scenario's (or a layout's) bounds. */
   void SetFlightVolume(const geometry::Scenario& scenario);
-  void WriteObservation(policy::Observation* out) const;
-  // The obstacle block of the observation for the perception's nearest obstacles: their
-  // vectors at [vectors_at, +9), their relative velocities at [velocities_at, +9) unless
-  // velocities_at < 0, both turned into the goal-aligned frame when `turned`.
-  void WriteObstacles(int vectors_at, int velocities_at, bool turned,
-                      policy::Observation* out) const;
+  void WriteObservation(policy::Observation* out) const { builder_.Write(observed_state(), out); }
+  // perception() with the truth's tracks left stale: what the observation and frame read.
+  const PerceivedState& observed_state() const;
   // Starts the episode's disturbances (Reset).
   void ResetDisturbances(uint64_t seed);
-  // perception_ from the true state (no sensing disturbances).
-  void PerceiveTruth();
+  // truth_ from the true state (true_perception()).
+  void PerceiveTruth() const;
   // perception_ as the estimate of the state `latency` physics steps ago, with noise.
   void PerceiveEstimate();
   // The vehicle response of the next physics substep (gain, lag, wind).
   VehicleResponse Response() const;
-  // The rays part of the `rays` observation at [27, 61) (at [at, at + kRayCount) in general),
-  // cast along `directions`.
-  void WriteRays(const std::vector<Eigen::Vector3d>& directions, int at,
-                 policy::Observation* out) const;
-  // The `egocentric` observation.
-  void WriteEgocentric(policy::Observation* out) const;
-  // egocentric: turns the frame toward the goal (unless it is within 0.5 m horizontally).
-  void UpdateFrame();
   // Whether the observation lists the nearest moving obstacles (and sees statics by rays).
   bool ReadsMovingObstacles() const { return ReadsRays(config_.observation); }
 
@@ -369,11 +348,8 @@ class UavNavEnv : public policy::Environment {
   geometry::World world_;  // on the current layout
   uint64_t layout_index_ = 0;
   bool layout_built_ = false;  // world_ holds layout layout_index_
-  FlightVolume volume_;
-  KinematicLimits policy_limits_;
-  KinematicLimits emergency_limits_;
-  Eigen::Vector3d position_scale_ = Eigen::Vector3d::Ones();  // 1 / bounds size
-  double goal_scale_ = 1.0;                                   // 1 / largest bounds edge
+  FlightContext context_;  // volume and limits of the current layout
+  ObservationBuilder builder_;
 
   UavState state_;
   double goal_distance_ = 0.0;
@@ -384,14 +360,6 @@ class UavNavEnv : public policy::Environment {
   int num_moving_ = 0;
   std::array<geometry::ObstacleClearance, kNearestObstacles> moving_{};
   bool exhaustive_clearances_ = false;  // set_exhaustive_clearances
-  // `rays` only: the static obstacles of the current episode, prepared for ray casts.
-  geometry::RayScene static_rays_;
-  // egocentric: the goal-aligned frame's heading, its cosine and sine, and the ray directions
-  // turned into it (world coordinates).
-  double frame_yaw_ = 0.0;
-  double frame_cos_ = 1.0;
-  double frame_sin_ = 0.0;
-  std::vector<Eigen::Vector3d> frame_rays_;
   // Disturbances (DESIGN §12): the episode's processes; what is on; the true states of the
   // last latency + 1 physics steps (ring, position and velocity over ground); the moving
   // obstacles of the episode.
@@ -401,7 +369,11 @@ class UavNavEnv : public policy::Environment {
   bool wind_on_ = false;
   std::vector<UavState> history_;
   std::vector<int> moving_active_;
-  Perception perception_;
+  PerceivedState perception_;  // the estimate (sensing disturbances on)
+  std::vector<PerceivedObstacle> seen_;  // the estimate's obstacles, ascending distance (scratch)
+  mutable PerceivedState truth_;   // true_perception(), filled on demand
+  mutable bool truth_stale_ = true;
+  mutable bool tracks_stale_ = true;
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "uavnav/geometry/tracked_obstacle.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/velocity_limits.h"
 
@@ -80,6 +81,15 @@ class PotentialField {
    */
   Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
                           const geometry::World& world) const;
+  /**
+   * The same seeing the static obstacles of `map` (its active ones that do not move, in
+   * active() order) and the moving obstacles only as `tracks` (in their order): the flight
+   * stack's view. With every active moving obstacle tracked exactly in active() order
+   * (geometry::TrackAll) it is the command above, bit for bit.
+   */
+  Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                          const geometry::World& map,
+                          const std::vector<geometry::TrackedObstacle>& tracks) const;
 
   /** The validated configuration. */
   const PotentialFieldConfig& config() const { return config_; }

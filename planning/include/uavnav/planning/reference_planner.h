@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/tracked_obstacle.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/path.h"
 #include "uavnav/planning/planner_config.h"
@@ -31,6 +32,14 @@ struct SphereObstacle {
  */
 std::vector<SphereObstacle> DynamicObstaclesAsSpheres(const geometry::World& world,
                                                       double margin_m);
+
+/**
+ * Tracked moving obstacles as spheres, in the order given: centre = the track's centre, radius =
+ * the bounding radius of its shape in `scenario` + margin_m.
+ */
+std::vector<SphereObstacle> TracksAsSpheres(const geometry::Scenario& scenario,
+                                            const std::vector<geometry::TrackedObstacle>& tracks,
+                                            double margin_m);
 
 /** How a planning query ended (an expected outcome, not an error: STYLE tier 2). */
 enum class PlanStatus {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/tracked_obstacle.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/path.h"
 #include "uavnav/planning/planner_config.h"
@@ -163,8 +164,17 @@ class RrtStarTracker {
 
   /**
    * Velocity command (m/s, within config().limits) for a UAV at position p with velocity v at
-   * time t (seconds since the episode start, non-decreasing); `world` must be at time t.
+   * time t (seconds since the episode start, non-decreasing), with the moving obstacles as
+   * tracked at time t (`tracks`: shapes from `map`'s scenario, the one planned on). Only the
+   * tracks are seen of the moving obstacles; `map` gives the UAV radius and the shapes.
    * Precondition: Reset() was called.
+   */
+  Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                          const geometry::World& map,
+                          const std::vector<geometry::TrackedObstacle>& tracks);
+  /**
+   * The same with every active moving obstacle of `world` (at time t) tracked exactly: the
+   * truth, for tests and tools that hold a World.
    */
   Eigen::Vector3d Command(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
                           const geometry::World& world);
