@@ -29,6 +29,8 @@ add_subdirectory(planning)
 add_subdirectory(hybrid)
 add_subdirectory(experiments)
 add_subdirectory(apps)
+# The ROS 1 interface: its ROS-free library always, the nodes when ROS is found (docs/ros.md).
+add_subdirectory(ros)
 if(UAVNAV_BUILD_PYTHON AND TARGET uavnav::experiments)
   add_subdirectory(python)
 endif()

@@ -12,7 +12,8 @@ set(TEST_LINK_policy uavnav::policy)  # policy tests link no UAV code at all
 set(TEST_LINK_hybrid uavnav::hybrid)  # the navigation system alone
 set(TEST_LINK_experiments uavnav::experiments)
 set(TEST_LINK_apps uavnav::experiments)
-foreach(module core geometry planning policy hybrid experiments apps)
+set(TEST_LINK_ros uavnav::ros)  # the ROS interface's ROS-free logic: no master, no ROS headers
+foreach(module core geometry planning policy hybrid experiments apps ros)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(TEST_SOURCES AND TARGET ${TEST_LINK_${module}})
     add_executable(uavnav_${module}_tests ${TEST_SOURCES} $<TARGET_OBJECTS:uavnav_catch_main>)
@@ -41,6 +42,18 @@ add_subdirectory(fuzz)
 # The Python module's tests (when the module is built).
 if(TARGET uavnav_python)
   add_subdirectory(python)
+endif()
+
+# The ROS 1 interface against a real master that each test starts on 127.0.0.1 (label ros;
+# tests/ros/ros_system_test.py with Debian's python3 and rospy; skipped, exit 77, without ROS).
+if(TARGET uavnav_node AND TARGET uavnav)
+  foreach(case closed_loop odometry_gap obstacle_gap restart malformed launch_bag)
+    add_test(NAME ros_system/${case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_system_test.py ${case}
+              --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
+              --work ${CMAKE_CURRENT_BINARY_DIR}/ros_system/${case})
+    set_tests_properties(ros_system/${case} PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endforeach()
 endif()
 
 # A separate CMake project that finds the installed package and links every module.

@@ -1,0 +1,59 @@
+# The ROS 1 interface (DESIGN §13, docs/ros.md).
+#
+# uavnav::ros is its ROS-free part — message checks, the watchdog, the map of tracked
+# obstacles, what the navigation node and the simulator node decide, bag-to-recording — built
+# always, so that its tests (tests/ros/*_test.cpp) need no ROS. The nodes and tools (nodes/) are
+# built when roscpp, rosbag and the message headers of Debian's ROS 1 packages are found
+# (scripts/setup installs them), into a ROS package folder <build>/ros/uavnav that roslaunch
+# finds with ROS_PACKAGE_PATH=<build>/ros.
+find_package(yaml-cpp REQUIRED)
+uavnav_module_sources(ROS_SOURCES)
+uavnav_add_module(ros SOURCES ${ROS_SOURCES}
+  PUBLIC_DEPS uavnav::hybrid uavnav::experiments
+  PRIVATE_DEPS uavnav::core_yaml yaml-cpp)
+if(NOT TARGET uavnav::ros)
+  return()
+endif()
+
+find_package(roscpp QUIET)
+find_package(rosbag QUIET)
+set(UAVNAV_ROS_HEADERS nav_msgs/Odometry.h nav_msgs/Path.h geometry_msgs/TwistStamped.h
+    geometry_msgs/PoseStamped.h visualization_msgs/MarkerArray.h diagnostic_msgs/DiagnosticArray.h
+    rosgraph_msgs/Clock.h tf2_msgs/TFMessage.h std_msgs/String.h)
+set(UAVNAV_ROS_MISSING "")
+if(NOT roscpp_FOUND)
+  list(APPEND UAVNAV_ROS_MISSING roscpp)
+endif()
+if(NOT rosbag_FOUND)
+  list(APPEND UAVNAV_ROS_MISSING rosbag)
+endif()
+foreach(header ${UAVNAV_ROS_HEADERS})
+  string(MAKE_C_IDENTIFIER "UAVNAV_HAVE_${header}" var)
+  find_path(${var} ${header} PATHS ${roscpp_INCLUDE_DIRS})
+  if(NOT ${var})
+    list(APPEND UAVNAV_ROS_MISSING ${header})
+  endif()
+endforeach()
+if(UAVNAV_ROS_MISSING)
+  message(STATUS "uavnav: ROS 1 nodes skipped (missing: ${UAVNAV_ROS_MISSING}; "
+                 "scripts/setup installs ros-core-dev ros-base-dev libtf2-msgs-dev)")
+  return()
+endif()
+
+# The package folder: package.xml, launch/ and rviz/ configured here, the executables built here.
+set(UAVNAV_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros/uavnav CACHE INTERNAL "")
+configure_file(package.xml ${UAVNAV_ROS_PACKAGE_DIR}/package.xml COPYONLY)
+configure_file(launch/uavnav_sim.launch ${UAVNAV_ROS_PACKAGE_DIR}/launch/uavnav_sim.launch @ONLY)
+configure_file(rviz/uavnav.rviz ${UAVNAV_ROS_PACKAGE_DIR}/rviz/uavnav.rviz COPYONLY)
+
+add_library(uavnav_ros_messages STATIC nodes/message_conversion.cpp)
+target_include_directories(uavnav_ros_messages SYSTEM PUBLIC ${roscpp_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
+target_link_libraries(uavnav_ros_messages PUBLIC uavnav::ros ${roscpp_LIBRARIES} PRIVATE uavnav_warnings)
+
+foreach(tool uavnav_node uavnav_sim_node uavnav_bag_to_recording uavnav_ros_bench)
+  add_executable(${tool} nodes/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE uavnav_ros_messages uavnav_warnings)
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${UAVNAV_ROS_PACKAGE_DIR}/bin)
+endforeach()
+find_package(CLI11 REQUIRED)
+target_link_libraries(uavnav_bag_to_recording PRIVATE ${rosbag_LIBRARIES} CLI11::CLI11)
