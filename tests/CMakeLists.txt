@@ -47,10 +47,15 @@ endif()
 # The ROS 1 interface against a real master that each test starts on 127.0.0.1 (label ros;
 # tests/ros/ros_system_test.py with Debian's python3 and rospy; skipped, exit 77, without ROS).
 if(TARGET uavnav_node AND TARGET uavnav)
+  # The real-time cases fly missions_test episode 1000013 (a 21 s mission).
   foreach(case closed_loop odometry_gap obstacle_gap restart malformed launch_bag)
+    set(seed 1000013)
+    if(case STREQUAL closed_loop)
+      set(seed 1000000)
+    endif()
     add_test(NAME ros_system/${case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_system_test.py ${case}
-              --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
+              --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --seed ${seed}
               --work ${CMAKE_CURRENT_BINARY_DIR}/ros_system/${case})
     set_tests_properties(ros_system/${case} PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 900)
   endforeach()

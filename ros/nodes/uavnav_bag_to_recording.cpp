@@ -49,6 +49,9 @@ un::FlightLog ReadBag(const Options& o) {
         un::StatusSample s;
         s.stamp_s = status->header.stamp.toSec();
         s.trigger = hybrid::TriggerNames().Parse(un::StatusValue(*status, "trigger"), "status trigger");
+        const std::string mode = un::StatusValue(*status, "mode");
+        s.flying = mode == un::ToString(un::NavigationMode::kPolicy) ||
+                   mode == un::ToString(un::NavigationMode::kEmergency);
         const std::string maneuver = un::StatusValue(*status, "maneuver");
         if (s.trigger != hybrid::Trigger::kNone) s.maneuver = hybrid::ManeuverNames().Parse(maneuver, "status maneuver");
         log.status.push_back(s);

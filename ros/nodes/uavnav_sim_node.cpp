@@ -82,7 +82,7 @@ class SimulatorNode {
     if (un::Param<bool>(p, "publish_goal", true)) {
       goal_.publish(un::ToMessage(sim_.Goal(frames_, 0.0), Stamp()));
     }
-    const double period = lockstep_ ? 0.2 : dt_ / real_time_factor;
+    const double period = lockstep_ ? 0.05 : dt_ / real_time_factor;
     timer_ = nh.createWallTimer(ros::WallDuration(period), &SimulatorNode::OnTimer, this);
     ROS_INFO_STREAM("uavnav_sim_node: '" << sim_.env().scenario().name() << "' seed " << seed_
                     << (lockstep_ ? ", lockstep (one physics step per command)" : ", free-running")
@@ -122,7 +122,11 @@ class SimulatorNode {
       return;
     }
     has_command_ = has_status_ = false;
-    if (!started_ && !flying_) return;  // the timer publishes the start state again
+    if (!started_ && !flying_) {
+      // Not flying yet (e.g. no goal yet): the start state again, newly stamped, in 50 ms.
+      next_publish_ = ros::WallTime::now() + ros::WallDuration(0.05);
+      return;
+    }
     Start();
     StepAndPublish(command_, emergency_);
   }
@@ -130,10 +134,13 @@ class SimulatorNode {
   void OnTimer(const ros::WallTimerEvent&) {
     if (done_) return;
     if (lockstep_) {
-      // Before the first flying command (and while the navigation node is not there yet), the
-      // start state again, newly stamped; afterwards only a note when the loop stalls.
+      // Before the first flying command, the start state again, newly stamped: 50 ms after a
+      // reply that does not fly, 1 s after none (the navigation node is not there yet). Never
+      // sooner: a new stamp while the first flying reply is on its way would shift the
+      // navigation node's decision schedule against the simulator's steps.
       if (!started_) {
-        PublishState();
+        const bool heard = odometry_.getNumSubscribers() > 0 && obstacles_.getNumSubscribers() > 0;
+        if (heard && ros::WallTime::now() >= next_publish_) PublishState();
       } else if ((ros::WallTime::now() - published_wall_).toSec() > 5.0) {
         ROS_WARN_THROTTLE(5.0, "uavnav_sim_node: no command for the state at %.3f s", published_.toSec());
       }
@@ -174,6 +181,7 @@ class SimulatorNode {
     ++tick_;
     published_ = stamp;
     published_wall_ = ros::WallTime::now();
+    next_publish_ = published_wall_ + ros::WallDuration(1.0);
     if (lockstep_) {
       rosgraph_msgs::Clock clock;
       clock.clock = stamp;
@@ -237,7 +245,7 @@ class SimulatorNode {
   ros::Time base_stamp_;
   long tick_ = 0;
   ros::Time published_;
-  ros::WallTime published_wall_;
+  ros::WallTime published_wall_, next_publish_;
   ros::Publisher odometry_, obstacles_, tf_, goal_, result_, clock_;
   ros::Subscriber command_sub_, status_sub_;
   ros::WallTimer timer_;

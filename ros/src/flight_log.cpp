@@ -34,7 +34,17 @@ experiments::Recording FlightLogToRecording(const FlightLog& log,
   std::map<double, const StatusSample*> status;
   for (const StatusSample& s : log.status) status[s.stamp_s] = &s;
   const Eigen::Vector3d goal = log.goal.value_or(map->goal());
-  const double t0 = log.odometry.front().stamp_s;
+  // The flight starts at the first decision the node flew (before it: waiting at the start).
+  double first_flown = -std::numeric_limits<double>::infinity();
+  for (const StatusSample& s : log.status) {
+    if (s.flying) {
+      first_flown = s.stamp_s;
+      break;
+    }
+  }
+  size_t first = 0;
+  while (first + 1 < log.odometry.size() && log.odometry[first].stamp_s < first_flown - 1e-6) ++first;
+  const double t0 = log.odometry[first].stamp_s;
 
   struct Step {
     experiments::RecordedStep recorded;
@@ -45,7 +55,8 @@ experiments::Recording FlightLogToRecording(const FlightLog& log,
   const bool moving_only = false;
   size_t next_snapshot = 0;
   bool contact = false;
-  for (const OdometryInput& odometry : log.odometry) {
+  for (size_t k = first; k < log.odometry.size(); ++k) {
+    const OdometryInput& odometry = log.odometry[k];
     while (next_snapshot < log.obstacles.size() &&
            SnapshotStamp(log.obstacles[next_snapshot]) <= odometry.stamp_s + 1e-9) {
       table.Update(log.obstacles[next_snapshot++]);
@@ -73,7 +84,7 @@ experiments::Recording FlightLogToRecording(const FlightLog& log,
   // The scene: the map with every shape slot the flight used, start and goal of this flight.
   const geometry::Scenario& scene_map = table.map().scenario();
   experiments::Recording recording = experiments::MakeRecording(scene_map, env, {});
-  recording.scenario.start_m = log.odometry.front().position;
+  recording.scenario.start_m = log.odometry[first].position;
   recording.scenario.goal_m = goal;
   std::set<int> moving;
   for (const Step& s : steps) {

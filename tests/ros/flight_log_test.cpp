@@ -51,11 +51,12 @@ FlightLog Log(double last_x) {
   b.markers = {Ball(50.2, {20, 5.2, 5}, "ball", 1), Ball(50.2, {10, 10, 5}, "", 2)};
   b.markers[1].scale = {1, 1, 1};
   log.obstacles = {a, b};
-  StatusSample s;
+  StatusSample flown, s;
+  flown.stamp_s = 50.0;
   s.stamp_s = 50.1;
   s.trigger = hybrid::Trigger::kClearance;
   s.maneuver = hybrid::Maneuver::kClimb;
-  log.status = {s};
+  log.status = {flown, s};
   log.goal = Eigen::Vector3d(35, 5, 5);
   return log;
 }
@@ -90,6 +91,18 @@ TEST_CASE("flight log: one step per odometry, tracks where last seen, status per
   const experiments::Recording back = experiments::RecordingFromJson(experiments::ToJson(rec), "rec.json");
   CHECK(back.episodes[0].steps.size() == 4);
   CHECK(back.episodes[0].moving_obstacles == e.moving_obstacles);
+}
+
+TEST_CASE("flight log: the recording starts at the first decision the node flew") {
+  hybrid::EnvConfig env;
+  FlightLog log = Log(34.5);
+  log.status[0].flying = false;  // waiting at 50.0: the flight starts at 50.1
+  const experiments::EpisodeRecording e =
+      FlightLogToRecording(log, Scene(), env, FrameNames{}, "ros", 7).episodes[0];
+  REQUIRE(e.steps.size() == 3);
+  CHECK(e.steps[0].time_s == 0);
+  CHECK(e.steps[0].trigger == hybrid::Trigger::kClearance);
+  CHECK(e.steps[0].position_m.x() == Approx(5 + 29.5 / 3));
 }
 
 TEST_CASE("flight log: outcomes without the simulator's, and bad logs refused") {

@@ -11,7 +11,7 @@ Cases (one per ctest test, label ros):
   restart       the navigation node killed mid-flight: the vehicle holds; restarted, it flies on
   malformed     NaN, unknown frames, bad markers, goals inside an obstacle or outside the map:
                 each refused with its reason, nothing published from it, the flight unharmed
-  launch_bag    the launch file headless (lockstep) with a rosbag of the flight, converted into a
+  launch_bag    the launch file headless (real time) with a rosbag of the flight, converted into a
                 recording that `uavnav view` opens
 Exit code 77 (skipped) when ROS, rospy or the nodes are missing.
 """
@@ -46,7 +46,6 @@ class Case:
         self.ros = ros
         src = args.source
         self.missions = os.path.join(src, "configs/scenarios/missions_test.yaml")
-        self.paper = os.path.join(src, "configs/scenarios/paper_test.yaml")
         self.checkpoint = os.path.join(src, "models/navigator_sac.ckpt")
         self.env_config = os.path.join(src, "configs/env/navigator.yaml")
         self.cli = os.path.join(args.build, "apps/uavnav")
@@ -148,9 +147,9 @@ def fly_with_gap(case, topic):
     assert (stop.x, stop.y, stop.z) == (0.0, 0.0, 0.0), "the hold command is not a stop"
     flying_during = [t for t, m in status if t_hold < t < resumed and status_value(m, "mode") in FLYING]
     flying_after = [t for t, m in status if t > resumed and status_value(m, "mode") in FLYING]
-    print("%s: last message %.3f s, gap %.2f s; stop command %.0f ms after the last message (%s); "
+    print("%s: gap of %.2f s after the last message; stop command %.0f ms after the last message (%s); "
           "flying again %.0f ms after it resumed; outcome %s, min clearance %.2f m" % (
-              topic, last, gap, 1000 * (t_hold - last), status_value(hold, "reason"),
+              topic, gap, 1000 * (t_hold - last), status_value(hold, "reason"),
               1000 * (flying_after[0] - resumed) if flying_after else float("nan"),
               result["outcome"], result["min_clearance_m"] or float("inf")))
     assert t_hold - last <= 0.2, "the stop came %.3f s after the last message" % (t_hold - last)
@@ -199,8 +198,16 @@ def malformed(case):
     odom = rospy.Publisher("/odom", Odometry, queue_size=10)
     obstacles = rospy.Publisher("/obstacles", MarkerArray, queue_size=10)
     goal = rospy.Publisher("/goal", PoseStamped, queue_size=10)
-    nav = case.nav(case.paper, case.args.seed)
-    sim = case.sim(case.paper, case.args.seed, result_file)
+    # A static obstacle of the layout flown (uavnav scene --export), for a goal inside it.
+    import subprocess
+    import yaml
+    layout = os.path.join(case.args.work, "layout.yaml")
+    subprocess.run([case.cli, "scene", "--scenario", case.missions, "--seed", str(case.args.seed), "--export", layout],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(layout) as f:
+        block = yaml.safe_load(f)["static_obstacles"][0]
+    nav = case.nav(case.missions, case.args.seed)
+    sim = case.sim(case.missions, case.args.seed, result_file)
     wait_for(lambda: any(status_value(m, "mode") in FLYING for _, m in monitor.snapshot(monitor.status)), 120,
              "the first flying command")
     wait_for(lambda: odom.get_num_connections() > 0 and obstacles.get_num_connections() > 0 and
@@ -233,14 +240,13 @@ def malformed(case):
         m.pose.orientation.w = 1.0
         return m
 
-    # paper_test's pillar_a: a cylinder of radius 3 at (20, 21).
     bad = [
         (odom, odometry(float("nan")), "odometry has a NaN or Inf entry"),
         (odom, odometry(12.0, frame="odom"), "odometry frame 'odom' is not the map frame 'map'"),
         (odom, odometry(12.0, child="camera"), "odometry child frame 'camera' is neither"),
         (obstacles, markers(Marker.ARROW, 1.0), "obstacles: markers[0]: type 0 is not SPHERE"),
         (obstacles, markers(Marker.SPHERE, float("inf")), "obstacles: markers[0]: has a NaN or Inf entry"),
-        (goal, pose(20.0, 21.0, 5.0), "goal (20, 21, 5) is inside static obstacle 'pillar_a'"),
+        (goal, pose(*block["position"]), "is inside static obstacle '%s'" % block["name"]),
         (goal, pose(1000.0, 10.0, 5.0), "goal (1000, 10, 5) is outside the map's flight volume"),
         (goal, pose(50.0, 50.0, float("nan")), "goal has a NaN or Inf entry"),
         (goal, pose(50.0, 50.0, 10.0, frame="world"), "goal frame 'world' is not the map frame 'map'"),
@@ -251,7 +257,7 @@ def malformed(case):
                  "refusal %d (%s)" % (k, reason))
         last = [m for _, m in monitor.snapshot(monitor.status) if status_value(m, "refused") == str(k)][0]
         print("refused %d: %s" % (k, status_value(last, "last_refusal")))
-        assert status_value(last, "last_refusal").startswith(reason), status_value(last, "last_refusal")
+        assert reason in status_value(last, "last_refusal"), status_value(last, "last_refusal")
         assert nav.poll() is None, "the navigation node died"
         time.sleep(0.3)
     sim.wait(timeout=300)
@@ -273,12 +279,11 @@ def launch_bag(case):
     work = case.args.work
     bag = os.path.join(work, "flight.bag")
     result_file = os.path.join(work, "result.json")
-    case.ros.master_handle.setParam("/use_sim_time", True)
     recorder = case.ros.spawn(["rosbag", "record", "-O", bag, "/odom", "/obstacles", "/status", "/goal",
                                "/sim_result", "/cmd_vel", "/reference_path", "/tf"], "rosbag")
     from ros_harness import wait_for
     wait_for(lambda: "/odom" in str(case.ros.master_handle.getSystemState()[1]), 30, "rosbag to subscribe")
-    launch = case.ros.spawn(["roslaunch", "--wait", "uavnav", "uavnav_sim.launch", "rviz:=false", "lockstep:=true",
+    launch = case.ros.spawn(["roslaunch", "--wait", "uavnav", "uavnav_sim.launch", "rviz:=false", "lockstep:=false",
                              "exit_on_end:=true", "seed:=%d" % seed, "result_file:=" + result_file], "roslaunch")
     launch.wait(timeout=300)
     time.sleep(1.0)
@@ -297,7 +302,7 @@ def launch_bag(case):
         result["outcome"], result["time_s"], episode["steps"], episode["outcome"], len(episode["moving_obstacles"])))
     assert rec["format"] == "uavnav-recording"
     assert episode["outcome"] == result["outcome"]
-    assert episode["steps"] >= result["physics_steps"]
+    assert abs(episode["steps"] - result["physics_steps"]) <= 2, (episode["steps"], result["physics_steps"])
     assert "reference path" in case.ros.log_text("roslaunch"), "no reference path was published"
     bundle = os.path.join(case.args.build, "viewer", "uavnav_viewer.js")
     if os.path.exists(bundle):

@@ -29,6 +29,8 @@ struct StatusSample {
   hybrid::Trigger trigger = hybrid::Trigger::kNone;
   /** Its maneuver (meaningful when trigger != kNone). */
   hybrid::Maneuver maneuver = hybrid::Maneuver::kTilt;
+  /** Whether the node flew (mode policy or emergency_maneuver), not held or waited. */
+  bool flying = true;
 };
 
 /** The messages of one flight, each list in bag order. */
@@ -47,8 +49,9 @@ struct FlightLog {
 
 /**
  * The flight as a one-episode recording of `map` (the scenario the node flew; its start and goal
- * replaced by the first odometry position and the log's goal): one step per odometry message
- * (time from the first), the tracks of the latest snapshot at or before it moved on to its
+ * replaced by the first recorded position and the log's goal): one step per odometry message
+ * from the first one the node flew on (its first flying status; all of them without status),
+ * time from there, the tracks of the latest snapshot at or before it moved on to its
  * stamp, the clearance believed from them and the map, the status's trigger and maneuver of
  * that stamp. Moving obstacles are the map's named ones and one per other tracked shape (as
  * TrackTable assigns them), each drawn where it was last seen (before it was first seen: there).
