@@ -151,7 +151,7 @@ geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command, con
 
 diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const ::ros::Time& stamp,
                                                int mission, long refused, const std::string& last_refusal,
-                                               double decide_us) {
+                                               double decide_us, double input_age_us) {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = stamp;
   diagnostic_msgs::DiagnosticStatus s;
@@ -178,7 +178,8 @@ diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const
               Pair("mission", std::to_string(mission)),
               Pair("refused", std::to_string(refused)),
               Pair("last_refusal", last_refusal),
-              Pair("decide_us", Number(decide_us))};
+              Pair("decide_us", Number(decide_us)),
+              Pair("input_age_us", Number(input_age_us))};
   array.status.push_back(std::move(s));
   return array;
 }

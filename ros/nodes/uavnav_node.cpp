@@ -105,6 +105,8 @@ class NavigationNode {
  private:
   void OnOdometry(const nav_msgs::Odometry::ConstPtr& message) {
     const Clock::time_point start = Clock::now();
+    // How long the message took to get here (its stamp to now; meaningful on one clock).
+    input_age_us_ = (ros::Time::now() - message->header.stamp).toSec() * 1e6;
     if (!Accept(core_.AcceptOdometry(un::FromMessage(*message)))) return;
     last_odometry_stamp_ = message->header.stamp;
     last_odometry_s_ = message->header.stamp.toSec();
@@ -195,7 +197,8 @@ class NavigationNode {
     }
     last_command_ = c.velocity_mps;
     const double decide_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_, decide_us));
+    const double input_age_us = c.stamp_s == last_odometry_s_ ? input_age_us_ : 0.0;
+    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_, decide_us, input_age_us));
     command_.publish(un::CommandMessage(c, frame_, stamp));
   }
 
@@ -298,6 +301,7 @@ class NavigationNode {
   ros::Timer watch_, marker_timer_;
   ros::Time last_odometry_stamp_;
   double last_odometry_s_ = -1.0;
+  double input_age_us_ = 0.0;
   Eigen::Vector3d last_command_ = Eigen::Vector3d::Zero();
   un::NavigationMode mode_ = un::NavigationMode::kWaiting;
   std::string reason_ = "-";

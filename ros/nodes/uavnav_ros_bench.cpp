@@ -47,6 +47,7 @@ class Bench {
     duration_s_ = un::Param<double>(p, "duration", 20.0);
     warmup_s_ = un::Param<double>(p, "warmup", 2.0);
     result_file_ = un::Param<std::string>(p, "result_file", "");
+    closest_m_ = un::Param<double>(p, "closest", 3.4);
     const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
     odometry_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
     obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("obstacles", 10);
@@ -78,8 +79,8 @@ class Bench {
     open.action = un::kMarkerDeleteAll;
     snapshot.markers.push_back(open);
     for (int i = 0; i < tracks_; ++i) {
-      // Spheres circling the UAV at 2.8-13 m (every 7th close enough for the supervisor).
-      const double r = 2.8 + 10.0 * (i % 7) / 7.0;
+      // Spheres (r = 1 m) circling the UAV at `closest` to `closest` + 10 m from its centre.
+      const double r = closest_m_ + 10.0 * (i % 7) / 7.0;
       const double w = 0.1 + 0.02 * (i % 5);
       const double a = 2.0 * M_PI * i / tracks_ + w * t;
       un::ObstacleMarker m;
@@ -121,6 +122,7 @@ class Bench {
     const std::string mode = un::StatusValue(*m, "mode");
     ++modes_[mode];
     decide_us_.push_back(std::stod(un::StatusValue(*m, "decide_us")));
+    input_age_us_.push_back(std::stod(un::StatusValue(*m, "input_age_us")));
   }
 
   void Finish() {
@@ -134,6 +136,9 @@ class Bench {
                           {"p99", Percentile(latency_us_, 0.99)}, {"max", Percentile(latency_us_, 1.0)}};
     r["node_decide_us"] = {{"median", Percentile(decide_us_, 0.5)}, {"p90", Percentile(decide_us_, 0.9)},
                            {"p99", Percentile(decide_us_, 0.99)}, {"max", Percentile(decide_us_, 1.0)}};
+    r["odometry_to_node_us"] = {{"median", Percentile(input_age_us_, 0.5)}, {"p90", Percentile(input_age_us_, 0.9)},
+                                {"p99", Percentile(input_age_us_, 0.99)}, {"max", Percentile(input_age_us_, 1.0)}};
+    r["closest_center_m"] = closest_m_;
     r["modes"] = modes_;
     std::cout << r.dump(2) << std::endl;
     if (!result_file_.empty()) uavnav::core::WriteFileAtomically(result_file_, r.dump(2) + "\n");
@@ -142,7 +147,7 @@ class Bench {
 
   Eigen::Vector3d start_, goal_;
   int tracks_ = 50;
-  double rate_ = 20.0, duration_s_ = 20.0, warmup_s_ = 2.0;
+  double rate_ = 20.0, duration_s_ = 20.0, warmup_s_ = 2.0, closest_m_ = 3.4;
   std::string result_file_;
   ros::Publisher odometry_, obstacles_, goal_pub_;
   ros::Subscriber command_, status_;
@@ -150,7 +155,7 @@ class Bench {
   ros::WallTime begin_;
   std::map<uint64_t, Clock::time_point> sent_;
   std::set<uint64_t> measured_;
-  std::vector<double> latency_us_, decide_us_;
+  std::vector<double> latency_us_, decide_us_, input_age_us_;
   std::map<std::string, int> modes_;
   long published_ = 0;
 };
