@@ -103,7 +103,8 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.run.training_seed = seed;
       r.run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
       r.env = hybrid::LoadEnvConfig(m.env);
-      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, scenario, &r.env);
+      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, scenario, &r.env,
+                                            true, m.guided);
       if (m.disturbances) r.env.disturbances = *m.disturbances;
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
@@ -123,6 +124,7 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.run.eval.fingerprint =
           EvalFingerprint(config.scenario, r.env, m.controller, r.run.checkpoint, r.evaluation);
       AddMissionFingerprint(m.start, m.goal, &r.run.eval.fingerprint);
+      if (m.guided) r.run.eval.fingerprint["guided"] = true;
       run_fingerprints.push_back({{"method", m.name},
                                   {"training_seed", seed < 0 ? Json(nullptr) : Json(seed)},
                                   {"fingerprint", r.run.eval.fingerprint}});

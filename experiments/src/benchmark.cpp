@@ -121,6 +121,7 @@ BenchConfig LoadBenchConfig(const std::string& path) {
                           .String("checkpoint", &BenchMethod::checkpoint)
                           .String("env", &BenchMethod::env)
                           .Bool("supervisor", &BenchMethod::supervisor)
+                          .Bool("guided", &BenchMethod::guided)
                           .Int("episodes", &BenchMethod::episodes)
                           .Custom("disturbances", [&base](const std::string& source,
                                                           const std::string& key,

@@ -8,6 +8,7 @@
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/experiments/recording.h"
 #include "uavnav/experiments/reference_path.h"
+#include "uavnav/hybrid/guided_controller.h"
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/policy_controller.h"
 
@@ -92,6 +93,7 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
   request.scenario = options.scenario;
   request.env = options.env;
   request.env_given = options.env_given;
+  request.guided = options.guided;
   request.start = options.start;
   request.goal = options.goal;
   request.disturbances = options.disturbances;
@@ -113,14 +115,19 @@ EvalRequest MakeEvalRequest(const EvalOptions& options, const std::string& funct
 
 std::string MethodName(const hybrid::EnvConfig& env, const hybrid::Controller& flyer,
                        bool supervisor) {
-  std::string name = hybrid::ToString(env.profile) + "/" + flyer.name();
-  if (const auto* policy = dynamic_cast<const hybrid::PolicyController*>(&flyer)) {
+  // A guided flyer is named after the controller it guides: navigator_guided/sac.
+  const auto* guided = dynamic_cast<const hybrid::GuidedController*>(&flyer);
+  const hybrid::Controller& inner = guided ? guided->inner() : flyer;
+  std::string family = hybrid::ToString(env.profile), algorithm = inner.name();
+  if (const auto* policy = dynamic_cast<const hybrid::PolicyController*>(&inner)) {
     const auto it = policy->metadata().find("train.name");
     const size_t cut = it == policy->metadata().end() ? std::string::npos : it->second.rfind('_');
     if (cut != std::string::npos && cut > 0 && cut + 1 < it->second.size()) {
-      name = it->second.substr(0, cut) + "/" + it->second.substr(cut + 1);
+      family = it->second.substr(0, cut);
+      algorithm = it->second.substr(cut + 1);
     }
   }
+  const std::string name = family + (guided ? "_guided" : "") + "/" + algorithm;
   return supervisor ? name + "+supervisor" : name;
 }
 
@@ -136,7 +143,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
       request.env.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(request.env);
   // A checkpoint's env settings apply unless the env file was chosen.
   const std::unique_ptr<hybrid::Controller> flyer = hybrid::MakeController(
-      request.controller, request.checkpoint, scenario, &env, !request.env_given);
+      request.controller, request.checkpoint, scenario, &env, !request.env_given, request.guided);
   if (!request.disturbances.empty()) {
     env.disturbances = hybrid::LoadDisturbances(request.disturbances);
   }
@@ -162,6 +169,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
     fingerprint =
         EvalFingerprint(request.scenario, env, request.controller, request.checkpoint, config);
     AddMissionFingerprint(request.start, request.goal, &fingerprint);
+    if (request.guided) fingerprint["guided"] = true;
   }
   out.shard =
       EvaluateShard(scenario, env, *flyer, config, request.shard, fingerprint, out.name, progress);

@@ -129,15 +129,15 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(const PerceivedState& stat
     commands[k] = ManeuverCommandFrom(state, context, self.position, self.velocity,
                                       threat != nullptr, threat_clearance.nearest_point,
                                       threat_clearance.distance_m, kManeuvers[k]);
-    UavState state = self;
+    UavState predicted = self;
     double worst = std::numeric_limits<double>::infinity();
     bool leaves = false;
     for (int n = 1; n <= steps; ++n) {
       leaves |= !Inside(
-          volume, PredictKinematics(state, commands[k], limits, unbounded, dt, told).position);
-      state = PredictKinematics(state, commands[k], limits, volume, dt, told);
+          volume, PredictKinematics(predicted, commands[k], limits, unbounded, dt, told).position);
+      predicted = PredictKinematics(predicted, commands[k], limits, volume, dt, told);
       for (const Believed* b : nearby)
-        worst = std::min(worst, clearance(*b, state.position, n * dt));
+        worst = std::min(worst, clearance(*b, predicted.position, n * dt));
     }
     decision.predicted_clearance[k] = worst;
     if (best_any < 0 || worst > decision.predicted_clearance[best_any]) best_any = k;

@@ -40,6 +40,11 @@ struct BenchMethod {
   /** Wrap in the safety supervisor. */
   bool supervisor = false;
   /**
+   * Route guidance (hybrid::GuidedController, DESIGN §14): the controller flies the look-ahead
+   * point of a route planned on the static map as its goal (YAML `guided: true`).
+   */
+  bool guided = false;
+  /**
    * Fly only the suite's first this many episodes (a costly baseline, e.g. the RRT* tracker on
    * long missions); 0: all of them. Its rates are then over those episodes (its row says how
    * many).

@@ -30,6 +30,8 @@ struct EvalRequest {
   std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
+  /** Route guidance (hybrid::GuidedController): fly a static-map route's look-ahead point. */
+  bool guided = false;
   /** Another start for the scenario (geometry::Scenario::WithMission), metres. */
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario, metres. */
@@ -72,6 +74,8 @@ struct EvalOptions {
   std::string env;
   /** Whether `env` was chosen by the user: if not, a checkpoint's env settings apply. */
   bool env_given = false;
+  /** Route guidance (`--guided`): fly a static-map route's look-ahead point as the goal. */
+  bool guided = false;
   /** Another start for the scenario (`--start x,y,z`), metres. */
   std::optional<Eigen::Vector3d> start;
   /** Another goal for the scenario (`--goal x,y,z`), metres. */

@@ -1,0 +1,92 @@
+#pragma once
+/**
+ * @file
+ * Route guidance (DESIGN §14): a coarse route on the static map, planned once per mission and
+ * replanned when progress stalls, whose look-ahead point a controller (the navigator policy)
+ * flies to as its goal — the planner and SAC as one hybrid.
+ */
+
+#include <memory>
+#include <string>
+
+#include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/observation_builder.h"
+#include "uavnav/planning/path.h"
+#include "uavnav/planning/planner_config.h"
+
+namespace uavnav::hybrid {
+
+/** Settings of GuidedController. */
+struct GuidanceConfig {
+  /** Distance along the route from the UAV's projection to the inner controller's goal, m (> 0). */
+  double lookahead_m = 8.0;
+  /** Replan from where the UAV is when its route progress grew less than stall_progress_m in this long, s (> 0). */
+  double stall_time_s = 15.0;
+  /** Progress along the route that counts as moving on, metres (> 0). */
+  double stall_progress_m = 2.0;
+  /** The route planner (OMPL RRT* on the static map; iteration budgets keep it repeatable). */
+  planning::PlannerConfig planner;
+
+  /** The defaults for an env: the tracker's static planner at the env's radius and envelope. */
+  static GuidanceConfig For(const EnvConfig& env);
+  /** @throws geometry::ConfigError "<source>: <field>: ..." for the first bad field. */
+  void Validate(const std::string& source = "GuidanceConfig") const;
+};
+
+/**
+ * Wraps a controller that flies to a goal (the navigator's `egocentric` policy reads the goal
+ * as a direction and a squashed distance) and hands it, instead of the mission's goal, the
+ * point lookahead_m ahead along a route around the static obstacles: the route is planned at
+ * Reset from the perceived start to the goal on the map (the tracker's planner, clear of the
+ * static obstacles by its safety distance) and replanned from the UAV's position when its
+ * progress along the route stalls (a pocket the route did not foresee, a detour around traffic).
+ * Moving obstacles are left to the inner controller. Near the end the look-ahead point is the
+ * goal itself. Without a route (no plan found) the inner controller flies to the goal.
+ *
+ * The inner controller sees a copy of the perceived state with the look-ahead point as its goal,
+ * and an observation written for it (its own ObservationBuilder, frame and all); its action is
+ * turned into the world velocity it flies and handed on in the caller's frame.
+ */
+class GuidedController : public Controller {
+ public:
+  /** @throws geometry::ConfigError for a bad config or a null inner controller. */
+  GuidedController(std::unique_ptr<Controller> inner, GuidanceConfig config);
+  GuidedController(const GuidedController& other);
+
+  /** The inner controller's name (the method name says "guided"). */
+  std::string name() const override { return inner_->name(); }
+  void Reset(const PerceivedState& state, const FlightContext& context, uint64_t seed) override;
+  policy::Action Act(const ControlInput& input) override;
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<GuidedController>(*this);
+  }
+
+  /** The route being followed (empty without a plan). */
+  const planning::Path& route() const { return route_; }
+  /** Route plans made since Reset (1 after a successful Reset, more after stalls). */
+  int plans() const { return plans_; }
+  /** The inner controller. */
+  const Controller& inner() const { return *inner_; }
+
+ private:
+  // Plans route_ from p to goal_ on the map (seed offset plans_).
+  void Plan(const geometry::World& map, const Eigen::Vector3d& p);
+
+  std::unique_ptr<Controller> inner_;
+  GuidanceConfig config_;
+  FlightContext context_;
+  ObservationBuilder builder_;
+  policy::Observation observation_;
+  PerceivedState guided_;  // scratch: the state with the look-ahead goal
+  planning::Path route_;
+  double route_length_m_ = 0.0;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  double progress_m_ = 0.0;
+  double best_progress_m_ = 0.0;     // largest progress since the last mark
+  double mark_progress_m_ = 0.0;     // progress at the last stall check
+  double mark_time_s_ = 0.0;         // time of the last stall check
+  int plans_ = 0;
+};
+
+}  // namespace uavnav::hybrid

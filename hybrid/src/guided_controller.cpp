@@ -1,0 +1,121 @@
+#include "uavnav/hybrid/guided_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/planning/reference_planner.h"
+#include "uavnav/planning/rrt_star_tracker.h"
+
+namespace uavnav::hybrid {
+
+GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
+  GuidanceConfig config;
+  config.planner = planning::DefaultTrackerInitialPlanner();
+  config.planner.uav_radius_m = env.uav_radius_m;
+  // Routes follow the env's vertical envelope: climbing only where it cannot descend.
+  config.planner.monotone_altitude = !(env.min_vertical_speed_mps < 0);
+  return config;
+}
+
+void GuidanceConfig::Validate(const std::string& source) const {
+  const auto positive = [&](const char* field, double value) {
+    if (!std::isfinite(value) || !(value > 0)) {
+      throw geometry::ConfigError(source, field,
+                                  "must be a finite number > 0, got " + std::to_string(value));
+    }
+  };
+  positive("lookahead_m", lookahead_m);
+  positive("stall_time_s", stall_time_s);
+  positive("stall_progress_m", stall_progress_m);
+}
+
+GuidedController::GuidedController(std::unique_ptr<Controller> inner, GuidanceConfig config)
+    : inner_(std::move(inner)), config_(std::move(config)), builder_(EnvConfig{}) {
+  if (!inner_) throw geometry::ConfigError("GuidedController", "inner", "must not be null");
+  config_.Validate();
+}
+
+GuidedController::GuidedController(const GuidedController& other)
+    : inner_(other.inner_->Clone()),
+      config_(other.config_),
+      context_(other.context_),
+      builder_(other.builder_),
+      observation_(other.observation_),
+      guided_(other.guided_),
+      route_(other.route_),
+      route_length_m_(other.route_length_m_),
+      goal_(other.goal_),
+      progress_m_(other.progress_m_),
+      best_progress_m_(other.best_progress_m_),
+      mark_progress_m_(other.mark_progress_m_),
+      mark_time_s_(other.mark_time_s_),
+      plans_(other.plans_) {}
+
+void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p) {
+  planning::PlannerConfig planner = config_.planner;
+  planner.seed += static_cast<uint32_t>(plans_);
+  planning::PlanQuery query;
+  query.start = p;
+  query.goal = goal_;
+  const planning::PlanResult plan = planning::ReferencePlanner(map.scenario_ptr(), planner).Plan(query);
+  const bool first = plans_++ == 0;
+  if (plan.waypoints.size() >= 2 &&
+      (plan.solved() || plan.status == planning::PlanStatus::kApproximate)) {
+    route_ = plan.waypoints;
+    route_length_m_ = planning::PathLength(route_);
+    progress_m_ = best_progress_m_ = mark_progress_m_ = 0.0;
+  } else if (first) {
+    route_.clear();
+    route_length_m_ = 0.0;
+    progress_m_ = best_progress_m_ = mark_progress_m_ = 0.0;
+  }
+  // A failed replan (e.g. a start closer to an obstacle than the planner's safety distance)
+  // keeps the route it had.
+}
+
+void GuidedController::Reset(const PerceivedState& state, const FlightContext& context,
+                             uint64_t seed) {
+  context_ = context;
+  builder_ = ObservationBuilder(context.config);
+  builder_.Reset(*state.map, context);
+  observation_.resize(builder_.dim());
+  goal_ = state.goal;
+  plans_ = 0;
+  Plan(*state.map, state.position);
+  mark_time_s_ = state.time_s;
+  guided_ = state;
+  if (!route_.empty()) guided_.goal = planning::PathPointAt(route_, config_.lookahead_m);
+  builder_.UpdateFrame(guided_);
+  inner_->Reset(guided_, context, seed);
+}
+
+policy::Action GuidedController::Act(const ControlInput& input) {
+  const PerceivedState& s = input.state;
+  guided_ = s;
+  if (!route_.empty()) {
+    progress_m_ = planning::ProjectOntoPath(route_, s.position, progress_m_ - 0.5,
+                                            progress_m_ + config_.lookahead_m + 3.0);
+    best_progress_m_ = std::max(best_progress_m_, progress_m_);
+    if (s.time_s - mark_time_s_ >= config_.stall_time_s) {
+      // Stalled (e.g. in a pocket the route did not foresee): a new route from here.
+      if (best_progress_m_ - mark_progress_m_ < config_.stall_progress_m) Plan(*s.map, s.position);
+      mark_progress_m_ = best_progress_m_;
+      mark_time_s_ = s.time_s;
+    }
+    if (!route_.empty() && route_length_m_ - progress_m_ > config_.lookahead_m) {
+      guided_.goal = planning::PathPointAt(route_, progress_m_ + config_.lookahead_m);
+    }
+  }
+  builder_.UpdateFrame(guided_);
+  builder_.Write(guided_, &observation_);
+  const policy::Action inner =
+      inner_->Act(ControlInput{guided_, input.context, builder_.frame(), observation_});
+  if (inner.size() != 3 || !inner.allFinite()) return inner;  // the supervisor's to handle
+  const Eigen::Vector3d velocity =
+      builder_.frame().ActionToVelocityCommand(input.context.config, Eigen::Vector3f(inner));
+  return input.ToAction(velocity);
+}
+
+}  // namespace uavnav::hybrid
