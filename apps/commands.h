@@ -23,7 +23,7 @@ void AddViewCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 /** `uavnav sweep`: training configs × seeds and their evaluation, planned, on Slurm or local. */
 void AddSweepCommand(CLI::App& app);
-/** `uavnav export`: a policy-only file from a checkpoint. */
+/** `uavnav export`: a checkpoint's policy as a policy-only file, an ONNX model or a C header. */
 void AddExportCommand(CLI::App& app);
 /** Prints what `uavnav bench` prints for a finished bench (also used by merge). */
 void PrintBenchResult(const experiments::BenchResult& result);

@@ -38,6 +38,11 @@ endif()
 # The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
 add_subdirectory(fuzz)
 
+# The ONNX and C exports against the library's actions (tests/export).
+if(TARGET uavnav::hybrid)
+  add_subdirectory(export)
+endif()
+
 # The Python module's tests (when the module is built).
 if(TARGET uavnav_python)
   add_subdirectory(python)

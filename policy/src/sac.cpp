@@ -26,6 +26,11 @@ void SacAgent::ActInto(const Eigen::Ref<const Observation>& observation, bool de
   learner_.Act(observation, deterministic, rng, action);
 }
 
+ActorNetwork SacAgent::DeterministicActor() const {
+  // The head is [μ; log σ]: ActInto's deterministic action is tanh(μ), the first action_dim rows.
+  return ActorNetworkOf(learner_.actor, action_dim_);
+}
+
 void SacAgent::SetUpdateThreads(int threads) {
   Agent::SetUpdateThreads(threads);
   learner_.SetThreads(threads);

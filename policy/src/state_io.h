@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "uavnav/policy/actor_network.h"
 #include "uavnav/policy/adam.h"
 #include "uavnav/policy/checkpoint.h"
 #include "uavnav/policy/environment.h"
@@ -19,6 +20,19 @@ inline void WriteNetwork(const Mlp<float>& net, const std::string& name, BinaryW
 inline void ReadNetwork(Mlp<float>* net, const std::string& name, BinaryReader* in) {
   if (in->GetString() != name) in->Fail("corrupt checkpoint: network '" + name + "' expected");
   in->GetVectorInto(&net->parameters(), name + " parameters");
+}
+
+// The layers of `net`, its last layer cut to its first `output_rows` rows (SAC: the mean head).
+inline ActorNetwork ActorNetworkOf(const Mlp<float>& net, int output_rows) {
+  ActorNetwork actor;
+  for (int l = 0; l < net.num_layers(); ++l) {
+    const bool last = l + 1 == net.num_layers();
+    const auto w = net.weight(l);
+    const auto b = net.bias(l);
+    const Eigen::Index rows = last ? output_rows : w.rows();
+    actor.layers.push_back({w.topRows(rows), b.head(rows)});
+  }
+  return actor;
 }
 
 inline void WriteAdam(const Adam<float>& adam, BinaryWriter* out) {

@@ -23,6 +23,10 @@ void DeterministicAgent::ActInto(const Eigen::Ref<const Observation>& observatio
   learner_.Act(observation, action);
 }
 
+ActorNetwork DeterministicAgent::DeterministicActor() const {
+  return ActorNetworkOf(learner_.actor, action_dim_);
+}
+
 UpdateInfo DeterministicAgent::UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) {
   if (batch.size() != config_.batch_size) {
     throw std::invalid_argument("Agent::UpdateOnBatch: batch of " + std::to_string(batch.size()) +

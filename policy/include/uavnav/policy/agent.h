@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "uavnav/policy/actor_network.h"
 #include "uavnav/policy/checkpoint.h"
 #include "uavnav/policy/environment.h"
 #include "uavnav/policy/random.h"
@@ -122,6 +123,12 @@ class Agent {
 
   /** Convenience form of ActInto returning a new vector. */
   Action Act(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng);
+
+  /**
+   * The deterministic action (ActInto with deterministic = true) as plain layers, copied out of
+   * the actor: what the ONNX and C exports write (see ActorNetwork).
+   */
+  virtual ActorNetwork DeterministicActor() const = 0;
 
   /**
    * One gradient step on a minibatch of config().batch_size drawn from `replay` with `rng`.

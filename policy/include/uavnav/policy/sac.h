@@ -26,6 +26,8 @@ class SacAgent : public Agent {
   double alpha() const override { return static_cast<double>(learner_.alpha()); }
   void ActInto(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng,
                Eigen::Ref<Action> action) override;
+  /** The actor's layers, its output layer cut to the mean rows. */
+  ActorNetwork DeterministicActor() const override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
   bool ParametersFinite() const override;
   /** 2: the batch's two halves run on two threads (deterministic; see SacLearner::SetThreads). */

@@ -17,6 +17,8 @@ class DeterministicAgent : public Agent {
  public:
   void ActInto(const Eigen::Ref<const Observation>& observation, bool deterministic, Rng& rng,
                Eigen::Ref<Action> action) override;
+  /** The actor's layers (tanh of its output is the action). */
+  ActorNetwork DeterministicActor() const override;
   UpdateInfo UpdateOnBatch(const TransitionBatch<float>& batch, Rng& rng) override;
   bool ParametersFinite() const override;
 
