@@ -193,7 +193,7 @@ def main():
             run([gxx, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-pedantic", "-x", "c++", "-c", both,
                  "-o", both + ".cpp.o"], cwd=work)
     for row in report:
-        print("%-48s %-11s %-5s %5d  max |diff| %s" % row)
+        print("%-48s %-11s %-5s %5d  max |diff| %s" % ((os.path.relpath(row[0], source_dir),) + row[1:]))
     return 0
 
 
