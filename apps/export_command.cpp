@@ -26,7 +26,8 @@ void DescribeEnv(const policy::CheckpointInfo& info, policy::ExportDescription* 
   const std::string observation = hybrid::ToString(env.observation);
   const bool goal_frame = env.observation == hybrid::ObservationType::kEgocentric;
   const double h = env.max_horizontal_speed_mps;
-  const double low = env.min_vertical_speed_mps, half_span = 0.5 * (env.max_vertical_speed_mps - low);
+  const double low = env.min_vertical_speed_mps,
+               half_span = 0.5 * (env.max_vertical_speed_mps - low);
   const std::string velocity =
       "v_x = " + core::FormatNumber(h) + " a_x, v_y = " + core::FormatNumber(h) +
       " a_y, v_z = " + core::FormatNumber(low) + " + " + core::FormatNumber(half_span) +
@@ -34,8 +35,7 @@ void DescribeEnv(const policy::CheckpointInfo& info, policy::ExportDescription* 
       (goal_frame ? "in the goal-aligned frame (x toward the goal, turned about z; z up)"
                   : "in the world frame (z up)") +
       ", held " + core::FormatNumber(env.dt * env.action_repeat) + " s (" +
-      std::to_string(env.action_repeat) + " physics steps of " + core::FormatNumber(env.dt) +
-      " s)";
+      std::to_string(env.action_repeat) + " physics steps of " + core::FormatNumber(env.dt) + " s)";
   description->metadata["uavnav.observation"] =
       observation + " (" + dims + " as UavNavEnv builds them, docs/architecture.md)";
   description->metadata["uavnav.action"] =
@@ -45,7 +45,8 @@ void DescribeEnv(const policy::CheckpointInfo& info, policy::ExportDescription* 
       " exactly as UavNavEnv builds them (scaled and clipped there; the layout: "
       "docs/architecture.md and uavnav/hybrid/uav_nav_env.h). The model scales nothing itself.\n"
       "Action: 3 floats in [-1, 1], tanh of the policy mean. UavNavEnv flies it as the velocity "
-      "command " + velocity + ". See docs/export.md.";
+      "command " +
+      velocity + ". See docs/export.md.";
 }
 
 }  // namespace
@@ -59,7 +60,8 @@ void AddExportCommand(CLI::App& app) {
       "state. eval --checkpoint and bench methods load it like a model and fly the same actions;\n"
       "train --resume cannot continue from it.\n"
       "--format onnx: the deterministic actor (observation -> tanh of the mean) as an ONNX model,\n"
-      "opset 13 (Gemm, Relu, Tanh), input \"observation\" [batch, dim], output \"action\" [batch, 3].\n"
+      "opset 13 (Gemm, Relu, Tanh), input \"observation\" [batch, dim], output \"action\" [batch, "
+      "3].\n"
       "--format c: the same function as one C99 header: static const weight arrays and\n"
       "<name>_act(observation, action). Both carry the checkpoint's metadata and the action's\n"
       "meaning; docs/export.md has the details and how to run them.");
@@ -69,14 +71,16 @@ void AddExportCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--checkpoint", a->checkpoint,
                   "A model.ckpt, best_model.ckpt or checkpoint.ckpt of uavnav train (or a .policy "
-                  "file for onnx and c)")->required();
+                  "file for onnx and c)")
+      ->required();
   cmd->add_option("--out", a->out,
                   "The file to write (e.g. models/hybrid_sac.policy, navigator.onnx, navigator.h)")
       ->required();
   cmd->add_option("--format", a->format, "policy, onnx or c")->capture_default_str();
   cmd->add_option("--name", a->name,
                   "onnx and c: the model's name, a C identifier (the header's prefix: <name>_act, "
-                  "<NAME>_ACTION_DIM; the ONNX graph name)")->capture_default_str();
+                  "<NAME>_ACTION_DIM; the ONNX graph name)")
+      ->capture_default_str();
   cmd->callback([a] {
     const auto& formats = policy::ExportFormatNames();
     if (!formats.Contains(a->format)) {

@@ -50,11 +50,13 @@ void ExportDescription::Validate() const {
   const bool starts_ok =
       !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
   bool rest_ok = true;
-  for (const char c : name) rest_ok = rest_ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  for (const char c : name)
+    rest_ok = rest_ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
   if (!starts_ok || !rest_ok) {
     throw core::ConfigError("ExportDescription", "name",
                             "must be a C identifier (a letter or '_', then letters, digits or "
-                            "'_'), got '" + name + "'");
+                            "'_'), got '" +
+                                name + "'");
   }
 }
 
@@ -85,9 +87,8 @@ void ExportActor(const std::string& checkpoint_path, const std::string& out_path
   if (description.source.empty()) description.source = checkpoint;
 
   const ActorNetwork actor = agent->DeterministicActor();
-  core::WriteFileAtomically(out_path, format == ExportFormat::kOnnx
-                                          ? OnnxModel(actor, description)
-                                          : CHeader(actor, description));
+  core::WriteFileAtomically(out_path, format == ExportFormat::kOnnx ? OnnxModel(actor, description)
+                                                                    : CHeader(actor, description));
 }
 
 }  // namespace uavnav::policy

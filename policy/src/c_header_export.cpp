@@ -97,7 +97,8 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
   if (!description.notes.empty()) about += "\n" + description.notes + "\n";
   if (!description.metadata.empty()) {
     about += "\nMetadata of the checkpoint and the export:\n";
-    for (const auto& [key, value] : description.metadata) about += "  " + key + " = " + value + "\n";
+    for (const auto& [key, value] : description.metadata)
+      about += "  " + key + " = " + value + "\n";
   }
   if (about.back() == '\n') about.pop_back();
 
@@ -115,8 +116,8 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
     const std::string cols = std::to_string(layer.weight.cols());
     out += "\n/* Layer " + std::to_string(l) + ": " + cols + " -> " + rows +
            (l + 1 < num_layers ? ", then ReLU" : ", then tanh") +
-           "; weight[output][input]. */\nstatic const float " + prefix + "_weight[" + rows +
-           "][" + cols + "] = {\n";
+           "; weight[output][input]. */\nstatic const float " + prefix + "_weight[" + rows + "][" +
+           cols + "] = {\n";
     for (Eigen::Index i = 0; i < layer.weight.rows(); ++i) {
       out += "  {";
       for (Eigen::Index j = 0; j < layer.weight.cols(); ++j) {
@@ -131,9 +132,11 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
     out += "};\n";
   }
 
-  out += "\n/*\n * The action for one observation: tanh of the last layer, ReLU between the layers, in\n"
-         " * float (the library's arithmetic; results agree within rounding, docs/export.md).\n"
-         " * Reentrant: no state, the intermediate layers live on the stack.\n */\n";
+  out +=
+      "\n/*\n * The action for one observation: tanh of the last layer, ReLU between the layers, "
+      "in\n"
+      " * float (the library's arithmetic; results agree within rounding, docs/export.md).\n"
+      " * Reentrant: no state, the intermediate layers live on the stack.\n */\n";
   out += "static inline void " + name + "_act(const float observation[" + macro +
          "_OBSERVATION_DIM],\n    float action[" + macro + "_ACTION_DIM]) {\n";
   for (int l = 0; l + 1 < num_layers; ++l) {
@@ -148,8 +151,8 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
     const bool last = l + 1 == num_layers;
     out += "  for (i = 0; i < " + std::to_string(layer.weight.rows()) + "; ++i) {\n";
     out += "    float sum = " + prefix + "_bias[i];\n";
-    out += "    for (j = 0; j < " + std::to_string(layer.weight.cols()) + "; ++j) sum += " +
-           prefix + "_weight[i][j] * " + input + "[j];\n";
+    out += "    for (j = 0; j < " + std::to_string(layer.weight.cols()) +
+           "; ++j) sum += " + prefix + "_weight[i][j] * " + input + "[j];\n";
     out += last ? "    action[i] = tanhf(sum);\n"
                 : "    hidden" + std::to_string(l) + "[i] = sum > 0.0f ? sum : 0.0f;\n";
     out += "  }\n";

@@ -7,6 +7,7 @@
 // of onnx/onnx.proto (ONNX 1.12, the one Debian 12 ships); tests/policy/actor_export_test.cpp
 // checks the encoding against the protobuf spec's examples and tests/export runs the files
 // through onnx.checker and OpenCV's importer.
+#include <initializer_list>
 #include <string>
 
 #include "protobuf_writer.h"
@@ -30,8 +31,7 @@ constexpr int kEntryKey = 1, kEntryValue = 2;
 constexpr int kGraphNode = 1, kGraphName = 2, kGraphInitializer = 5, kGraphDocString = 10,
               kGraphInput = 11, kGraphOutput = 12;
 // NodeProto
-constexpr int kNodeInput = 1, kNodeOutput = 2, kNodeName = 3, kNodeOpType = 4,
-              kNodeAttribute = 5;
+constexpr int kNodeInput = 1, kNodeOutput = 2, kNodeName = 3, kNodeOpType = 4, kNodeAttribute = 5;
 // AttributeProto and its AttributeType INT
 constexpr int kAttributeName = 1, kAttributeInt = 3, kAttributeType = 20;
 constexpr int kAttributeTypeInt = 2;
@@ -55,8 +55,8 @@ MessageWriter FloatTensor(const std::string& name, const Eigen::MatrixXf& values
   tensor.Bytes(onnx::kTensorName, name);
   // Eigen stores column-major: the transpose's column-major order is the row-major order.
   const Eigen::MatrixXf row_major = values.transpose();
-  tensor.Bytes(onnx::kTensorRawData,
-               protobuf::LittleEndianFloats(row_major.data(), static_cast<size_t>(row_major.size())));
+  tensor.Bytes(onnx::kTensorRawData, protobuf::LittleEndianFloats(
+                                         row_major.data(), static_cast<size_t>(row_major.size())));
   return tensor;
 }
 
@@ -100,7 +100,8 @@ std::string OnnxModel(const ActorNetwork& actor, const ExportDescription& descri
     // y = x Wᵀ + b with W stored [out, in]: OpenCV's importer takes Gemm only with transB = 1
     // and the bias as the third input (NOTES.md).
     const std::string y = last ? "mean" : prefix + ".linear";
-    MessageWriter gemm = Node(prefix + ".gemm", "Gemm", {x, prefix + ".weight", prefix + ".bias"}, y);
+    MessageWriter gemm =
+        Node(prefix + ".gemm", "Gemm", {x, prefix + ".weight", prefix + ".bias"}, y);
     MessageWriter trans_b;
     trans_b.Bytes(onnx::kAttributeName, "transB");
     trans_b.Varint(onnx::kAttributeInt, 1);
@@ -116,7 +117,8 @@ std::string OnnxModel(const ActorNetwork& actor, const ExportDescription& descri
     const std::string prefix = "layer" + std::to_string(l);
     graph.Message(onnx::kGraphInitializer,
                   FloatTensor(prefix + ".weight", actor.layers[l].weight, false));
-    graph.Message(onnx::kGraphInitializer, FloatTensor(prefix + ".bias", actor.layers[l].bias, true));
+    graph.Message(onnx::kGraphInitializer,
+                  FloatTensor(prefix + ".bias", actor.layers[l].bias, true));
   }
   graph.Bytes(onnx::kGraphDocString,
               "action = tanh(mean), mean = the actor's last layer; ReLU between the layers");

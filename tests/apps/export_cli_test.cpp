@@ -1,12 +1,11 @@
 // `uavnav export --format policy|onnx|c` as a user runs it: what it writes and how it refuses
 // bad input (one line, exit code 2, nothing left behind). The files' agreement with the
 // library's actions in OpenCV and gcc: tests/export.
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "cli_runner.h"
 #include "test_files.h"
@@ -39,16 +38,17 @@ void CheckRefused(const Run& run, const std::string& out, const std::string& mes
 
 TEST_CASE("export --format onnx and c write the navigator with its metadata", "[cli][export]") {
   const std::string dir = uavnav::testing::TempDir("cli_export_formats");
-  const Run onnx = Cli("export --checkpoint " + kNavigator + " --format onnx --out " + dir + "/nav.onnx");
+  const Run onnx =
+      Cli("export --checkpoint " + kNavigator + " --format onnx --out " + dir + "/nav.onnx");
   REQUIRE(onnx.exit_code == 0);
   CHECK(onnx.out.find("-> " + dir + "/nav.onnx (onnx, ") != std::string::npos);
   const std::string model = Read(dir + "/nav.onnx");
   // 59 -> 256 -> 256 -> 3 floats: 82 435 parameters, 4 bytes each, plus the graph.
   CHECK(model.size() > 4 * 82435);
   CHECK(model.size() < 4 * 82435 + 8000);
-  for (const std::string text :
-       {"uavnav.observation", "egocentric (59 floats", "uavnav.action",
-        "v_x = 1.5 a_x, v_y = 1.5 a_y, v_z = -0.75 + 0.75 (a_z + 1) m/s", "goal-aligned frame", "env.action_repeat"}) {
+  for (const std::string text : {"uavnav.observation", "egocentric (59 floats", "uavnav.action",
+                                 "v_x = 1.5 a_x, v_y = 1.5 a_y, v_z = -0.75 + 0.75 (a_z + 1) m/s",
+                                 "goal-aligned frame", "env.action_repeat"}) {
     INFO(text);
     CHECK(model.find(text) != std::string::npos);
   }

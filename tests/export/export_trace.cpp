@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
     auto scenario =
         std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(argv[2]));
     // As eval flies a checkpoint: the env file, then the checkpoint's recorded env settings.
-    const hybrid::EnvConfig config = hybrid::ApplyEnvMetadata(hybrid::LoadEnvConfig(argv[3]), metadata);
+    const hybrid::EnvConfig config =
+        hybrid::ApplyEnvMetadata(hybrid::LoadEnvConfig(argv[3]), metadata);
     const int count = std::stoi(argv[4]);
     hybrid::UavNavEnv env(scenario, config);
     if (env.observation_dim() != agent->observation_dim()) {

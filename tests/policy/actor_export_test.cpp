@@ -2,8 +2,9 @@
 // worked examples, the exported function against the agent's own deterministic action, the
 // ONNX bytes decoded back by an independent reader, the C header's literals read back exactly,
 // and every @throws. (Running the files in onnx.checker, OpenCV and gcc: tests/export.)
-#include <catch2/catch.hpp>
+#include "uavnav/policy/actor_export.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -16,8 +17,8 @@
 
 #include "../../policy/src/protobuf_writer.h"
 #include "test_files.h"
+#include "test_helpers.h"
 #include "uavnav/core/config_error.h"
-#include "uavnav/policy/actor_export.h"
 #include "uavnav/policy/agent.h"
 
 namespace {
@@ -100,7 +101,8 @@ std::vector<double> Reference(const ActorNetwork& actor, const Eigen::VectorXf& 
     std::vector<double> y(layer.weight.rows());
     for (Eigen::Index i = 0; i < layer.weight.rows(); ++i) {
       double sum = layer.bias(i);
-      for (Eigen::Index j = 0; j < layer.weight.cols(); ++j) sum += double{layer.weight(i, j)} * x[j];
+      for (Eigen::Index j = 0; j < layer.weight.cols(); ++j)
+        sum += double{layer.weight(i, j)} * x[j];
       y[i] = l + 1 < actor.layers.size() ? std::max(sum, 0.0) : std::tanh(sum);
     }
     x = y;
@@ -109,12 +111,7 @@ std::vector<double> Reference(const ActorNetwork& actor, const Eigen::VectorXf& 
 }
 
 AgentConfig SmallConfig(const std::string& algorithm) {
-  AgentConfig config;
-  config.algorithm = algorithm;
-  config.actor_hidden = {8, 6};
-  config.critic_hidden = {8, 6};
-  config.batch_size = 4;
-  return config;
+  return uavnav::policy::testing::SmallAgentConfig(algorithm, {8, 6}, {8, 6}, 4);
 }
 
 TEST_CASE("The protobuf writer encodes the spec's worked examples", "[policy][export]") {
@@ -179,19 +176,19 @@ TEST_CASE("OnnxModel writes the graph docs/export.md describes", "[policy][expor
   description.source = "tiny.ckpt";
   description.metadata = {{"env.observation", "paper15"}, {"uavnav.action", "3 floats"}};
   const std::vector<Field> model = Decode(OnnxModel(actor, description));
-  CHECK(One(model, 1).varint == static_cast<uint64_t>(kOnnxIrVersion));   // ir_version
-  CHECK(One(model, 2).bytes == "uavnav");                                 // producer_name
-  const std::vector<Field> opset = Decode(One(model, 8).bytes);           // opset_import
-  CHECK(All(opset, 1).empty());                                           // the default domain
+  CHECK(One(model, 1).varint == static_cast<uint64_t>(kOnnxIrVersion));  // ir_version
+  CHECK(One(model, 2).bytes == "uavnav");                                // producer_name
+  const std::vector<Field> opset = Decode(One(model, 8).bytes);          // opset_import
+  CHECK(All(opset, 1).empty());                                          // the default domain
   CHECK(One(opset, 2).varint == static_cast<uint64_t>(kOnnxOpsetVersion));
-  std::map<std::string, std::string> props;                               // metadata_props
+  std::map<std::string, std::string> props;  // metadata_props
   for (const Field& f : All(model, 14)) {
     const std::vector<Field> entry = Decode(f.bytes);
     props[One(entry, 1).bytes] = One(entry, 2).bytes;
   }
   CHECK(props == std::map<std::string, std::string>(description.metadata.begin(),
                                                     description.metadata.end()));
-  CHECK(One(model, 6).bytes.find("tiny.ckpt") != std::string::npos);     // doc_string
+  CHECK(One(model, 6).bytes.find("tiny.ckpt") != std::string::npos);  // doc_string
 
   const std::vector<Field> graph = Decode(One(model, 7).bytes);
   CHECK(One(graph, 2).bytes == "tiny");
@@ -270,8 +267,9 @@ TEST_CASE("CHeader writes every weight as a literal that reads back exactly", "[
   CHECK(header.find("#define NAV_1_OBSERVATION_DIM 5\n") != std::string::npos);
   CHECK(header.find("#define NAV_1_ACTION_DIM 3\n") != std::string::npos);
   CHECK(header.find("#ifndef NAV_1_H_\n#define NAV_1_H_\n") != std::string::npos);
-  CHECK(header.find("static inline void nav_1_act(const float observation[NAV_1_OBSERVATION_DIM],") !=
-        std::string::npos);
+  CHECK(
+      header.find("static inline void nav_1_act(const float observation[NAV_1_OBSERVATION_DIM],") !=
+      std::string::npos);
   CHECK(header.find(" *   env.observation = rays\n") != std::string::npos);
   CHECK(header.find("5 -> 8 (ReLU) -> 6 (ReLU) -> 3 (tanh)") != std::string::npos);
   // The notes cannot end the comment early: the first "*/" is the comment's own end.
@@ -284,8 +282,9 @@ TEST_CASE("CHeader writes every weight as a literal that reads back exactly", "[
   for (size_t l = 0; l < actor.layers.size(); ++l) {
     INFO("layer " << l);
     const ActorLayer& layer = actor.layers[l];
-    for (const auto& [suffix, count] : {std::pair<std::string, Eigen::Index>{"_weight[", layer.weight.size()},
-                                        std::pair<std::string, Eigen::Index>{"_bias[", layer.bias.size()}}) {
+    for (const auto& [suffix, count] :
+         {std::pair<std::string, Eigen::Index>{"_weight[", layer.weight.size()},
+          std::pair<std::string, Eigen::Index>{"_bias[", layer.bias.size()}}) {
       const std::string array = "nav_1_layer" + std::to_string(l) + suffix;
       size_t pos = header.find(array);
       REQUIRE(pos != std::string::npos);
@@ -307,9 +306,9 @@ TEST_CASE("CHeader writes every weight as a literal that reads back exactly", "[
       REQUIRE(values.size() == static_cast<size_t>(count));
       for (Eigen::Index k = 0; k < count; ++k) {
         // weight[i][j] row-major; Eigen's (i, j).
-        const float expected = suffix == "_bias[" ? layer.bias(k)
-                                                  : layer.weight(k / layer.weight.cols(),
-                                                                 k % layer.weight.cols());
+        const float expected = suffix == "_bias["
+                                   ? layer.bias(k)
+                                   : layer.weight(k / layer.weight.cols(), k % layer.weight.cols());
         REQUIRE(values[k] == expected);
       }
     }
@@ -324,7 +323,8 @@ TEST_CASE("Invalid networks and names are refused with the field named", "[polic
     description.name = bad;
     CHECK_THROWS_WITH(OnnxModel(actor, description),
                       "ExportDescription: name: must be a C identifier (a letter or '_', then "
-                      "letters, digits or '_'), got '" + bad + "'");
+                      "letters, digits or '_'), got '" +
+                          bad + "'");
     CHECK_THROWS_AS(CHeader(actor, description), uavnav::core::ConfigError);
   }
   description.name = "_ok9";
@@ -349,7 +349,8 @@ TEST_CASE("Invalid networks and names are refused with the field named", "[polic
   CHECK_THROWS_WITH(ActorNetwork{}.Validate(), "ActorNetwork: layers: must not be empty");
 }
 
-TEST_CASE("ExportActor reads checkpoints and policy files and refuses bad ones", "[policy][export]") {
+TEST_CASE("ExportActor reads checkpoints and policy files and refuses bad ones",
+          "[policy][export]") {
   const std::string dir = uavnav::testing::TempDir("actor_export");
   Rng rng(11);
   const auto agent = MakeAgent(SmallConfig("sac"), 5, 3, rng);

@@ -28,12 +28,7 @@ void WriteAll(const std::string& path, const std::string& bytes) {
 }
 
 AgentConfig Small(const std::string& algorithm) {
-  AgentConfig c;
-  c.algorithm = algorithm;
-  c.actor_hidden = {16, 16};
-  c.critic_hidden = {16, 8};
-  c.batch_size = 8;
-  return c;
+  return testing::SmallAgentConfig(algorithm, {16, 16}, {16, 8}, 8);
 }
 
 // An agent that has taken a few updates (non-trivial optimiser moments and counters).

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
+#include <vector>
 
+#include "uavnav/policy/agent.h"
 #include "uavnav/policy/environment.h"
 #include "uavnav/policy/random.h"
 
@@ -47,6 +50,17 @@ inline double MaxEntryRelativeError(const Eigen::VectorXd& a, const Eigen::Vecto
     if (denom > floor) worst = std::max(worst, std::abs(a(i) - b(i)) / denom);
   }
   return worst;
+}
+
+/** A small agent config for fast tests: the algorithm, both networks' hidden sizes, the batch. */
+inline AgentConfig SmallAgentConfig(const std::string& algorithm, std::vector<int> actor_hidden,
+                                    std::vector<int> critic_hidden, int batch_size) {
+  AgentConfig config;
+  config.algorithm = algorithm;
+  config.actor_hidden = std::move(actor_hidden);
+  config.critic_hidden = std::move(critic_hidden);
+  config.batch_size = batch_size;
+  return config;
 }
 
 /** Random matrix with entries uniform in [-scale, scale] from an explicit generator. */

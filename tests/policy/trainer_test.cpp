@@ -13,12 +13,7 @@ namespace {
 using testing::Pendulum;
 
 AgentConfig Small(const std::string& algorithm) {
-  AgentConfig c;
-  c.algorithm = algorithm;
-  c.actor_hidden = {32, 32};
-  c.critic_hidden = {32, 32};
-  c.batch_size = 32;
-  return c;
+  return testing::SmallAgentConfig(algorithm, {32, 32}, {32, 32}, 32);
 }
 
 TrainerConfig Fast(uint64_t seed) {

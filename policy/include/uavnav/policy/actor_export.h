@@ -44,7 +44,8 @@ struct ExportDescription {
   std::string source;
   /** Key-value pairs written with the model: ONNX metadata_props, lines of the C comment. */
   Metadata metadata;
-  /** Free text on the inputs and outputs (observation layout, action meaning), may be multi-line. */
+  /** Free text on the inputs and outputs (observation layout, action meaning), may be multi-line.
+   */
   std::string notes;
 
   /** @throws core::ConfigError("ExportDescription", "name", ...) when name is no C identifier. */
