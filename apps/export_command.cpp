@@ -60,8 +60,8 @@ void AddExportCommand(CLI::App& app) {
       "state. eval --checkpoint and bench methods load it like a model and fly the same actions;\n"
       "train --resume cannot continue from it.\n"
       "--format onnx: the deterministic actor (observation -> tanh of the mean) as an ONNX model,\n"
-      "opset 13 (Gemm, Relu, Tanh), input \"observation\" [batch, dim], output \"action\" [batch, "
-      "3].\n"
+      "opset 13 (Gemm, Relu, Tanh): input \"observation\" [batch, dim], output \"action\"\n"
+      "[batch, 3].\n"
       "--format c: the same function as one C99 header: static const weight arrays and\n"
       "<name>_act(observation, action). Both carry the checkpoint's metadata and the action's\n"
       "meaning; docs/export.md has the details and how to run them.");
