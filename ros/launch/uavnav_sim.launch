@@ -16,6 +16,8 @@
   <arg name="exit_on_end" default="false"/>
   <arg name="result_file" default=""/>
   <arg name="goal_topic" default="goal"/>
+  <!-- > 0: goals fly at this altitude (rviz's 2D goal tool sends z = 0) -->
+  <arg name="goal_altitude" default="0"/>
   <arg name="rviz" default="true"/>
 
   <param name="/use_sim_time" value="$(arg lockstep)"/>
@@ -40,6 +42,7 @@
     <param name="supervisor" value="$(arg supervisor)"/>
     <param name="supervisor_config" value="$(arg supervisor_config)"/>
     <param name="synchronous" value="$(arg lockstep)"/>
+    <param name="goal_altitude" value="$(arg goal_altitude)"/>
     <remap from="goal" to="$(arg goal_topic)"/>
   </node>
 

@@ -12,14 +12,6 @@ Eigen::Vector3d Vector(const geometry_msgs::Point& p) { return {p.x, p.y, p.z}; 
 Eigen::Vector3d Vector(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
 Eigen::Quaterniond Quaternion(const geometry_msgs::Quaternion& q) { return {q.w, q.x, q.y, q.z}; }
 
-geometry_msgs::Point PointOf(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
-
 geometry_msgs::Quaternion QuaternionOf(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
   m.w = q.w();
@@ -43,6 +35,14 @@ diagnostic_msgs::KeyValue Pair(const std::string& key, const std::string& value)
 }
 
 }  // namespace
+
+geometry_msgs::Point ToPoint(const Eigen::Vector3d& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
 
 OdometryInput FromMessage(const nav_msgs::Odometry& m) {
   OdometryInput o;
@@ -92,7 +92,7 @@ nav_msgs::Odometry ToMessage(const OdometryInput& o, const ::ros::Time& stamp) {
   m.header.stamp = stamp;
   m.header.frame_id = o.frame_id;
   m.child_frame_id = o.child_frame_id;
-  m.pose.pose.position = PointOf(o.position);
+  m.pose.pose.position = ToPoint(o.position);
   m.pose.pose.orientation = QuaternionOf(o.orientation);
   m.twist.twist.linear.x = o.linear_velocity.x();
   m.twist.twist.linear.y = o.linear_velocity.y();
@@ -113,7 +113,7 @@ visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot, cons
     m.id = o.id;
     m.type = o.type;
     m.action = o.action;
-    m.pose.position = PointOf(o.position);
+    m.pose.position = ToPoint(o.position);
     m.pose.orientation = QuaternionOf(o.orientation);
     m.scale.x = o.scale.x();
     m.scale.y = o.scale.y();
@@ -122,7 +122,7 @@ visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot, cons
     m.color.g = 0.45f;
     m.color.b = 0.1f;
     m.color.a = 0.8f;
-    if (o.has_velocity) m.points.push_back(PointOf(o.velocity));
+    if (o.has_velocity) m.points.push_back(ToPoint(o.velocity));
     m.text = o.name;
     message.markers.push_back(std::move(m));
   }
@@ -133,7 +133,7 @@ geometry_msgs::PoseStamped ToMessage(const GoalInput& g, const ::ros::Time& stam
   geometry_msgs::PoseStamped m;
   m.header.stamp = stamp;
   m.header.frame_id = g.frame_id;
-  m.pose.position = PointOf(g.position);
+  m.pose.position = ToPoint(g.position);
   m.pose.orientation = QuaternionOf(g.orientation);
   return m;
 }
@@ -202,7 +202,7 @@ void AppendStaticMarkers(const geometry::Scenario& map, const std::string& frame
     m.ns = "map";
     m.id = i;
     m.action = visualization_msgs::Marker::ADD;
-    m.pose.position = PointOf(o.trajectory.Position(0.0));
+    m.pose.position = ToPoint(o.trajectory.Position(0.0));
     m.pose.orientation = QuaternionOf(Eigen::Quaterniond(o.rotation));
     switch (o.shape.type) {
       case geometry::ShapeType::kSphere:

@@ -33,6 +33,9 @@ visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot, cons
 /** A goal message. */
 geometry_msgs::PoseStamped ToMessage(const GoalInput& goal, const ::ros::Time& stamp);
 
+/** A point message of a vector. */
+geometry_msgs::Point ToPoint(const Eigen::Vector3d& v);
+
 /** ROS time as seconds. */
 inline double Seconds(const ::ros::Time& t) { return t.toSec(); }
 

@@ -62,6 +62,7 @@ Setup ReadSetup(const ros::NodeHandle& p) {
   c.watchdog.require_obstacles = un::Param<bool>(p, "require_obstacles", c.watchdog.require_obstacles);
   c.synchronous = un::Param<bool>(p, "synchronous", c.synchronous);
   c.max_obstacle_slots = un::Param<int>(p, "max_obstacle_slots", c.max_obstacle_slots);
+  c.goal_altitude_m = un::Param<double>(p, "goal_altitude", c.goal_altitude_m);
   c.seed = un::SeedParam(p, "seed").value_or(0);
   hybrid::SensingUncertainty& u = c.uncertainty;
   u.latency_s = un::Param<double>(p, "sensing_uncertainty/latency", 0.0);
@@ -222,9 +223,7 @@ class NavigationNode {
         for (const Eigen::Vector3d& w : plan.waypoints) {
           geometry_msgs::PoseStamped pose;
           pose.header = path.header;
-          pose.pose.position.x = w.x();
-          pose.pose.position.y = w.y();
-          pose.pose.position.z = w.z();
+          pose.pose.position = un::ToPoint(w);
           pose.pose.orientation.w = 1.0;
           path.poses.push_back(pose);
         }
@@ -252,9 +251,7 @@ class NavigationNode {
                                     int id, const ros::Time& stamp) const {
     visualization_msgs::Marker m = Base(ns, id, stamp);
     m.type = visualization_msgs::Marker::SPHERE;
-    m.pose.position.x = c.x();
-    m.pose.position.y = c.y();
-    m.pose.position.z = c.z();
+    m.pose.position = un::ToPoint(c);
     m.scale.x = m.scale.y = m.scale.z = 2.0 * radius;
     return m;
   }
@@ -263,10 +260,7 @@ class NavigationNode {
                                    const std::string& ns, int id, const ros::Time& stamp) const {
     visualization_msgs::Marker m = Base(ns, id, stamp);
     m.type = visualization_msgs::Marker::ARROW;
-    geometry_msgs::Point a, b;
-    a.x = from.x(), a.y = from.y(), a.z = from.z();
-    b.x = to.x(), b.y = to.y(), b.z = to.z();
-    m.points = {a, b};
+    m.points = {un::ToPoint(from), un::ToPoint(to)};
     m.scale.x = 0.1;
     m.scale.y = 0.2;
     m.color.r = m.color.g = 1.0f;

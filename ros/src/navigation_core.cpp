@@ -45,6 +45,10 @@ void NavigationConfig::Validate(const std::string& source) const {
     throw core::ConfigError(source, "base_frame", "must differ from the map frame '" + frames.map + "'");
   }
   watchdog.Validate(source);
+  if (!(std::isfinite(goal_altitude_m) && goal_altitude_m >= 0)) {
+    throw core::ConfigError(source, "goal_altitude",
+                            "must be a finite number >= 0, got " + core::FormatNumber(goal_altitude_m));
+  }
   if (max_obstacle_slots < 1) {
     throw core::ConfigError(source, "max_obstacle_slots",
                             "must be >= 1, got " + std::to_string(max_obstacle_slots));
@@ -111,7 +115,11 @@ std::string NavigationCore::AcceptObstacles(const ObstacleSnapshot& snapshot) {
   return "";
 }
 
-std::string NavigationCore::AcceptGoal(const GoalInput& goal) {
+std::string NavigationCore::AcceptGoal(const GoalInput& message) {
+  GoalInput goal = message;
+  if (config_.goal_altitude_m > 0 && std::isfinite(goal.position.z())) {
+    goal.position.z() = config_.goal_altitude_m;
+  }
   if (std::string problem = GoalProblem(goal, config_.frames, table_.map(), context_.volume);
       !problem.empty()) {
     return problem;

@@ -160,6 +160,19 @@ TEST_CASE("navigation: refused messages change nothing") {
   CHECK(core.AcceptObstacles(Empty(9.9)) == "obstacles: stamp 9.9 s is older than the last one (10 s)");
 }
 
+TEST_CASE("navigation: goals at a set altitude (rviz's 2D goals have z = 0)") {
+  hybrid::EnvConfig env;
+  NavigationConfig config;
+  config.goal_altitude_m = 7.5;
+  NavigationCore core(Corridor(), env, std::make_unique<hybrid::StraightController>(), std::nullopt, config);
+  CHECK(core.AcceptGoal(Goal({50, 10, 0})).empty());
+  CHECK(core.goal() == Eigen::Vector3d(50, 10, 7.5));
+  CHECK(core.AcceptGoal(Goal({30, 2, 0})).rfind("goal (30, 2, 7.5) is inside static obstacle 'post'", 0) == 0);
+  config.goal_altitude_m = -1;
+  REQUIRE_THROWS_WITH(config.Validate("uavnav_node"),
+                      "uavnav_node: goal_altitude: must be a finite number >= 0, got -1");
+}
+
 TEST_CASE("navigation: holds at the goal until a new goal") {
   NavigationCore core = StraightCore();
   core.AcceptGoal(Goal({55, 10, 5}));

@@ -52,6 +52,11 @@ struct NavigationConfig {
   bool synchronous = false;
   /** Shape slots for tracked obstacles before the map is compacted (TrackTable). */
   int max_obstacle_slots = 1000;
+  /**
+   * > 0: every goal is flown at this altitude, metres (rviz's 2D goal tool sends z = 0);
+   * 0: goals keep their z.
+   */
+  double goal_altitude_m = 0.0;
   /** Seeds the controller at the start of every mission. */
   uint64_t seed = 0;
   /**
@@ -125,7 +130,7 @@ class NavigationCore {
   std::string AcceptOdometry(const OdometryInput& odometry);
   /** Takes an obstacle snapshot, or refuses it: SnapshotProblem, or older than the last one. */
   std::string AcceptObstacles(const ObstacleSnapshot& snapshot);
-  /** Takes a goal (a new mission), or refuses it: GoalProblem. */
+  /** Takes a goal (a new mission; at goal_altitude_m when set), or refuses it: GoalProblem. */
   std::string AcceptGoal(const GoalInput& goal);
 
   /** Whether an accepted odometry message (and, synchronous, its snapshot) awaits Decide(). */
