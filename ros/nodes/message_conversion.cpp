@@ -100,7 +100,8 @@ nav_msgs::Odometry ToMessage(const OdometryInput& o, const ::ros::Time& stamp) {
   return m;
 }
 
-visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot, const ::ros::Time& stamp) {
+visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot,
+                                          const ::ros::Time& stamp) {
   visualization_msgs::MarkerArray message;
   const double reference = snapshot.receipt_s;
   for (const ObstacleMarker& o : snapshot.markers) {
@@ -138,8 +139,8 @@ geometry_msgs::PoseStamped ToMessage(const GoalInput& g, const ::ros::Time& stam
   return m;
 }
 
-geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command, const std::string& frame,
-                                           const ::ros::Time& stamp) {
+geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command,
+                                           const std::string& frame, const ::ros::Time& stamp) {
   geometry_msgs::TwistStamped m;
   m.header.stamp = stamp;
   m.header.frame_id = frame;
@@ -150,8 +151,9 @@ geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command, con
 }
 
 diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const ::ros::Time& stamp,
-                                               int mission, long refused, const std::string& last_refusal,
-                                               double decide_us, double input_age_us) {
+                                               int mission, long refused,
+                                               const std::string& last_refusal, double decide_us,
+                                               double input_age_us) {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = stamp;
   diagnostic_msgs::DiagnosticStatus s;
@@ -163,23 +165,24 @@ diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const
   s.hardware_id = "uavnav";
   s.message = ToString(c.mode) + (c.reason.empty() ? "" : ": " + c.reason);
   const bool supervising = c.decision.supervising();
-  s.values = {Pair("mode", ToString(c.mode)),
-              Pair("reason", c.reason),
-              Pair("limits", c.emergency_limits ? "emergency" : "policy"),
-              Pair("velocity_command", Number(c.velocity_mps.x()) + " " + Number(c.velocity_mps.y()) +
-                                           " " + Number(c.velocity_mps.z())),
-              Pair("clearance_m", Number(c.clearance_m)),
-              Pair("goal_distance_m", Number(c.goal_distance_m)),
-              Pair("trigger", hybrid::ToString(c.decision.trigger)),
-              Pair("maneuver", supervising ? hybrid::ToString(c.decision.maneuver) : "none"),
-              Pair("fallback", c.decision.fallback ? "true" : "false"),
-              Pair("tracks", std::to_string(c.tracks)),
-              Pair("proposed", c.proposed ? "true" : "false"),
-              Pair("mission", std::to_string(mission)),
-              Pair("refused", std::to_string(refused)),
-              Pair("last_refusal", last_refusal),
-              Pair("decide_us", Number(decide_us)),
-              Pair("input_age_us", Number(input_age_us))};
+  s.values = {
+      Pair("mode", ToString(c.mode)),
+      Pair("reason", c.reason),
+      Pair("limits", c.emergency_limits ? "emergency" : "policy"),
+      Pair("velocity_command", Number(c.velocity_mps.x()) + " " + Number(c.velocity_mps.y()) + " " +
+                                   Number(c.velocity_mps.z())),
+      Pair("clearance_m", Number(c.clearance_m)),
+      Pair("goal_distance_m", Number(c.goal_distance_m)),
+      Pair("trigger", hybrid::ToString(c.decision.trigger)),
+      Pair("maneuver", supervising ? hybrid::ToString(c.decision.maneuver) : "none"),
+      Pair("fallback", c.decision.fallback ? "true" : "false"),
+      Pair("tracks", std::to_string(c.tracks)),
+      Pair("proposed", c.proposed ? "true" : "false"),
+      Pair("mission", std::to_string(mission)),
+      Pair("refused", std::to_string(refused)),
+      Pair("last_refusal", last_refusal),
+      Pair("decide_us", Number(decide_us)),
+      Pair("input_age_us", Number(input_age_us))};
   array.status.push_back(std::move(s));
   return array;
 }

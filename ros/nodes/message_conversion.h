@@ -29,7 +29,8 @@ GoalInput FromMessage(const geometry_msgs::PoseStamped& message);
 /** An odometry message of `odometry` stamped `stamp`. */
 nav_msgs::Odometry ToMessage(const OdometryInput& odometry, const ::ros::Time& stamp);
 /** The snapshot as a MarkerArray (markers stamped stamp_s − (snapshot stamp − theirs)). */
-visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot, const ::ros::Time& stamp);
+visualization_msgs::MarkerArray ToMessage(const ObstacleSnapshot& snapshot,
+                                          const ::ros::Time& stamp);
 /** A goal message. */
 geometry_msgs::PoseStamped ToMessage(const GoalInput& goal, const ::ros::Time& stamp);
 
@@ -40,8 +41,8 @@ geometry_msgs::Point ToPoint(const Eigen::Vector3d& v);
 inline double Seconds(const ::ros::Time& t) { return t.toSec(); }
 
 /** The command's velocity as a TwistStamped in `frame`. */
-geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command, const std::string& frame,
-                                           const ::ros::Time& stamp);
+geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command,
+                                           const std::string& frame, const ::ros::Time& stamp);
 
 /**
  * The `status` message of a command: one DiagnosticStatus "uavnav_node" whose message is the
@@ -49,9 +50,10 @@ geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command, con
  * velocity_command, clearance_m, goal_distance_m, trigger, maneuver, fallback, tracks,
  * proposed, mission, refused, last_refusal, decide_us, input_age_us (docs/ros.md).
  */
-diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& command, const ::ros::Time& stamp,
-                                               int mission, long refused, const std::string& last_refusal,
-                                               double decide_us, double input_age_us);
+diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& command,
+                                               const ::ros::Time& stamp, int mission, long refused,
+                                               const std::string& last_refusal, double decide_us,
+                                               double input_age_us);
 
 /** The value of `key` in the first status of a status message, or "" when absent. */
 std::string StatusValue(const diagnostic_msgs::DiagnosticArray& status, const std::string& key);

@@ -31,10 +31,12 @@ inline std::string RequiredParam(const ::ros::NodeHandle& private_handle, const 
 }
 
 /** The private integer parameter `key` as a seed (>= 0), or nullopt when it is not set. */
-inline std::optional<uint64_t> SeedParam(const ::ros::NodeHandle& private_handle, const std::string& key) {
+inline std::optional<uint64_t> SeedParam(const ::ros::NodeHandle& private_handle,
+                                         const std::string& key) {
   if (!private_handle.hasParam(key)) return std::nullopt;
   const int seed = Param<int>(private_handle, key, 0);
-  if (seed < 0) throw core::ConfigError("rosparam", "~" + key, "must be >= 0, got " + std::to_string(seed));
+  if (seed < 0)
+    throw core::ConfigError("rosparam", "~" + key, "must be >= 0, got " + std::to_string(seed));
   return static_cast<uint64_t>(seed);
 }
 

@@ -39,7 +39,8 @@ un::FlightLog ReadBag(const Options& o) {
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
     if (topic == o.odom) {
-      if (auto odometry = m.instantiate<nav_msgs::Odometry>()) log.odometry.push_back(un::FromMessage(*odometry));
+      if (auto odometry = m.instantiate<nav_msgs::Odometry>())
+        log.odometry.push_back(un::FromMessage(*odometry));
     } else if (topic == o.obstacles) {
       if (auto array = m.instantiate<visualization_msgs::MarkerArray>()) {
         log.obstacles.push_back(un::FromMessage(*array, m.getTime().toSec()));
@@ -48,21 +49,25 @@ un::FlightLog ReadBag(const Options& o) {
       if (auto status = m.instantiate<diagnostic_msgs::DiagnosticArray>()) {
         un::StatusSample s;
         s.stamp_s = status->header.stamp.toSec();
-        s.trigger = hybrid::TriggerNames().Parse(un::StatusValue(*status, "trigger"), "status trigger");
+        s.trigger =
+            hybrid::TriggerNames().Parse(un::StatusValue(*status, "trigger"), "status trigger");
         const std::string mode = un::StatusValue(*status, "mode");
         s.flying = mode == un::ToString(un::NavigationMode::kPolicy) ||
                    mode == un::ToString(un::NavigationMode::kEmergency);
         const std::string maneuver = un::StatusValue(*status, "maneuver");
-        if (s.trigger != hybrid::Trigger::kNone) s.maneuver = hybrid::ManeuverNames().Parse(maneuver, "status maneuver");
+        if (s.trigger != hybrid::Trigger::kNone)
+          s.maneuver = hybrid::ManeuverNames().Parse(maneuver, "status maneuver");
         log.status.push_back(s);
       }
     } else if (topic == o.goal) {
-      if (auto goal = m.instantiate<geometry_msgs::PoseStamped>()) log.goal = un::FromMessage(*goal).position;
+      if (auto goal = m.instantiate<geometry_msgs::PoseStamped>())
+        log.goal = un::FromMessage(*goal).position;
     } else if (topic == o.result) {
       if (auto text = m.instantiate<std_msgs::String>()) {
         const nlohmann::json result = nlohmann::json::parse(text->data, nullptr, false);
         if (result.is_object() && result.contains("outcome")) {
-          log.outcome = hybrid::OutcomeNames().Parse(result["outcome"].get<std::string>(), "sim_result outcome");
+          log.outcome = hybrid::OutcomeNames().Parse(result["outcome"].get<std::string>(),
+                                                     "sim_result outcome");
         }
       }
     }
@@ -75,10 +80,16 @@ un::FlightLog ReadBag(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"A rosbag of a uavnav flight as a recording for `uavnav view` (docs/ros.md)"};
   Options o;
-  app.add_option("bag", o.bag, "The bag (rosbag record of odom, obstacles, status, goal, sim_result)")->required();
-  app.add_option("--scenario", o.scenario, "The scenario file the navigation node flew (its ~scenario)")->required();
-  app.add_option("--scenario-seed", o.scenario_seed, "A generator's layout seed (the node's ~scenario_seed)");
-  app.add_option("--env", o.env, "The env config (the node's ~env_config; default: the built-in hybrid env)");
+  app.add_option("bag", o.bag,
+                 "The bag (rosbag record of odom, obstacles, status, goal, sim_result)")
+      ->required();
+  app.add_option("--scenario", o.scenario,
+                 "The scenario file the navigation node flew (its ~scenario)")
+      ->required();
+  app.add_option("--scenario-seed", o.scenario_seed,
+                 "A generator's layout seed (the node's ~scenario_seed)");
+  app.add_option("--env", o.env,
+                 "The env config (the node's ~env_config; default: the built-in hybrid env)");
   app.add_option("--checkpoint", o.checkpoint, "The policy flown (its env settings are applied)");
   app.add_option("--seed", o.seed, "The episode seed to record");
   app.add_option("--method", o.method, "The method name in the recording")->capture_default_str();
@@ -95,7 +106,8 @@ int main(int argc, char** argv) {
     std::optional<uint64_t> layout_seed;
     if (o.scenario_seed >= 0) layout_seed = static_cast<uint64_t>(o.scenario_seed);
     const auto map = un::LoadFlightMap(o.scenario, layout_seed);
-    hybrid::EnvConfig env = o.env.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(o.env);
+    hybrid::EnvConfig env =
+        o.env.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(o.env);
     if (!o.checkpoint.empty()) hybrid::MakeController("", o.checkpoint, map, &env);
     un::FrameNames frames;
     frames.map = o.map_frame;

@@ -46,8 +46,9 @@ Setup ReadSetup(const ros::NodeHandle& p) {
   const std::string checkpoint = un::Param<std::string>(p, "checkpoint", "");
   const std::string controller = un::Param<std::string>(p, "controller", "");
   if (checkpoint.empty() == controller.empty()) {
-    throw uavnav::core::ConfigError("rosparam", "~checkpoint",
-                                    "give exactly one of ~checkpoint (a policy) and ~controller (a baseline)");
+    throw uavnav::core::ConfigError(
+        "rosparam", "~checkpoint",
+        "give exactly one of ~checkpoint (a policy) and ~controller (a baseline)");
   }
   s.controller = hybrid::MakeController(controller, checkpoint, s.map, &s.env);
   if (un::Param<bool>(p, "supervisor", true)) {
@@ -57,9 +58,12 @@ Setup ReadSetup(const ros::NodeHandle& p) {
   un::NavigationConfig& c = s.config;
   c.frames.map = un::Param<std::string>(p, "map_frame", c.frames.map);
   c.frames.base = un::Param<std::string>(p, "base_frame", c.frames.base);
-  c.watchdog.max_odometry_age_s = un::Param<double>(p, "max_odometry_age", c.watchdog.max_odometry_age_s);
-  c.watchdog.max_obstacle_age_s = un::Param<double>(p, "max_obstacle_age", c.watchdog.max_obstacle_age_s);
-  c.watchdog.require_obstacles = un::Param<bool>(p, "require_obstacles", c.watchdog.require_obstacles);
+  c.watchdog.max_odometry_age_s =
+      un::Param<double>(p, "max_odometry_age", c.watchdog.max_odometry_age_s);
+  c.watchdog.max_obstacle_age_s =
+      un::Param<double>(p, "max_obstacle_age", c.watchdog.max_obstacle_age_s);
+  c.watchdog.require_obstacles =
+      un::Param<bool>(p, "require_obstacles", c.watchdog.require_obstacles);
   c.synchronous = un::Param<bool>(p, "synchronous", c.synchronous);
   c.max_obstacle_slots = un::Param<int>(p, "max_obstacle_slots", c.max_obstacle_slots);
   c.goal_altitude_m = un::Param<double>(p, "goal_altitude", c.goal_altitude_m);
@@ -68,8 +72,10 @@ Setup ReadSetup(const ros::NodeHandle& p) {
   u.latency_s = un::Param<double>(p, "sensing_uncertainty/latency", 0.0);
   u.position_noise_m = un::Param<double>(p, "sensing_uncertainty/position_noise", 0.0);
   u.velocity_noise_mps = un::Param<double>(p, "sensing_uncertainty/velocity_noise", 0.0);
-  u.obstacle_position_noise_m = un::Param<double>(p, "sensing_uncertainty/obstacle_position_noise", 0.0);
-  u.obstacle_velocity_noise_mps = un::Param<double>(p, "sensing_uncertainty/obstacle_velocity_noise", 0.0);
+  u.obstacle_position_noise_m =
+      un::Param<double>(p, "sensing_uncertainty/obstacle_position_noise", 0.0);
+  u.obstacle_velocity_noise_mps =
+      un::Param<double>(p, "sensing_uncertainty/obstacle_velocity_noise", 0.0);
   u.response_time_s = un::Param<double>(p, "sensing_uncertainty/response_time", 0.0);
   return s;
 }
@@ -95,12 +101,14 @@ class NavigationNode {
     goal_ = nh.subscribe("goal", 1, &NavigationNode::OnGoal, this, hints);
     watch_ = nh.createTimer(ros::Duration(1.0 / rate), &NavigationNode::OnWatch, this);
     if (marker_rate > 0) {
-      marker_timer_ = nh.createTimer(ros::Duration(1.0 / marker_rate), &NavigationNode::OnMarkers, this);
+      marker_timer_ =
+          nh.createTimer(ros::Duration(1.0 / marker_rate), &NavigationNode::OnMarkers, this);
     }
-    ROS_INFO_STREAM("uavnav_node: map '" << map_->name() << "' (" << map_->num_static()
-                    << " static obstacles), " << (setup.supervisor ? "with" : "without")
-                    << " the supervisor, decision interval "
-                    << env_.action_repeat * env_.dt << " s; waiting for a goal");
+    ROS_INFO_STREAM("uavnav_node: map '"
+                    << map_->name() << "' (" << map_->num_static() << " static obstacles), "
+                    << (setup.supervisor ? "with" : "without")
+                    << " the supervisor, decision interval " << env_.action_repeat * env_.dt
+                    << " s; waiting for a goal");
   }
 
  private:
@@ -148,20 +156,24 @@ class NavigationNode {
     const auto& obstacles = core_.tracks().map().scenario().obstacles();
     int id = 0;
     for (const uavnav::geometry::TrackedObstacle& t : s.tracks) {
-      visualization_msgs::Marker m = ShapeMarker(obstacles[t.obstacle], t.center, "tracks", id++, stamp);
+      visualization_msgs::Marker m =
+          ShapeMarker(obstacles[t.obstacle], t.center, "tracks", id++, stamp);
       array.markers.push_back(m);
-      visualization_msgs::Marker arrow = Arrow(t.center, t.center + t.velocity, "track_velocity", id++, stamp);
+      visualization_msgs::Marker arrow =
+          Arrow(t.center, t.center + t.velocity, "track_velocity", id++, stamp);
       array.markers.push_back(arrow);
     }
     if (core_.has_goal()) {
-      visualization_msgs::Marker goal = Sphere(core_.goal(), env_.success_radius_m, "goal", 0, stamp);
+      visualization_msgs::Marker goal =
+          Sphere(core_.goal(), env_.success_radius_m, "goal", 0, stamp);
       goal.color.g = 1.0f;
       array.markers.push_back(goal);
     }
     visualization_msgs::Marker uav = Sphere(s.position, env_.uav_radius_m, "uav", 0, stamp);
     uav.color.b = 1.0f;
     array.markers.push_back(uav);
-    visualization_msgs::Marker safety = Sphere(s.position, env_.uav_radius_m + env_.safety_distance_m, "uav", 1, stamp);
+    visualization_msgs::Marker safety =
+        Sphere(s.position, env_.uav_radius_m + env_.safety_distance_m, "uav", 1, stamp);
     safety.color.b = 1.0f;
     safety.color.a = 0.15f;
     array.markers.push_back(safety);
@@ -185,7 +197,8 @@ class NavigationNode {
   }
 
   void Publish(const un::NavigationCommand& c, Clock::time_point start) {
-    const ros::Time stamp = c.stamp_s == last_odometry_s_ ? last_odometry_stamp_ : ros::Time(c.stamp_s);
+    const ros::Time stamp =
+        c.stamp_s == last_odometry_s_ ? last_odometry_stamp_ : ros::Time(c.stamp_s);
     if (c.mode != mode_ || c.reason != reason_) {
       const std::string text = un::ToString(c.mode) + (c.reason.empty() ? "" : ": " + c.reason);
       if (c.mode == un::NavigationMode::kHolding) {
@@ -197,9 +210,11 @@ class NavigationNode {
       reason_ = c.reason;
     }
     last_command_ = c.velocity_mps;
-    const double decide_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    const double decide_us =
+        std::chrono::duration<double, std::micro>(Clock::now() - start).count();
     const double input_age_us = c.stamp_s == last_odometry_s_ ? input_age_us_ : 0.0;
-    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_, decide_us, input_age_us));
+    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_,
+                                      decide_us, input_age_us));
     command_.publish(un::CommandMessage(c, frame_, stamp));
   }
 
@@ -229,7 +244,8 @@ class NavigationNode {
         }
         path_.publish(path);
         ROS_INFO("uavnav_node: reference path %s, %.1f m, %zu waypoints",
-                 uavnav::planning::ToString(plan.status).c_str(), plan.length_m, plan.waypoints.size());
+                 uavnav::planning::ToString(plan.status).c_str(), plan.length_m,
+                 plan.waypoints.size());
       }
       it = plans_.erase(it);
     }
@@ -267,8 +283,9 @@ class NavigationNode {
     return m;
   }
 
-  visualization_msgs::Marker ShapeMarker(const uavnav::geometry::Obstacle& o, const Eigen::Vector3d& c,
-                                         const std::string& ns, int id, const ros::Time& stamp) const {
+  visualization_msgs::Marker ShapeMarker(const uavnav::geometry::Obstacle& o,
+                                         const Eigen::Vector3d& c, const std::string& ns, int id,
+                                         const ros::Time& stamp) const {
     visualization_msgs::Marker m = Sphere(c, o.shape.radius_m, ns, id, stamp);
     const Eigen::Quaterniond q(o.rotation);
     m.pose.orientation.w = q.w(), m.pose.orientation.x = q.x();

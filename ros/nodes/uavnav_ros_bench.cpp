@@ -14,8 +14,8 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,14 +32,16 @@ using Clock = std::chrono::steady_clock;
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
+  const size_t k =
+      std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
   return v[k];
 }
 
 class Bench {
  public:
   Bench(ros::NodeHandle& nh, const ros::NodeHandle& p) {
-    const auto map = un::LoadFlightMap(un::RequiredParam(p, "scenario"), un::SeedParam(p, "scenario_seed"));
+    const auto map =
+        un::LoadFlightMap(un::RequiredParam(p, "scenario"), un::SeedParam(p, "scenario_seed"));
     start_ = map->start();
     goal_ = map->goal();
     tracks_ = un::Param<int>(p, "tracks", 50);
@@ -92,8 +94,9 @@ class Bench {
       m.scale = Eigen::Vector3d::Constant(2.0);
       m.position = p + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 1.5 * std::sin(0.5 * a));
       m.has_velocity = true;
-      m.velocity = Eigen::Vector3d(-r * w * std::sin(a), r * w * std::cos(a), 0.75 * w * std::cos(0.5 * a)) +
-                   1.5 * direction;
+      m.velocity =
+          Eigen::Vector3d(-r * w * std::sin(a), r * w * std::cos(a), 0.75 * w * std::cos(0.5 * a)) +
+          1.5 * direction;
       snapshot.markers.push_back(m);
     }
     un::OdometryInput odometry;
@@ -112,7 +115,8 @@ class Bench {
     const auto found = sent_.find(m->header.stamp.toNSec());
     if (found == sent_.end()) return;
     if (measured_.count(found->first)) {
-      latency_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - found->second).count());
+      latency_us_.push_back(
+          std::chrono::duration<double, std::micro>(Clock::now() - found->second).count());
     }
     sent_.erase(found);
   }
@@ -132,12 +136,18 @@ class Bench {
     r["odometry_sent"] = measured_.size();
     r["commands_received"] = latency_us_.size();
     r["achieved_rate_hz"] = latency_us_.size() / duration_s_;
-    r["round_trip_us"] = {{"median", Percentile(latency_us_, 0.5)}, {"p90", Percentile(latency_us_, 0.9)},
-                          {"p99", Percentile(latency_us_, 0.99)}, {"max", Percentile(latency_us_, 1.0)}};
-    r["node_decide_us"] = {{"median", Percentile(decide_us_, 0.5)}, {"p90", Percentile(decide_us_, 0.9)},
-                           {"p99", Percentile(decide_us_, 0.99)}, {"max", Percentile(decide_us_, 1.0)}};
-    r["odometry_to_node_us"] = {{"median", Percentile(input_age_us_, 0.5)}, {"p90", Percentile(input_age_us_, 0.9)},
-                                {"p99", Percentile(input_age_us_, 0.99)}, {"max", Percentile(input_age_us_, 1.0)}};
+    r["round_trip_us"] = {{"median", Percentile(latency_us_, 0.5)},
+                          {"p90", Percentile(latency_us_, 0.9)},
+                          {"p99", Percentile(latency_us_, 0.99)},
+                          {"max", Percentile(latency_us_, 1.0)}};
+    r["node_decide_us"] = {{"median", Percentile(decide_us_, 0.5)},
+                           {"p90", Percentile(decide_us_, 0.9)},
+                           {"p99", Percentile(decide_us_, 0.99)},
+                           {"max", Percentile(decide_us_, 1.0)}};
+    r["odometry_to_node_us"] = {{"median", Percentile(input_age_us_, 0.5)},
+                                {"p90", Percentile(input_age_us_, 0.9)},
+                                {"p99", Percentile(input_age_us_, 0.99)},
+                                {"max", Percentile(input_age_us_, 1.0)}};
     r["closest_center_m"] = closest_m_;
     r["modes"] = modes_;
     std::cout << r.dump(2) << std::endl;

@@ -39,7 +39,8 @@ struct Silence {
 hybrid::EnvConfig ReadEnv(const ros::NodeHandle& p,
                           const std::shared_ptr<const uavnav::geometry::Scenario>& scenario) {
   const std::string env_file = un::Param<std::string>(p, "env_config", "");
-  hybrid::EnvConfig env = env_file.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(env_file);
+  hybrid::EnvConfig env =
+      env_file.empty() ? hybrid::BuiltInHybridEnvConfig() : hybrid::LoadEnvConfig(env_file);
   // The navigation's env: a checkpoint's settings (dt, decision interval, time budget, limits).
   const std::string checkpoint = un::Param<std::string>(p, "checkpoint", "");
   if (!checkpoint.empty()) hybrid::MakeController("", checkpoint, scenario, &env);
@@ -66,7 +67,8 @@ class SimulatorNode {
                          un::Param<double>(p, "fault/odometry_silence_for", 0.0)};
     obstacle_silence_ = {un::Param<double>(p, "fault/obstacle_silence_at", -1.0),
                          un::Param<double>(p, "fault/obstacle_silence_for", 0.0)};
-    if (!(real_time_factor > 0)) throw uavnav::core::ConfigError("rosparam", "~real_time_factor", "must be > 0");
+    if (!(real_time_factor > 0))
+      throw uavnav::core::ConfigError("rosparam", "~real_time_factor", "must be > 0");
     dt_ = sim_.env().config().dt;
     base_stamp_ = ros::Time(un::Param<double>(p, "start_time", 1000.0));
 
@@ -84,7 +86,8 @@ class SimulatorNode {
     }
     const double period = lockstep_ ? 0.05 : dt_ / real_time_factor;
     timer_ = nh.createWallTimer(ros::WallDuration(period), &SimulatorNode::OnTimer, this);
-    ROS_INFO_STREAM("uavnav_sim_node: '" << sim_.env().scenario().name() << "' seed " << seed_
+    ROS_INFO_STREAM("uavnav_sim_node: '"
+                    << sim_.env().scenario().name() << "' seed " << seed_
                     << (lockstep_ ? ", lockstep (one physics step per command)" : ", free-running")
                     << "; flying at the first command of the navigation node");
   }
@@ -113,7 +116,9 @@ class SimulatorNode {
     if (lockstep_) TryLockstep();
   }
 
-  static bool Same(const ros::Time& a, const ros::Time& b) { return std::abs((a - b).toSec()) < 1e-6; }
+  static bool Same(const ros::Time& a, const ros::Time& b) {
+    return std::abs((a - b).toSec()) < 1e-6;
+  }
 
   // Lockstep: one physics step once the command and the status of the published state are in.
   void TryLockstep() {
@@ -142,7 +147,8 @@ class SimulatorNode {
         const bool heard = odometry_.getNumSubscribers() > 0 && obstacles_.getNumSubscribers() > 0;
         if (heard && ros::WallTime::now() >= next_publish_) PublishState();
       } else if ((ros::WallTime::now() - published_wall_).toSec() > 5.0) {
-        ROS_WARN_THROTTLE(5.0, "uavnav_sim_node: no command for the state at %.3f s", published_.toSec());
+        ROS_WARN_THROTTLE(5.0, "uavnav_sim_node: no command for the state at %.3f s",
+                          published_.toSec());
       }
       return;
     }
@@ -153,8 +159,10 @@ class SimulatorNode {
       }
       Start();
     }
-    const bool fresh = has_command_ && (ros::WallTime::now() - command_received_).toSec() <= command_timeout_s_;
-    if (!fresh && !holding_) ROS_WARN("uavnav_sim_node: no command for %.2f s: holding", command_timeout_s_);
+    const bool fresh =
+        has_command_ && (ros::WallTime::now() - command_received_).toSec() <= command_timeout_s_;
+    if (!fresh && !holding_)
+      ROS_WARN("uavnav_sim_node: no command for %.2f s: holding", command_timeout_s_);
     holding_ = !fresh;
     StepAndPublish(fresh ? command_ : Eigen::Vector3d::Zero().eval(), fresh && emergency_);
   }
@@ -217,7 +225,9 @@ class SimulatorNode {
     result["outcome"] = hybrid::ToString(info.outcome);
     result["physics_steps"] = info.steps;
     result["time_s"] = info.time_s;
-    result["min_clearance_m"] = std::isfinite(info.min_clearance_m) ? nlohmann::json(info.min_clearance_m) : nlohmann::json();
+    result["min_clearance_m"] = std::isfinite(info.min_clearance_m)
+                                    ? nlohmann::json(info.min_clearance_m)
+                                    : nlohmann::json();
     result["safety_violated"] = info.safety_violated;
     result["path_length_m"] = info.path_length_m;
     result["final_goal_distance_m"] = info.final_goal_distance_m;

@@ -43,7 +43,8 @@ experiments::Recording FlightLogToRecording(const FlightLog& log,
     }
   }
   size_t first = 0;
-  while (first + 1 < log.odometry.size() && log.odometry[first].stamp_s < first_flown - 1e-6) ++first;
+  while (first + 1 < log.odometry.size() && log.odometry[first].stamp_s < first_flown - 1e-6)
+    ++first;
   const double t0 = log.odometry[first].stamp_s;
 
   struct Step {
@@ -101,7 +102,8 @@ experiments::Recording FlightLogToRecording(const FlightLog& log,
   }
   for (int i : episode.moving_obstacles) {
     recording.scenario.obstacles[i].position_m = last[i];
-    if (recording.scenario.obstacles[i].trajectory == "static") recording.scenario.obstacles[i].trajectory = "tracked";
+    if (recording.scenario.obstacles[i].trajectory == "static")
+      recording.scenario.obstacles[i].trajectory = "tracked";
   }
   for (Step& s : steps) {
     for (const geometry::TrackedObstacle& t : s.tracks) last[t.obstacle] = t.center;

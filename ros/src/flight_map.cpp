@@ -11,8 +11,8 @@ std::shared_ptr<const geometry::Scenario> LoadFlightMap(const std::string& path,
   auto file = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(path));
   if (!file->has_layout()) return file;
   if (!seed) {
-    throw core::ConfigError(path, "seed",
-                            "a scenario with a layout: section needs the episode seed of its layout");
+    throw core::ConfigError(
+        path, "seed", "a scenario with a layout: section needs the episode seed of its layout");
   }
   return geometry::SampleEpisode(*file, *seed, planning::MakeLayoutPathCheck()).layout;
 }

@@ -19,7 +19,9 @@ std::string Vec(const Eigen::Vector3d& v) {
          core::FormatNumber(v.z()) + ")";
 }
 
-std::string Quoted(const std::string& text) { return "'" + core::EscapeControlCharacters(text) + "'"; }
+std::string Quoted(const std::string& text) {
+  return "'" + core::EscapeControlCharacters(text) + "'";
+}
 
 std::string MarkerProblem(const ObstacleMarker& m, const FrameNames& frames) {
   if (!std::isfinite(m.stamp_s) || !m.position.allFinite() || !Finite(m.orientation) ||
@@ -95,7 +97,8 @@ std::string SnapshotProblem(const ObstacleSnapshot& snapshot, const FrameNames& 
     if (m.action == kMarkerDeleteAll && k == 0) {
       if (!std::isfinite(m.stamp_s)) return where + "has a NaN or Inf stamp";
       if (m.frame_id != frames.map) {
-        return where + "frame " + Quoted(m.frame_id) + " is not the map frame " + Quoted(frames.map);
+        return where + "frame " + Quoted(m.frame_id) + " is not the map frame " +
+               Quoted(frames.map);
       }
       continue;
     }

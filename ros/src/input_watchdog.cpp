@@ -14,7 +14,8 @@ std::string Seconds(double s) { return core::FormatNumber(std::round(s * 1000.0)
 void WatchdogConfig::Validate(const std::string& source) const {
   const auto positive = [&](const char* key, double value) {
     if (!(std::isfinite(value) && value > 0)) {
-      throw core::ConfigError(source, key, "must be a finite number > 0, got " + core::FormatNumber(value));
+      throw core::ConfigError(source, key,
+                              "must be a finite number > 0, got " + core::FormatNumber(value));
     }
   };
   positive("max_odometry_age", max_odometry_age_s);

@@ -28,11 +28,12 @@ std::shared_ptr<const geometry::Scenario> Required(std::shared_ptr<const geometr
 }  // namespace
 
 const core::EnumNames<NavigationMode>& NavigationModeNames() {
-  static const core::EnumNames<NavigationMode> names{{NavigationMode::kWaiting, "waiting"},
-                                                     {NavigationMode::kPolicy, "policy"},
-                                                     {NavigationMode::kEmergency, "emergency_maneuver"},
-                                                     {NavigationMode::kHolding, "holding"},
-                                                     {NavigationMode::kGoalReached, "goal_reached"}};
+  static const core::EnumNames<NavigationMode> names{
+      {NavigationMode::kWaiting, "waiting"},
+      {NavigationMode::kPolicy, "policy"},
+      {NavigationMode::kEmergency, "emergency_maneuver"},
+      {NavigationMode::kHolding, "holding"},
+      {NavigationMode::kGoalReached, "goal_reached"}};
   return names;
 }
 
@@ -42,12 +43,14 @@ void NavigationConfig::Validate(const std::string& source) const {
   if (frames.map.empty()) throw core::ConfigError(source, "map_frame", "must not be empty");
   if (frames.base.empty()) throw core::ConfigError(source, "base_frame", "must not be empty");
   if (frames.map == frames.base) {
-    throw core::ConfigError(source, "base_frame", "must differ from the map frame '" + frames.map + "'");
+    throw core::ConfigError(source, "base_frame",
+                            "must differ from the map frame '" + frames.map + "'");
   }
   watchdog.Validate(source);
   if (!(std::isfinite(goal_altitude_m) && goal_altitude_m >= 0)) {
-    throw core::ConfigError(source, "goal_altitude",
-                            "must be a finite number >= 0, got " + core::FormatNumber(goal_altitude_m));
+    throw core::ConfigError(
+        source, "goal_altitude",
+        "must be a finite number >= 0, got " + core::FormatNumber(goal_altitude_m));
   }
   if (max_obstacle_slots < 1) {
     throw core::ConfigError(source, "max_obstacle_slots",
@@ -63,7 +66,8 @@ void NavigationConfig::Validate(const std::string& source) const {
       {"uncertainty.response_time", u.response_time_s}};
   for (const auto& [key, value] : levels) {
     if (!(std::isfinite(value) && value >= 0)) {
-      throw core::ConfigError(source, key, "must be a finite number >= 0, got " + core::FormatNumber(value));
+      throw core::ConfigError(source, key,
+                              "must be a finite number >= 0, got " + core::FormatNumber(value));
     }
   }
 }
@@ -213,6 +217,9 @@ NavigationCommand NavigationCore::Decide(double now_s) {
 }
 
 std::optional<NavigationCommand> NavigationCore::Watch(double now_s) {
+  // In lockstep every command answers one state (the simulator waits for it): a hold of the
+  // watchdog's own would be a second answer with the same stamp.
+  if (config_.synchronous) return std::nullopt;
   const InputHealth health = watchdog_.Check(now_s);
   if (health.fresh) return std::nullopt;
   const bool never =

@@ -1,9 +1,10 @@
 #include "uavnav/ros/track_table.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
-#include <yaml-cpp/yaml.h>
 
 #include "uavnav/core/config_error.h"
 #include "uavnav/geometry/layout.h"
@@ -61,7 +62,8 @@ TrackTable::TrackTable(std::shared_ptr<const geometry::Scenario> base, double ua
                             "must be >= 0, got " + core::FormatNumber(uav_radius_m));
   }
   if (max_slots < 1) {
-    throw core::ConfigError("TrackTable", "max_slots", "must be >= 1, got " + std::to_string(max_slots));
+    throw core::ConfigError("TrackTable", "max_slots",
+                            "must be >= 1, got " + std::to_string(max_slots));
   }
   const auto& obstacles = base_->obstacles();
   for (int i = 0; i < static_cast<int>(obstacles.size()); ++i) {

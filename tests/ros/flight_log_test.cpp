@@ -1,20 +1,22 @@
 // A bag-derived flight log as a recording: steps, tracks, status, outcome, and a round trip
 // through the recording's JSON.
+#include "uavnav/ros/flight_log.h"
+
+#include <catch2/catch.hpp>
 #include <memory>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/experiments/recording.h"
-#include "uavnav/ros/flight_log.h"
 
 namespace uavnav::ros {
 namespace {
 
 std::shared_ptr<const geometry::Scenario> Scene() {
   return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
-      "name: scene\nbounds: {min: [0, 0, 0], max: [40, 40, 20]}\nstart: [5, 5, 5]\ngoal: [35, 5, 5]\n"
-      "static_obstacles:\n  - {name: post, shape: cylinder, radius: 1, height: 20, position: [20, 15, 10]}\n"
+      "name: scene\nbounds: {min: [0, 0, 0], max: [40, 40, 20]}\nstart: [5, 5, 5]\ngoal: [35, 5, "
+      "5]\n"
+      "static_obstacles:\n  - {name: post, shape: cylinder, radius: 1, height: 20, position: [20, "
+      "15, 10]}\n"
       "dynamic_obstacles:\n  - {name: ball, shape: sphere, radius: 1, trajectory: {type: circular,"
       " center: [20, 5, 9], radius: 2, angular_speed: 0.5}}\n",
       "scene"));
@@ -63,7 +65,8 @@ FlightLog Log(double last_x) {
 
 TEST_CASE("flight log: one step per odometry, tracks where last seen, status per stamp") {
   hybrid::EnvConfig env;
-  const experiments::Recording rec = FlightLogToRecording(Log(34.5), Scene(), env, FrameNames{}, "ros", 7);
+  const experiments::Recording rec =
+      FlightLogToRecording(Log(34.5), Scene(), env, FrameNames{}, "ros", 7);
   REQUIRE(rec.episodes.size() == 1);
   const experiments::EpisodeRecording& e = rec.episodes[0];
   CHECK(e.method == "ros");
@@ -88,7 +91,8 @@ TEST_CASE("flight log: one step per odometry, tracks where last seen, status per
   CHECK(e.steps[0].clearance_m == Approx(13.7));
   CHECK(rec.scenario.start_m == Eigen::Vector3d(5, 5, 5));
   // Through the JSON and back.
-  const experiments::Recording back = experiments::RecordingFromJson(experiments::ToJson(rec), "rec.json");
+  const experiments::Recording back =
+      experiments::RecordingFromJson(experiments::ToJson(rec), "rec.json");
   CHECK(back.episodes[0].steps.size() == 4);
   CHECK(back.episodes[0].moving_obstacles == e.moving_obstacles);
 }

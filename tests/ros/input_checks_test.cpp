@@ -1,15 +1,15 @@
 // The navigation node's message checks: each refusal's exact reason, the accepted cases from
 // both sides of every limit, and the twist's frame.
+#include "uavnav/ros/input_checks.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/perceived_state.h"
-#include "uavnav/ros/input_checks.h"
 
 namespace uavnav::ros {
 namespace {
@@ -118,8 +118,8 @@ TEST_CASE("goal: refused outside the flight volume, below the floor or inside a 
         "goal (35, 35, 0.4) is outside the map's flight volume (0, 0, 0.5) - (40, 40, 20)");
   // The UAV sphere (0.3 m) at 3.2 m from the centre overlaps the 3 m ball; at 3.4 m it does not.
   goal.position = {23.2, 20, 10};
-  CHECK(GoalProblem(goal, frames, map, context.volume).rfind(
-            "goal (23.2, 20, 10) is inside static obstacle 'ball' (clearance -0.1", 0) == 0);
+  CHECK(GoalProblem(goal, frames, map, context.volume)
+            .rfind("goal (23.2, 20, 10) is inside static obstacle 'ball' (clearance -0.1", 0) == 0);
   goal.position = {23.4, 20, 10};
   CHECK(GoalProblem(goal, frames, map, context.volume).empty());
   goal.position = {35, 35, 5};
@@ -127,7 +127,8 @@ TEST_CASE("goal: refused outside the flight volume, below the floor or inside a 
   CHECK(GoalProblem(goal, frames, map, context.volume) == "goal has a NaN or Inf entry");
   goal.orientation.w() = 1;
   goal.frame_id = "world";
-  CHECK(GoalProblem(goal, frames, map, context.volume) == "goal frame 'world' is not the map frame 'map'");
+  CHECK(GoalProblem(goal, frames, map, context.volume) ==
+        "goal frame 'world' is not the map frame 'map'");
 }
 
 TEST_CASE("obstacles: a snapshot is refused as a whole for any bad marker") {

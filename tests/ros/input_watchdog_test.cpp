@@ -1,8 +1,9 @@
 // The watchdog's limits, checked from both sides.
+#include "uavnav/ros/input_watchdog.h"
+
 #include <catch2/catch.hpp>
 
 #include "uavnav/core/config_error.h"
-#include "uavnav/ros/input_watchdog.h"
 
 namespace uavnav::ros {
 namespace {

@@ -2,17 +2,17 @@
 // resuming, goal reached, refusals; and the whole loop — SimulationCore's messages into
 // NavigationCore, its commands back — against the same missions flown in-process
 // (FlyDecision): bit-identical flights.
+#include "uavnav/ros/navigation_core.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/hybrid/controller_factory.h"
 #include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/ros/flight_map.h"
-#include "uavnav/ros/navigation_core.h"
 #include "uavnav/ros/simulation_core.h"
 
 namespace uavnav::ros {
@@ -21,16 +21,20 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::shared_ptr<const geometry::Scenario> Corridor() {
-  return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
-      "name: corridor\nbounds: {min: [0, 0, 0], max: [60, 20, 20]}\nstart: [5, 10, 5]\ngoal: [55, 10, 5]\n"
-      "static_obstacles:\n  - {name: post, shape: cylinder, radius: 1, height: 20, position: [30, 2, 10]}\n",
-      "corridor"));
+  return std::make_shared<const geometry::Scenario>(
+      geometry::Scenario::FromYaml("name: corridor\nbounds: {min: [0, 0, 0], max: [60, 20, "
+                                   "20]}\nstart: [5, 10, 5]\ngoal: [55, 10, 5]\n"
+                                   "static_obstacles:\n  - {name: post, shape: cylinder, radius: "
+                                   "1, height: 20, position: [30, 2, 10]}\n",
+                                   "corridor"));
 }
 
 class NanController : public hybrid::Controller {
  public:
   std::string name() const override { return "nan"; }
-  policy::Action Act(const hybrid::ControlInput&) override { return policy::Action::Constant(3, NAN); }
+  policy::Action Act(const hybrid::ControlInput&) override {
+    return policy::Action::Constant(3, NAN);
+  }
   std::unique_ptr<Controller> Clone() const override { return std::make_unique<NanController>(); }
 };
 
@@ -144,7 +148,8 @@ TEST_CASE("navigation: refused messages change nothing") {
   CHECK(core.AcceptGoal(Goal({30, 2, 10})) ==
         "goal (30, 2, 10) is inside static obstacle 'post' (clearance -1.3 m)");
   CHECK_FALSE(core.has_goal());
-  CHECK(core.AcceptGoal(Goal({70, 10, 5})).rfind("goal (70, 10, 5) is outside the map's flight volume", 0) == 0);
+  CHECK(core.AcceptGoal(Goal({70, 10, 5}))
+            .rfind("goal (70, 10, 5) is outside the map's flight volume", 0) == 0);
   CHECK(core.AcceptOdometry(Odometry(10.0, {kNaN, 10, 5})) == "odometry has a NaN or Inf entry");
   CHECK_FALSE(core.ReadyToDecide());
   CHECK(core.AcceptOdometry(Odometry(10.0, {5, 10, 5})).empty());
@@ -154,20 +159,24 @@ TEST_CASE("navigation: refused messages change nothing") {
   CHECK_FALSE(core.ReadyToDecide());
   ObstacleSnapshot bad = Empty(10.0);
   bad.markers[0].frame_id = "odom";
-  CHECK(core.AcceptObstacles(bad) == "obstacles: markers[0]: frame 'odom' is not the map frame 'map'");
+  CHECK(core.AcceptObstacles(bad) ==
+        "obstacles: markers[0]: frame 'odom' is not the map frame 'map'");
   CHECK_FALSE(core.tracks().has_snapshot());
   core.AcceptObstacles(Empty(10.0));
-  CHECK(core.AcceptObstacles(Empty(9.9)) == "obstacles: stamp 9.9 s is older than the last one (10 s)");
+  CHECK(core.AcceptObstacles(Empty(9.9)) ==
+        "obstacles: stamp 9.9 s is older than the last one (10 s)");
 }
 
 TEST_CASE("navigation: goals at a set altitude (rviz's 2D goals have z = 0)") {
   hybrid::EnvConfig env;
   NavigationConfig config;
   config.goal_altitude_m = 7.5;
-  NavigationCore core(Corridor(), env, std::make_unique<hybrid::StraightController>(), std::nullopt, config);
+  NavigationCore core(Corridor(), env, std::make_unique<hybrid::StraightController>(), std::nullopt,
+                      config);
   CHECK(core.AcceptGoal(Goal({50, 10, 0})).empty());
   CHECK(core.goal() == Eigen::Vector3d(50, 10, 7.5));
-  CHECK(core.AcceptGoal(Goal({30, 2, 0})).rfind("goal (30, 2, 7.5) is inside static obstacle 'post'", 0) == 0);
+  CHECK(core.AcceptGoal(Goal({30, 2, 0}))
+            .rfind("goal (30, 2, 7.5) is inside static obstacle 'post'", 0) == 0);
   config.goal_altitude_m = -1;
   REQUIRE_THROWS_WITH(config.Validate("uavnav_node"),
                       "uavnav_node: goal_altitude: must be a finite number >= 0, got -1");
@@ -195,7 +204,8 @@ TEST_CASE("navigation: holds at the goal until a new goal") {
 
 TEST_CASE("navigation: a non-finite command holds without a supervisor, triggers it with one") {
   hybrid::EnvConfig env;
-  NavigationCore bare(Corridor(), env, std::make_unique<NanController>(), std::nullopt, NavigationConfig{});
+  NavigationCore bare(Corridor(), env, std::make_unique<NanController>(), std::nullopt,
+                      NavigationConfig{});
   bare.AcceptGoal(Goal({55, 10, 5}));
   bare.AcceptObstacles(Empty(1.0));
   bare.AcceptOdometry(Odometry(1.0, {5, 10, 5}));
@@ -203,8 +213,8 @@ TEST_CASE("navigation: a non-finite command holds without a supervisor, triggers
   CHECK(c.mode == NavigationMode::kHolding);
   CHECK(c.reason == "the controller's command is not finite");
   CHECK(c.velocity_mps == Eigen::Vector3d::Zero());
-  NavigationCore supervised(Corridor(), env, std::make_unique<NanController>(), hybrid::SupervisorConfig{},
-                            NavigationConfig{});
+  NavigationCore supervised(Corridor(), env, std::make_unique<NanController>(),
+                            hybrid::SupervisorConfig{}, NavigationConfig{});
   supervised.AcceptGoal(Goal({55, 10, 5}));
   supervised.AcceptObstacles(Empty(1.0));
   supervised.AcceptOdometry(Odometry(1.0, {5, 10, 5}));
@@ -219,25 +229,30 @@ TEST_CASE("navigation: synchronous decisions wait for the snapshot of the odomet
   hybrid::EnvConfig env;
   NavigationConfig config;
   config.synchronous = true;
-  NavigationCore core(Corridor(), env, std::make_unique<hybrid::StraightController>(), std::nullopt, config);
+  NavigationCore core(Corridor(), env, std::make_unique<hybrid::StraightController>(), std::nullopt,
+                      config);
   core.AcceptGoal(Goal({55, 10, 5}));
   core.AcceptObstacles(Empty(1.0));
   core.AcceptOdometry(Odometry(1.1, {5, 10, 5}));
   CHECK_FALSE(core.ReadyToDecide());
   core.AcceptObstacles(Empty(1.1));
   CHECK(core.ReadyToDecide());
+  CHECK_FALSE(core.Watch(5.0).has_value());  // stale, but a lockstep simulator waits for it
+  CHECK(core.Decide(5.0).mode == NavigationMode::kHolding);
 }
 
 // One mission flown in-process and through the two cores, as the ROS nodes fly it in lockstep.
 void CheckSameFlight(const std::string& scenario_file, uint64_t seed) {
   const std::string source = UAVNAV_SOURCE_DIR;
   const std::string checkpoint = source + "/models/navigator_sac.ckpt";
-  auto scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(scenario_file));
+  auto scenario =
+      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(scenario_file));
   hybrid::EnvConfig env = hybrid::LoadEnvConfig(source + "/configs/env/navigator.yaml");
   const hybrid::SupervisorConfig supervisor;
 
   hybrid::EnvConfig reference_env = env;
-  hybrid::FlightStack stack(hybrid::MakeController("", checkpoint, scenario, &reference_env), supervisor);
+  hybrid::FlightStack stack(hybrid::MakeController("", checkpoint, scenario, &reference_env),
+                            supervisor);
   hybrid::UavNavEnv in_process(scenario, reference_env);
   in_process.Reset(seed);
   hybrid::ResetFlight(in_process, stack, seed);
@@ -248,7 +263,8 @@ void CheckSameFlight(const std::string& scenario_file, uint64_t seed) {
   NavigationConfig config;
   config.synchronous = true;
   config.seed = seed;
-  NavigationCore node(LoadFlightMap(scenario_file, seed), node_env, std::move(controller), supervisor, config);
+  NavigationCore node(LoadFlightMap(scenario_file, seed), node_env, std::move(controller),
+                      supervisor, config);
   SimulationCore sim(scenario, node_env);
   sim.Reset(seed);
   const FrameNames frames;
@@ -273,7 +289,8 @@ void CheckSameFlight(const std::string& scenario_file, uint64_t seed) {
 }
 
 TEST_CASE("navigation: the loop through the cores flies the in-process missions bit for bit") {
-  const std::string missions = std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/missions_test.yaml";
+  const std::string missions =
+      std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/missions_test.yaml";
   CheckSameFlight(missions, 1000000);
   CheckSameFlight(missions, 1000013);
   CheckSameFlight(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml", 1000000);

@@ -1,19 +1,19 @@
 // The simulator node's core: one physics step per command at the limits asked for, and messages
 // that carry exactly what its UAV perceives.
+#include "uavnav/ros/simulation_core.h"
+
+#include <catch2/catch.hpp>
 #include <memory>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "uavnav/ros/input_checks.h"
-#include "uavnav/ros/simulation_core.h"
 
 namespace uavnav::ros {
 namespace {
 
 std::shared_ptr<const geometry::Scenario> PaperTest() {
-  return std::make_shared<const geometry::Scenario>(
-      geometry::Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
+  return std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(
+      std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/paper_test.yaml"));
 }
 
 TEST_CASE("simulation: one physics step per env step, the same time budget") {

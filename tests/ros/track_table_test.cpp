@@ -1,13 +1,12 @@
 // The navigation node's map of tracked obstacles: which obstacle index (shape) a marker takes,
 // when the map grows or is compacted, and the tracks' extrapolation — each against a closed
 // form.
+#include "uavnav/ros/track_table.h"
+
+#include <catch2/catch.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <catch2/catch.hpp>
-
-#include "uavnav/ros/track_table.h"
 
 namespace uavnav::ros {
 namespace {
@@ -15,10 +14,12 @@ namespace {
 // One static box and two moving obstacles (a sphere "ball" r = 1.5 and a cylinder "drum").
 std::shared_ptr<const geometry::Scenario> Base() {
   return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
-      "name: base\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\ngoal: [55, 55, 5]\n"
+      "name: base\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\ngoal: [55, 55, "
+      "5]\n"
       "static_obstacles:\n  - {name: wall, shape: box, size: [2, 10, 20], position: [30, 30, 10]}\n"
       "dynamic_obstacles:\n"
-      "  - {name: ball, shape: sphere, radius: 1.5, trajectory: {type: circular, center: [20, 40, 5],"
+      "  - {name: ball, shape: sphere, radius: 1.5, trajectory: {type: circular, center: [20, 40, "
+      "5],"
       " radius: 3, angular_speed: 0.2}}\n"
       "  - {name: drum, shape: cylinder, radius: 1, height: 2, trajectory: {type: vertical,"
       " center: [40, 20, 5], amplitude: 2, angular_speed: 0.3}}\n",
@@ -63,8 +64,8 @@ TEST_CASE("tracks: a marker naming a moving obstacle of the map with its shape t
 
 TEST_CASE("tracks: unnamed shapes are rounded up to 1 cm and keep their slot") {
   TrackTable table(Base(), 0.3);
-  CHECK(table.Update(Snapshot({Sphere("t", 1, 1.234, {10, 10, 5}), Sphere("t", 2, 1.234, {20, 10, 5})})) ==
-        MapChange::kGrown);
+  CHECK(table.Update(Snapshot({Sphere("t", 1, 1.234, {10, 10, 5}),
+                               Sphere("t", 2, 1.234, {20, 10, 5})})) == MapChange::kGrown);
   CHECK(table.num_extra_slots() == 2);
   const auto& obstacles = table.map().scenario().obstacles();
   REQUIRE(obstacles.size() == 5);
@@ -75,21 +76,21 @@ TEST_CASE("tracks: unnamed shapes are rounded up to 1 cm and keep their slot") {
   CHECK(table.map().ClearanceToAtCenter(3, p, {10, 10, 5}).distance_m ==
         Approx(4.0 - 1.24 - 0.3).epsilon(1e-12));
   // Next snapshot: same tracks, swapped order: each keeps its slot; no growth.
-  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 11, 5}), Sphere("t", 1, 1.234, {10, 11, 5})})) ==
-        MapChange::kNone);
+  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 11, 5}),
+                               Sphere("t", 1, 1.234, {10, 11, 5})})) == MapChange::kNone);
   REQUIRE(table.tracks().size() == 2);
   CHECK(table.tracks()[0].key == "t#1");
   CHECK(table.tracks()[0].obstacle == 3);
   CHECK(table.tracks()[1].key == "t#2");
   CHECK(table.tracks()[1].obstacle == 4);
   // Track 1 is gone; a new track of the same (rounded) shape takes its free slot.
-  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 12, 5}), Sphere("t", 9, 1.2351, {0, 0, 5})})) ==
-        MapChange::kNone);
+  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 12, 5}),
+                               Sphere("t", 9, 1.2351, {0, 0, 5})})) == MapChange::kNone);
   CHECK(table.tracks()[0].key == "t#9");
   CHECK(table.tracks()[0].obstacle == 3);
   // A shape that does not fit any free slot grows the map; the others keep their indices.
-  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 12, 5}), Sphere("t", 9, 1.25, {0, 0, 5})})) ==
-        MapChange::kGrown);
+  CHECK(table.Update(Snapshot({Sphere("t", 2, 1.234, {20, 12, 5}),
+                               Sphere("t", 9, 1.25, {0, 0, 5})})) == MapChange::kGrown);
   CHECK(table.tracks()[0].obstacle == 4);
   CHECK(table.tracks()[1].obstacle == 5);
   CHECK(table.map().scenario().obstacles()[5].shape.radius_m == Approx(1.25));
@@ -144,8 +145,10 @@ TEST_CASE("tracks: a rotated box keeps its orientation in its slot") {
   table.Update(Snapshot({box}));
   const int slot = table.tracks()[0].obstacle;
   // 1 m beyond the long edge's end along y, and along x beyond the short half-width.
-  CHECK(table.map().ClearanceToAtCenter(slot, {10, 13, 5}, {10, 10, 5}).distance_m == Approx(1.0).epsilon(1e-9));
-  CHECK(table.map().ClearanceToAtCenter(slot, {12, 10, 5}, {10, 10, 5}).distance_m == Approx(1.0).epsilon(1e-9));
+  CHECK(table.map().ClearanceToAtCenter(slot, {10, 13, 5}, {10, 10, 5}).distance_m ==
+        Approx(1.0).epsilon(1e-9));
+  CHECK(table.map().ClearanceToAtCenter(slot, {12, 10, 5}, {10, 10, 5}).distance_m ==
+        Approx(1.0).epsilon(1e-9));
 }
 
 }  // namespace

@@ -39,9 +39,15 @@ class InputWatchdog {
   /** @throws core::ConfigError for an invalid config. */
   explicit InputWatchdog(WatchdogConfig config);
   /** An odometry message stamped stamp_s was accepted. */
-  void NoteOdometry(double stamp_s) { odometry_s_ = stamp_s; has_odometry_ = true; }
+  void NoteOdometry(double stamp_s) {
+    odometry_s_ = stamp_s;
+    has_odometry_ = true;
+  }
   /** An obstacle snapshot stamped stamp_s was accepted. */
-  void NoteObstacles(double stamp_s) { obstacles_s_ = stamp_s; has_obstacles_ = true; }
+  void NoteObstacles(double stamp_s) {
+    obstacles_s_ = stamp_s;
+    has_obstacles_ = true;
+  }
   /** The inputs' health at ROS time now_s. */
   InputHealth Check(double now_s) const;
   /** The settings. */

@@ -139,7 +139,8 @@ class NavigationCore {
   NavigationCommand Decide(double now_s);
   /**
    * Between decisions: a hold (or waiting) command stamped now_s while the watchdog finds an
-   * input stale or missing, else nothing.
+   * input stale or missing, else nothing. Never when synchronous (each command answers one
+   * state of a lockstep simulator; Decide still holds on stale inputs).
    */
   std::optional<NavigationCommand> Watch(double now_s);
 
@@ -180,9 +181,9 @@ class NavigationCore {
   bool new_odometry_ = false;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   bool has_goal_ = false;
-  bool started_ = false;       // the stack was Reset for this mission
-  bool reached_ = false;       // this mission's goal was reached
-  bool propose_due_ = true;    // the next decision proposes anew
+  bool started_ = false;     // the stack was Reset for this mission
+  bool reached_ = false;     // this mission's goal was reached
+  bool propose_due_ = true;  // the next decision proposes anew
   double mission_start_s_ = 0.0;
   double last_proposal_s_ = 0.0;
   int missions_ = 0;

@@ -63,7 +63,8 @@ class TrackTable {
    * @param max_slots shape slots beyond the base's moving obstacles before the map is compacted.
    * @throws core::ConfigError for a null base, a negative radius or max_slots < 1.
    */
-  TrackTable(std::shared_ptr<const geometry::Scenario> base, double uav_radius_m, int max_slots = 1000);
+  TrackTable(std::shared_ptr<const geometry::Scenario> base, double uav_radius_m,
+             int max_slots = 1000);
 
   /**
    * Replaces the tracks with the snapshot's (precondition: SnapshotProblem accepted it).
@@ -104,8 +105,8 @@ class TrackTable {
   double uav_radius_m_;
   int max_slots_;
   std::unique_ptr<geometry::World> map_;
-  std::map<std::string, int> named_;   // base moving obstacles by name
-  std::vector<SlotShape> extra_;       // appended slots, obstacle index base size + k
+  std::map<std::string, int> named_;  // base moving obstacles by name
+  std::vector<SlotShape> extra_;      // appended slots, obstacle index base size + k
   std::vector<Track> tracks_;
   bool has_snapshot_ = false;
   double stamp_s_ = 0.0;
