@@ -144,7 +144,10 @@ class SimulatorNode {
       // sooner: a new stamp while the first flying reply is on its way would shift the
       // navigation node's decision schedule against the simulator's steps.
       if (!started_) {
-        const bool heard = odometry_.getNumSubscribers() > 0 && obstacles_.getNumSubscribers() > 0;
+        // Both ways connected: a first reply sent before this node's subscriptions connect is
+        // lost, and the navigation node would have started its mission on a state never flown.
+        const bool heard = odometry_.getNumSubscribers() > 0 && obstacles_.getNumSubscribers() > 0 &&
+                           command_sub_.getNumPublishers() > 0 && status_sub_.getNumPublishers() > 0;
         if (heard && ros::WallTime::now() >= next_publish_) PublishState();
       } else if ((ros::WallTime::now() - published_wall_).toSec() > 5.0) {
         ROS_WARN_THROTTLE(5.0, "uavnav_sim_node: no command for the state at %.3f s",

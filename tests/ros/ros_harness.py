@@ -11,6 +11,7 @@ import socket
 import subprocess
 import threading
 import time
+import xmlrpc.client
 
 import rosgraph
 
@@ -19,6 +20,34 @@ def free_port():
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def _has_node(master, name):
+    try:
+        master.lookupNode(name)
+        return True
+    except Exception:
+        return False
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+        return True
+    except ProcessLookupError:
+        return False
+
+
+def _stop_pid(pid, timeout=10.0):
+    """SIGINT, then SIGKILL, to one process this harness started (through roscore)."""
+    if not _alive(pid):
+        return
+    os.kill(pid, signal.SIGINT)
+    deadline = time.monotonic() + timeout
+    while _alive(pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    if _alive(pid):
+        os.kill(pid, signal.SIGKILL)
 
 
 class Ros:
@@ -51,6 +80,15 @@ class Ros:
             if self.master.poll() is not None or time.monotonic() > deadline:
                 raise RuntimeError("roscore did not come up (see %s/roscore.log)" % self.work)
             time.sleep(0.2)
+        # roscore starts rosmaster and rosout in process groups of their own: their pids, so
+        # that close() can stop them should roscore not.
+        self.master_children = [master.getPid()]
+        try:
+            wait_for(lambda: _has_node(master, "/rosout"), 30, "rosout")
+            rosout = xmlrpc.client.ServerProxy(master.lookupNode("/rosout"))
+            self.master_children.append(rosout.getPid("/uavnav_test")[2])
+        except AssertionError:
+            pass
         return master
 
     def spawn(self, argv, log_name):
@@ -91,6 +129,8 @@ class Ros:
                 self.stop(proc)
         if self.master is not None:
             self.stop(self.master)
+            for pid in getattr(self, "master_children", []):
+                _stop_pid(pid)
 
     def log_text(self, log_name):
         with open(os.path.join(self.work, log_name + ".log"), errors="replace") as f:
