@@ -153,7 +153,7 @@ geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command,
 diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const ::ros::Time& stamp,
                                                int mission, long refused,
                                                const std::string& last_refusal, double decide_us,
-                                               double input_age_us) {
+                                               double in_node_us, double input_age_us) {
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = stamp;
   diagnostic_msgs::DiagnosticStatus s;
@@ -182,6 +182,7 @@ diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& c, const
       Pair("refused", std::to_string(refused)),
       Pair("last_refusal", last_refusal),
       Pair("decide_us", Number(decide_us)),
+      Pair("in_node_us", Number(in_node_us)),
       Pair("input_age_us", Number(input_age_us))};
   array.status.push_back(std::move(s));
   return array;

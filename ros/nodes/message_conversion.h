@@ -48,12 +48,13 @@ geometry_msgs::TwistStamped CommandMessage(const NavigationCommand& command,
  * The `status` message of a command: one DiagnosticStatus "uavnav_node" whose message is the
  * mode (and the reason), with key-value pairs mode, reason, limits (policy | emergency),
  * velocity_command, clearance_m, goal_distance_m, trigger, maneuver, fallback, tracks,
- * proposed, mission, refused, last_refusal, decide_us, input_age_us (docs/ros.md).
+ * proposed, mission, refused, last_refusal, decide_us (callback to publish), in_node_us
+ * (roscpp's receipt to publish), input_age_us (stamp to callback) (docs/ros.md).
  */
 diagnostic_msgs::DiagnosticArray StatusMessage(const NavigationCommand& command,
                                                const ::ros::Time& stamp, int mission, long refused,
                                                const std::string& last_refusal, double decide_us,
-                                               double input_age_us);
+                                               double in_node_us, double input_age_us);
 
 /** The value of `key` in the first status of a status message, or "" when absent. */
 std::string StatusValue(const diagnostic_msgs::DiagnosticArray& status, const std::string& key);

@@ -112,10 +112,16 @@ class NavigationNode {
   }
 
  private:
-  void OnOdometry(const nav_msgs::Odometry::ConstPtr& message) {
+  void OnOdometry(const ros::MessageEvent<nav_msgs::Odometry const>& event) {
     const Clock::time_point start = Clock::now();
-    // How long the message took to get here (its stamp to now; meaningful on one clock).
-    input_age_us_ = (ros::Time::now() - message->header.stamp).toSec() * 1e6;
+    const nav_msgs::Odometry::ConstPtr& message = event.getMessage();
+    // On wall time: how long the message took from its stamp, and from roscpp's receipt (its
+    // network thread) to this callback.
+    if (!ros::Time::isSimTime()) {
+      const ros::Time now = ros::Time::now();
+      input_age_us_ = (now - message->header.stamp).toSec() * 1e6;
+      queued_us_ = (now - event.getReceiptTime()).toSec() * 1e6;
+    }
     if (!Accept(core_.AcceptOdometry(un::FromMessage(*message)))) return;
     last_odometry_stamp_ = message->header.stamp;
     last_odometry_s_ = message->header.stamp.toSec();
@@ -212,10 +218,11 @@ class NavigationNode {
     last_command_ = c.velocity_mps;
     const double decide_us =
         std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-    const double input_age_us = c.stamp_s == last_odometry_s_ ? input_age_us_ : 0.0;
-    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_,
-                                      decide_us, input_age_us));
+    const bool on_odometry = c.stamp_s == last_odometry_s_;
     command_.publish(un::CommandMessage(c, frame_, stamp));
+    status_.publish(un::StatusMessage(c, stamp, core_.missions(), refused_, last_refusal_,
+                                      decide_us, on_odometry ? queued_us_ + decide_us : 0.0,
+                                      on_odometry ? input_age_us_ : 0.0));
   }
 
   void StartPlan() {
@@ -313,6 +320,7 @@ class NavigationNode {
   ros::Time last_odometry_stamp_;
   double last_odometry_s_ = -1.0;
   double input_age_us_ = 0.0;
+  double queued_us_ = 0.0;
   Eigen::Vector3d last_command_ = Eigen::Vector3d::Zero();
   un::NavigationMode mode_ = un::NavigationMode::kWaiting;
   std::string reason_ = "-";

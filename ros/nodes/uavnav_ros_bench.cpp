@@ -127,6 +127,7 @@ class Bench {
     ++modes_[mode];
     decide_us_.push_back(std::stod(un::StatusValue(*m, "decide_us")));
     input_age_us_.push_back(std::stod(un::StatusValue(*m, "input_age_us")));
+    in_node_us_.push_back(std::stod(un::StatusValue(*m, "in_node_us")));
   }
 
   void Finish() {
@@ -144,6 +145,10 @@ class Bench {
                            {"p90", Percentile(decide_us_, 0.9)},
                            {"p99", Percentile(decide_us_, 0.99)},
                            {"max", Percentile(decide_us_, 1.0)}};
+    r["node_in_to_out_us"] = {{"median", Percentile(in_node_us_, 0.5)},
+                              {"p90", Percentile(in_node_us_, 0.9)},
+                              {"p99", Percentile(in_node_us_, 0.99)},
+                              {"max", Percentile(in_node_us_, 1.0)}};
     r["odometry_to_node_us"] = {{"median", Percentile(input_age_us_, 0.5)},
                                 {"p90", Percentile(input_age_us_, 0.9)},
                                 {"p99", Percentile(input_age_us_, 0.99)},
@@ -165,7 +170,7 @@ class Bench {
   ros::WallTime begin_;
   std::map<uint64_t, Clock::time_point> sent_;
   std::set<uint64_t> measured_;
-  std::vector<double> latency_us_, decide_us_, input_age_us_;
+  std::vector<double> latency_us_, decide_us_, input_age_us_, in_node_us_;
   std::map<std::string, int> modes_;
   long published_ = 0;
 };
