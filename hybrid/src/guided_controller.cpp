@@ -1,6 +1,7 @@
 #include "uavnav/hybrid/guided_controller.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <utility>
 
@@ -16,6 +17,8 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
   config.planner.uav_radius_m = env.uav_radius_m;
   // Routes follow the env's vertical envelope: climbing only where it cannot descend.
   config.planner.monotone_altitude = !(env.min_vertical_speed_mps < 0);
+  if (const char* x = std::getenv("UAVNAV_TMP_LOOKAHEAD")) config.lookahead_m = std::atof(x);
+  if (const char* x = std::getenv("UAVNAV_TMP_ROUTE_CLEARANCE")) config.planner.safety_distance_m = std::atof(x);
   return config;
 }
 

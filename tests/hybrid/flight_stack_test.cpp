@@ -1,0 +1,191 @@
+// The flight stack (DESIGN §13): it decides from a PerceivedState only, and the simulator's
+// loop through it is the loop that existed before it (bit for bit).
+#include "uavnav/hybrid/flight_stack.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "../same_bits.h"
+#include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/guided_controller.h"
+#include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/hybrid/simulated_flight.h"
+
+namespace uavnav::hybrid {
+namespace {
+
+std::shared_ptr<const geometry::Scenario> Scene(const std::string& file) {
+  return std::make_shared<const geometry::Scenario>(
+      geometry::Scenario::LoadFile(std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/" + file));
+}
+
+EnvConfig NavigatorEnv() {
+  return LoadEnvConfig(std::string(UAVNAV_SOURCE_DIR) + "/configs/env/navigator.yaml");
+}
+
+std::string Model(const std::string& name) {
+  return std::string(UAVNAV_SOURCE_DIR) + "/models/" + name;
+}
+
+void CheckSameInfo(const EpisodeInfo& a, const EpisodeInfo& b) {
+  CHECK(a.outcome == b.outcome);
+  CHECK(a.steps == b.steps);
+  CHECK(testing::SameBits(a.episode_return, b.episode_return));
+  CHECK(testing::SameBits(a.path_length_m, b.path_length_m));
+  CHECK(testing::SameBits(a.min_clearance_m, b.min_clearance_m));
+  CHECK(a.supervisor_interventions == b.supervisor_interventions);
+  CHECK(a.supervised_steps == b.supervised_steps);
+}
+
+}  // namespace
+
+TEST_CASE("FillNearest from the map and the tracks gives the simulator's nearest lists",
+          "[flight_stack]") {
+  for (const ObservationType type : {ObservationType::kExtended27, ObservationType::kEgocentric}) {
+    EnvConfig config = NavigatorEnv();
+    config.observation = type;
+    UavNavEnv env(Scene("missions_test.yaml"), config);
+    int compared = 0;
+    for (uint64_t seed = 1000000; seed < 1000006; ++seed) {
+      env.Reset(seed);
+      StraightController straight;
+      ResetIn(straight, env, seed);
+      policy::Observation obs = env.CurrentObservation();
+      while (env.running()) {
+        const PerceivedState& truth = env.perception();
+        // What a ROS node would have: own state, map, tracks; the lists computed from them.
+        PerceivedState rebuilt;
+        rebuilt.position = truth.position;
+        rebuilt.map = truth.map;
+        rebuilt.tracks = truth.tracks;
+        FillNearest(&rebuilt, ReadsRays(type));
+        REQUIRE(rebuilt.num_closest == truth.num_closest);
+        REQUIRE(rebuilt.num_nearest == truth.num_nearest);
+        CHECK(testing::SameBits(rebuilt.min_clearance_m, truth.min_clearance_m));
+        for (int k = 0; k < truth.num_closest; ++k) {
+          CHECK(rebuilt.closest[k].obstacle == truth.closest[k].obstacle);
+          CHECK(testing::SameBits(rebuilt.closest[k].distance_m, truth.closest[k].distance_m));
+        }
+        for (int k = 0; k < truth.num_nearest; ++k) {
+          CHECK(rebuilt.nearest[k].obstacle == truth.nearest[k].obstacle);
+          CHECK(testing::SameVector(rebuilt.nearest[k].nearest_point, truth.nearest[k].nearest_point));
+          CHECK(testing::SameVector(rebuilt.nearest[k].velocity, truth.nearest[k].velocity));
+        }
+        ++compared;
+        obs = env.Step(ActIn(straight, env, obs)).observation;
+      }
+    }
+    CHECK(compared > 100);
+  }
+}
+
+TEST_CASE("An episode flown through the stack is the env loop's, bit for bit", "[flight_stack]") {
+  const auto scene = Scene("missions_test.yaml");
+  const EnvConfig config = NavigatorEnv();
+  for (const bool supervised : {false, true}) {
+    INFO("supervisor " << supervised);
+    UavNavEnv direct_env(scene, config), stack_env(scene, config);
+    PolicyController direct(Model("navigator_sac.ckpt"));
+    std::optional<SupervisorConfig> supervisor;
+    if (supervised) supervisor = SupervisorConfig{};
+    FlightStack stack(std::make_unique<PolicyController>(Model("navigator_sac.ckpt")), supervisor);
+    SafetySupervisor direct_supervisor{SupervisorConfig{}};
+    for (uint64_t seed = 1000000; seed < 1000010; ++seed) {
+      policy::Observation obs = direct_env.Reset(seed);
+      ResetIn(direct, direct_env, seed);
+      direct_supervisor.Reset();
+      stack_env.Reset(seed);
+      ResetFlight(stack_env, stack, seed);
+      while (direct_env.running()) {
+        REQUIRE(stack_env.running());
+        const policy::Action a = ActIn(direct, direct_env, obs);
+        const policy::Observation decided_on = obs;
+        obs = supervised ? SupervisedStep(direct_env, direct_supervisor, a).observation
+                         : direct_env.Step(a).observation;
+        FlyDecision(stack_env, stack);
+        // The stack wrote the observation it decided on from the perceived state.
+        CHECK(stack.observation() == decided_on);
+      }
+      CHECK_FALSE(stack_env.running());
+      CheckSameInfo(direct_env.episode_info(), stack_env.episode_info());
+    }
+  }
+}
+
+TEST_CASE("The stack decides from what it is told, not from the simulator", "[flight_stack]") {
+  // A map with one static box far away and one moving sphere whose track the test invents: the
+  // supervisor reacts to the track, wherever the scenario's trajectory puts the sphere.
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: told\nstart: [10, 30, 10]\ngoal: [50, 30, 10]\n"
+      "static_obstacles:\n  - {name: far, shape: box, size: [2, 2, 2], position: [55, 5, 5]}\n"
+      "dynamic_obstacles:\n  - name: crosser\n    shape: sphere\n    radius: 1.0\n"
+      "    trajectory: {type: circular, center: [30, 50, 10], radius: 3, angular_speed: 0.2}\n",
+      "told"));
+  geometry::World map(scene, 0.3);
+  const EnvConfig config = NavigatorEnv();
+  const FlightContext context = FlightContext::For(config, *scene);
+  PerceivedState state;
+  state.position = {20, 30, 10};
+  state.velocity = {1.5, 0, 0};
+  state.goal = scene->goal();
+  state.map = &map;
+  const int crosser = scene->dynamic_index(0);
+  FlightStack stack(std::make_unique<StraightController>(), SupervisorConfig{});
+
+  SECTION("no track near: the straight flyer's command is flown") {
+    state.tracks = {{crosser, Eigen::Vector3d(30, 50, 10), Eigen::Vector3d::Zero(), 0.0}};
+    FillNearest(&state, true);
+    stack.Reset(context, state, 1);
+    const FlightCommand c = stack.Decide(state);
+    CHECK_FALSE(c.decision.supervising());
+    CHECK(c.velocity_mps.x() == Approx(1.5));
+  }
+  SECTION("a track 1.2 m ahead: the supervisor takes over, away from it") {
+    state.tracks = {{crosser, Eigen::Vector3d(22.5, 30, 10), Eigen::Vector3d::Zero(), 0.0}};
+    FillNearest(&state, true);
+    REQUIRE(state.min_clearance_m == Approx(2.5 - 1.0 - 0.3));
+    stack.Reset(context, state, 1);
+    const FlightCommand c = stack.Decide(state);
+    CHECK(c.decision.trigger == Trigger::kClearance);
+    CHECK(c.velocity_mps.x() <= 0.0);  // no maneuver flies into the sphere ahead
+    CHECK(c.limits.max_accel_mps2 == context.emergency_limits.max_accel_mps2);
+  }
+}
+
+TEST_CASE("Guidance hands the controller the route's look-ahead point as its goal",
+          "[flight_stack][guided]") {
+  // A wall across the straight line with a gap at one end: the route goes through the gap.
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: wall\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
+      "goal: [50, 30, 5]\nstatic_obstacles:\n"
+      "  - {name: wall, shape: box, size: [2, 44, 20], position: [30, 38, 10]}\n",
+      "wall"));
+  EnvConfig config = NavigatorEnv();
+  UavNavEnv env(scene, config);
+  GuidanceConfig guidance = GuidanceConfig::For(config);
+  GuidedController guided(std::make_unique<StraightController>(), guidance);
+  env.Reset(0);
+  ResetIn(guided, env, 0);
+  REQUIRE(guided.route().size() >= 3);  // around the wall's end, not straight through
+  double lowest_y = 1e9;
+  policy::Observation obs = env.CurrentObservation();
+  while (env.running()) {
+    obs = env.Step(ActIn(guided, env, obs)).observation;
+    lowest_y = std::min(lowest_y, env.position().y());
+  }
+  // The straight flyer alone hits the wall; guided, it goes round its end (y < 16) to the goal.
+  CHECK(env.episode_info().outcome == Outcome::kSuccess);
+  CHECK(lowest_y < 16.0);
+  CHECK(guided.plans() >= 1);
+  CHECK_THROWS_WITH(GuidedController(nullptr, guidance),
+                    "GuidedController: inner: must not be null");
+  guidance.lookahead_m = 0;
+  CHECK_THROWS_WITH(GuidedController(std::make_unique<StraightController>(), guidance),
+                    "GuidanceConfig: lookahead_m: must be a finite number > 0, got 0.000000");
+}
+
+}  // namespace uavnav::hybrid
