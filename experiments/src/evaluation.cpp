@@ -74,6 +74,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
 
   auto worker = [&](int w) {
     hybrid::UavNavEnv env(scenario, env_config);
+    env.set_observations_written(false);  // the stack writes the one observation it decides on
     // Every method flies through the flight stack, on what the UAV perceives.
     std::optional<hybrid::SupervisorConfig> supervisor;
     if (config.supervisor) supervisor = config.supervisor_config;

@@ -1,7 +1,6 @@
 #include "uavnav/hybrid/guided_controller.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <utility>
 
@@ -17,8 +16,11 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
   config.planner.uav_radius_m = env.uav_radius_m;
   // Routes follow the env's vertical envelope: climbing only where it cannot descend.
   config.planner.monotone_altitude = !(env.min_vertical_speed_mps < 0);
-  if (const char* x = std::getenv("UAVNAV_TMP_LOOKAHEAD")) config.lookahead_m = std::atof(x);
-  if (const char* x = std::getenv("UAVNAV_TMP_ROUTE_CLEARANCE")) config.planner.safety_distance_m = std::atof(x);
+  // Chosen on the missions_train validation stream (seeds 500000 + i, 300 episodes, with the
+  // supervisor; rule: highest success, then fewest safety violations) among look-ahead
+  // {3, 5, 8, 12} m and route clearance {2.5, 3.5} m: 8 m and 3.5 m (100 %, 26 % of the
+  // episodes within 2 m of an obstacle; unguided 100 %, 4.7 %). docs/architecture.md.
+  config.planner.safety_distance_m = 3.5;
   return config;
 }
 

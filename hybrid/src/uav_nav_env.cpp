@@ -254,8 +254,10 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
   }
   builder_.UpdateFrame(observed_state());
 
-  result.observation.resize(observation_dim());
-  WriteObservation(&result.observation);
+  if (observations_written_) {
+    result.observation.resize(observation_dim());
+    WriteObservation(&result.observation);
+  }
   return result;
 }
 

@@ -317,6 +317,14 @@ class UavNavEnv : public policy::Environment {
    */
   void set_exhaustive_clearances(bool on) { exhaustive_clearances_ = on; }
 
+  /**
+   * With `on` false, Step and StepVelocityCommand return an empty observation: for a loop that
+   * flies a FlightStack, whose ObservationBuilder writes its own from perception() (the same
+   * values), so that a decision writes one observation, not two. CurrentObservation() still
+   * writes it. On by default.
+   */
+  void set_observations_written(bool on) { observations_written_ = on; }
+
  private:
   void CheckCanStep() const;
   // One decision of action_repeat substeps of `command`, each offered to `hook` if set.
@@ -360,6 +368,7 @@ class UavNavEnv : public policy::Environment {
   int num_moving_ = 0;
   std::array<geometry::ObstacleClearance, kNearestObstacles> moving_{};
   bool exhaustive_clearances_ = false;  // set_exhaustive_clearances
+  bool observations_written_ = true;    // set_observations_written
   // Disturbances (DESIGN §12): the episode's processes; what is on; the true states of the
   // last latency + 1 physics steps (ring, position and velocity over ground); the moving
   // obstacles of the episode.
