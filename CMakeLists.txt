@@ -16,6 +16,12 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(GNUInstallDirs)
+# Install components: runtime (the CLI, the Python module, configs, models, viewer, docs) and
+# dev (headers, libraries, the CMake package); cmake/uavnav_package.cmake packages each.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
+# The data folder (configs/, models/, the viewer bundle) installed and in the build tree, the
+# docs and examples.
+include(cmake/uavnav_install.cmake)
 include(cmake/uavnav_helpers.cmake)
 include(cmake/uavnav_sanitizers.cmake)
 
@@ -23,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+include(cmake/uavnav_build_info.cmake)
 add_subdirectory(policy)
 add_subdirectory(geometry)
 add_subdirectory(planning)
@@ -53,7 +60,8 @@ add_subdirectory(docs)
 
 # Package config so that another project can find_package(uavnav).
 include(CMakePackageConfigHelpers)
-install(EXPORT uavnavTargets NAMESPACE uavnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
+install(EXPORT uavnavTargets NAMESPACE uavnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav
+        COMPONENT dev)
 configure_package_config_file(cmake/uavnavConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
@@ -61,4 +69,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/uavnavConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/uavnavConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavnav COMPONENT dev)
+
+# The Debian packages (CPack): cmake --build build --target package, or scripts/package.
+include(cmake/uavnav_package.cmake)

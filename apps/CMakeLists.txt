@@ -21,9 +21,10 @@ foreach(src ${APP_SOURCES})
     target_compile_definitions(uavnav PRIVATE UAVNAV_HAVE_${upper}_COMMAND)
   endif()
 endforeach()
-# The replay viewer (viewer/, built by scripts/setup with npm) and its optional HTTP server.
-target_compile_definitions(uavnav PRIVATE
-  UAVNAV_VIEWER_BUNDLE="${PROJECT_BINARY_DIR}/viewer/uavnav_viewer.js")
+# The data folder (default files, the viewer bundle) relative to the executable, in the build
+# tree as installed (cmake/uavnav_install.cmake): no source or build path is compiled in.
+target_compile_definitions(uavnav PRIVATE UAVNAV_DATA_FROM_BINDIR="${UAVNAV_DATA_FROM_BINDIR}")
+# The replay viewer's optional HTTP server.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)

@@ -6,6 +6,7 @@
 #include <thread>
 #include <utility>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "progress.h"
 #include "uavnav/experiments/bench_shard.h"
@@ -29,7 +30,8 @@ void AddBenchCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--config", a->config, "Benchmark config YAML")->capture_default_str();
+  auto* config_option =
+      AddDefaultFileOption(cmd, "--config", &a->config, "Benchmark config YAML");
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--episodes", a->episodes, "Override the config's episode count (> 0)");
   cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")
@@ -45,7 +47,8 @@ void AddBenchCommand(CLI::App& app) {
                   "method, replacing the methods' own")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
-  cmd->callback([a] {
+  cmd->callback([a, config_option] {
+    UseDefaultFile(config_option, &a->config);
     experiments::BenchConfig config = experiments::LoadBenchConfig(a->config);
     if (a->episodes < 0) throw geometry::ConfigError("command line", "--episodes", "must be > 0");
     if (a->episodes > 0) config.episodes = a->episodes;

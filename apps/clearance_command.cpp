@@ -7,6 +7,7 @@
 #include "uavnav/planning/layout_path_check.h"
 #include "commands.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/world.h"
 
 namespace uavnav::apps {
@@ -24,14 +25,17 @@ void AddClearanceCommand(CLI::App& app) {
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--scenario", args->scenario, "Scenario YAML file")->required();
+  args->scenario = experiments::EvalOptions{}.scenario;
+  auto* scenario_option =
+      AddDefaultFileOption(cmd, "--scenario", &args->scenario, "Scenario YAML file");
   cmd->add_option("--time", args->time, "Time in seconds")->required();
   cmd->add_option("--point", args->point, "Sphere centre as x,y,z in metres")->required();
   cmd->add_option("--radius", args->radius, "Sphere radius in metres (default 0: a point)");
   cmd->add_option("--seed", args->seed, "Episode seed (>= 0): active subset and phases");
   cmd->add_flag("--json", args->json, "Print JSON instead of a table");
-  cmd->callback([args] {
+  cmd->callback([args, scenario_option] {
     const Eigen::Vector3d p = ParsePoint("--point", args->point);
+    UseDefaultFile(scenario_option, &args->scenario);
     if (!std::isfinite(args->time)) {
       throw geometry::ConfigError("command line", "--time", "must be finite");
     }

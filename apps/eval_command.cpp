@@ -35,7 +35,7 @@ void AddEvalCommand(CLI::App& app) {
     experiments::EvalOptions options;
     std::string supervisor = "off";
     long long seed = static_cast<long long>(experiments::EvalOptions{}.seed);
-    std::string start, goal;
+    std::string start, goal, model;
     bool json = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -47,7 +47,12 @@ void AddEvalCommand(CLI::App& app) {
       cmd->add_option("--checkpoint", o->checkpoint,
                       "A trained agent (uavnav train's model.ckpt); its env settings "
                       "(profile, observation) apply unless --env is given");
-  cmd->add_option("--scenario", o->scenario, "Scenario YAML file")->capture_default_str();
+  auto* model = cmd->add_option(
+      "--model", a->model,
+      "A shipped model by name, e.g. navigator_sac: models/NAME.ckpt (or models/NAME with its "
+      ".ckpt or .policy extension), from the working folder, else the data folder "
+      "(uavnav --help); as --checkpoint otherwise");
+  auto* scenario = AddDefaultFileOption(cmd, "--scenario", &o->scenario, "Scenario YAML file");
   cmd->add_option("--start", a->start,
                   "Fly another mission: start x,y,z in metres (replaces the scenario's, or a "
                   "generator's mission before sampling)");
@@ -93,9 +98,13 @@ void AddEvalCommand(CLI::App& app) {
                   "Write the run (or the shard) as a shard file: per-episode rows and the "
                   "fingerprint of what determines them");
   controller->excludes(checkpoint);
-  cmd->callback([a, env_option, record_episodes] {
+  model->excludes(checkpoint);
+  model->excludes(controller);
+  cmd->callback([a, env_option, record_episodes, scenario, model] {
     if (a->seed < 0) throw geometry::ConfigError("command line", "--seed", "must be >= 0");
     experiments::EvalOptions& options = a->options;
+    UseDefaultFile(scenario, &options.scenario);
+    if (model->count() > 0) options.checkpoint = FindShippedModel(a->model);
     options.seed = static_cast<uint64_t>(a->seed);
     options.supervisor = ParseOnOff("--supervisor", a->supervisor);
     if (!a->start.empty()) options.start = ParsePoint("--start", a->start);

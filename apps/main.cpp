@@ -7,7 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_util.h"
 #include "commands.h"
+#include "uavnav/core/build_info.h"
+#include "uavnav/core/data_files.h"
 #include "uavnav/policy/checkpoint.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +18,19 @@ int main(int argc, char** argv) {
                "a safety supervisor, OMPL RRT* baselines)."};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
+  app.set_version_flag("--version", uavnav::core::VersionString(),
+                       "Print the build (version, git commit, build type, compiler, SIMD flags)");
+  // The data folder of the default files (core/data_files.h): this executable's own, unless
+  // --data-dir or $UAVNAV_DATA_DIR says otherwise.
+  uavnav::core::SetInstalledDataDir(uavnav::apps::InstalledDataDir());
+  app.add_option_function<std::string>(
+         "--data-dir", [](const std::string& dir) { uavnav::core::SetDataDir(dir); },
+         "The data folder for default files (configs/, models/, viewer/), over $" +
+             std::string(uavnav::core::kDataDirVariable) + " and the installed one")
+      ->type_name("DIR");
+  app.footer([] { return uavnav::apps::DataFolderHelp(uavnav::core::CurrentDataFolder().path); });
+  // --data-dir and --version also after the subcommand (`uavnav eval --data-dir D ...`).
+  app.fallthrough();
   uavnav::apps::AddSceneCommand(app);
   uavnav::apps::AddClearanceCommand(app);
 #ifdef UAVNAV_HAVE_TRAIN_COMMAND
@@ -55,6 +71,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Bad flags are bad input: one line, exit code 2 (DESIGN §7).

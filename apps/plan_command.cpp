@@ -8,6 +8,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/layout.h"
 #include "uavnav/planning/layout_path_check.h"
@@ -18,7 +19,7 @@ namespace uavnav::apps {
 namespace {
 
 struct PlanOptions {
-  std::string scenario;
+  std::string scenario = experiments::EvalOptions{}.scenario;
   std::string planner = "rrtstar";
   double time_s = 1.0;
   uint32_t seed = 1;
@@ -128,7 +129,8 @@ void AddPlanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "plan", "OMPL reference path around the static obstacles (clearance >= 2 m)");
   auto options = std::make_shared<PlanOptions>();
-  cmd->add_option("--scenario", options->scenario, "Scenario YAML file")->required();
+  auto* scenario_option =
+      AddDefaultFileOption(cmd, "--scenario", &options->scenario, "Scenario YAML file");
   cmd->add_option("--planner", options->planner,
                   "rrtstar, informed_rrtstar, prmstar or bitstar (default rrtstar)");
   cmd->add_option("--time", options->time_s, "Planning time limit, seconds (default 1)");
@@ -142,7 +144,10 @@ void AddPlanCommand(CLI::App& app) {
                   "Also run ompl::tools::Benchmark (rrtstar, informed_rrtstar, prmstar; --time "
                   "per run) and write its log (Planner Arena format) to this file");
   cmd->add_option("--runs", options->runs, "Runs per planner for --benchmark-log (default 10)");
-  cmd->callback([options] { RunPlan(*options); });
+  cmd->callback([options, scenario_option] {
+    UseDefaultFile(scenario_option, &options->scenario);
+    RunPlan(*options);
+  });
 }
 
 }  // namespace uavnav::apps

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/benchmark.h"
+#include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/layout.h"
@@ -24,16 +25,18 @@ void AddSceneCommand(CLI::App& app) {
       "(layout index N / episodes_per_layout; the same layout as in eval and training), and\n"
       "which moving obstacles are active with which phases. --export G.yaml writes that layout\n"
       "as a fixed scenario file that loads back to the same obstacles.");
-  auto scenario_path = std::make_shared<std::string>();
+  auto scenario_path = std::make_shared<std::string>(experiments::EvalOptions{}.scenario);
   auto json = std::make_shared<bool>(false);
   auto seed = std::make_shared<std::optional<long long>>();
   auto export_path = std::make_shared<std::string>();
-  cmd->add_option("--scenario", *scenario_path, "Scenario YAML file")->required();
+  auto* scenario_option =
+      AddDefaultFileOption(cmd, "--scenario", scenario_path.get(), "Scenario YAML file");
   cmd->add_option("--seed", *seed, "Episode seed: show the layout (and episode draw) it flies");
   cmd->add_option("--export", *export_path,
                   "Write the layout of --seed (default 0) as a fixed scenario YAML file");
   cmd->add_flag("--json", *json, "Print JSON instead of a table");
-  cmd->callback([scenario_path, json, seed, export_path] {
+  cmd->callback([scenario_path, scenario_option, json, seed, export_path] {
+    UseDefaultFile(scenario_option, scenario_path.get());
     if (!export_path->empty() &&
         !std::filesystem::is_directory(std::filesystem::absolute(*export_path).parent_path())) {
       throw geometry::ConfigError("command line", "--export",

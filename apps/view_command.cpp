@@ -28,8 +28,9 @@ void AddViewCommand(CLI::App& app) {
   auto* out = cmd->add_option("--out", a->out, "Write one self-contained HTML file here");
   auto* serve = cmd->add_option("--serve", a->port, "Serve the viewer on 127.0.0.1:PORT");
   cmd->add_option("--bundle", a->bundle,
-                  "The built viewer script (default: $UAVNAV_VIEWER_BUNDLE, else the build's "
-                  "viewer/uavnav_viewer.js)");
+                  "The built viewer script (default: $UAVNAV_VIEWER_BUNDLE, else "
+                  "viewer/uavnav_viewer.js from the working folder, else the data folder; "
+                  "uavnav --help)");
   cmd->add_option("--max-inline-mb", a->max_inline_mb,
                   "Largest recording --out inlines, MB (bigger ones: use --serve)")
       ->capture_default_str();

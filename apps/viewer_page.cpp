@@ -13,6 +13,9 @@
 #include <httplib.h>
 #endif
 
+#include "uavnav/core/config_error.h"
+#include "uavnav/core/data_files.h"
+
 namespace uavnav::apps {
 namespace {
 
@@ -37,6 +40,7 @@ std::string Head(const std::string& title) {
 }  // namespace
 
 std::string FindViewerBundle(const std::string& flag) {
+  const std::string how = "scripts/setup builds it when node and npm are installed";
   std::string path = flag;
   std::string from = "--bundle";
   if (path.empty()) {
@@ -47,12 +51,17 @@ std::string FindViewerBundle(const std::string& flag) {
     }
   }
   if (path.empty()) {
-    path = UAVNAV_VIEWER_BUNDLE;
-    from = "the build";
+    // The default bundle: a default file of the data folder (the build's or the installed one).
+    try {
+      return core::FindDataFile(kViewerBundleFile);
+    } catch (const core::ConfigError& e) {
+      throw std::runtime_error("the viewer is not built: no bundle " + std::string(kViewerBundleFile) +
+                               ": " + e.detail() + "; " + how);
+    }
   }
   if (!std::filesystem::is_regular_file(path)) {
     throw std::runtime_error("the viewer is not built: no bundle at " + path + " (from " + from +
-                             "); scripts/setup builds it when node and npm are installed");
+                             "); " + how);
   }
   return path;
 }

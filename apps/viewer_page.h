@@ -5,10 +5,14 @@
 
 namespace uavnav::apps {
 
+/** The viewer bundle as a default file (core::FindDataFile): <data folder>/viewer/... */
+inline constexpr const char* kViewerBundleFile = "viewer/uavnav_viewer.js";
+
 /**
  * Where the built viewer bundle (viewer/ → build/viewer/uavnav_viewer.js) is: `flag` when not
- * empty, else $UAVNAV_VIEWER_BUNDLE, else the path compiled in by CMake.
- * @throws std::runtime_error naming the path and how to build it when the file does not exist.
+ * empty, else $UAVNAV_VIEWER_BUNDLE, else kViewerBundleFile in the data folder (installed:
+ * <prefix>/share/uavnav/viewer; in a build tree <build>/share/uavnav/viewer → <build>/viewer).
+ * @throws std::runtime_error naming the path(s) and how to build it when the file does not exist.
  */
 std::string FindViewerBundle(const std::string& flag);
 

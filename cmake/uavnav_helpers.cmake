@@ -35,11 +35,12 @@ function(uavnav_add_module name)
   if(UAVNAV_SANITIZER_LINK_FLAGS)
     target_link_options(uavnav_${name} INTERFACE ${UAVNAV_SANITIZER_LINK_FLAGS})
   endif()
+  # For other CMake projects: the dev component (the uavnav-dev Debian package).
   install(TARGETS uavnav_${name} EXPORT uavnavTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 endfunction()
 
 # uavnav_module_sources(<var>): the module's src/*.cpp (globbed so that parallel work on one

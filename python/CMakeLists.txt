@@ -40,18 +40,40 @@ foreach(file ${python_sources})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uavnav/${file})
   list(APPEND copied ${package_dir}/${file})
 endforeach()
-# Where the package finds configs/ (its default scenario and env files): the source tree here,
-# <prefix>/share/uavnav once installed (relative to the package, so `--prefix` works).
-set(UAVNAV_PYTHON_INSTALL_DIR
-    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+# Where the package is installed: the folder of the interpreter's own prefix that it searches
+# (Debian's python3 reads <prefix>/lib/python3.X/dist-packages for /usr and /usr/local, so the
+# Debian package and `sudo cmake --install build` need no PYTHONPATH; elsewhere site-packages).
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c
+          "import sys; v = 'python%d.%d' % sys.version_info[:2]; print('dist-packages' if any(p.endswith(v + '/dist-packages') for p in sys.path) else 'site-packages')"
+  OUTPUT_VARIABLE python_packages_kind OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT python_packages_kind)
+  set(python_packages_kind site-packages)
+endif()
+set(python_version_dir "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
+# A build folder configured when site-packages was the default everywhere moves to the new one.
+if(UAVNAV_PYTHON_INSTALL_DIR STREQUAL "${python_version_dir}/site-packages" AND
+   NOT python_packages_kind STREQUAL site-packages)
+  set_property(CACHE UAVNAV_PYTHON_INSTALL_DIR PROPERTY VALUE
+               "${python_version_dir}/${python_packages_kind}")
+endif()
+set(UAVNAV_PYTHON_INSTALL_DIR "${python_version_dir}/${python_packages_kind}"
     CACHE STRING "Folder under the install prefix that receives the uavnav Python package")
-set(UAVNAV_DATA_DIR_CODE "os.path.normpath(\"${PROJECT_SOURCE_DIR}\")")
+# The package's data folder (its default files; core/include/uavnav/core/data_files.h): the
+# build tree's <build>/share/uavnav here, <prefix>/share/uavnav once installed (relative to the
+# package, so that the prefix may move).
+set(UAVNAV_DATA_DIR_CODE "os.path.normpath(\"${UAVNAV_BUILD_DATA_DIR}\")")
 configure_file(uavnav/_paths.py.in ${package_dir}/_paths.py @ONLY)
 file(RELATIVE_PATH data_from_package /p/${UAVNAV_PYTHON_INSTALL_DIR}/uavnav
-     /p/${CMAKE_INSTALL_DATADIR}/uavnav)
+     /p/${UAVNAV_DATA_INSTALL_DIR})
 set(UAVNAV_DATA_DIR_CODE
     "os.path.normpath(os.path.join(os.path.dirname(__file__), \"${data_from_package}\"))")
 configure_file(uavnav/_paths.py.in ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py @ONLY)
+# What the Debian package needs for the module (cmake/uavnav_package.cmake).
+math(EXPR python_next_minor "${Python3_VERSION_MINOR} + 1")
+set_property(GLOBAL PROPERTY UAVNAV_PYTHON_DEB_DEPENDS
+  "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${python_next_minor}), python3-numpy")
+set_property(GLOBAL PROPERTY UAVNAV_PYTHON_INSTALL_DIR ${UAVNAV_PYTHON_INSTALL_DIR})
 add_custom_target(uavnav_python_files ALL DEPENDS ${copied})
 add_dependencies(uavnav_python uavnav_python_files)
 
@@ -61,4 +83,3 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py
 foreach(file ${python_sources})
   install(FILES uavnav/${file} DESTINATION ${UAVNAV_PYTHON_INSTALL_DIR}/uavnav)
 endforeach()
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uavnav/configs)

@@ -49,6 +49,21 @@ add_test(NAME install/consumer_project
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DNATIVE=${UAVNAV_NATIVE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+set_tests_properties(install/consumer_project PROPERTIES LABELS install)
+
+# uavnav installed and used from an empty folder with the source and build trees out of reach
+# (label install): into a temporary prefix, and as the Debian packages of this build (root
+# only: apt-get install into overlays of /usr, /etc, /var that vanish after the test; skipped,
+# exit 77, otherwise). tests/install/use_installed_test.sh says what each checks.
+if(TARGET uavnav)
+  foreach(mode prefix deb)
+    add_test(NAME install/use_installed_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/use_installed_test.sh ${mode}
+              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${UAVNAV_PYTHON_INSTALL_DIR}")
+    set_tests_properties(install/use_installed_${mode} PROPERTIES
+      LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endforeach()
+endif()
 
 # The replay viewer in headless Chromium (label browser): scripts/test installs Debian's chromium
 # and playwright-core (npm, into <build>/browser-test); skipped (exit 77) only without chromium.

@@ -8,6 +8,7 @@
 
 #include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/build_info.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/experiments/seed_statistics.h"
 #include "uavnav/geometry/config_error.h"
@@ -251,6 +252,7 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
   summary["scenario"] = whole.scenario_name;
   summary["reference_path_length"] =
       whole.reference_path_length_m > 0 ? Json(whole.reference_path_length_m) : Json(nullptr);
+  summary["uavnav_version"] = core::VersionString();  // the build that wrote this summary
   summary["methods"] = Json::object();
   summary["skipped"] = whole.skipped;
   std::ostringstream episodes_csv;

@@ -2,6 +2,8 @@
 // Evaluate drives (recording_writer.cpp writes them, recording_reader.cpp reads them).
 #include "uavnav/experiments/recording.h"
 
+#include "uavnav/core/build_info.h"
+
 #include <algorithm>
 
 #include "uavnav/hybrid/uav_nav_env.h"
@@ -46,6 +48,7 @@ RecordedScene RecordScene(const geometry::Scenario& scenario) {
 Recording MakeRecording(const geometry::Scenario& scenario, const hybrid::EnvConfig& env,
                         const planning::Path& reference) {
   Recording rec;
+  rec.uavnav_version = core::VersionString();
   rec.scenario = RecordScene(scenario);
   rec.uav_radius_m = env.uav_radius_m;
   rec.safety_distance_m = env.safety_distance_m;

@@ -233,6 +233,7 @@ Recording RecordingFromJson(const nlohmann::json& j, const std::string& source) 
                           std::to_string(version));
   }
   rec.version = static_cast<int>(version);
+  if (j.contains("uavnav_version")) rec.uavnav_version = r.String(j, "uavnav_version", "");
   const nlohmann::json& s = r.Get(j, "scenario", "");
   rec.scenario = ParseScene(r, s, "scenario");
   rec.uav_radius_m = r.MilliValue(s, "uav_radius", "scenario");

@@ -125,6 +125,7 @@ nlohmann::ordered_json ToJson(const Recording& rec) {
   Json j;
   j["format"] = kRecordingFormat;
   j["version"] = version_two ? kRecordingVersion : kRecordingOldestVersion;
+  if (!rec.uavnav_version.empty()) j["uavnav_version"] = rec.uavnav_version;
   j["units"] = {{"length", "mm"}, {"time", "ms"}, {"velocity", "mm/s"}};
   Json s = SceneHead(rec.scenario);
   s["uav_radius"] = Milli(rec.uav_radius_m);

@@ -12,6 +12,7 @@
 
 #include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/build_info.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -292,6 +293,7 @@ Json ShardHeaderToJson(const ShardHeader& header, const char* format, int versio
   j["fingerprint"] = header.fingerprint;
   j["episodes_total"] = header.total_episodes;
   j["seed"] = header.seed;
+  j["uavnav_version"] = core::VersionString();  // informative: readers do not need it
   return j;
 }
 

@@ -14,6 +14,7 @@
 
 #include "training_internal.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/build_info.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/hybrid/baseline_controllers.h"
@@ -68,6 +69,7 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   policy::Trainer trainer(config.trainer, env.observation_dim(), env.action_dim());
   policy::Metadata metadata = hybrid::EnvMetadata(env_config, scenario->name());
   if (!config.name.empty()) metadata["train.name"] = config.name;
+  metadata["uavnav_version"] = core::VersionString();  // the build that trained it
 
   std::deque<double> recent_returns;
   std::deque<int> recent_success;

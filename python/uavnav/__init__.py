@@ -8,9 +8,11 @@ clearances and the OMPL planner of the uavnav C++ library.
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
 
 Files (scenario, env, supervisor, checkpoints) are paths; relative ones are relative to the
-working directory. `None` picks the project's own files under DATA_DIR (the source tree in a
-build, <prefix>/share/uavnav when installed). Bad input raises ValueError, a missing file
-FileNotFoundError, each with the library's one-line message.
+working directory. `None` picks the project's own file, looked up as the CLI looks up its
+defaults (find_data_file): in the working directory, else in the data folder (set_data_dir(),
+else $UAVNAV_DATA_DIR, else DATA_DIR: <prefix>/share/uavnav when installed, <build>/share/uavnav
+in a build). model_path("navigator_sac") finds a shipped model the same way. Bad input raises
+ValueError, a missing file FileNotFoundError, each with the library's one-line message.
 """
 
 import json
@@ -28,7 +30,8 @@ except ImportError:  # pragma: no cover - depends on the machine
     _gym = None
 
 __all__ = ["UavNavEnv", "VectorEnv", "Policy", "load_policy", "evaluate", "train", "bench",
-           "World", "plan", "load_scenario", "data_path", "DATA_DIR", "ENV_ID"]
+           "World", "plan", "load_scenario", "data_path", "find_data_file", "model_path",
+           "data_dir", "set_data_dir", "version", "DATA_DIR", "ENV_ID"]
 
 #: The Gymnasium id this package registers when gymnasium is importable.
 ENV_ID = "uavnav/UavNav-v0"
@@ -36,11 +39,47 @@ _TRAIN_SCENARIO = os.path.join("configs", "scenarios", "paper_train.yaml")
 _TEST_SCENARIO = os.path.join("configs", "scenarios", "paper_test.yaml")
 _DEFAULT_ENV = os.path.join("configs", "env", "hybrid.yaml")
 _DEFAULT_SUPERVISOR = os.path.join("configs", "supervisor.yaml")
+_DEFAULT_BENCH = os.path.join("configs", "bench.yaml")
+
+# The package's own data folder, for the library's lookups (core/data_files.h) too.
+_uavnav.set_installed_data_dir(DATA_DIR)
+
+
+def version():
+    """The build, as `uavnav --version`: version, git commit, build type, compiler, SIMD flags."""
+    return _uavnav.version()
+
+
+def data_dir():
+    """The data folder in effect: set_data_dir()'s, else $UAVNAV_DATA_DIR, else DATA_DIR."""
+    return _uavnav.data_dir()[0]
+
+
+def set_data_dir(folder):
+    """Uses `folder` as the data folder (as `uavnav --data-dir`); None goes back to the default.
+    Raises ValueError when it is not a folder."""
+    _uavnav.set_data_dir("" if folder is None else os.fspath(folder))
 
 
 def data_path(*parts):
-    """A path under DATA_DIR, e.g. data_path("configs", "scenarios", "paper_test.yaml")."""
-    return os.path.join(DATA_DIR, *parts)
+    """A path under the data folder, e.g. data_path("configs", "scenarios", "paper_test.yaml")."""
+    return os.path.join(data_dir(), *parts)
+
+
+def find_data_file(*parts):
+    """A default file, e.g. find_data_file("configs", "bench.yaml"): the path from the working
+    directory when it is there, else in the data folder (the CLI's order, docs/cli.md). Raises
+    FileNotFoundError naming both places when it is in neither."""
+    return _uavnav.find_data_file(os.path.join(*parts))
+
+
+def model_path(name):
+    """A shipped model by name, e.g. model_path("navigator_sac") -> .../models/navigator_sac.ckpt
+    (as `uavnav eval --model`); a name with its extension (.ckpt, .policy) is taken as it is."""
+    name = os.fspath(name)
+    if not name.endswith((".ckpt", ".policy")):
+        name += ".ckpt"
+    return find_data_file("models", name)
 
 
 def load_scenario(path):
@@ -50,7 +89,7 @@ def load_scenario(path):
 
 def _scenario(scenario, default):
     if scenario is None:
-        scenario = data_path(default)
+        scenario = find_data_file(default)
     if isinstance(scenario, _uavnav.Scenario):
         return scenario
     return load_scenario(scenario)
@@ -65,7 +104,7 @@ def _env_config(env, checkpoint=None, disturbances=None):
     """None: configs/env/hybrid.yaml; a path; a dict of EnvConfig fields (others default).
     disturbances: None (the env's block), a file or a dict of the block's keys (DESIGN §12)."""
     if env is None:
-        config = _uavnav.load_env_config(data_path(_DEFAULT_ENV))
+        config = _uavnav.load_env_config(find_data_file(_DEFAULT_ENV))
     elif isinstance(env, _uavnav.EnvConfig):
         config = env
     elif isinstance(env, dict):
@@ -86,7 +125,7 @@ def _supervisor_config(supervisor):
     if supervisor is None or supervisor is False:
         return None
     if supervisor is True:
-        return _uavnav.load_supervisor_config(data_path(_DEFAULT_SUPERVISOR))
+        return _uavnav.load_supervisor_config(find_data_file(_DEFAULT_SUPERVISOR))
     if isinstance(supervisor, _uavnav.SupervisorConfig):
         return supervisor
     if isinstance(supervisor, dict):
@@ -251,7 +290,7 @@ def load_policy(path):
 def _eval_file(name, value, default=None):
     """A path argument of evaluate(): as `uavnav eval`, which reads files, not objects."""
     if value is None:
-        return data_path(default) if default is not None else ""
+        return find_data_file(default) if default is not None else ""
     if isinstance(value, (str, bytes, os.PathLike)):
         return os.fsdecode(value)
     raise ValueError(f"evaluate: {name}: expected a file path (as uavnav eval reads), got "
@@ -302,9 +341,13 @@ def train(config, out, seed=None, resume=False, progress=None):
                          bool(resume), progress)
 
 
-def bench(config, out, threads=None):
-    """`uavnav bench`: every method of the config on the same episodes; writes summary.json,
-    summary.md and episodes.csv into `out` and returns summary.json's content."""
+def bench(config=None, out=None, threads=None):
+    """`uavnav bench`: every method of the config (default: configs/bench.yaml, found as the
+    other defaults) on the same episodes; writes summary.json, summary.md and episodes.csv into
+    `out` and returns summary.json's content."""
+    if out is None:
+        raise ValueError("bench: out: give the output folder")
+    config = find_data_file(_DEFAULT_BENCH) if config is None else config
     return json.loads(_uavnav.bench(os.fspath(config), os.fspath(out),
                                     int(threads or os.cpu_count() or 1)))
 

@@ -74,7 +74,6 @@ TEST_CASE("Bad input exits 2 with one line naming the problem", "[cli]") {
       {"clearance --scenario " + kTest + " --time 0 --point 1,2", "--point: expected x,y,z"},
       {"clearance --scenario " + kTest + " --time 0 --point 1,2,3 --radius -1", "uav_radius"},
       {"clearance --scenario " + kTest + " --time abc --point 1,2,3", "--time"},
-      {"scene", "--scenario is required"},
       {"scene --scenario configs/scenarios/generated_test.yaml --seed -1",
        "command line: --seed: must be >= 0, got -1"},
       {"teleport", "teleport"},

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "test_files.h"
+#include "uavnav/core/build_info.h"
 #include "uavnav/experiments/eval_run.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/hybrid/checkpoint_env.h"
@@ -296,6 +297,7 @@ TEST_CASE("A navigator trains on the missions suite and flies a mission it is gi
   CHECK(controller.agent().observation_dim() == 59);
   CHECK(controller.metadata().at("train.name") == "tiny_navigator_sac");
   CHECK(controller.metadata().at("train.scenario") == "missions_train");
+  CHECK(controller.metadata().at("uavnav_version") == core::VersionString());
   hybrid::EnvConfig env = hybrid::ApplyEnvMetadata(hybrid::EnvConfig{}, controller.metadata());
   CHECK(env.observation == hybrid::ObservationType::kEgocentric);
   CHECK(MethodName(env, controller, true) == "tiny_navigator/sac+supervisor");

@@ -135,6 +135,11 @@ struct Recording {
    * oldest version that holds it: 1 unless an episode has its own scene or reference.
    */
   int version = kRecordingVersion;
+  /**
+   * The build that recorded it (core::VersionString(), set by MakeRecording); empty when read
+   * from a file written before recordings carried it (the field `uavnav_version` is optional).
+   */
+  std::string uavnav_version;
   /** The scenario (for a generator, the file's base scenario; episodes carry their layouts). */
   RecordedScene scenario;
   /** The env's UAV sphere radius, metres. */
