@@ -46,10 +46,15 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/uavnav_installed.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 case "$work/" in "$source_dir"/* | "$binary_dir"/*) echo "the temporary folder $work is inside a tree to hide" >&2; exit 1 ;; esac
 
-# The reference: the same command in the source tree, with the build tree's binary.
+# The reference: the same commands in the source tree, with the build tree's binary: the
+# shipped navigator on the default scenario, and hybrid_sac there (its outcomes vary: a row
+# that moved would show).
 navigator=(eval --model navigator_sac --episodes "$episodes" --threads 2 --quiet --json)
 (cd "$source_dir" && "$binary_dir/apps/uavnav" "${navigator[@]}" \
    --episodes-csv "$work/source_episodes.csv" > "$work/source_eval.json")
+hybrid=(eval --model hybrid_sac --episodes 100 --threads 2 --quiet --no-reference --json)
+(cd "$source_dir" && "$binary_dir/apps/uavnav" "${hybrid[@]}" \
+   --episodes-csv "$work/source_hybrid.csv" > "$work/source_hybrid.json")
 "$binary_dir/apps/uavnav" --version > "$work/build_version.txt"
 
 if [ "$mode" = prefix ]; then
@@ -86,7 +91,7 @@ json() { python3 -c "import json, sys; d = json.load(open('$work/out')); print($
 # Out of reach: a tmpfs over each tree (the build tree first: it may lie inside the source).
 mount -t tmpfs -o size=1m uavnav-hidden-build "$binary_dir"
 mount -t tmpfs -o size=1m uavnav-hidden-source "$source_dir"
-[ -z "$(ls -A "$source_dir")" ] && [ -z "$(ls -A "$binary_dir")" ] || fail "a tree is still visible"
+[ ! -e "$source_dir/configs" ] && [ ! -e "$binary_dir/CMakeCache.txt" ] || fail "a tree is still visible"
 
 if [ "$mode" = deb ]; then
   # The machine as this namespace sees it: changes to /usr, /etc and /var stay in $work.
@@ -96,11 +101,12 @@ if [ "$mode" = deb ]; then
       -o "lowerdir=/$d,upperdir=$work/overlay/$d.upper,workdir=$work/overlay/$d.work" "/$d"
   done
   [ ! -e /usr/bin/uavnav ] || fail "uavnav is already installed in /usr/bin: the test would not show the package's"
-  cd "$work/packages"
-  # --no-download: what the package depends on must already be here (this machine has the
-  # build dependencies); on a fresh Debian 12 apt fetches them.
-  DEBIAN_FRONTEND=noninteractive run apt-get install -y -q --no-download --no-install-recommends \
-    ./uavnav_*.deb ./uavnav-dev_*.deb
+  # What the packages depend on is on a build machine already (installed, or in apt's cache)
+  # or fetched by apt, as on a fresh Debian 12. (apt-get --no-download refuses local .deb files:
+  # "Internal Error, Pathname to install is not absolute".)
+  DEBIAN_FRONTEND=noninteractive run apt-get install -y -q --no-install-recommends \
+    "$work"/packages/uavnav_*.deb "$work"/packages/uavnav-dev_*.deb
+  echo "apt installed:" $(awk '/^The following NEW/ {on = 1; next} on && /^  / {print; next} {on = 0}' "$work/out")
   run dpkg-query -W -f '${Depends}' uavnav
   echo "uavnav Depends: $(cat "$work/out")"
   run dpkg-query -W -f '${Depends}' uavnav-dev
@@ -129,12 +135,18 @@ run uavnav plan --json
 run uavnav eval --controller potential_field --episodes 4 --threads 2 --quiet --json
 [ "$(json "d['metrics']['episodes']")" = 4 ] || fail "eval of a baseline"
 
-# The shipped navigator: the same rows as in the source tree.
+# The shipped navigator: the same rows (outcome, return, path, clearance, final position) as in
+# the source tree.
+outcomes() { cut -d, -f3 "$1" | tail -n +2 | sort | uniq -c | tr -s ' \n' ' '; }
 run uavnav "${navigator[@]}" --episodes-csv "$work/installed_episodes.csv"
 cmp "$work/source_episodes.csv" "$work/installed_episodes.csv" ||
   fail "the navigator's episodes differ from the source tree's"
-echo "navigator: $(($(wc -l < "$work/installed_episodes.csv") - 1)) episodes, the same rows as in the source tree; outcomes:" \
-  "$(cut -d, -f3 "$work/installed_episodes.csv" | tail -n +2 | sort | uniq -c | tr -s ' \n' ' ')"
+run uavnav eval --model hybrid_sac --episodes 100 --threads 2 --quiet --no-reference --json \
+  --episodes-csv "$work/installed_hybrid.csv"
+cmp "$work/source_hybrid.csv" "$work/installed_hybrid.csv" ||
+  fail "hybrid_sac's episodes differ from the source tree's"
+echo "the same rows as in the source tree: navigator_sac $(outcomes "$work/installed_episodes.csv")," \
+  "hybrid_sac $(outcomes "$work/installed_hybrid.csv")"
 
 # A small bench of the default config: every shipped model found (nothing skipped).
 run uavnav bench --episodes 1 --threads 2 --quiet --record-episodes 1 --out bench

@@ -71,9 +71,9 @@ class Installed(unittest.TestCase):
         shutil.copy(empty, os.path.join(other, "configs", "scenarios", "paper_train.yaml"))
         code = """
             import uavnav
-            print(uavnav.UavNavEnv().scenario.name)
+            print(uavnav.UavNavEnv(env={}).scenario.name)
             uavnav.set_data_dir(uavnav.DATA_DIR)
-            print(uavnav.UavNavEnv().scenario.name)
+            print(uavnav.UavNavEnv(env={}).scenario.name)
         """
         out = self.run_python(code, UAVNAV_DATA_DIR=other)
         self.assertEqual(out.returncode, 0, out.stderr)
