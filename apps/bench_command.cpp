@@ -30,8 +30,7 @@ void AddBenchCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
-  auto* config_option =
-      AddDefaultFileOption(cmd, "--config", &a->config, "Benchmark config YAML");
+  auto* config_option = AddDefaultFileOption(cmd, "--config", &a->config, "Benchmark config YAML");
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--episodes", a->episodes, "Override the config's episode count (> 0)");
   cmd->add_option("--threads", a->threads, "Worker threads (results do not depend on it)")

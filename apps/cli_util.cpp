@@ -68,9 +68,9 @@ void UseDefaultFile(const CLI::Option* option, std::string* path) {
 std::string FindShippedModel(const std::string& name) {
   if (name.empty() || name.find("..") != std::string::npos ||
       std::filesystem::path(name).is_absolute()) {
-    throw geometry::ConfigError("command line", "--model",
-                                "expected a shipped model's name (e.g. navigator_sac), got '" +
-                                    name + "'");
+    throw geometry::ConfigError(
+        "command line", "--model",
+        "expected a shipped model's name (e.g. navigator_sac), got '" + name + "'");
   }
   const bool has_extension = std::filesystem::path(name).extension() == ".ckpt" ||
                              std::filesystem::path(name).extension() == ".policy";

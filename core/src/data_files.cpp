@@ -70,9 +70,9 @@ std::string FindDataFile(const std::string& relative) {
       "not in the working folder " + fs::current_path(ec).string() +
       (data.path.empty() ? " and no data folder is known"
                          : " nor in the data folder " + data.path + " (" + data.origin + ")");
-  throw ConfigError(relative, "",
-                    where + "; give the file, or the data folder with --data-dir DIR or " +
-                        kDataDirVariable);
+  throw ConfigError(
+      relative, "",
+      where + "; give the file, or the data folder with --data-dir DIR or " + kDataDirVariable);
 }
 
 }  // namespace uavnav::core

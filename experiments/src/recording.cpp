@@ -2,10 +2,9 @@
 // Evaluate drives (recording_writer.cpp writes them, recording_reader.cpp reads them).
 #include "uavnav/experiments/recording.h"
 
-#include "uavnav/core/build_info.h"
-
 #include <algorithm>
 
+#include "uavnav/core/build_info.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::experiments {

@@ -25,11 +25,13 @@ PYBIND11_MODULE(_uavnav, m) {
     }
   });
   // The data folder (core/data_files.h) and the build's identity, as the CLI has them.
-  m.def("version", &uavnav::core::VersionString, "The build: version, commit, build type, "
+  m.def("version", &uavnav::core::VersionString,
+        "The build: version, commit, build type, "
         "compiler, SIMD flags (uavnav --version)");
   m.def("set_installed_data_dir", &uavnav::core::SetInstalledDataDir, py::arg("folder"));
   m.def(
-      "set_data_dir", [](const std::string& folder) { uavnav::core::SetDataDir(folder, "set_data_dir"); },
+      "set_data_dir",
+      [](const std::string& folder) { uavnav::core::SetDataDir(folder, "set_data_dir"); },
       py::arg("folder"));
   m.def("data_dir", [] {
     const uavnav::core::DataFolder folder = uavnav::core::CurrentDataFolder();

@@ -5,10 +5,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "apps/cli_runner.h"
 #include "uavnav/core/build_info.h"
@@ -64,13 +63,13 @@ TEST_CASE("Defaults come from the data folder when the working folder has none",
   CHECK(SceneName(f.Cli("--data-dir mine scene --json")) == "empty");
   CHECK(SceneName(f.Cli("scene --data-dir mine --json")) == "empty");
   CHECK(SceneName(f.Cli("scene --json", "UAVNAV_DATA_DIR=mine")) == "empty");
-  CHECK(SceneName(f.Cli("--data-dir " + std::string(UAVNAV_BINARY_DIR) + "/share/uavnav scene --json",
-                        "UAVNAV_DATA_DIR=mine")) == "paper_test");
+  CHECK(
+      SceneName(f.Cli("--data-dir " + std::string(UAVNAV_BINARY_DIR) + "/share/uavnav scene --json",
+                      "UAVNAV_DATA_DIR=mine")) == "paper_test");
   // The working folder first: its own configs/ wins over every data folder.
   CHECK(SceneName(CliIn((f.dir / "mine").string(), "scene --json")) == "empty");
-  CHECK(SceneName(CliIn((f.dir / "mine").string(),
-                        "--data-dir " + std::string(UAVNAV_BINARY_DIR) + "/share/uavnav scene --json")) ==
-        "empty");
+  CHECK(SceneName(CliIn((f.dir / "mine").string(), "--data-dir " + std::string(UAVNAV_BINARY_DIR) +
+                                                       "/share/uavnav scene --json")) == "empty");
   // Every subcommand with a default file: plan, clearance, eval, eval --model.
   Run run = f.Cli("plan --data-dir mine --json");
   REQUIRE(run.exit_code == 0);
@@ -95,8 +94,7 @@ TEST_CASE("Typed paths are read as given, and bad data folders are refused", "[c
       // A path the user typed is not looked up in the data folder.
       {"scene --scenario configs/scenarios/paper_test.yaml", "",
        "uavnav: configs/scenarios/paper_test.yaml: cannot read file: No such file or directory\n"},
-      {"eval --checkpoint models/navigator_sac.ckpt --episodes 1", "",
-       "models/navigator_sac.ckpt"},
+      {"eval --checkpoint models/navigator_sac.ckpt --episodes 1", "", "models/navigator_sac.ckpt"},
       {"--data-dir " + dir + "/none scene", "",
        "uavnav: --data-dir: not a folder: '" + dir + "/none'\n"},
       {"scene", "UAVNAV_DATA_DIR=" + dir + "/none",
@@ -124,21 +122,25 @@ TEST_CASE("Typed paths are read as given, and bad data folders are refused", "[c
     CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
   }
   // The viewer bundle too: a data folder without one says where it looked.
-  Run run = f.Cli("eval --controller straight --episodes 1 --no-reference --quiet --record rec.json");
+  Run run =
+      f.Cli("eval --controller straight --episodes 1 --no-reference --quiet --record rec.json");
   REQUIRE(run.exit_code == 0);
   run = f.Cli("--data-dir mine view rec.json --out v.html");
   CHECK(run.exit_code == 1);
   CHECK(run.err ==
         "uavnav: error: the viewer is not built: no bundle viewer/uavnav_viewer.js: not in the "
-        "working folder " + dir + " nor in the data folder mine (--data-dir); give the file, or "
-        "the data folder with --data-dir DIR or UAVNAV_DATA_DIR; scripts/setup builds it when "
-        "node and npm are installed\n");
+        "working folder " +
+            dir +
+            " nor in the data folder mine (--data-dir); give the file, or "
+            "the data folder with --data-dir DIR or UAVNAV_DATA_DIR; scripts/setup builds it when "
+            "node and npm are installed\n");
 }
 
 TEST_CASE("Recordings and shard files carry the build's version string", "[cli]") {
   const EmptyFolder f;
-  const Run run = f.Cli("eval --controller straight --episodes 2 --no-reference --quiet "
-                        "--record rec.json --out shard.json");
+  const Run run = f.Cli(
+      "eval --controller straight --episodes 2 --no-reference --quiet "
+      "--record rec.json --out shard.json");
   REQUIRE(run.exit_code == 0);
   std::ifstream shard(f.dir / "shard.json");
   CHECK(nlohmann::json::parse(shard)["uavnav_version"] == uavnav::core::VersionString());

@@ -40,8 +40,7 @@ struct Folders {
   }
 };
 
-TEST_CASE("A default file is looked up in the working folder, then in the data folder",
-          "[core]") {
+TEST_CASE("A default file is looked up in the working folder, then in the data folder", "[core]") {
   Folders f;
   CHECK(FindDataFile("configs/x.yaml") == (f.installed / "configs" / "x.yaml").string());
   CHECK(CurrentDataFolder().origin == "the installation");
@@ -89,9 +88,9 @@ TEST_CASE("SetDataDir refuses what is not a folder and names its origin", "[core
   Folders f;
   REQUIRE_THROWS_WITH(SetDataDir((f.root / "missing").string()),
                       "--data-dir: not a folder: '" + (f.root / "missing").string() + "'");
-  REQUIRE_THROWS_WITH(SetDataDir((f.installed / "configs" / "x.yaml").string(), "set_data_dir"),
-                      "set_data_dir: not a folder: '" +
-                          (f.installed / "configs" / "x.yaml").string() + "'");
+  REQUIRE_THROWS_WITH(
+      SetDataDir((f.installed / "configs" / "x.yaml").string(), "set_data_dir"),
+      "set_data_dir: not a folder: '" + (f.installed / "configs" / "x.yaml").string() + "'");
   // A refused folder leaves the one in effect.
   CHECK(CurrentDataFolder().path == f.installed.string());
 }
@@ -102,8 +101,7 @@ TEST_CASE("The version string names the build's parts", "[core]") {
   CHECK_FALSE(b.build_type.empty());
   // 12 hex digits (and -dirty), or unknown outside a git checkout.
   const std::string hex = b.commit.substr(0, b.commit.find('-'));
-  CHECK(((hex.size() == 12 &&
-          hex.find_first_not_of("0123456789abcdef") == std::string::npos) ||
+  CHECK(((hex.size() == 12 && hex.find_first_not_of("0123456789abcdef") == std::string::npos) ||
          b.commit == "unknown"));
   CHECK((b.simd.rfind("-march=native:", 0) == 0 || b.simd.rfind("portable:", 0) == 0));
   CHECK(VersionString() == "uavnav " + b.version + " (commit " + b.commit + ", " + b.build_type +
