@@ -55,8 +55,8 @@ std::string FindViewerBundle(const std::string& flag) {
     try {
       return core::FindDataFile(kViewerBundleFile);
     } catch (const core::ConfigError& e) {
-      throw std::runtime_error("the viewer is not built: no bundle " + std::string(kViewerBundleFile) +
-                               ": " + e.detail() + "; " + how);
+      throw std::runtime_error("the viewer is not built: no bundle " +
+                               std::string(kViewerBundleFile) + ": " + e.detail() + "; " + how);
     }
   }
   if (!std::filesystem::is_regular_file(path)) {
