@@ -1,5 +1,7 @@
 #include "uavnav/core/data_files.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -16,7 +18,9 @@ namespace fs = std::filesystem;
 // A working folder and two data folders, each with configs/x.yaml holding its own name, and
 // the process's data folder settings as a fresh process has them. Restores the working folder.
 struct Folders {
-  fs::path root = fs::temp_directory_path() / "uavnav_core_data_files";
+  // One per process: ctest -j runs the test cases side by side.
+  fs::path root =
+      fs::temp_directory_path() / ("uavnav_core_data_files_" + std::to_string(getpid()));
   fs::path work = root / "work", installed = root / "installed", other = root / "other";
   fs::path previous = fs::current_path();
 
