@@ -18,9 +18,11 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
   config.planner.monotone_altitude = !(env.min_vertical_speed_mps < 0);
   // Chosen on the missions_train validation stream (seeds 500000 + i, 300 episodes, with the
   // supervisor; rule: highest success, then fewest safety violations) among look-ahead
-  // {3, 5, 8, 12} m and route clearance {2.5, 3.5} m: 8 m and 3.5 m (100 %, 26 % of the
-  // episodes within 2 m of an obstacle; unguided 100 %, 4.7 %). docs/architecture.md.
-  config.planner.safety_distance_m = 3.5;
+  // {3, 5, 8, 12} m and route clearance {2.5, 3.5, 4.5} m: 8 m and 4.5 m (100 %, 14 % of the
+  // episodes within 2 m of an obstacle; unguided 100 %, 4.7 %). Where 4.5 m leaves no route
+  // (a narrow passage), the tracker's 2.5 m.
+  config.planner.safety_distance_m = 4.5;
+  config.fallback_clearance_m = 2.5;
   return config;
 }
 
@@ -64,7 +66,12 @@ void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p
   planning::PlanQuery query;
   query.start = p;
   query.goal = goal_;
-  const planning::PlanResult plan = planning::ReferencePlanner(map.scenario_ptr(), planner).Plan(query);
+  planning::PlanResult plan = planning::ReferencePlanner(map.scenario_ptr(), planner).Plan(query);
+  if (!plan.solved() && config_.fallback_clearance_m > 0 &&
+      config_.fallback_clearance_m < planner.safety_distance_m) {
+    planner.safety_distance_m = config_.fallback_clearance_m;
+    plan = planning::ReferencePlanner(map.scenario_ptr(), planner).Plan(query);
+  }
   const bool first = plans_++ == 0;
   if (plan.waypoints.size() >= 2 &&
       (plan.solved() || plan.status == planning::PlanStatus::kApproximate)) {

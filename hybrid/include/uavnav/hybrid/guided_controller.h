@@ -27,6 +27,8 @@ struct GuidanceConfig {
   double stall_progress_m = 2.0;
   /** The route planner (OMPL RRT* on the static map; iteration budgets keep it repeatable). */
   planning::PlannerConfig planner;
+  /** The planner's safety distance for a second try when the first finds no path, m (0: none). */
+  double fallback_clearance_m = 0.0;
 
   /** The defaults for an env: the tracker's static planner at the env's radius and envelope. */
   static GuidanceConfig For(const EnvConfig& env);
