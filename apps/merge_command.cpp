@@ -56,7 +56,7 @@ void AddMergeCommand(CLI::App& app) {
     const experiments::EvalShard run = experiments::MergeEvalShards(shards, a->shards);
     const experiments::EvaluationResult result = experiments::ToEvaluationResult(run);
     if (!a->episodes_csv.empty())
-      experiments::WriteEpisodesCsv(a->episodes_csv, run.method, result.episodes);
+      experiments::WriteEpisodesCsv(a->episodes_csv, run.method, result);
     PrintEvaluation(run, result, a->json);
   });
 }

@@ -38,4 +38,6 @@ methods:
   - {name: navigator_robust/sac, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
   - {name: navigator_robust/sac+supervisor, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
   - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml}
+  - {name: navigator_env/rrtstar_tracker+supervisor, controller: rrtstar_tracker, env: env/navigator.yaml, supervisor: true}
   - {name: navigator_env/potential_field, controller: potential_field, env: env/navigator.yaml}
+  - {name: navigator_env/potential_field+supervisor, controller: potential_field, env: env/navigator.yaml, supervisor: true}

@@ -8,6 +8,7 @@
 
 #include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/experiments/episode_csv.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/experiments/seed_statistics.h"
 #include "uavnav/geometry/config_error.h"
@@ -22,7 +23,7 @@ using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kBenchShardFormat = "uavnav-bench-shard";
-constexpr int kBenchShardVersion = 2;  // 2: episode rows carry start and goal
+constexpr int kBenchShardVersion = 3;  // 2: episode rows carry start and goal; 3: and difficulty
 
 Json NumberOrNull(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
@@ -254,7 +255,7 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
   summary["methods"] = Json::object();
   summary["skipped"] = whole.skipped;
   std::ostringstream episodes_csv;
-  episodes_csv << hybrid::EpisodeCsvHeader();
+  episodes_csv << EpisodeCsvHeader();
 
   // Runs of one method are consecutive (config order, then its seeds).
   for (size_t first = 0; first < whole.runs.size();) {
@@ -271,9 +272,10 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
       episodes.insert(episodes.end(), run.eval.episodes.begin(), run.eval.episodes.end());
       supervisor.Merge(run.eval.supervisor_stats);
       seconds += run.eval.seconds;
-      for (const hybrid::EpisodeInfo& e : run.eval.episodes) {
-        steps += e.steps;
-        episodes_csv << hybrid::EpisodeCsvRow(RunRowName(run), e);
+      for (size_t i = 0; i < run.eval.episodes.size(); ++i) {
+        steps += run.eval.episodes[i].steps;
+        episodes_csv << EpisodeCsvRow(RunRowName(run), run.eval.episodes[i],
+                                      run.eval.difficulty.at(i));
       }
       if (run.training_seed >= 0) {
         const Metrics m = ComputeMetrics(run.eval.episodes, 0.0, 0.0);

@@ -6,6 +6,7 @@
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/core/config_error.h"
 #include "uavnav/experiments/benchmark.h"
+#include "uavnav/experiments/episode_csv.h"
 #include "uavnav/experiments/recording.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/hybrid/controller_factory.h"
@@ -168,8 +169,7 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
   if (!request.out.empty()) WriteEvalShard(out.shard, request.out);
   if (request.shard.count > 1) return out;
   out.result = ToEvaluationResult(out.shard);
-  if (!request.episodes_csv.empty())
-    WriteEpisodesCsv(request.episodes_csv, out.name, out.result.episodes);
+  if (!request.episodes_csv.empty()) WriteEpisodesCsv(request.episodes_csv, out.name, out.result);
   if (!request.record.empty()) {
     Recording recording = MakeRecording(*scenario, env, reference_path);
     for (const EpisodeRecording& e : out.shard.recordings) {
@@ -196,9 +196,10 @@ nlohmann::ordered_json EvalSummaryJson(const EvalShard& run, const EvaluationRes
 }
 
 void WriteEpisodesCsv(const std::string& path, const std::string& method,
-                      const std::vector<hybrid::EpisodeInfo>& episodes) {
-  std::string csv = hybrid::EpisodeCsvHeader();
-  for (const hybrid::EpisodeInfo& e : episodes) csv += hybrid::EpisodeCsvRow(method, e);
+                      const EvaluationResult& result) {
+  std::string csv = EpisodeCsvHeader();
+  for (size_t i = 0; i < result.episodes.size(); ++i)
+    csv += EpisodeCsvRow(method, result.episodes[i], result.difficulty.at(i));
   core::WriteFileAtomically(path, csv);
 }
 

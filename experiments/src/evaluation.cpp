@@ -48,6 +48,8 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   config.Validate();
   EvaluationResult result;
   result.episodes.resize(config.episodes);
+  result.difficulty.resize(config.episodes);
+  const geometry::DifficultySettings difficulty = DifficultySettingsFor(env_config);
   result.recordings.resize(std::min(config.record_episodes, config.episodes));
   const int threads = std::min(config.threads, config.episodes);
   std::vector<hybrid::SupervisorStats> stats(threads);
@@ -82,6 +84,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       const uint64_t seed = config.seed + static_cast<uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
       policy::Observation obs = env.Reset(seed);
+      result.difficulty[i] = geometry::MeasureDifficulty(env.world(), difficulty);
       own->Reset(env, seed);
       if (supervisor) supervisor->Reset();
       // Recording costs one branch per step when off.
@@ -158,6 +161,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       result.recordings[d.episode].reference_path_m = ReferenceWaypoints(d.scene, env_config);
     }
   }
+  // Difficulty against the reference path_length_ratio uses (the layout's, else the one given).
+  for (int i = 0; i < config.episodes; ++i) {
+    const double own_reference = result.episodes[i].reference_path_length_m;
+    result.difficulty[i].reference_over_straight = geometry::ReferenceOverStraight(
+        own_reference > 0 ? own_reference : config.reference_path_length_m,
+        result.difficulty[i].straight_line_m);
+  }
   double total_seconds = 0;
   long long total_steps = 0;
   for (int w = 0; w < threads; ++w) {
@@ -168,6 +178,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   result.metrics = ComputeMetrics(result.episodes, config.reference_path_length_m,
                                   total_steps > 0 ? 1e3 * total_seconds / total_steps : kNaN);
   return result;
+}
+
+geometry::DifficultySettings DifficultySettingsFor(const hybrid::EnvConfig& env) {
+  geometry::DifficultySettings settings;
+  settings.uav_radius_m = env.uav_radius_m;
+  settings.uav_speed_limit_mps = env.max_horizontal_speed_mps;
+  return settings;
 }
 
 Metrics ComputeMetrics(const std::vector<hybrid::EpisodeInfo>& episodes, double reference_length_m,

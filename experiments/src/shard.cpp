@@ -12,6 +12,7 @@
 
 #include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/demand.h"
 #include "uavnav/experiments/benchmark.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -23,7 +24,7 @@ using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kEvalShardFormat = "uavnav-eval-shard";
-constexpr int kShardVersion = 2;  // 2: episode rows carry start and goal
+constexpr int kShardVersion = 3;  // 2: episode rows carry start and goal; 3: and difficulty
 // Bumped whenever the code changes which episodes a fingerprint stands for, so that a shard of
 // older code is neither taken as current (sweep resume) nor merged with newer shards.
 //   2: the RRT* tracker's replans end on an iteration budget (not a 0.2 s clock); the
@@ -180,6 +181,27 @@ hybrid::EpisodeInfo EpisodeFromJson(const Json& j, const std::string& source,
   return e;
 }
 
+Json DifficultyToJson(const geometry::EpisodeDifficulty& d) {
+  Json j;
+  j["straight_line"] = Number(d.straight_line_m);
+  j["obstacles_per_100m"] = Number(d.obstacles_per_100m);
+  j["reference_over_straight"] = Number(d.reference_over_straight);
+  j["blocked_fraction"] = Number(d.blocked_fraction);
+  j["speed_over_uav"] = Number(d.speed_over_uav);
+  return j;
+}
+
+geometry::EpisodeDifficulty DifficultyFromJson(const Json& j, const std::string& source,
+                                               const std::string& key) {
+  geometry::EpisodeDifficulty d;
+  d.straight_line_m = GetNumber(j, "straight_line", source, key);
+  d.obstacles_per_100m = GetNumber(j, "obstacles_per_100m", source, key);
+  d.reference_over_straight = GetNumber(j, "reference_over_straight", source, key);
+  d.blocked_fraction = GetNumber(j, "blocked_fraction", source, key);
+  d.speed_over_uav = GetNumber(j, "speed_over_uav", source, key);
+  return d;
+}
+
 Json SupervisorStatsToJson(const hybrid::SupervisorStats& s) {
   Json j;
   j["episodes"] = s.episodes;
@@ -273,6 +295,7 @@ EvalShard EvaluateShard(std::shared_ptr<const geometry::Scenario> scenario,
   part.episodes = end - begin;
   const EvaluationResult r = Evaluate(std::move(scenario), env_config, controller, part, progress);
   out.episodes = r.episodes;
+  out.difficulty = r.difficulty;
   out.supervisor_stats = r.supervisor;
   out.recordings = r.recordings;
   long long steps = 0;
@@ -329,8 +352,14 @@ Json EvalShardToJson(const EvalShard& s) {
   j["reference_per_layout"] = s.reference_per_layout;
   j["seconds"] = s.seconds;
   j["supervisor_stats"] = SupervisorStatsToJson(s.supervisor_stats);
+  UAVNAV_DEMAND(s.difficulty.size() == s.episodes.size(),
+                "a shard's difficulty rows must match its episodes");
   Json rows = Json::array();
-  for (const hybrid::EpisodeInfo& e : s.episodes) rows.push_back(EpisodeToJson(e));
+  for (size_t i = 0; i < s.episodes.size(); ++i) {
+    Json row = EpisodeToJson(s.episodes[i]);
+    row["difficulty"] = DifficultyToJson(s.difficulty[i]);
+    rows.push_back(std::move(row));
+  }
   j["episodes"] = rows;
   return j;
 }
@@ -359,6 +388,8 @@ EvalShard EvalShardFromJson(const Json& j, const std::string& path, const std::s
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string key = dot + "episodes[" + std::to_string(i) + "]";
     s.episodes.push_back(EpisodeFromJson(rows[i], path, key));
+    s.difficulty.push_back(
+        DifficultyFromJson(Get<Json>(rows[i], "difficulty", path, key), path, key + ".difficulty"));
     if (s.episodes.back().seed != s.seed + begin + i) {
       throw ConfigError(path, key + ".seed",
                         "expected " + std::to_string(s.seed + begin + i) + ", got " +
@@ -431,11 +462,13 @@ EvalShard MergeEvalShards(const std::vector<EvalShard>& shards,
   EvalShard whole = shards[owner[0]];
   whole.shard = ShardSpec{};
   whole.episodes.clear();
+  whole.difficulty.clear();
   whole.supervisor_stats = hybrid::SupervisorStats{};
   whole.seconds = 0;
   for (int k : owner) {
     const EvalShard& s = shards[k];
     whole.episodes.insert(whole.episodes.end(), s.episodes.begin(), s.episodes.end());
+    whole.difficulty.insert(whole.difficulty.end(), s.difficulty.begin(), s.difficulty.end());
     whole.supervisor_stats.Merge(s.supervisor_stats);
     whole.seconds += s.seconds;
   }
@@ -445,6 +478,7 @@ EvalShard MergeEvalShards(const std::vector<EvalShard>& shards,
 EvaluationResult ToEvaluationResult(const EvalShard& run) {
   EvaluationResult r;
   r.episodes = run.episodes;
+  r.difficulty = run.difficulty;
   r.supervisor = run.supervisor_stats;
   long long steps = 0;
   for (const hybrid::EpisodeInfo& e : run.episodes) steps += e.steps;

@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "layout_map_parser.h"
 #include "layout_ranges.h"
 #include "uavnav/core/yaml_reader.h"
 #include "uavnav/geometry/config_error.h"
@@ -73,11 +74,15 @@ std::vector<Plane> ReadPlanes(const Reader& r, const YAML::Node& map, const std:
   return planes;
 }
 
+// One entry of `trajectories`: its name is its type unless it gives `type:` (so that one type
+// can appear twice, e.g. a crossing and a head-on line_wave flow).
 TrajectoryKindSpec ReadTrajectoryKind(const Reader& r, const YAML::Node& map,
-                                      const std::string& path, const std::string& type) {
+                                      const std::string& path, const std::string& name) {
   r.RequireMap(map, path);
   TrajectoryKindSpec k;
-  std::set<std::string> keys = {"speed"};
+  k.name = name;
+  std::set<std::string> keys = {"speed", "type"};
+  const std::string type = map["type"].IsDefined() ? r.String(map, path, "type") : name;
   k.speed_mps = ReadRange(r, map, path, "speed", Bound::kPositive);
   if (type == "circular") {
     k.type = TrajectoryType::kCircular;
@@ -118,14 +123,17 @@ TrajectoryKindSpec ReadTrajectoryKind(const Reader& r, const YAML::Node& map,
     k.length_m = ReadRange(r, map, path, "length", Bound::kPositive);
     k.wave_amplitude_m = ReadRangeOr(r, map, path, "wave_amplitude", Bound::kNonNegative, {0, 0});
     k.wave_cycles = ReadIntRangeOr(r, map, path, "wave_cycles", 1, {1, 1});
+    keys.insert("heading");
+    if (map["heading"].IsDefined()) k.heading_deg = ReadRange(r, map, path, "heading", Bound::kAny);
   } else if (type == "vertical") {
     k.type = TrajectoryType::kVertical;
     keys.insert({"amplitude"});
     k.vertical_amplitude_m = ReadRange(r, map, path, "amplitude", Bound::kPositive);
   } else {
-    r.Fail(path, "unknown trajectory type '" + type +
-                     "' for a moving obstacle (expected circular, helix, lissajous, asymmetric, "
-                     "line_wave, vertical)");
+    r.Fail(map["type"].IsDefined() ? Reader::Join(path, "type") : path,
+           "unknown trajectory type '" + type +
+               "' for a moving obstacle (expected circular, helix, lissajous, asymmetric, "
+               "line_wave, vertical)");
   }
   r.CheckKeys(map, path, keys);
   return k;
@@ -221,6 +229,21 @@ double ReadAreaAndMission(const Reader& r, const YAML::Node& node, LayoutSpec* s
   return largest.norm();
 }
 
+// `layout.dynamic.groups`.
+GroupSpec ReadGroups(const Reader& r, const YAML::Node& node, const std::string& path) {
+  r.RequireMap(node, path);
+  r.CheckKeys(node, path, {"probability", "size", "spacing"});
+  GroupSpec g;
+  g.probability = r.Number(node, path, "probability");
+  if (!(g.probability >= 0 && g.probability <= 1)) {
+    r.Fail(path + ".probability", "must be in [0, 1], got " + FormatNumber(g.probability));
+  }
+  g.size = ReadIntRange(r, node, path, "size", 2);
+  RequireAtMost(r, path + ".size", g.size.max, kMaxLayoutObstacles);
+  g.spacing_m = ReadRange(r, node, path, "spacing", Bound::kPositive);
+  return g;
+}
+
 }  // namespace
 
 namespace internal {
@@ -233,7 +256,7 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
   r.RequireMap(node, path);
   r.CheckKeys(node, path,
               {"seed", "episodes_per_layout", "max_attempts", "start", "goal", "area", "mission",
-               "corridor", "static", "dynamic", "constraints"});
+               "map", "corridor", "static", "dynamic", "constraints"});
   LayoutSpec spec;
   spec.source = r.source();
   if (node["seed"].IsDefined()) {
@@ -253,6 +276,17 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
   }
   // The longest start-goal distance a layout can have (for the density counts' bounds).
   const double longest_m = ReadAreaAndMission(r, node, &spec, bounds_min, bounds_max, min_altitude);
+  int max_static = fixed_static;
+  if (node["map"].IsDefined()) {
+    if (!spec.mission) {
+      r.Fail("layout.map", "draws its missions anywhere in the map: give layout.mission too");
+    }
+    const Eigen::Vector3d largest = spec.area ? spec.area->size_m.max : bounds_max - bounds_min;
+    const Eigen::Vector3d smallest = spec.area ? spec.area->size_m.min : bounds_max - bounds_min;
+    const double largest_floor_ha = largest.x() * largest.y() / 1e4;
+    spec.map = internal::ParseMap(r, node["map"], largest_floor_ha, smallest.z());
+    max_static += internal::MostMapObstacles(*spec.map, largest_floor_ha);
+  }
 
   if (node["corridor"].IsDefined()) {
     const std::string cpath = "layout.corridor";
@@ -272,7 +306,6 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     spec.corridor.vertical_m = ReadRangeOr(r, c, cpath, "vertical", Bound::kAny, {0, 0});
   }
 
-  int max_static = fixed_static;
   if (node["static"].IsDefined()) {
     const YAML::Node s = node["static"];
     r.RequireMap(s, "layout.static");
@@ -305,7 +338,9 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
     const std::string dpath = "layout.dynamic";
     const YAML::Node d = node["dynamic"];
     r.RequireMap(d, dpath);
-    r.CheckKeys(d, dpath, {"count", "per_100m", "shapes", "trajectories"});
+    r.CheckKeys(d, dpath, {"count", "per_100m", "shapes", "trajectories", "groups"});
+    if (d["groups"].IsDefined())
+      spec.dynamic_groups = ReadGroups(r, d["groups"], dpath + ".groups");
     ReadCount(r, d, dpath, longest_m, &spec.dynamic_count, &spec.dynamic_per_100m);
     const int most_dynamic = MostCount(spec.dynamic_count, spec.dynamic_per_100m, longest_m);
     if (most_dynamic > 0) {
@@ -333,9 +368,9 @@ LayoutSpec ParseLayout(const Reader& r, const YAML::Node& node, int fixed_static
       const YAML::Node kinds = r.Required(d, dpath, "trajectories");
       r.RequireMap(kinds, dpath + ".trajectories");
       for (const auto& item : kinds) {
-        const std::string type = r.Key(item.first, dpath + ".trajectories");
+        const std::string name = r.Key(item.first, dpath + ".trajectories");
         spec.trajectories.push_back(
-            ReadTrajectoryKind(r, item.second, dpath + ".trajectories." + type, type));
+            ReadTrajectoryKind(r, item.second, dpath + ".trajectories." + name, name));
       }
       if (spec.trajectories.empty()) {
         r.Fail(dpath + ".trajectories", "must list at least one trajectory type (count allows " +

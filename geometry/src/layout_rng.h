@@ -2,6 +2,7 @@
 /** @file Internal: the layout generator's portable random stream (SplitMix64). */
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 #include "uavnav/core/random.h"
@@ -10,7 +11,7 @@
 namespace uavnav::geometry::internal {
 
 // One SplitMix64 step from state z (core::MixSeed's first stream).
-uint64_t Mix64(uint64_t z) { return core::MixSeed(z, 0); }
+inline uint64_t Mix64(uint64_t z) { return core::MixSeed(z, 0); }
 
 // SplitMix64 (Steele et al. 2014): fully specified integer arithmetic, the same everywhere.
 class LayoutRng {
@@ -35,6 +36,11 @@ class LayoutRng {
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) v[i] = Uniform(b.min[i], b.max[i]);
     return v;
+  }
+  // x >= 0 rounded stochastically: floor(x) plus one with probability frac(x) (unbiased).
+  int RoundStochastically(double x) {
+    const double whole = std::floor(x);
+    return static_cast<int>(whole) + (Unit() < x - whole ? 1 : 0);
   }
 
  private:

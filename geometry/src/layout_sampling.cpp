@@ -2,14 +2,18 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "layout_constraints.h"
+#include "layout_map_draw.h"
+#include "layout_moving.h"
 #include "layout_rng.h"
 #include "uavnav/core/yaml_reader.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/layout.h"
+#include "uavnav/geometry/layout_map.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
 
@@ -18,56 +22,17 @@ namespace {
 
 using core::FormatNumber;
 using core::kDegToRad;
-using internal::CheckMotion;
 using internal::CheckStatic;
+using internal::Corridor;
+using internal::DrawShape;
 using internal::LayoutRng;
-using internal::MotionCheck;
+using internal::UniqueName;
 
 constexpr double kTwoPi = 6.283185307179586476925;
 
-Shape DrawShape(LayoutRng& rng, const ShapeRange& range) {
-  Shape shape;
-  shape.type = range.shape;
-  switch (range.shape) {
-    case ShapeType::kSphere:
-      shape.radius_m = rng.Uniform(range.radius_m);
-      break;
-    case ShapeType::kCylinder:
-      shape.radius_m = rng.Uniform(range.radius_m);
-      shape.height_m = rng.Uniform(range.height_m);
-      break;
-    case ShapeType::kBox:
-      shape.box_size_m = rng.Box(range.box_size_m);
-      break;
-  }
-  return shape;
-}
-
-// The start→goal segment and its horizontal normal (for corridor offsets).
-struct Corridor {
-  Eigen::Vector3d a, b, lateral;
-
-  Corridor(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) : a(start), b(goal) {
-    Eigen::Vector3d d = b - a;
-    d.z() = 0;
-    if (d.norm() < 1e-9) d = Eigen::Vector3d::UnitX();
-    lateral = Eigen::Vector3d(-d.y(), d.x(), 0).normalized();
-  }
-
-  // A point on the segment at fraction U(along), moved sideways and up by the corridor's ranges.
-  Eigen::Vector3d Draw(LayoutRng& rng, const CorridorSpec& spec) const {
-    const double s = rng.Uniform(spec.along);
-    const double side = rng.Uniform(-spec.half_width_m, spec.half_width_m);
-    const double up = rng.Uniform(spec.vertical_m);
-    return a + s * (b - a) + side * lateral + up * Eigen::Vector3d::UnitZ();
-  }
-};
-
 // A count from a density per 100 m over length_m, rounded stochastically (unbiased).
 int DensityCount(LayoutRng& rng, const Range& per_100m, double length_m) {
-  const double x = rng.Uniform(per_100m) * length_m / 100.0;
-  const double whole = std::floor(x);
-  return static_cast<int>(whole) + (rng.Unit() < x - whole ? 1 : 0);
+  return rng.RoundStochastically(rng.Uniform(per_100m) * length_m / 100.0);
 }
 
 // Start and goal of a MissionSpec in the bounds [lo_bounds, hi_bounds]; false when no draw of
@@ -105,12 +70,6 @@ bool DrawMission(LayoutRng& rng, const MissionSpec& m, const Eigen::Vector3d& bo
     return true;
   }
   return false;
-}
-
-std::string UniqueName(const std::string& base, std::set<std::string>* names) {
-  std::string name = base;
-  for (int k = 2; !names->insert(name).second; ++k) name = base + "_" + std::to_string(k);
-  return name;
 }
 
 }  // namespace
@@ -156,12 +115,24 @@ class LayoutBuilder {
     LayoutRng rng(spec.seed, index);
     std::map<std::string, int> failures;  // constraint key -> failed attempts
     std::string detail;                   // the last failure, for the message
+    std::set<std::string> file_names;
+    for (const Obstacle& o : gen.obstacles_) file_names.insert(o.name);
+    // A whole-area map: the same area and obstacles for every mission of the map.
+    std::optional<internal::DrawnMap> map;
+    if (spec.map) {
+      map = internal::DrawMap(spec, gen.bounds_min_, gen.bounds_max_, MapIndex(spec, index),
+                              &file_names);
+    }
 
     for (int attempt = 0; attempt < spec.max_attempts; ++attempt) {
       Scenario s = gen;
       s.layout_.reset();
       s.name_ = gen.name_ + "[" + std::to_string(index) + "]";
-      if (spec.area) s.bounds_max_ = s.bounds_min_ + rng.Box(spec.area->size_m);
+      if (map) {
+        s.bounds_max_ = map->bounds_max;
+      } else if (spec.area) {
+        s.bounds_max_ = s.bounds_min_ + rng.Box(spec.area->size_m);
+      }
       if (spec.start) s.start_ = rng.Box(*spec.start);
       if (spec.goal) s.goal_ = rng.Box(*spec.goal);
       if (spec.mission &&
@@ -172,12 +143,12 @@ class LayoutBuilder {
       }
       const double length_m = (s.goal_ - s.start_).norm();
       const Corridor corridor(s.start_, s.goal_);
-      std::set<std::string> names;
-      for (const Obstacle& o : gen.obstacles_) names.insert(o.name);
+      std::set<std::string> names = file_names;
 
-      // Static obstacles: the file's, then the generated ones.
+      // Static obstacles: the file's, the map's, then the generated ones.
       std::vector<Obstacle> statics(gen.obstacles_.begin(),
                                     gen.obstacles_.begin() + gen.num_static_);
+      if (map) statics.insert(statics.end(), map->obstacles.begin(), map->obstacles.end());
       int k = 0;
       for (const StaticKindSpec& kind : spec.static_kinds) {
         const int count =
@@ -219,136 +190,13 @@ class LayoutBuilder {
       s.obstacles_.insert(s.obstacles_.end(), fixed_dynamic.begin(), fixed_dynamic.end());
       const int count = spec.dynamic_per_100m ? DensityCount(rng, *spec.dynamic_per_100m, length_m)
                                               : rng.Int(spec.dynamic_count);
-      std::vector<int> deck;
-      for (int j = 0; j < count; ++j) {
-        if (deck.empty()) {
-          // A shuffled round of every kind (Fisher-Yates, drawn from the end).
-          for (int t = 0; t < static_cast<int>(spec.trajectories.size()); ++t) deck.push_back(t);
-          for (int t = static_cast<int>(deck.size()) - 1; t > 0; --t) {
-            std::swap(deck[t], deck[rng.Index(static_cast<uint64_t>(t) + 1)]);
-          }
-        }
-        const TrajectoryKindSpec& kind = spec.trajectories[deck.back()];
-        deck.pop_back();
-        Obstacle o = DrawMoving(rng, spec, kind, corridor, s, index);
-        o.name = UniqueName("d" + std::to_string(j) + "_" + ToString(kind.type), &names);
+      for (Obstacle& o :
+           internal::DrawMovingObstacles(rng, spec, corridor, count, &names, gen.source_, index)) {
         s.obstacles_.push_back(std::move(o));
       }
       return std::make_shared<const Scenario>(std::move(s));
     }
-    Fail(gen.source_, spec.max_attempts, failures, detail, index);
-  }
-
- private:
-  // One generated moving obstacle, redrawn until it passes; throws when none does.
-  static Obstacle DrawMoving(LayoutRng& rng, const LayoutSpec& spec, const TrajectoryKindSpec& kind,
-                             const Corridor& corridor, const Scenario& s, uint64_t index) {
-    const LayoutConstraints& limits = spec.constraints;
-    double total_weight = 0.0;
-    for (const DynamicShapeSpec& d : spec.dynamic_shapes) total_weight += d.weight;
-    std::map<std::string, int> failures;
-    std::string detail;
-    for (int attempt = 0; attempt < spec.max_attempts; ++attempt) {
-      Obstacle o;
-      o.dynamic = true;
-      // Shape by weight.
-      const double u = rng.Unit() * total_weight;
-      double acc = 0.0;
-      size_t pick = spec.dynamic_shapes.size() - 1;
-      for (size_t i = 0; i < spec.dynamic_shapes.size(); ++i) {
-        acc += spec.dynamic_shapes[i].weight;
-        if (u < acc) {
-          pick = i;
-          break;
-        }
-      }
-      o.shape = DrawShape(rng, spec.dynamic_shapes[pick].size);
-
-      TrajectoryParams q;
-      q.type = kind.type;
-      q.center_m = corridor.Draw(rng, spec.corridor);
-      q.angular_speed_radps = 1.0;
-      auto plane = [&] {
-        return kind.planes.empty() ? Plane::kXY : kind.planes[rng.Index(kind.planes.size())];
-      };
-      switch (kind.type) {
-        case TrajectoryType::kCircular:
-          q.radius_m = rng.Uniform(kind.radius_m);
-          q.plane = plane();
-          break;
-        case TrajectoryType::kHelix:
-          q.radius_m = rng.Uniform(kind.radius_m);
-          q.vertical_amplitude_m = rng.Uniform(kind.vertical_amplitude_m);
-          q.vertical_cycles = rng.Int(kind.vertical_cycles);
-          break;
-        case TrajectoryType::kLissajous:
-          q.amplitude_m = rng.Box(kind.amplitude_m);
-          for (int i = 0; i < 3; ++i) {
-            q.multipliers[i] = rng.Int({1, kind.max_multiplier});
-            q.axis_phase_rad[i] = kDegToRad * rng.Uniform(0.0, 360.0);
-          }
-          if (q.amplitude_m.isZero()) q.amplitude_m = kind.amplitude_m.max;
-          break;
-        case TrajectoryType::kAsymmetric:
-          q.semi_axes_m =
-              Eigen::Vector2d(rng.Uniform(kind.semi_axis_u_m), rng.Uniform(kind.semi_axis_v_m));
-          q.asymmetry = rng.Uniform(kind.asymmetry);
-          q.plane = plane();
-          break;
-        case TrajectoryType::kLineWave: {
-          const double length = rng.Uniform(kind.length_m);
-          const double heading = rng.Uniform(0.0, kTwoPi);
-          const Eigen::Vector3d half =
-              0.5 * length * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0);
-          q.segment_start_m = q.center_m - half;
-          q.segment_end_m = q.center_m + half;
-          q.wave_amplitude_m = rng.Uniform(kind.wave_amplitude_m);
-          q.wave_cycles = rng.Int(kind.wave_cycles);
-          break;
-        }
-        case TrajectoryType::kVertical:
-          q.vertical_amplitude_m = rng.Uniform(kind.vertical_amplitude_m);
-          break;
-        case TrajectoryType::kStatic:
-          break;
-      }
-      // Velocity is linear in ω: scale it so the peak speed is the drawn one; random direction.
-      const double speed = rng.Uniform(kind.speed_mps);
-      const double direction = rng.Unit() < 0.5 ? -1.0 : 1.0;
-      const double peak = PeakSpeed(Trajectory(q));
-      q.angular_speed_radps = direction * speed / peak;
-      o.trajectory = Trajectory(q);
-
-      const MotionCheck m = CheckMotion(o, s.start_, s.goal_, limits.samples_per_period);
-      if (m.line_distance_m > limits.dynamic_line_distance_m) {
-        ++failures["dynamic_line_distance"];
-        detail = ToString(kind.type) + " obstacle " + FormatNumber(m.line_distance_m) +
-                 " m from the segment at best";
-        continue;
-      }
-      if (std::min(m.start_clearance_m, m.goal_clearance_m) < limits.endpoint_clearance_m) {
-        ++failures["endpoint_clearance"];
-        detail = ToString(kind.type) + " obstacle within " +
-                 FormatNumber(limits.endpoint_clearance_m) + " m of the start or goal";
-        continue;
-      }
-      return o;
-    }
-    Fail(s.source_, spec.max_attempts, failures, detail, index);
-  }
-
-  [[noreturn]] static void Fail(const std::string& source, int attempts,
-                                const std::map<std::string, int>& failures,
-                                const std::string& detail, uint64_t index) {
-    std::string key = "path_check";
-    int most = -1;
-    for (const auto& [k, n] : failures) {
-      if (n > most) most = n, key = k;
-    }
-    throw ConfigError(source, key == "mission" ? "layout.mission" : "layout.constraints." + key,
-                      "not satisfied within " + std::to_string(attempts) + " attempts (layout " +
-                          std::to_string(index) + "; last: " + detail +
-                          "); widen the ranges or relax the constraint");
+    internal::FailLayout(gen.source_, spec.max_attempts, failures, detail, index);
   }
 };
 

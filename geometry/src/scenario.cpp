@@ -264,6 +264,11 @@ class ScenarioParser {
         s.episode_.random_phase = r.Bool(e["random_phase"], "episode.random_phase");
       }
     }
+    if (s.layout_ && s.layout_->dynamic_groups && s.episode_.random_phase) {
+      r.Fail("episode.random_phase",
+             "must be false with layout.dynamic.groups (a group's members share the phase the "
+             "layout draws), got true");
+    }
     CheckEndpoint(r, s, "start", s.start_);
     CheckEndpoint(r, s, "goal", s.goal_);
     return s;

@@ -10,6 +10,7 @@
 
 #include "test_files.h"
 #include "uavnav/experiments/bench_shard.h"
+#include "uavnav/experiments/episode_csv.h"
 #include "uavnav/experiments/seed_statistics.h"
 #include "uavnav/experiments/training.h"
 #include "uavnav/hybrid/controller_factory.h"
@@ -107,13 +108,17 @@ TEST_CASE("Merged eval shards equal the unsharded evaluation", "[shard]") {
   const EvalShard merged = MergeEvalShards(shards, paths);
   const EvaluationResult result = ToEvaluationResult(merged);
   REQUIRE(result.episodes.size() == whole.episodes.size());
+  REQUIRE(result.difficulty.size() == whole.episodes.size());
   std::string csv_whole, csv_merged;
-  for (const hybrid::EpisodeInfo& e : whole.episodes) csv_whole += hybrid::EpisodeCsvRow("m", e);
-  for (const hybrid::EpisodeInfo& e : result.episodes) csv_merged += hybrid::EpisodeCsvRow("m", e);
+  for (size_t i = 0; i < whole.episodes.size(); ++i) {
+    csv_whole += EpisodeCsvRow("m", whole.episodes[i], whole.difficulty[i]);
+    csv_merged += EpisodeCsvRow("m", result.episodes[i], result.difficulty[i]);
+  }
   CHECK(csv_merged == csv_whole);
   // Every field of every episode survived the file, not only the CSV's digits.
   for (size_t i = 0; i < whole.episodes.size(); ++i) {
     CHECK(EpisodeToJson(result.episodes[i]) == EpisodeToJson(whole.episodes[i]));
+    CHECK(DifficultyToJson(result.difficulty[i]) == DifficultyToJson(whole.difficulty[i]));
   }
   CHECK(WithoutTiming(ToJson(result.metrics)) == WithoutTiming(ToJson(whole.metrics)));
   CHECK(SupervisorStatsToJson(result.supervisor) == SupervisorStatsToJson(whole.supervisor));

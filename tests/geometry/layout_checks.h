@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <memory>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +17,27 @@
 #include "uavnav/geometry/scenario.h"
 
 namespace uavnav::test {
+
+/** A path check that accepts every layout (the geometry tests do not link planning). */
+inline const geometry::LayoutPathCheck kAcceptAnyPath =
+    [](const std::shared_ptr<const geometry::Scenario>&, const geometry::LayoutConstraints&) {
+      return true;
+    };
+
+/** `text` with its first `from` replaced by `to` (which must be there). */
+inline std::string Edit(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/** A file of the source tree, e.g. "configs/scenarios/generated_test.yaml". */
+inline std::string ReadSourceFile(const std::string& relative) {
+  std::ifstream in(SourceDir() + "/" + relative);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 inline double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                               const Eigen::Vector3d& b) {

@@ -67,12 +67,6 @@ std::shared_ptr<const Scenario> Generator(const std::string& text = kGenerator) 
   return std::make_shared<const Scenario>(Scenario::FromYaml(text, "gen.yaml"));
 }
 
-std::string Edit(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
 TEST_CASE("A generator scenario parses its layout section", "[layout]") {
   const auto gen = Generator();
   REQUIRE(gen->has_layout());
@@ -107,7 +101,7 @@ TEST_CASE("A layout is a function of the layout index alone", "[layout]") {
   CHECK(ScenarioToYaml(*e31.layout) == a);
   CHECK(e28.phase_s != e31.phase_s);
   // Another stream salt gives other layouts.
-  const auto other = Generator(Edit(kGenerator, "seed: 3", "seed: 4"));
+  const auto other = Generator(test::Edit(kGenerator, "seed: 3", "seed: 4"));
   CHECK(ScenarioToYaml(*SampleLayout(*other, 7, check)) != a);
 }
 
@@ -230,18 +224,20 @@ TEST_CASE("A constraint that cannot be met is an error naming it", "[layout]") {
   CountingCheck check;
   // Five cutting obstacles of at most five, one a sphere far above the segment: never.
   const auto no_cut = Generator(
-      Edit(Edit(Edit(kGenerator, "cutting_static: 3", "cutting_static: 5"), "max_attempts: 300",
-                "max_attempts: 20"),
-           "sphere: {count: 1, radius: [2.5, 3.5]}", "sphere: {count: 1, radius: [2.5, 3.5], z: [28, 29]}"));
+      test::Edit(test::Edit(test::Edit(kGenerator, "cutting_static: 3", "cutting_static: 5"),
+                            "max_attempts: 300", "max_attempts: 20"),
+                 "sphere: {count: 1, radius: [2.5, 3.5]}",
+                 "sphere: {count: 1, radius: [2.5, 3.5], z: [28, 29]}"));
   REQUIRE_THROWS_WITH(SampleLayout(*no_cut, 0, check),
                       Catch::StartsWith("gen.yaml: layout.constraints.cutting_static: not "
                                         "satisfied within 20 attempts (layout 0; last: "));
-  const auto far = Generator(Edit(kGenerator, "endpoint_clearance: 4", "endpoint_clearance: 40"));
+  const auto far =
+      Generator(test::Edit(kGenerator, "endpoint_clearance: 4", "endpoint_clearance: 40"));
   REQUIRE_THROWS_WITH(SampleLayout(*far, 0, check),
                       Catch::StartsWith("gen.yaml: layout.constraints.endpoint_clearance: not "
                                         "satisfied within 300 attempts"));
   const auto off_line =
-      Generator(Edit(kGenerator, "dynamic_line_distance: 3", "dynamic_line_distance: 0.01"));
+      Generator(test::Edit(kGenerator, "dynamic_line_distance: 3", "dynamic_line_distance: 0.01"));
   REQUIRE_THROWS_WITH(SampleLayout(*off_line, 0, check),
                       Catch::StartsWith("gen.yaml: layout.constraints.dynamic_line_distance: not "
                                         "satisfied within 300 attempts"));
@@ -256,7 +252,8 @@ TEST_CASE("A constraint that cannot be met is an error naming it", "[layout]") {
                       "gen.yaml: layout.constraints.path_check is on but no path check was given "
                       "(pass planning::MakeLayoutPathCheck(), or set path_check: false)");
   // Without the path check no callback is needed.
-  const auto unchecked = Generator(Edit(kGenerator, "uav_radius: 0.3", "uav_radius: 0.3, path_check: false"));
+  const auto unchecked =
+      Generator(test::Edit(kGenerator, "uav_radius: 0.3", "uav_radius: 0.3, path_check: false"));
   CHECK(SampleLayout(*unchecked, 0, LayoutPathCheck{})->num_static() >= 4);
 }
 
@@ -270,7 +267,7 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
        "gen.yaml: layout.episodes_per_layout: must be >= 1, got 0"},
       {"max_attempts: 300", "max_attempts: 300\n  colour: red",
        "gen.yaml: layout.colour: unknown key (allowed: area, constraints, corridor, dynamic, "
-       "episodes_per_layout, goal, max_attempts, mission, seed, start, static)"},
+       "episodes_per_layout, goal, map, max_attempts, mission, seed, start, static)"},
       {"along: [0.2, 0.85]", "along: [0.85, 0.2]",
        "gen.yaml: layout.corridor.along: empty range: min > max, got [0.85, 0.2]"},
       {"along: [0.2, 0.85]", "along: [0.2, 1.5]",
@@ -325,11 +322,11 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
        "gen.yaml: layout.dynamic.trajectories.lissajous.amplitude_min: empty range: "
        "amplitude_min[0] > amplitude_max[0], got [1.5, 0]"},
       {"length: [8, 18]", "length: [8, 18], speed_max: 2",
-       "gen.yaml: layout.dynamic.trajectories.line_wave.speed_max: unknown key (allowed: length, "
-       "speed, wave_amplitude, wave_cycles)"},
+       "gen.yaml: layout.dynamic.trajectories.line_wave.speed_max: unknown key (allowed: heading, "
+       "length, speed, type, wave_amplitude, wave_cycles)"},
       {"amplitude: [2, 3.5]}", "amplitude: [2, 3.5], radius: 2}",
        "gen.yaml: layout.dynamic.trajectories.vertical.radius: unknown key (allowed: amplitude, "
-       "speed)"},
+       "speed, type)"},
       {"cutting_static: 3", "cutting_static: 6",
        "gen.yaml: layout.constraints.cutting_static: must be <= the most static obstacles a layout "
        "can hold (5), got 6"},
@@ -349,7 +346,8 @@ TEST_CASE("Every bad generator spec is a keyed error", "[layout]") {
   };
   for (const Case& c : cases) {
     INFO(c.to);
-    CHECK_THROWS_WITH(Scenario::FromYaml(Edit(kGenerator, c.from, c.to), "gen.yaml"), c.message);
+    CHECK_THROWS_WITH(Scenario::FromYaml(test::Edit(kGenerator, c.from, c.to), "gen.yaml"),
+                      c.message);
   }
   // A generator with moving obstacles needs their shapes and trajectory kinds.
   const std::string no_kinds = R"(

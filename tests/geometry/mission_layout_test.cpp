@@ -21,8 +21,7 @@
 namespace uavnav::geometry {
 namespace {
 
-const LayoutPathCheck kAccept = [](const std::shared_ptr<const Scenario>&,
-                                   const LayoutConstraints&) { return true; };
+const LayoutPathCheck& kAccept = test::kAcceptAnyPath;
 
 const char* kMissions = R"(
 name: missions
@@ -56,19 +55,6 @@ std::shared_ptr<const Scenario> Generator(const std::string& text = kMissions) {
   return std::make_shared<const Scenario>(Scenario::FromYaml(text, "missions.yaml"));
 }
 
-std::string Edit(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
-std::string ReadSource(const std::string& relative) {
-  std::ifstream in(test::SourceDir() + "/" + relative);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 int CountKind(const Scenario& s, ShapeType shape, bool dynamic) {
   int n = 0;
   for (const Obstacle& o : s.obstacles()) n += o.dynamic == dynamic && o.shape.type == shape;
@@ -82,7 +68,7 @@ TEST_CASE("Missions: the same index gives the same layout, another stream anothe
     const std::string a = ScenarioToYaml(*SampleLayout(*gen, index, kAccept));
     CHECK(ScenarioToYaml(*SampleLayout(*gen, index, kAccept)) == a);
   }
-  const auto other = Generator(Edit(kMissions, "seed: 5", "seed: 6"));
+  const auto other = Generator(test::Edit(kMissions, "seed: 5", "seed: 6"));
   CHECK(SampleLayout(*other, 0, kAccept)->start() != SampleLayout(*gen, 0, kAccept)->start());
 }
 
@@ -168,8 +154,8 @@ TEST_CASE("A layout without area or mission keys draws what it drew before", "[l
   // The shipped generated_test stream: its first layout's start, goal and bounds are the file's.
   const auto gen = test::LoadShared("configs/scenarios/generated_test.yaml");
   const LayoutPathCheck none;
-  const std::string text = Edit(ReadSource("configs/scenarios/generated_test.yaml"),
-                                "path_check: true", "path_check: false");
+  const std::string text = test::Edit(test::ReadSourceFile("configs/scenarios/generated_test.yaml"),
+                                      "path_check: true", "path_check: false");
   const auto unchecked = std::make_shared<const Scenario>(Scenario::FromYaml(text, "g.yaml"));
   const auto s = SampleLayout(*unchecked, 100000, none);
   CHECK(s->bounds_max() == gen->bounds_max());
@@ -216,15 +202,16 @@ TEST_CASE("Every bad mission or area key is a keyed error", "[layout][mission]")
   };
   for (const Case& c : cases) {
     INFO(c.to);
-    CHECK_THROWS_WITH(Scenario::FromYaml(Edit(kMissions, c.from, c.to), "missions.yaml"),
+    CHECK_THROWS_WITH(Scenario::FromYaml(test::Edit(kMissions, c.from, c.to), "missions.yaml"),
                       c.message);
   }
   // An area without a mission must hold the file's start and goal in its smallest size.
   const std::string fixed =
-      Edit(kMissions, "  mission: {distance: [15, 150], altitude: [2, 30], margin: 5}\n", "");
+      test::Edit(kMissions, "  mission: {distance: [15, 150], altitude: [2, 30], margin: 5}\n", "");
   CHECK_NOTHROW(Scenario::FromYaml(fixed, "missions.yaml"));
   CHECK_THROWS_WITH(
-      Scenario::FromYaml(Edit(fixed, "goal: [30, 30, 10]", "goal: [45, 30, 10]"), "missions.yaml"),
+      Scenario::FromYaml(test::Edit(fixed, "goal: [30, 30, 10]", "goal: [45, 30, 10]"),
+                         "missions.yaml"),
       "missions.yaml: layout.area.size_min: the smallest area must hold the start and the goal (or "
       "give layout.mission)");
 }

@@ -154,8 +154,11 @@ EvalRun RunEval(const EvalRequest& request, const std::function<void(int, int)>&
  */
 nlohmann::ordered_json EvalSummaryJson(const EvalShard& run, const EvaluationResult& result);
 
-/** Writes the per-episode CSV (EpisodeCsvHeader + one row per episode), atomically. */
+/**
+ * Writes the per-episode CSV (episode_csv.h: EpisodeCsvHeader + one row per episode, with its
+ * difficulty), atomically.
+ */
 void WriteEpisodesCsv(const std::string& path, const std::string& method,
-                      const std::vector<hybrid::EpisodeInfo>& episodes);
+                      const EvaluationResult& result);
 
 }  // namespace uavnav::experiments

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "uavnav/experiments/recording.h"
+#include "uavnav/geometry/episode_difficulty.h"
 #include "uavnav/hybrid/controller.h"
 #include "uavnav/hybrid/safety_supervisor.h"
 
@@ -98,11 +99,24 @@ struct EvaluationResult {
   Metrics metrics;
   /** Per-episode info, in episode order (independent of the thread count). */
   std::vector<hybrid::EpisodeInfo> episodes;
+  /**
+   * Each episode's difficulty (geometry/episode_difficulty.h), parallel to `episodes`, taken
+   * at its start with DifficultySettingsFor(env config); reference_over_straight uses the
+   * reference path_length_ratio uses.
+   */
+  std::vector<geometry::EpisodeDifficulty> difficulty;
   /** Supervisor counts summed over all threads (zero without the supervisor). */
   hybrid::SupervisorStats supervisor;
   /** The first config.record_episodes episodes, step by step (method left empty). */
   std::vector<EpisodeRecording> recordings;
 };
+
+/**
+ * The difficulty settings of an env: its UAV radius and horizontal speed limit (the measures'
+ * other settings keep their defaults), so that every method flying the same vehicle on an
+ * episode reports the same difficulty.
+ */
+geometry::DifficultySettings DifficultySettingsFor(const hybrid::EnvConfig& env);
 
 /** Called with (episodes done, total) from worker threads, serialised. */
 using ProgressCallback = std::function<void(int done, int total)>;

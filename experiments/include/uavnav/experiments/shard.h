@@ -5,7 +5,8 @@
  * exactly what one unsharded run gives.
  *
  * Shard K of N runs the episodes [floor(K·E/N), floor((K+1)·E/N)) of E. A shard file holds its
- * per-episode rows (every EpisodeInfo field, numbers that round-trip), its supervisor counts,
+ * per-episode rows (every EpisodeInfo field and the episode's difficulty, numbers that
+ * round-trip), its supervisor counts,
  * its timing, and a fingerprint of everything that determines the episodes: the scenario file's
  * SHA-256, every EnvConfig field (FieldValues), the controller name or the checkpoint's SHA-256,
  * whether and how the supervisor runs, the seed, the episode count and the reference path length
@@ -60,6 +61,15 @@ nlohmann::ordered_json EpisodeToJson(const hybrid::EpisodeInfo& episode);
 hybrid::EpisodeInfo EpisodeFromJson(const nlohmann::ordered_json& json, const std::string& source,
                                     const std::string& key);
 
+/**
+ * An episode's difficulty as JSON (every field; NaN and ±inf as in EpisodeToJson), stored
+ * beside its row in a shard file.
+ */
+nlohmann::ordered_json DifficultyToJson(const geometry::EpisodeDifficulty& difficulty);
+/** The inverse of DifficultyToJson. @throws geometry::ConfigError naming `source` and `key`. */
+geometry::EpisodeDifficulty DifficultyFromJson(const nlohmann::ordered_json& json,
+                                               const std::string& source, const std::string& key);
+
 /** Every SupervisorStats field as JSON (the inverse of SupervisorStatsFromJson). */
 nlohmann::ordered_json SupervisorStatsToJson(const hybrid::SupervisorStats& stats);
 /** The inverse of SupervisorStatsToJson. @throws geometry::ConfigError naming `source` and `key`.
@@ -102,6 +112,8 @@ struct EvalShard : ShardHeader {
   bool reference_per_layout = false;
   /** This shard's episodes, in episode order. */
   std::vector<hybrid::EpisodeInfo> episodes;
+  /** Their difficulty (EvaluationResult::difficulty), parallel to `episodes`. */
+  std::vector<geometry::EpisodeDifficulty> difficulty;
   /** Supervisor counts over this shard's episodes. */
   hybrid::SupervisorStats supervisor_stats;
   /** Wall time of the episodes on one core, seconds (timing; never compared). */

@@ -25,6 +25,9 @@
  *     points over one period, its centre comes within dynamic_line_distance of the segment
  *     and start and goal keep endpoint_clearance from its surface. The clearance bound holds
  *     between samples too: the sampled minimum must exceed it by v_max·period / (2·samples).
+ * With `map` (layout_map.h), step 1 takes the area from the map's own stream and step 2 starts
+ * from the map's obstacles. With `dynamic.groups`, a moving obstacle may lead a group: its
+ * copies, shifted sideways, fly the same motion with the same phase (drawn by the layout).
  * Every draw comes from a SplitMix64 stream of (layout.seed, layout index) mapped to [0, 1)
  * by its top 53 bits and to integers by rejection (no std:: distributions), so a layout is the
  * same on every machine and thread count. What the path check accepts depends on its
@@ -46,6 +49,7 @@
 namespace uavnav::geometry {
 
 class Scenario;
+struct MapSpec;
 
 /** An inclusive range [min, max] of a real parameter (min == max: a fixed value). */
 struct Range {
@@ -139,6 +143,31 @@ struct TrajectoryKindSpec {
   Range wave_amplitude_m;
   /** Fluctuations per back-and-forth (line_wave). */
   IntRange wave_cycles{1, 1};
+  /**
+   * Direction of the segment (line_wave), degrees counterclockwise from the start→goal
+   * direction in the horizontal plane: about 0 a head-on flow along the mission, about 90 a
+   * crossing one; absent: uniform over the circle.
+   */
+  std::optional<Range> heading_deg;
+  /** The entry's name under `trajectories` (its type, or any name with a `type:` key). */
+  std::string name;
+};
+
+/**
+ * Groups of moving obstacles that move together (`layout.dynamic.groups`): a drawn moving
+ * obstacle leads a group with probability `probability`; its members are copies of it (shape,
+ * motion and phase) whose centres are shifted by multiples of `spacing` alternately to either
+ * side, horizontally perpendicular to the leader's velocity at t = 0. With groups the layout
+ * draws every moving obstacle's phase (uniform over its period; a group shares its leader's),
+ * so the file must set episode.random_phase: false.
+ */
+struct GroupSpec {
+  /** Probability that a moving obstacle leads a group, in [0, 1]. */
+  double probability = 0.0;
+  /** Group size including the leader (capped by the obstacles still to draw). */
+  IntRange size{2, 2};
+  /** Distance between the centres of neighbouring members, metres. */
+  Range spacing_m{4.0, 4.0};
 };
 
 /** Where obstacle centres are placed: around the start→goal segment. */
@@ -229,6 +258,10 @@ struct LayoutSpec {
   std::vector<DynamicShapeSpec> dynamic_shapes;
   /** The moving obstacles' trajectory kinds. */
   std::vector<TrajectoryKindSpec> trajectories;
+  /** Groups of moving obstacles; absent: every moving obstacle alone (phases from the episode). */
+  std::optional<GroupSpec> dynamic_groups;
+  /** Obstacles over the whole area, several missions per map (layout_map.h); null: none. */
+  std::shared_ptr<const MapSpec> map;
   /** What every layout satisfies. */
   LayoutConstraints constraints;
   /** The scenario file (for error messages). */
