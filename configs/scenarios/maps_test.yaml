@@ -24,18 +24,18 @@ layout:
   mission: {distance: [20, 150], altitude: [2, 20], margin: 5}
   map:
     missions_per_map: 10
-    spacing: 3                 # between two features' footprint discs, m
-    forests: {per_ha: [0.8, 1.5], radius: [8, 15], pillars: [6, 14], pillar_radius: [0.5, 1.5],
+    spacing: 3                 # between two features' footprints, m
+    forests: {per_ha: [2, 3], radius: [8, 15], pillars: [6, 14], pillar_radius: [0.5, 1.5],
               height: [15, 45], gap: 5}
-    walls: {per_ha: [0.8, 1.5], length: [30, 55], thickness: [0.6, 1.2], height: [10, 45],
+    walls: {per_ha: [2, 3], length: [30, 55], thickness: [0.6, 1.2], height: [10, 45],
             gaps: [1, 3], gap_width: [6, 9]}
-    pockets: {per_ha: [0.5, 1.0], width: [8, 14], depth: [8, 14], thickness: [0.6, 1.0],
+    pockets: {per_ha: [1.2, 2], width: [8, 14], depth: [8, 14], thickness: [0.6, 1.0],
               height: [10, 45]}
-    dead_ends: {per_ha: [0.4, 0.8], width: [6, 9], depth: [15, 25], thickness: [0.6, 1.0],
+    dead_ends: {per_ha: [0.8, 1.5], width: [6, 9], depth: [15, 25], thickness: [0.6, 1.0],
                 height: [12, 45]}
-    overhangs: {per_ha: [0.4, 0.8], length: [12, 25], reach: [8, 15], thickness: [1, 2],
+    overhangs: {per_ha: [0.7, 1.2], length: [12, 25], reach: [8, 15], thickness: [1, 2],
                 altitude: [5, 10]}
-    ceilings: {per_ha: [0.3, 0.6], length: [15, 30], width: [12, 25], clearance: [5, 9]}
+    ceilings: {per_ha: [0.5, 0.9], length: [15, 30], width: [12, 25], clearance: [5, 9]}
   corridor: {along: [0.15, 0.85], half_width: 5, vertical: [-1.5, 1.5]}
   dynamic:
     per_100m: [4, 6]

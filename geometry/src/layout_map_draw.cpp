@@ -21,11 +21,38 @@ constexpr double kTwoPi = 6.283185307179586476925;
 // stream (salt = seed) is ever a map stream.
 constexpr uint64_t kMapStreamBit = 1ull << 63;
 
-// A feature's footprint on the floor: a disc that holds it.
-struct Disc {
-  Eigen::Vector2d center;
-  double radius_m;
+// A feature's footprint on the floor: a rectangle that holds it (centre, half extents along
+// its local x and y, turned by yaw).
+struct Footprint {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d half_m = Eigen::Vector2d::Zero();
+  double yaw_deg = 0.0;
+
+  Eigen::Vector2d Axis(int i) const {
+    const double yaw = core::kDegToRad * yaw_deg;
+    return i == 0 ? Eigen::Vector2d(std::cos(yaw), std::sin(yaw))
+                  : Eigen::Vector2d(-std::sin(yaw), std::cos(yaw));
+  }
 };
+
+// True when the two rectangles, each grown by `margin` on every side, overlap (separating
+// axis test over the four edge normals). Non-overlapping grown rectangles are at least
+// 2 * margin apart (a grown rectangle holds the rounded Minkowski sum).
+bool Overlap(const Footprint& a, const Footprint& b, double margin) {
+  const Eigen::Vector2d d = b.center - a.center;
+  for (const Footprint* f : {&a, &b}) {
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d n = f->Axis(i);
+      double reach = 0.0;
+      for (const Footprint* g : {&a, &b}) {
+        reach += (g->half_m.x() + margin) * std::abs(g->Axis(0).dot(n)) +
+                 (g->half_m.y() + margin) * std::abs(g->Axis(1).dot(n));
+      }
+      if (std::abs(d.dot(n)) > reach) return false;
+    }
+  }
+  return true;
+}
 
 // Draws the features of a map one after another, keeping their footprints apart.
 class MapDrawer {
@@ -57,7 +84,7 @@ class MapDrawer {
   // A drawn feature before it is placed: its parts and footprint.
   struct Feature {
     std::vector<Obstacle> parts;
-    Disc footprint;
+    Footprint footprint;
   };
 
   // Draws count features with `draw`, each redrawn until its footprint keeps the spacing.
@@ -69,7 +96,7 @@ class MapDrawer {
       for (int attempt = 0; attempt < spec_.max_attempts; ++attempt) {
         Feature f = draw(i);
         if (!Fits(f.footprint)) continue;
-        discs_.push_back(f.footprint);
+        footprints_.push_back(f.footprint);
         for (Obstacle& o : f.parts) {
           o.name = UniqueName(o.name, names_);
           obstacles_.push_back(std::move(o));
@@ -79,9 +106,9 @@ class MapDrawer {
     }
   }
 
-  bool Fits(const Disc& d) const {
-    for (const Disc& e : discs_) {
-      if ((d.center - e.center).norm() < d.radius_m + e.radius_m + map_.spacing_m) return false;
+  bool Fits(const Footprint& f) const {
+    for (const Footprint& e : footprints_) {
+      if (Overlap(f, e, 0.5 * map_.spacing_m)) return false;
     }
     return true;
   }
@@ -115,9 +142,9 @@ class MapDrawer {
   Feature Forest(int i) {
     const ForestSpec& k = *map_.forests;
     Feature f;
-    f.footprint = {DrawCenter(), 0.0};
+    f.footprint.center = DrawCenter();
     const double radius = rng_.Uniform(k.radius_m);
-    f.footprint.radius_m = radius + k.pillar_radius_m.max;
+    f.footprint.half_m.setConstant(radius + k.pillar_radius_m.max);
     const int pillars = rng_.Int(k.pillars);
     std::vector<Eigen::Vector3d> axes;  // x, y, radius
     for (int j = 0; j < pillars; ++j) {
@@ -168,7 +195,7 @@ class MapDrawer {
                             {along + 0.5 * piece, 0.0}, 0.0, {piece, thickness, height}));
       along += piece + (p < gaps ? widths[p] : 0.0);
     }
-    f.footprint = {center, 0.5 * length};
+    f.footprint = {center, {0.5 * length, 0.5 * thickness}, yaw};
     return f;
   }
 
@@ -186,7 +213,7 @@ class MapDrawer {
       f.parts.push_back(Box(base + (side > 0 ? "left" : "right"), center, yaw,
                             {0.0, side * (0.5 * width + 0.5 * t)}, 0.0, {depth, t, height}));
     }
-    f.footprint = {center, 0.5 * std::hypot(depth + 2 * t, width + 2 * t)};
+    f.footprint = {center, {0.5 * depth + t, 0.5 * width + t}, yaw};
     return f;
   }
 
@@ -202,7 +229,7 @@ class MapDrawer {
     f.parts.push_back(Box(base + "slab", center, yaw, {0.0, 0.0}, altitude, {reach, length, t}));
     f.parts.push_back(
         Box(base + "wall", center, yaw, {-0.5 * reach + 0.5 * t, 0.0}, 0.0, {t, length, altitude}));
-    f.footprint = {center, 0.5 * std::hypot(reach, length)};
+    f.footprint = {center, {0.5 * reach, 0.5 * length}, yaw};
     return f;
   }
 
@@ -216,7 +243,7 @@ class MapDrawer {
     const double height = hi_.z() - lo_.z() - clearance;
     f.parts.push_back(Box("ceiling" + std::to_string(i), center, yaw, {0.0, 0.0}, clearance,
                           {length, width, height}));
-    f.footprint = {center, 0.5 * std::hypot(length, width)};
+    f.footprint = {center, {0.5 * length, 0.5 * width}, yaw};
     return f;
   }
 
@@ -226,7 +253,7 @@ class MapDrawer {
   Eigen::Vector3d lo_, hi_;
   std::set<std::string>* names_;
   double floor_ha_ = 0.0;
-  std::vector<Disc> discs_;
+  std::vector<Footprint> footprints_;
   std::vector<Obstacle> obstacles_;
 };
 

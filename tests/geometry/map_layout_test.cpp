@@ -295,7 +295,7 @@ TEST_CASE("Map features keep their spacing", "[layout][map]") {
         for (const Eigen::Vector2d& q : outline) closest = std::min(closest, FootprintSdf(*b, q));
       }
     }
-    // The footprint discs keep 3 m; the parts inside them at least as much (the outline's
+    // The footprints keep 3 m; the parts inside them at least as much (the outline's
     // samples are 5 cm apart).
     CHECK(closest >= 3 - 0.05);
   }

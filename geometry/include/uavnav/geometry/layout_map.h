@@ -15,9 +15,10 @@
  * kind in the order forests, walls, pockets, dead_ends, overhangs, ceilings, the count (or
  * its density per hectare of the area's floor, rounded stochastically) of features, each with
  * its sizes uniform in their ranges, a uniform heading, and its centre uniform over the area's
- * floor. A feature is redrawn (at most max_attempts times) until its footprint disc keeps
- * `spacing` from the discs of the features placed before it; one that finds no place is left
- * out (the map holds fewer). Every part stands on the floor (z = bounds.min.z) unless said.
+ * floor. A feature is redrawn (at most max_attempts times) until its footprint (a rectangle
+ * that holds it, grown by spacing / 2 on every side) overlaps none of the features placed
+ * before it, so that features keep `spacing` apart; one that finds no place is left out (the
+ * map holds fewer). Every part stands on the floor (z = bounds.min.z) unless said.
  */
 
 #include <optional>
@@ -123,7 +124,7 @@ struct CeilingSpec {
 struct MapSpec {
   /** Layout index i flies map i / missions_per_map (>= 1). */
   int missions_per_map = 10;
-  /** Smallest gap between two features' footprint discs, metres. */
+  /** Smallest gap between two features' footprints, metres. */
   double spacing_m = 2.0;
   /** Pillar forests; absent: none. */
   std::optional<ForestSpec> forests;
