@@ -21,7 +21,7 @@ layout:
   max_attempts: 500
   area: {size_min: [60, 60, 20], size_max: [140, 140, 40]}
   mission: {distance: [40, 150], altitude: [3, 25], margin: 5}
-  corridor: {along: [0.15, 0.85], half_width: 3, vertical: [-1.5, 1.5]}
+  corridor: {along: [0.15, 0.85], half_width: 5, vertical: [-3, 3]}
   static:
     cylinder: {per_100m: [1, 1.5], radius: [1.5, 2.5], height: [60, 80]}
     box: {per_100m: [1, 1.5], size_min: [4, 2, 8], size_max: [8, 4, 12], rpy_min: [0, 0, 0],
@@ -34,7 +34,7 @@ layout:
       cylinder: {weight: 1, radius: [0.8, 1.0], height: [1.5, 2.0]}
       box: {weight: 1, size_min: [1.2, 1.2, 1.2], size_max: [2.0, 2.0, 2.0]}
     trajectories:
-      crossing: {type: line_wave, speed: [1.0, 2.5], length: [14, 30], heading: [70, 110],
+      crossing: {type: line_wave, speed: [1.0, 2.5], length: [20, 40], heading: [70, 110],
                  wave_amplitude: [0, 0.8], wave_cycles: [1, 2]}
       head_on: {type: line_wave, speed: [1.0, 2.5], length: [14, 30], heading: [-15, 15],
                 wave_amplitude: [0, 0.8], wave_cycles: [1, 2]}
