@@ -46,31 +46,34 @@ dynamic_obstacles:
 episode: {dynamic_count: 1, random_phase: true}
 )";
 
-std::string WriteScene(const std::string& dir) {
-  const std::string path = dir + "/scene.yaml";
-  std::ofstream(path) << kScene;
-  return path;
-}
-
-hybrid::EnvConfig ShortEnv() {
+// The scene written to a fresh folder, a short-episode env and the straight controller.
+struct Setup {
+  std::string dir, scene;
+  std::shared_ptr<const geometry::Scenario> scenario;
   hybrid::EnvConfig env;
-  env.max_steps = 40;
-  return env;
-}
+  std::unique_ptr<hybrid::Controller> controller;
+
+  explicit Setup(const std::string& name)
+      : dir(testing::TempDir(name)), scene(dir + "/scene.yaml") {
+    std::ofstream(scene) << kScene;
+    scenario = std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(scene));
+    env.max_steps = 40;
+    controller = hybrid::MakeController("straight", "", scenario, &env);
+  }
+};
 
 TEST_CASE("Evaluate measures each episode as MeasureDifficulty does on its world",
           "[difficulty][evaluation]") {
-  const std::string dir = testing::TempDir("difficulty_evaluate");
-  const auto scenario =
-      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(WriteScene(dir)));
-  hybrid::EnvConfig env = ShortEnv();
-  const auto controller = hybrid::MakeController("straight", "", scenario, &env);
+  const Setup t("difficulty_evaluate");
+  const auto& scenario = t.scenario;
+  const hybrid::EnvConfig& env = t.env;
+  const hybrid::Controller& controller = *t.controller;
   EvaluationConfig config;
   config.episodes = 12;
   config.seed = 300;
   config.threads = 2;
   config.reference_path_length_m = 96.0;
-  const EvaluationResult r = Evaluate(scenario, env, *controller, config);
+  const EvaluationResult r = Evaluate(scenario, env, controller, config);
   REQUIRE(r.difficulty.size() == 12);
   int fast = 0;
   for (int i = 0; i < config.episodes; ++i) {
@@ -96,20 +99,20 @@ TEST_CASE("Evaluate measures each episode as MeasureDifficulty does on its world
   config.reference_path_length_m = 0;
   config.episodes = 1;
   CHECK(std::isnan(
-      Evaluate(scenario, env, *controller, config).difficulty[0].reference_over_straight));
+      Evaluate(scenario, env, controller, config).difficulty[0].reference_over_straight));
 }
 
 TEST_CASE("The episodes CSV ends with the four difficulty columns", "[difficulty][evaluation]") {
-  const std::string dir = testing::TempDir("difficulty_csv");
-  const auto scenario =
-      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(WriteScene(dir)));
-  hybrid::EnvConfig env = ShortEnv();
-  const auto controller = hybrid::MakeController("straight", "", scenario, &env);
+  const Setup t("difficulty_csv");
+  const std::string& dir = t.dir;
+  const auto& scenario = t.scenario;
+  const hybrid::EnvConfig& env = t.env;
+  const hybrid::Controller& controller = *t.controller;
   EvaluationConfig config;
   config.episodes = 3;
   config.seed = 10;
   config.reference_path_length_m = 100.0;
-  const EvaluationResult r = Evaluate(scenario, env, *controller, config);
+  const EvaluationResult r = Evaluate(scenario, env, controller, config);
   WriteEpisodesCsv(dir + "/episodes.csv", "hybrid/straight", r);
   const auto lines = testing::Lines(dir + "/episodes.csv");
   REQUIRE(lines.size() == 4);
@@ -130,24 +133,23 @@ TEST_CASE("The episodes CSV ends with the four difficulty columns", "[difficulty
 
 TEST_CASE("Shards carry the difficulty: merged rows equal the unsharded ones",
           "[difficulty][shard]") {
-  const std::string dir = testing::TempDir("difficulty_shards");
-  const std::string scene = WriteScene(dir);
-  const auto scenario =
-      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(scene));
-  hybrid::EnvConfig env = ShortEnv();
-  const auto controller = hybrid::MakeController("straight", "", scenario, &env);
+  const Setup t("difficulty_shards");
+  const std::string& dir = t.dir;
+  const auto& scenario = t.scenario;
+  const hybrid::EnvConfig& env = t.env;
+  const hybrid::Controller& controller = *t.controller;
   EvaluationConfig config;
   config.episodes = 7;
   config.seed = 50;
   config.reference_path_length_m = 90.0;
-  const EvaluationResult whole = Evaluate(scenario, env, *controller, config);
-  const Json fingerprint = EvalFingerprint(scene, env, "straight", "", config);
+  const EvaluationResult whole = Evaluate(scenario, env, controller, config);
+  const Json fingerprint = EvalFingerprint(t.scene, env, "straight", "", config);
   std::vector<EvalShard> shards;
   std::vector<std::string> paths;
   for (int k : {1, 2, 0}) {
     paths.push_back(dir + "/s" + std::to_string(k) + ".json");
     WriteEvalShard(
-        EvaluateShard(scenario, env, *controller, config, ShardSpec{k, 3}, fingerprint, "m"),
+        EvaluateShard(scenario, env, controller, config, ShardSpec{k, 3}, fingerprint, "m"),
         paths.back());
     shards.push_back(ReadEvalShard(paths.back()));
   }

@@ -31,6 +31,13 @@ inline std::string Edit(std::string text, const std::string& from, const std::st
   return text.replace(at, from.size(), to);
 }
 
+/** The static obstacles of a layout alone, as a scenario (through its exported YAML). */
+inline std::shared_ptr<const geometry::Scenario> StaticOnly(const geometry::Scenario& layout) {
+  std::string yaml = geometry::ScenarioToYaml(layout);
+  yaml = yaml.substr(0, yaml.find("dynamic_obstacles:")) + "dynamic_obstacles: []\n";
+  return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(yaml, "static"));
+}
+
 /** A file of the source tree, e.g. "configs/scenarios/generated_test.yaml". */
 inline std::string ReadSourceFile(const std::string& relative) {
   std::ifstream in(SourceDir() + "/" + relative);

@@ -17,13 +17,6 @@
 namespace uavnav::planning {
 namespace {
 
-// The static obstacles of a layout alone, as a scenario (through its exported YAML).
-std::shared_ptr<const geometry::Scenario> StaticOnly(const geometry::Scenario& layout) {
-  std::string yaml = geometry::ScenarioToYaml(layout);
-  yaml = yaml.substr(0, yaml.find("dynamic_obstacles:")) + "dynamic_obstacles: []\n";
-  return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(yaml, "static"));
-}
-
 void CheckFile(const std::string& file, uint64_t first_seed) {
   INFO(file);
   const auto gen = test::LoadShared(file);
@@ -47,7 +40,7 @@ void CheckFile(const std::string& file, uint64_t first_seed) {
     CHECK(layout.start() == Eigen::Vector3d(10, 10, 5));
     CHECK(layout.goal() == Eigen::Vector3d(50, 50, 10));
     for (auto k : test::CheckLayoutConstraints(layout, test::LayoutLimits{})) kinds.insert(k);
-    const ReferencePlanner planner(StaticOnly(layout), independent);
+    const ReferencePlanner planner(test::StaticOnly(layout), independent);
     const PlanResult plan = planner.Plan();
     CHECK(plan.solved());
     if (plan.solved()) CHECK(planner.PathClearance(plan.waypoints) >= 2.0);
@@ -134,7 +127,7 @@ TEST_CASE("missions_test.yaml's layouts keep their constraints and have a path i
     INFO(layout.name());
     descents += layout.goal().z() < layout.start().z();
     test::CheckLayoutConstraints(layout, limits);
-    const ReferencePlanner planner(StaticOnly(layout), independent);
+    const ReferencePlanner planner(test::StaticOnly(layout), independent);
     const PlanResult plan = planner.Plan();
     CHECK(plan.solved());
     if (plan.solved()) CHECK(planner.PathClearance(plan.waypoints) >= 2.0);

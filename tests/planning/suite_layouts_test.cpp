@@ -19,13 +19,6 @@
 namespace uavnav::planning {
 namespace {
 
-// The static obstacles of a layout alone, as a scenario (through its exported YAML).
-std::shared_ptr<const geometry::Scenario> StaticOnly(const geometry::Scenario& layout) {
-  std::string yaml = geometry::ScenarioToYaml(layout);
-  yaml = yaml.substr(0, yaml.find("dynamic_obstacles:")) + "dynamic_obstacles: []\n";
-  return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(yaml, "static"));
-}
-
 PlannerConfig Independent() {
   PlannerConfig c;
   c.max_iterations = 60000;
@@ -65,7 +58,7 @@ TEST_CASE("maps_test's missions keep their constraints and have a path past the 
     INFO(layout.name());
     CHECK(layout.num_static() > 20);
     test::CheckLayoutConstraints(layout, limits);
-    const ReferencePlanner planner(StaticOnly(layout), Independent());
+    const ReferencePlanner planner(test::StaticOnly(layout), Independent());
     const PlanResult plan = planner.Plan();
     CHECK(plan.solved());
     if (plan.solved()) CHECK(planner.PathClearance(plan.waypoints) >= 2.0);
@@ -82,7 +75,7 @@ TEST_CASE("traffic_test's layouts have a path past their static obstacles", "[la
     INFO(layout.name());
     const double length = (layout.goal() - layout.start()).norm();
     CHECK(layout.num_dynamic() >= std::floor(20 * length / 100));
-    const ReferencePlanner planner(StaticOnly(layout), Independent());
+    const ReferencePlanner planner(test::StaticOnly(layout), Independent());
     const PlanResult plan = planner.Plan();
     CHECK(plan.solved());
     if (plan.solved()) CHECK(planner.PathClearance(plan.waypoints) >= 2.0);
