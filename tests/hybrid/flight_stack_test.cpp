@@ -41,6 +41,18 @@ void CheckSameInfo(const EpisodeInfo& a, const EpisodeInfo& b) {
   CHECK(a.supervised_steps == b.supervised_steps);
 }
 
+// Flies at full speed straight at whatever goal it is given, climbing or descending: blind to
+// obstacles, so that only the goal it is handed decides where it goes.
+class GoalSeeker : public Controller {
+ public:
+  std::string name() const override { return "goal_seeker"; }
+  policy::Action Act(const ControlInput& input) override {
+    return input.ToAction(
+        input.context.policy_limits.velocity.FullSpeedAlong(input.state.goal - input.state.position));
+  }
+  std::unique_ptr<Controller> Clone() const override { return std::make_unique<GoalSeeker>(); }
+};
+
 }  // namespace
 
 TEST_CASE("FillNearest from the map and the tracks gives the simulator's nearest lists",
@@ -167,7 +179,7 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
   EnvConfig config = NavigatorEnv();
   UavNavEnv env(scene, config);
   GuidanceConfig guidance = GuidanceConfig::For(config);
-  GuidedController guided(std::make_unique<StraightController>(), guidance);
+  GuidedController guided(std::make_unique<GoalSeeker>(), guidance);
   env.Reset(0);
   ResetIn(guided, env, 0);
   REQUIRE(guided.route().size() >= 3);  // around the wall's end, not straight through
@@ -177,10 +189,17 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
     obs = env.Step(ActIn(guided, env, obs)).observation;
     lowest_y = std::min(lowest_y, env.position().y());
   }
-  // The straight flyer alone hits the wall; guided, it goes round its end (y < 16) to the goal.
+  // Alone the seeker hits the wall; guided, it goes round its end (y < 16) to the goal.
   CHECK(env.episode_info().outcome == Outcome::kSuccess);
   CHECK(lowest_y < 16.0);
   CHECK(guided.plans() >= 1);
+  // The same seeker without the route flies into the wall.
+  GoalSeeker alone;
+  env.Reset(0);
+  ResetIn(alone, env, 0);
+  obs = env.CurrentObservation();
+  while (env.running()) obs = env.Step(ActIn(alone, env, obs)).observation;
+  CHECK(env.episode_info().outcome == Outcome::kCollision);
   CHECK_THROWS_WITH(GuidedController(nullptr, guidance),
                     "GuidedController: inner: must not be null");
   guidance.lookahead_m = 0;
