@@ -10,7 +10,7 @@
 namespace uavnav::geometry::internal {
 
 // One SplitMix64 step from state z (core::MixSeed's first stream).
-uint64_t Mix64(uint64_t z) { return core::MixSeed(z, 0); }
+inline uint64_t Mix64(uint64_t z) { return core::MixSeed(z, 0); }
 
 // SplitMix64 (Steele et al. 2014): fully specified integer arithmetic, the same everywhere.
 class LayoutRng {

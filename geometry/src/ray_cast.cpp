@@ -7,10 +7,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "small_buffer.h"
+
 namespace uavnav::geometry {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The index rules a shape out only beyond the range plus this, metres: the hits' rounding
+// (≈ 1e-12 m at a kilometre) never crosses it.
+constexpr double kIndexSlackM = 1e-6;
 
 void CheckRay(const char* where, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               double max_range_m) {
@@ -35,6 +40,9 @@ RayScene::Prepared RayScene::Prepare(const Obstacle& obstacle, const Eigen::Vect
   s.center = center;
   s.world_to_local = obstacle.rotation.transpose();
   s.bounding_radius = obstacle.shape.BoundingRadius();
+  const Eigen::Vector3d half_extents = obstacle.shape.WorldHalfExtents(obstacle.rotation);
+  s.box.lo = center - half_extents;
+  s.box.hi = center + half_extents;
   switch (s.type) {
     case ShapeType::kSphere:
       s.radius = obstacle.shape.radius_m;
@@ -163,11 +171,12 @@ double RayCast(const World& world, const Eigen::Vector3d& origin,
   CheckRay("RayCast", origin, direction, max_range_m);
   const auto& obstacles = world.scenario().obstacles();
   double best = max_range_m;
-  for (int i : world.active()) {
-    if (targets == RayTargets::kStatic && obstacles[i].dynamic) continue;
+  // In active() order, as every obstacle would be: the same minimum, to the sign of a zero.
+  world.ForEachOnRay(origin, direction, max_range_m, targets == RayTargets::kStatic, [&](int i) {
     best = std::min(best, RayScene::Hit(RayScene::Prepare(obstacles[i], world.ObstaclePosition(i)),
                                         origin, direction));
-  }
+    return true;
+  });
   return best;
 }
 
@@ -178,7 +187,38 @@ RayScene RayScene::FromWorld(const World& world, RayTargets targets) {
     if (targets == RayTargets::kStatic && obstacles[i].dynamic) continue;
     scene.Add(obstacles[i], world.ObstaclePosition(i));
   }
+  if (!world.indexed()) {
+    scene.set_indexed(false);
+  } else if (targets == RayTargets::kStatic) {
+    // The static obstacles are added in index order (active() lists them first, ascending):
+    // the World's hierarchy over them has the same ids and the same boxes.
+    scene.index_ = world.static_index();
+    scene.indexed_count_ = scene.size();
+  } else {
+    scene.BuildIndex();
+  }
   return scene;
+}
+
+void RayScene::BuildIndex() {
+  std::vector<Aabb> boxes;
+  std::vector<int> ids;
+  for (size_t k = 0; k < shapes_.size(); ++k) {
+    boxes.push_back(shapes_[k].box);
+    ids.push_back(static_cast<int>(k));
+  }
+  index_ = std::make_shared<const AabbTree>(boxes, ids);
+  indexed_count_ = size();
+}
+
+template <class Keep, class Buffer>
+void RayScene::Candidates(const Keep& keep, Buffer* out) const {
+  index_->Traverse(keep, [out](int k) {
+    out->push_back(k);
+    return true;
+  });
+  for (int k = indexed_count_; k < size(); ++k) out->push_back(k);
+  std::sort(out->begin(), out->end());
 }
 
 void RayScene::Add(const Obstacle& obstacle, const Eigen::Vector3d& center) {
@@ -189,7 +229,20 @@ double RayScene::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dire
                       double max_range_m) const {
   CheckRay("RayScene::Cast", origin, direction, max_range_m);
   double best = max_range_m;
-  for (const Prepared& s : shapes_) best = std::min(best, Hit(s, origin, direction));
+  if (!index_ || !indexed_) {
+    for (const Prepared& s : shapes_) best = std::min(best, Hit(s, origin, direction));
+    return best;
+  }
+  const Eigen::Vector3d inverse = direction.cwiseInverse();
+  SmallBuffer<int, 64> candidates;
+  Candidates(
+      [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+        return !(RayEntersBox(Eigen::Vector3d(lo.array() - kIndexSlackM),
+                              Eigen::Vector3d(hi.array() + kIndexSlackM), origin, inverse) >
+                 max_range_m + kIndexSlackM);
+      },
+      &candidates);
+  for (int k : candidates) best = std::min(best, Hit(shapes_[k], origin, direction));
   return best;
 }
 
@@ -199,15 +252,27 @@ void RayScene::CastMany(const Eigen::Vector3d& origin,
   for (const Eigen::Vector3d& d : directions) CheckRay("RayScene::CastMany", origin, d, max_range_m);
   const int n = static_cast<int>(directions.size());
   std::fill(ranges_out, ranges_out + n, max_range_m);
-  for (const Prepared& s : shapes_) {
+  const auto cast = [&](const Prepared& s) {
     // A shape entirely beyond the range cannot be hit by any ray.
     const double reach = max_range_m + s.bounding_radius;
-    if ((origin - s.center).squaredNorm() > reach * reach) continue;
+    if ((origin - s.center).squaredNorm() > reach * reach) return;
     const Eigen::Vector3d q = ToLocal(s, origin);
     for (int j = 0; j < n; ++j) {
       ranges_out[j] = std::min(ranges_out[j], HitLocal(s, q, DirectionToLocal(s, directions[j])));
     }
+  };
+  if (!index_ || !indexed_) {
+    for (const Prepared& s : shapes_) cast(s);
+    return;
   }
+  // Only the shapes whose box comes within the range, in their order: the same minima.
+  SmallBuffer<int, 64> candidates;
+  Candidates(
+      [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+        return !(SignedDistanceToBox(lo, hi, origin) > max_range_m + kIndexSlackM);
+      },
+      &candidates);
+  for (int k : candidates) cast(shapes_[k]);
 }
 
 }  // namespace uavnav::geometry

@@ -1,5 +1,6 @@
 #include "uavnav/geometry/shape.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -24,6 +25,25 @@ double Shape::BoundingRadius() const {
       return std::hypot(radius_m, 0.5 * height_m);
   }
   return 0.0;
+}
+
+Eigen::Vector3d Shape::WorldHalfExtents(const Eigen::Matrix3d& rotation) const {
+  switch (type) {
+    case ShapeType::kSphere:
+      return Eigen::Vector3d::Constant(radius_m);
+    case ShapeType::kBox:
+      return rotation.cwiseAbs() * (0.5 * box_size_m);
+    case ShapeType::kCylinder: {
+      // Along world axis j: the axis' share of the half height plus the rim's reach.
+      Eigen::Vector3d e;
+      for (int j = 0; j < 3; ++j) {
+        const double a = std::abs(rotation(j, 2));
+        e[j] = a * 0.5 * height_m + radius_m * std::sqrt(std::max(0.0, 1.0 - a * a));
+      }
+      return e;
+    }
+  }
+  return Eigen::Vector3d::Zero();
 }
 
 Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw) {

@@ -28,26 +28,6 @@ std::shared_ptr<const fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) 
   return nullptr;
 }
 
-// Half extents of the world-frame box containing the shape turned by `rotation`.
-Eigen::Vector3d WorldHalfExtents(const Shape& shape, const Eigen::Matrix3d& rotation) {
-  switch (shape.type) {
-    case ShapeType::kSphere:
-      return Eigen::Vector3d::Constant(shape.radius_m);
-    case ShapeType::kBox:
-      return rotation.cwiseAbs() * (0.5 * shape.box_size_m);
-    case ShapeType::kCylinder: {
-      // Along world axis j: the axis' share of the half height plus the rim's reach.
-      Eigen::Vector3d e;
-      for (int j = 0; j < 3; ++j) {
-        const double a = std::abs(rotation(j, 2));
-        e[j] = a * 0.5 * shape.height_m + shape.radius_m * std::sqrt(std::max(0.0, 1.0 - a * a));
-      }
-      return e;
-    }
-  }
-  return Eigen::Vector3d::Zero();
-}
-
 double InnerRadius(const Shape& shape) {
   switch (shape.type) {
     case ShapeType::kSphere:
@@ -60,13 +40,38 @@ double InnerRadius(const Shape& shape) {
   return 0.0;
 }
 
+// The spatial index's boxes: a posed obstacle's world-frame box, a moving one's sweep sphere
+// grown by its bounding radius (every place the shape can be).
+void BuildIndexes(const Scenario& scenario, ObstacleGeometry* g) {
+  std::vector<Aabb> boxes[2];
+  std::vector<int> ids[2];
+  for (size_t i = 0; i < scenario.obstacles().size(); ++i) {
+    const Obstacle& obstacle = scenario.obstacles()[i];
+    Aabb box;
+    if (obstacle.trajectory.is_dynamic()) {
+      const double reach = g->sweep_radius_m[i] + g->outer_radius_m[i];
+      box.lo = g->sweep_center_m[i].array() - reach;
+      box.hi = g->sweep_center_m[i].array() + reach;
+    } else {
+      const Eigen::Vector3d center = obstacle.trajectory.Position(0.0);
+      box.lo = center - g->half_extents_m[i];
+      box.hi = center + g->half_extents_m[i];
+    }
+    const int tree = obstacle.dynamic ? 1 : 0;
+    boxes[tree].push_back(box);
+    ids[tree].push_back(static_cast<int>(i));
+  }
+  g->static_tree = std::make_shared<const AabbTree>(boxes[0], ids[0]);
+  g->dynamic_tree = std::make_shared<const AabbTree>(boxes[1], ids[1]);
+}
+
 std::shared_ptr<const ObstacleGeometry> BuildObstacleGeometry(const Scenario& scenario) {
   auto g = std::make_shared<ObstacleGeometry>();
   for (const Obstacle& obstacle : scenario.obstacles()) {
     g->shapes.push_back(MakeGeometry(obstacle.shape));
     g->outer_radius_m.push_back(obstacle.shape.BoundingRadius());
     g->inner_radius_m.push_back(InnerRadius(obstacle.shape));
-    g->half_extents_m.push_back(WorldHalfExtents(obstacle.shape, obstacle.rotation));
+    g->half_extents_m.push_back(obstacle.shape.WorldHalfExtents(obstacle.rotation));
     g->sweep_center_m.push_back(obstacle.trajectory.SweepCenter());
     g->sweep_radius_m.push_back(obstacle.trajectory.SweepRadius());
     g->speed_bound_mps.push_back(obstacle.trajectory.SpeedBound());
@@ -78,6 +83,7 @@ std::shared_ptr<const ObstacleGeometry> BuildObstacleGeometry(const Scenario& sc
     g->shape.push_back(obstacle.shape);
     g->to_local.push_back(obstacle.rotation.transpose());
   }
+  BuildIndexes(scenario, g.get());
   return g;
 }
 
@@ -212,6 +218,7 @@ World::World(const World& other)
       uav_radius_(other.uav_radius_),
       time_(other.time_),
       exhaustive_(other.exhaustive_),
+      indexed_(other.indexed_),
       speed_scale_(other.speed_scale_),
       max_speed_bound_(other.max_speed_bound_),
       active_(other.active_),

@@ -3,7 +3,9 @@
 // world_nearest.cpp (the culled queries). Private to the geometry module.
 
 #include <algorithm>
+#include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -12,7 +14,9 @@
 #include <fcl/common/types.h>
 #include <fcl/narrowphase/distance_request.h>
 
+#include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/world.h"
+#include "small_buffer.h"
 
 namespace uavnav::geometry {
 
@@ -23,6 +27,38 @@ namespace uavnav::geometry {
  * and 20 generated and mission layouts).
  */
 inline constexpr double kBoundSlackM = 1e-6;
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/**
+ * How a candidate's bound was made, loosest first: from its motion's sweep sphere (its centre
+ * not evaluated yet), from the cheap bound at its centre, from the analytic distance.
+ */
+enum class Stage : char { kSweep, kCheap, kTight };
+
+/** The k-th entry's clearance of a list with n of at most k entries (+inf while not full). */
+inline double KthDistance(const ObstacleClearance* list, int n, int k) {
+  return n < k ? kInf : list[k - 1].distance_m;
+}
+
+/**
+ * Inserts c into the ascending list out[0..*n) of at most k entries, ordered by (distance,
+ * rank): a stable insertion in active() order gives the same lists whatever the visiting order.
+ */
+inline void InsertRanked(const ObstacleClearance& c, const std::vector<int>& rank, int k,
+                         ObstacleClearance* out, int* n) {
+  const auto before = [&](const ObstacleClearance& a, const ObstacleClearance& b) {
+    return a.distance_m < b.distance_m ||
+           (a.distance_m == b.distance_m && rank[a.obstacle] < rank[b.obstacle]);
+  };
+  int pos = *n;
+  while (pos > 0 && before(c, out[pos - 1])) {
+    if (pos < k) out[pos] = out[pos - 1];
+    --pos;
+  }
+  if (pos < k) out[pos] = c;
+  if (*n < k) ++*n;
+}
 
 /** Which of the cheap bounds ShapeDistanceLowerBound needs for a shape. */
 enum class CheapBound : char {
@@ -56,6 +92,10 @@ struct ObstacleGeometry {
   /** The shape (local frame) and the world-to-local rotation, for the analytic distance. */
   std::vector<Shape> shape;
   std::vector<Eigen::Matrix3d> to_local;
+  /** The spatial index: the static obstacles (ids: obstacle indices, world-frame boxes). */
+  std::shared_ptr<const AabbTree> static_tree;
+  /** The dynamic pool: posed ones by their box, moving ones by their sweep's box. */
+  std::shared_ptr<const AabbTree> dynamic_tree;
 };
 
 /** The scenario's ObstacleGeometry, built on first use and shared while any World holds it. */

@@ -10,12 +10,6 @@
 namespace uavnav::geometry {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// How a candidate's bound was made, loosest first: from its motion's sweep sphere (its centre
-// not evaluated yet), from the cheap bound at its centre, from the analytic distance.
-enum class Stage : char { kSweep, kCheap, kTight };
-
 // An obstacle waiting for its exact clearance: its lower bound, its position in active(), and
 // how the bound was made.
 struct Candidate {
@@ -49,28 +43,6 @@ class CandidateBuffer {
   Candidate* data_;
   Eigen::Vector3d* centers_;
 };
-
-// The k-th entry's clearance of a list with n of at most k entries (+inf while not full).
-double KthDistance(const ObstacleClearance* list, int n, int k) {
-  return n < k ? kInf : list[k - 1].distance_m;
-}
-
-// Inserts c into the ascending list out[0..*n) of at most k entries, ordered by (distance,
-// rank): a stable insertion in active() order gives the same lists whatever the visiting order.
-void InsertRanked(const ObstacleClearance& c, const std::vector<int>& rank, int k,
-                  ObstacleClearance* out, int* n) {
-  const auto before = [&](const ObstacleClearance& a, const ObstacleClearance& b) {
-    return a.distance_m < b.distance_m ||
-           (a.distance_m == b.distance_m && rank[a.obstacle] < rank[b.obstacle]);
-  };
-  int pos = *n;
-  while (pos > 0 && before(c, out[pos - 1])) {
-    if (pos < k) out[pos] = out[pos - 1];
-    --pos;
-  }
-  if (pos < k) out[pos] = c;
-  if (*n < k) ++*n;
-}
 
 // Today's rule from the start: insertion in visiting order, ties keep the earlier one.
 void InsertInOrder(const ObstacleClearance& c, int k, ObstacleClearance* out, int* n) {
@@ -130,7 +102,11 @@ double World::MinClearanceAt(const Eigen::Vector3d& p, double t) const {
   }
   ObstacleClearance nearest;
   int n = 0;
-  CulledNearestK(p, t, 1, &nearest, &n, nullptr, nullptr);
+  if (indexed_) {
+    IndexedNearestK(p, t, 1, false, &nearest, &n, nullptr, nullptr);
+  } else {
+    CulledNearestK(p, t, 1, &nearest, &n, nullptr, nullptr);
+  }
   return n > 0 ? nearest.distance_m : kInf;
 }
 
@@ -141,7 +117,11 @@ int World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) con
     for (int i : active_) InsertInOrder(ClearanceTo(i, p), k, out, &n);
     return n;
   }
-  CulledNearestK(p, time_, k, out, &n, nullptr, nullptr);
+  if (indexed_) {
+    IndexedNearestK(p, time_, k, false, out, &n, nullptr, nullptr);
+  } else {
+    CulledNearestK(p, time_, k, out, &n, nullptr, nullptr);
+  }
   return n;
 }
 
@@ -159,7 +139,11 @@ void World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* all, in
     }
     return;
   }
-  CulledNearestK(p, time_, k, all, num_all, moving, num_moving);
+  if (indexed_) {
+    IndexedNearestK(p, time_, k, false, all, num_all, moving, num_moving);
+  } else {
+    CulledNearestK(p, time_, k, all, num_all, moving, num_moving);
+  }
 }
 
 void World::CulledNearestK(const Eigen::Vector3d& p, double t, int k, ObstacleClearance* all,

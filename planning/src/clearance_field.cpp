@@ -20,78 +20,84 @@ double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 // Slack of a bound that decides to skip an exact query: the bound and a sample's exact value
 // may round differently.
 constexpr double kBoundSlackM = 1e-9;
+// The sphere index rules a sphere out only this far beyond the range, metres.
+constexpr double kIndexSlackM = 1e-6;
 
 }  // namespace
 
 ClearanceField::ClearanceField(const geometry::World* world, double uav_radius_m,
                                const std::vector<SphereObstacle>* frozen,
-                               const std::vector<SphereObstacle>* extra)
+                               const std::vector<SphereObstacle>* extra, bool index_spheres)
     : world_(world), uav_radius_m_(uav_radius_m) {
   for (const auto* list : {frozen, extra}) {
     if (list != nullptr) spheres_.insert(spheres_.end(), list->begin(), list->end());
   }
-  const auto& obstacles = world_->scenario().obstacles();
-  for (int i = 0; i < world_->scenario().num_static(); ++i) {
-    const geometry::Obstacle& o = obstacles[i];
-    StaticBound bound;
-    bound.center = world_->ObstaclePosition(i);
-    bound.bounding_radius_m = o.shape.BoundingRadius();
-    // A capsule that contains the shape: a tall cylinder's or a long box's bounding sphere
-    // reaches far beyond its sides.
-    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
-    double half_length = 0.0, radius = o.shape.radius_m;
-    if (o.shape.type == geometry::ShapeType::kCylinder) {
-      half_length = 0.5 * o.shape.height_m;
-    } else if (o.shape.type == geometry::ShapeType::kBox) {
-      // Along the longest edge; the cross-section's half diagonal as the radius.
-      int k = 0;
-      o.shape.box_size_m.maxCoeff(&k);
-      axis = Eigen::Vector3d::Unit(k);
-      half_length = 0.5 * o.shape.box_size_m[k];
-      radius = 0.5 * std::sqrt(o.shape.box_size_m.squaredNorm() -
-                               o.shape.box_size_m[k] * o.shape.box_size_m[k]);
+  if (index_spheres && world_->indexed() && spheres_.size() >= kSphereIndexMin) {
+    std::vector<geometry::Aabb> boxes(spheres_.size());
+    std::vector<int> ids(spheres_.size());
+    for (size_t k = 0; k < spheres_.size(); ++k) {
+      boxes[k].lo = spheres_[k].center.array() - spheres_[k].radius_m;
+      boxes[k].hi = spheres_[k].center.array() + spheres_[k].radius_m;
+      ids[k] = static_cast<int>(k);
     }
-    axis = o.rotation * axis;
-    bound.axis_start = bound.center - half_length * axis;
-    bound.axis_end = bound.center + half_length * axis;
-    bound.capsule_radius_m = radius;
-    statics_.push_back(bound);
+    sphere_index_ = geometry::AabbTree(boxes, ids);
+    spheres_indexed_ = true;
   }
 }
 
-bool ClearanceField::StaticBoundAtLeast(int i, const Eigen::Vector3d& p, double required_m) const {
-  const StaticBound& b = statics_[i];
-  // The bounding sphere's clearance is a lower bound of the shape's, and so is the capsule's.
-  if ((p - b.center).norm() - b.bounding_radius_m - uav_radius_m_ >= required_m) return true;
-  return SegmentDistance(b.axis_start, b.axis_end, p) - b.capsule_radius_m - uav_radius_m_ >=
-         required_m + kBoundSlackM;
+bool ClearanceField::StaticClears(int i, const Eigen::Vector3d& p, double required_m) const {
+  // Lower bounds first (the box and bounding sphere, then the analytic distance), each ≤ the
+  // exact clearance: they only spare exact queries, never change an answer.
+  const Eigen::Vector3d center = world_->ObstaclePosition(i);
+  if (world_->ClearanceLowerBound(i, p, center) >= required_m) return true;
+  if (world_->TightClearanceLowerBound(i, p, center) >= required_m) return true;
+  return !(world_->ClearanceTo(i, p).distance_m < required_m);
 }
 
 bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const {
-  for (const SphereObstacle& s : spheres_) {
-    if ((p - s.center).norm() - s.radius_m - uav_radius_m_ < required_m) return false;
+  if (spheres_indexed_) {
+    const double reach = required_m + uav_radius_m_ + kIndexSlackM;
+    const bool clear = sphere_index_.VisitNear(p, reach, [&](int k) {
+      return !(SphereClearance(static_cast<size_t>(k), p) < required_m);
+    });
+    if (!clear) return false;
+  } else {
+    for (size_t k = 0; k < spheres_.size(); ++k) {
+      if (SphereClearance(k, p) < required_m) return false;
+    }
   }
-  for (size_t i = 0; i < statics_.size(); ++i) {
-    if (StaticBoundAtLeast(static_cast<int>(i), p, required_m)) continue;
-    if (world_->ClearanceTo(static_cast<int>(i), p).distance_m < required_m) return false;
-  }
-  return true;
+  bool clear = true;
+  world_->ForEachStaticWithin(p, required_m, [&](int i) {
+    clear = StaticClears(i, p, required_m);
+    return clear;
+  });
+  return clear;
 }
 
 void ClearanceField::NearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  double required_m, std::vector<int>* near) const {
   near->clear();
   const double reach = required_m + uav_radius_m_ + kBoundSlackM;
-  for (size_t i = 0; i < spheres_.size(); ++i) {
-    if (SegmentDistance(a, b, spheres_[i].center) - spheres_[i].radius_m < reach) {
-      near->push_back(static_cast<int>(i));
-    }
+  const auto sphere_near = [&](int k) {
+    const SphereObstacle& s = spheres_[static_cast<size_t>(k)];
+    if (SegmentDistance(a, b, s.center) - s.radius_m < reach) near->push_back(k);
+    return true;
+  };
+  if (spheres_indexed_) {
+    sphere_index_.VisitNearSegment(a, b, reach + kIndexSlackM, sphere_near);
+  } else {
+    for (size_t k = 0; k < spheres_.size(); ++k) sphere_near(static_cast<int>(k));
   }
-  for (size_t i = 0; i < statics_.size(); ++i) {
-    if (SegmentDistance(a, b, statics_[i].center) - statics_[i].bounding_radius_m < reach) {
-      near->push_back(static_cast<int>(spheres_.size() + i));
+  const int num_spheres = static_cast<int>(spheres_.size());
+  const auto& obstacles = world_->scenario().obstacles();
+  world_->ForEachStaticNearSegment(a, b, required_m, [&](int i) {
+    if (SegmentDistance(a, b, world_->ObstaclePosition(i)) - obstacles[i].shape.BoundingRadius() <
+        reach) {
+      near->push_back(num_spheres + i);
     }
-  }
+    return true;
+  });
+  std::sort(near->begin(), near->end());
 }
 
 bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m,
@@ -99,24 +105,30 @@ bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_
   const int num_spheres = static_cast<int>(spheres_.size());
   for (int index : near) {
     if (index < num_spheres) {
-      const SphereObstacle& s = spheres_[index];
-      if ((p - s.center).norm() - s.radius_m - uav_radius_m_ < required_m) return false;
+      if (SphereClearance(static_cast<size_t>(index), p) < required_m) return false;
       continue;
     }
-    const int i = index - num_spheres;
-    if (StaticBoundAtLeast(i, p, required_m)) continue;
-    if (world_->ClearanceTo(i, p).distance_m < required_m) return false;
+    if (!StaticClears(index - num_spheres, p, required_m)) return false;
   }
   return true;
 }
 
 double ClearanceField::Clearance(const Eigen::Vector3d& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  const int num_static = world_->scenario().num_static();
-  for (int i = 0; i < num_static; ++i) best = std::min(best, world_->ClearanceTo(i, p).distance_m);
-  for (const SphereObstacle& s : spheres_) {
-    best = std::min(best, (p - s.center).norm() - s.radius_m - uav_radius_m_);
+  // The minimum of every clearance, in any order (none is NaN or −0).
+  double best = world_->MinStaticClearance(p);
+  if (!spheres_indexed_) {
+    for (size_t k = 0; k < spheres_.size(); ++k) best = std::min(best, SphereClearance(k, p));
+    return best;
   }
+  // Depth first, a subtree skipped once its box cannot beat the best so far.
+  sphere_index_.Traverse(
+      [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+        return !(geometry::SignedDistanceToBox(lo, hi, p) - uav_radius_m_ - kIndexSlackM > best);
+      },
+      [&](int k) {
+        best = std::min(best, SphereClearance(static_cast<size_t>(k), p));
+        return true;
+      });
   return best;
 }
 

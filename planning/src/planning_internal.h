@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "uavnav/core/demand.h"
+#include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/world.h"
 #include "uavnav/planning/reference_planner.h"
 
@@ -16,26 +17,40 @@ inline constexpr double kValidityMarginM = 0.002;
 /**
  * Clearance of the UAV sphere to a World's static obstacles plus some spheres. Holds pointers:
  * the world and lists must outlive it. Thread-safe (const World queries only).
+ *
+ * The static obstacles are reached through World's spatial index (World::ForEachStaticWithin,
+ * ForEachStaticNearSegment, MinStaticClearance; every one of them with the index off), the
+ * spheres through a hierarchy of their own when asked for (index_spheres, with at least
+ * kSphereIndexMin of them and the world indexed): what they rule out clears the required
+ * distance for sure, so every answer is the one of checking every obstacle.
  */
 class ClearanceField {
  public:
+  /** Fewer spheres than this are checked one by one. */
+  static constexpr size_t kSphereIndexMin = 16;
+
+  /**
+   * @param index_spheres build a hierarchy over the spheres (worth it for many queries, e.g.
+   *   a planner's run; a single query does better without).
+   */
   ClearanceField(const geometry::World* world, double uav_radius_m,
                  const std::vector<SphereObstacle>* frozen,
-                 const std::vector<SphereObstacle>* extra);
+                 const std::vector<SphereObstacle>* extra, bool index_spheres = false);
   /** Smallest surface-to-surface clearance at p, metres (+inf with no obstacles). */
   double Clearance(const Eigen::Vector3d& p) const;
   /**
    * Clearance(p) >= required_m, answered with exact queries only for the static obstacles whose
-   * bounding sphere and bounding capsule (about a cylinder's axis, a box's longest edge) are
-   * both closer than required_m (the validity check: most samples are far from most obstacles).
+   * lower bounds (World::ClearanceLowerBound, then TightClearanceLowerBound) are below
+   * required_m (the validity check: most samples are far from most obstacles).
    */
   bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m) const;
 
   /**
    * The obstacles that can matter along the segment a-b: those whose bounding sphere comes
-   * closer than required_m (plus 1e-9 m for rounding) to some point of it. Every other obstacle
-   * clears required_m at every point of the segment, so ClearanceAtLeast(p, required_m, *near)
-   * at a point p of the segment answers as ClearanceAtLeast(p, required_m). Reuses *near.
+   * closer than required_m (plus 1e-9 m for rounding) to some point of it and whose box is not
+   * ruled out by the index. Every other obstacle clears required_m at every point of the
+   * segment, so ClearanceAtLeast(p, required_m, *near) at a point p of the segment answers as
+   * ClearanceAtLeast(p, required_m). Ascending (the spheres first). Reuses *near.
    */
   void NearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double required_m,
                    std::vector<int>* near) const;
@@ -47,20 +62,18 @@ class ClearanceField {
                         const std::vector<int>& near) const;
 
  private:
-  /** Bounds of a static obstacle: its bounding sphere and a capsule that contains it. */
-  struct StaticBound {
-    Eigen::Vector3d center;
-    double bounding_radius_m = 0.0;
-    Eigen::Vector3d axis_start, axis_end;  // the capsule's axis segment
-    double capsule_radius_m = 0.0;
-  };
-  /** True when a bound alone shows that static obstacle i clears required_m at p. */
-  bool StaticBoundAtLeast(int i, const Eigen::Vector3d& p, double required_m) const;
+  /** False when static obstacle i's clearance at p is below required_m (bounds, then exact). */
+  bool StaticClears(int i, const Eigen::Vector3d& p, double required_m) const;
+  /** The clearance from p to sphere k, metres. */
+  double SphereClearance(size_t k, const Eigen::Vector3d& p) const {
+    return (p - spheres_[k].center).norm() - spheres_[k].radius_m - uav_radius_m_;
+  }
 
   const geometry::World* world_;
-  std::vector<StaticBound> statics_;
   double uav_radius_m_;
   std::vector<SphereObstacle> spheres_;
+  geometry::AabbTree sphere_index_;  // over spheres_ (ids: positions), when built
+  bool spheres_indexed_ = false;
 };
 
 }  // namespace uavnav::planning

@@ -130,7 +130,7 @@ double ReferencePlanner::PathClearance(const Path& path, const std::vector<Spher
                                        double step_m) const {
   if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
   const ClearanceField field(&impl_->world, impl_->config.uav_radius_m, &impl_->frozen_dynamic,
-                             &extra);
+                             &extra, /*index_spheres=*/true);
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : SamplePath(path, step_m))
     best = std::min(best, field.Clearance(p));
@@ -153,7 +153,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
   result.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
 
   const ClearanceField field(&impl_->world, config.uav_radius_m, &impl_->frozen_dynamic,
-                             &query.extra_obstacles);
+                             &query.extra_obstacles, /*index_spheres=*/true);
   // 2 mm above the safety distance: the clearance between checks 0.1 m apart dips < 1 mm.
   const double required = config.safety_distance_m + kValidityMarginM;
 

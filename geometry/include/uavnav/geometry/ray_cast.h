@@ -16,10 +16,12 @@
  * rotation); cylinder, the lateral quadratic in the local frame plus the two end caps.
  */
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/geometry/world.h"
 
@@ -73,6 +75,13 @@ double RayCast(const World& world, const Eigen::Vector3d& origin,
  * precomputed): build it once per episode from the static obstacles, which do not move.
  * Answers exactly what RayCastObstacle answers for each shape (the same arithmetic).
  * Const methods are thread-safe.
+ *
+ * Spatial index (DESIGN §15): FromWorld shares the World's static-obstacle hierarchy (or builds
+ * one, BuildIndex), so that a cast examines only the shapes whose world-frame box the ray (or,
+ * for CastMany, the ball of the range) reaches, in the order Add gave them: the same minimum,
+ * bit for bit, as examining every shape (set_indexed(false)), since a shape whose box lies
+ * beyond the range cannot be hit within it. Shapes added after the index was built are
+ * examined every time until BuildIndex is called again.
  */
 class RayScene {
  public:
@@ -87,6 +96,16 @@ class RayScene {
 
   /** Number of shapes. */
   int size() const { return static_cast<int>(shapes_.size()); }
+
+  /** Builds the spatial index over every shape added so far. */
+  void BuildIndex();
+  /**
+   * For tests and benchmarks: with `on` (the default), casts use the index where there is one;
+   * without it, every shape is examined. The ranges are the same bit for bit. Copies keep it.
+   */
+  void set_indexed(bool on) { indexed_ = on; }
+  /** Whether casts use the index (set_indexed). */
+  bool indexed() const { return indexed_; }
 
   /**
    * The nearest hit of one ray, t ∈ [0, max_range_m].
@@ -113,6 +132,7 @@ class RayScene {
     double radius = 0.0;
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
     double bounding_radius = 0.0;
+    Aabb box;  // world frame, for the index
   };
   // The friends are the free functions above (doxygen would take them for members here).
   /// @cond
@@ -131,7 +151,15 @@ class RayScene {
   static Eigen::Vector3d ToLocal(const Prepared& shape, const Eigen::Vector3d& origin);
   static Eigen::Vector3d DirectionToLocal(const Prepared& shape, const Eigen::Vector3d& direction);
 
+  // The shapes to examine for a cast, ascending (their order in shapes_): those the index
+  // cannot rule out by keep(lo, hi), then every shape added after it was built.
+  template <class Keep, class Buffer>
+  void Candidates(const Keep& keep, Buffer* out) const;
+
   std::vector<Prepared> shapes_;
+  std::shared_ptr<const AabbTree> index_;  // ids: positions in shapes_
+  int indexed_count_ = 0;                  // shapes_[0, indexed_count_) are in index_
+  bool indexed_ = true;
 };
 
 }  // namespace uavnav::geometry

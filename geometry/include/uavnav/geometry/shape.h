@@ -37,6 +37,11 @@ struct Shape {
 
   /** Radius of the smallest sphere about the centre that contains the shape, metres. */
   double BoundingRadius() const;
+  /**
+   * Half extents of the smallest world-frame box about the centre that contains the shape
+   * turned by `rotation` (local to world), metres.
+   */
+  Eigen::Vector3d WorldHalfExtents(const Eigen::Matrix3d& rotation) const;
 };
 
 /**

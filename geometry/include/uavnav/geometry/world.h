@@ -5,11 +5,14 @@
  */
 
 #include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/scenario.h"
 
@@ -25,6 +28,37 @@ struct ObstacleClearance {
   double distance_m = 0.0;
   /** Nearest point on the obstacle's surface, world frame. */
   Eigen::Vector3d nearest_point = Eigen::Vector3d::Zero();
+};
+
+/**
+ * Whether Worlds built from now on use the spatial index (World::set_indexed's initial value):
+ * true, unless the environment variable UAVNAV_SPATIAL_INDEX was "0" or "off" when first asked
+ * or SetSpatialIndexDefault changed it. For tests and benchmarks that compare the two paths
+ * through code that builds its own Worlds (an env, a planner); the answers are the same.
+ */
+bool SpatialIndexDefault();
+/** Sets SpatialIndexDefault() for Worlds built from now on (any thread; atomic). */
+void SetSpatialIndexDefault(bool on);
+
+/**
+ * A non-owning reference to a callable `bool(int obstacle)` (false: stop visiting), cheap to
+ * pass by value. The callable must outlive the call it is passed to.
+ */
+class ObstacleVisitor {
+ public:
+  /** Refers to `f` (a lambda, a function object). */
+  template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, ObstacleVisitor>>>
+  ObstacleVisitor(F&& f)  // NOLINT(google-explicit-constructor): passed as a lambda
+      : object_(const_cast<void*>(static_cast<const void*>(std::addressof(f)))),
+        call_([](void* object, int i) {
+          return static_cast<bool>((*static_cast<std::remove_reference_t<F>*>(object))(i));
+        }) {}
+  /** Calls the callable on obstacle i; false asks the visiting query to stop. */
+  bool operator()(int i) const { return call_(object_, i); }
+
+ private:
+  void* object_;
+  bool (*call_)(void*, int);
 };
 
 /**
@@ -45,6 +79,16 @@ struct ObstacleClearance {
  * exceeds the k-th clearance found so far is skipped. Answers are bit-identical to computing
  * every clearance (set_exhaustive(true), kept for tests and benchmarks), ties included
  * (active() order).
+ *
+ * Spatial index (DESIGN §15): two static bounding-volume hierarchies (AabbTree) per Scenario,
+ * shared like the FCL shapes: one over the static obstacles' world-frame boxes, one over the
+ * dynamic pool, each moving obstacle by the box of its sweep sphere grown by its bounding
+ * radius (every place its shape can be, at any time and phase), so that nothing is rebuilt per
+ * SetTime and a query's cost follows the obstacles near it, not their number. NearestK and
+ * MinClearance(At) then visit tree nodes and obstacles smallest bound first (a node's bound:
+ * the signed distance to its box less the UAV radius and 2 µm) with the same staged bounds and
+ * tie rule as above; ForEachWithin, the static-obstacle queries and RayScene visit only what a
+ * box test cannot rule out. The answers are bit-identical with the index off (set_indexed).
  *
  * Obstacles whose trajectory is static are posed once at construction. A moving obstacle's
  * bound starts from the sphere containing its whole motion (Trajectory::SweepRadius), so that
@@ -147,6 +191,51 @@ class World {
                 ObstacleClearance* moving, int* num_moving) const;
 
   /**
+   * Visits, in active() order, every active obstacle i with SweepLowerBound(i, p,
+   * extrapolation_s) < range_m: every other active obstacle keeps clearance ≥ range_m from a
+   * UAV at p wherever its trajectory puts it (with extrapolation_s > 0: also when its centre is
+   * moved on at its velocity for up to extrapolation_s seconds, as SweepLowerBound). What a
+   * caller walking active() and skipping by SweepLowerBound would visit, in the same order,
+   * without walking every obstacle (with the index). Stops when `visit` returns false.
+   * @param range_m metres (any value; +inf visits every active obstacle).
+   * @param extrapolation_s seconds, ≥ 0 (a negative value is taken as 0 for the index's reach).
+   */
+  void ForEachWithin(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
+                     ObstacleVisitor visit) const;
+  /** ForEachWithin's obstacles into *out (cleared first; its storage is reused), active() order. */
+  void CandidatesNear(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
+                      std::vector<int>* out) const;
+
+  /**
+   * Visits, in active() order, every active obstacle (only the static ones with static_only)
+   * that may meet the ray origin + t·direction at some t ∈ [0, max_range_m], wherever its
+   * trajectory puts it; no other one can (with the index: its box is missed; without it every
+   * one is visited). Stops when `visit` returns false. direction: any finite vector.
+   */
+  void ForEachOnRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                    double max_range_m, bool static_only, ObstacleVisitor visit) const;
+
+  /**
+   * Smallest clearance from the UAV sphere at p to the scenario's static obstacles (the first
+   * Scenario::num_static() entries, always active), metres; +inf with none. Bit for bit the
+   * minimum over them of ClearanceTo(i, p).distance_m.
+   */
+  double MinStaticClearance(const Eigen::Vector3d& p) const;
+  /**
+   * Visits every static obstacle that may have ClearanceTo(i, p).distance_m < range_m; every
+   * static obstacle not visited has clearance > range_m at p. In no promised order (the index's;
+   * ascending without it, when every static obstacle is visited). Stops when `visit` returns
+   * false.
+   */
+  void ForEachStaticWithin(const Eigen::Vector3d& p, double range_m, ObstacleVisitor visit) const;
+  /**
+   * As ForEachStaticWithin for the segment a–b: every static obstacle not visited has clearance
+   * > range_m at every point of the segment.
+   */
+  void ForEachStaticNearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                double range_m, ObstacleVisitor visit) const;
+
+  /**
    * A lower bound on ClearanceToAtCenter(i, p, center).distance_m, metres, at a small fraction
    * of its cost: the larger signed distance from p to the sphere about the centre that bounds
    * the shape and to the shape's world-frame bounding box, less the UAV radius and 1 µm.
@@ -186,6 +275,20 @@ class World {
   void set_exhaustive(bool on) { exhaustive_ = on; }
   /** Whether queries compute every exact clearance (set_exhaustive). */
   bool exhaustive() const { return exhaustive_; }
+  /**
+   * For tests and benchmarks: with `on` (the default: SpatialIndexDefault()), the queries use
+   * the spatial index; without it, they walk every active obstacle with the culling bounds, as
+   * before the index existed. set_exhaustive(true) overrides both. The answers are the same
+   * bit for bit either way. Copies keep the setting.
+   */
+  void set_indexed(bool on) { indexed_ = on; }
+  /** Whether queries use the spatial index (set_indexed). */
+  bool indexed() const { return indexed_; }
+  /**
+   * The static obstacles' bounding-volume hierarchy (ids: obstacle indices, boxes: world-frame
+   * bounds), shared by every World on the scenario; null when !indexed().
+   */
+  std::shared_ptr<const AabbTree> static_index() const;
 
  private:
   struct Impl;
@@ -199,11 +302,17 @@ class World {
   // Moving obstacles at time t.
   void CulledNearestK(const Eigen::Vector3d& p, double t, int k, ObstacleClearance* all,
                       int* num_all, ObstacleClearance* moving, int* num_moving) const;
+  // The same answer from the spatial index: tree nodes and obstacles smallest bound first; with
+  // static_only, over the static obstacles alone (`moving` must then be null).
+  void IndexedNearestK(const Eigen::Vector3d& p, double t, int k, bool static_only,
+                       ObstacleClearance* all, int* num_all, ObstacleClearance* moving,
+                       int* num_moving) const;
 
   std::shared_ptr<const Scenario> scenario_;
   double uav_radius_ = 0.0;
   double time_ = 0.0;
   bool exhaustive_ = false;
+  bool indexed_ = SpatialIndexDefault();
   double speed_scale_ = 1.0;      // SetObstacleSpeedScale's factors since SetEpisode
   double max_speed_bound_ = 0.0;  // over the active obstacles, speed_scale_ applied
   std::vector<int> active_;
