@@ -229,7 +229,7 @@ double RayScene::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dire
                       double max_range_m) const {
   CheckRay("RayScene::Cast", origin, direction, max_range_m);
   double best = max_range_m;
-  if (!index_ || !indexed_) {
+  if (!UsesIndex()) {
     for (const Prepared& s : shapes_) best = std::min(best, Hit(s, origin, direction));
     return best;
   }
@@ -261,7 +261,7 @@ void RayScene::CastMany(const Eigen::Vector3d& origin,
       ranges_out[j] = std::min(ranges_out[j], HitLocal(s, q, DirectionToLocal(s, directions[j])));
     }
   };
-  if (!index_ || !indexed_) {
+  if (!UsesIndex()) {
     for (const Prepared& s : shapes_) cast(s);
     return;
   }

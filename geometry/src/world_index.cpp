@@ -25,38 +25,6 @@ std::atomic<bool>& IndexDefault() {
   return on;
 }
 
-// One entry of the best-first search: a tree node (by its box) or an active obstacle (by its
-// staged bound), smallest bound first.
-struct Entry {
-  double bound;
-  int index;    // node index in its tree, or the obstacle's rank in active()
-  char tree;    // 0 static, 1 dynamic (nodes only)
-  bool is_node;
-  Stage stage;  // obstacles only
-  Eigen::Vector3d center;  // a moving obstacle's centre once evaluated
-};
-
-// A binary heap of Entries in a SmallBuffer, smallest bound on top.
-class EntryHeap {
- public:
-  void Push(const Entry& e) {
-    entries_.push_back(e);
-    std::push_heap(entries_.begin(), entries_.end(), Later);
-  }
-  const Entry& Top() { return entries_[0]; }
-  Entry Pop() {
-    std::pop_heap(entries_.begin(), entries_.end(), Later);
-    const Entry e = entries_[entries_.size() - 1];
-    entries_.pop_back();
-    return e;
-  }
-  bool empty() const { return entries_.empty(); }
-
- private:
-  static bool Later(const Entry& a, const Entry& b) { return a.bound > b.bound; }
-  SmallBuffer<Entry, 48> entries_;
-};
-
 }  // namespace
 
 bool SpatialIndexDefault() { return IndexDefault().load(std::memory_order_relaxed); }
@@ -77,69 +45,72 @@ void World::IndexedNearestK(const Eigen::Vector3d& p, double t, int k, bool stat
   // A node's box holds every shape of its subtree wherever it can be: its signed distance less
   // the UAV radius bounds their clearances (and the staged bounds below), with 1 µm more slack.
   const double node_reach = reach + kBoundSlackM;
-  const auto node_entry = [&](int tree, int node) {
-    const AabbTree::Node& n = trees[tree]->nodes()[node];
-    return Entry{SignedDistanceToBox(n.lo, n.hi, p) - node_reach, node, static_cast<char>(tree),
-                 true, Stage::kSweep, Eigen::Vector3d::Zero()};
+  // An obstacle or a subtree is needed while its bound does not exceed the k-th clearance found
+  // so far of a list it could enter (the static tree feeds only the full list); the lists only
+  // shrink these limits, so what one rules out stays out.
+  const auto limit = [&](bool dynamic) {
+    const double for_all = KthDistance(all, *num_all, k);
+    return dynamic && moving ? std::max(for_all, KthDistance(moving, *num_moving, k)) : for_all;
   };
-  EntryHeap heap;
-  for (int tree = 0; tree < (static_only ? 1 : 2); ++tree) {
-    if (!trees[tree]->empty()) heap.Push(node_entry(tree, 0));
-  }
-  // Best first, as CulledNearestK: an entry is needed while its bound does not exceed the k-th
-  // clearance found so far of a list it could enter; the bounds popped ascend, so once neither
-  // list can take one, none can.
-  while (!heap.empty()) {
-    const Entry& top = heap.Top();
-    const bool for_all = !(top.bound > KthDistance(all, *num_all, k));
-    const bool for_moving = moving && !(top.bound > KthDistance(moving, *num_moving, k));
-    if (!for_all && !for_moving) break;
-    Entry e = heap.Pop();
-    if (e.is_node) {
-      // The static tree holds no dynamic obstacle: only the full list can take from it.
-      if (!for_all && e.tree == 0) continue;
-      const AabbTree& tree = *trees[static_cast<int>(e.tree)];
-      const AabbTree::Node& node = tree.nodes()[e.index];
+  const auto exact = [&](int i, const Eigen::Vector3d& center) {
+    const ObstacleClearance c = posed_[i] ? Query(i, p, centers_[i], impl_->poses[i])
+                                          : ClearanceToAtCenter(i, p, center);
+    InsertRanked(c, rank_, k, all, num_all);
+    if (moving && obstacles[i].dynamic) InsertRanked(c, rank_, k, moving, num_moving);
+  };
+  // Depth first, the nearer child first; at a leaf each obstacle's bound is made tighter only
+  // while it can still matter (sweep or cheap, then analytic, then exact), as CulledNearestK.
+  struct Pending {
+    double bound;
+    int node;
+  };
+  for (int tree_index = 0; tree_index < (static_only ? 1 : 2); ++tree_index) {
+    const AabbTree& tree = *trees[tree_index];
+    if (tree.empty()) continue;
+    const bool dynamic = tree_index == 1;
+    const auto& nodes = tree.nodes();
+    const auto node_bound = [&](int node) {
+      return SignedDistanceToBox(nodes[node].lo, nodes[node].hi, p) - node_reach;
+    };
+    Pending stack[AabbTree::kMaxDepth];
+    int top = 0;
+    stack[top++] = {node_bound(0), 0};
+    while (top > 0) {
+      const Pending pending = stack[--top];
+      if (pending.bound > limit(dynamic)) continue;
+      const AabbTree::Node& node = nodes[pending.node];
       if (node.count == 0) {
-        heap.Push(node_entry(e.tree, node.begin));
-        heap.Push(node_entry(e.tree, node.begin + 1));
+        Pending near{node_bound(node.begin), node.begin};
+        Pending far{node_bound(node.begin + 1), node.begin + 1};
+        if (far.bound < near.bound) std::swap(near, far);
+        const double now = limit(dynamic);
+        if (!(far.bound > now)) stack[top++] = far;
+        if (!(near.bound > now)) stack[top++] = near;
         continue;
       }
       for (int item = node.begin; item < node.begin + node.count; ++item) {
         const int i = tree.items()[item];
-        const int rank = rank_[i];
-        if (rank < 0) continue;  // not in this episode
+        if (rank_[i] < 0) continue;  // not in this episode
+        const bool sphere = geometry.shape[i].type == ShapeType::kSphere;
         if (posed_[i]) {
-          const Stage stage =
-              geometry.shape[i].type == ShapeType::kSphere ? Stage::kTight : Stage::kCheap;
-          heap.Push({ShapeDistanceLowerBound(geometry, i, p - centers_[i]) - reach, rank, 0,
-                     false, stage, centers_[i]});
-        } else {
-          heap.Push({SweepDistanceLowerBound(geometry, i, p, 0.0) - reach, rank, 0, false,
-                     Stage::kSweep, Eigen::Vector3d::Zero()});
+          const Eigen::Vector3d d = p - centers_[i];
+          if (ShapeDistanceLowerBound(geometry, i, d) - reach > limit(dynamic)) continue;
+          if (!sphere && ShapeSignedDistance(geometry, i, d) - reach > limit(dynamic)) continue;
+          exact(i, centers_[i]);
+          continue;
         }
+        if (SweepDistanceLowerBound(geometry, i, p, 0.0) - reach > limit(dynamic)) continue;
+        const Eigen::Vector3d center = trajectories_[i].Position(t);
+        if (ShapeSignedDistance(geometry, i, p - center) - reach > limit(dynamic)) continue;
+        exact(i, center);
       }
-      continue;
     }
-    const int i = active_[e.index];
-    if (!for_all && !obstacles[i].dynamic) continue;
-    if (e.stage != Stage::kTight) {
-      if (e.stage == Stage::kSweep) e.center = trajectories_[i].Position(t);
-      e.bound = ShapeSignedDistance(geometry, i, p - e.center) - reach;
-      e.stage = Stage::kTight;
-      heap.Push(e);
-      continue;
-    }
-    const ObstacleClearance exact = posed_[i] ? Query(i, p, centers_[i], impl_->poses[i])
-                                              : ClearanceToAtCenter(i, p, e.center);
-    InsertRanked(exact, rank_, k, all, num_all);
-    if (moving && obstacles[i].dynamic) InsertRanked(exact, rank_, k, moving, num_moving);
   }
 }
 
 void World::ForEachWithin(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
                           ObstacleVisitor visit) const {
-  if (!indexed_ || exhaustive_) {
+  if (!UsesIndex(active_.size())) {
     for (int i : active_) {
       if (SweepLowerBound(i, p, extrapolation_s) < range_m && !visit(i)) return;
     }
@@ -178,7 +149,7 @@ void World::CandidatesNear(const Eigen::Vector3d& p, double range_m, double extr
 void World::ForEachOnRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                          double max_range_m, bool static_only, ObstacleVisitor visit) const {
   const auto& obstacles = scenario_->obstacles();
-  if (!indexed_ || exhaustive_) {
+  if (!UsesIndex(active_.size())) {
     for (int i : active_) {
       if (static_only && obstacles[i].dynamic) continue;
       if (!visit(i)) return;
@@ -222,7 +193,7 @@ double World::MinStaticClearance(const Eigen::Vector3d& p) const {
 
 void World::ForEachStaticWithin(const Eigen::Vector3d& p, double range_m,
                                 ObstacleVisitor visit) const {
-  if (!indexed_ || exhaustive_) {
+  if (!UsesIndex(scenario_->num_static())) {
     for (int i = 0; i < scenario_->num_static(); ++i) {
       if (!visit(i)) return;
     }
@@ -233,7 +204,7 @@ void World::ForEachStaticWithin(const Eigen::Vector3d& p, double range_m,
 
 void World::ForEachStaticNearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                      double range_m, ObstacleVisitor visit) const {
-  if (!indexed_ || exhaustive_) {
+  if (!UsesIndex(scenario_->num_static())) {
     for (int i = 0; i < scenario_->num_static(); ++i) {
       if (!visit(i)) return;
     }

@@ -102,7 +102,7 @@ double World::MinClearanceAt(const Eigen::Vector3d& p, double t) const {
   }
   ObstacleClearance nearest;
   int n = 0;
-  if (indexed_) {
+  if (UsesIndex(active_.size())) {
     IndexedNearestK(p, t, 1, false, &nearest, &n, nullptr, nullptr);
   } else {
     CulledNearestK(p, t, 1, &nearest, &n, nullptr, nullptr);
@@ -117,7 +117,7 @@ int World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* out) con
     for (int i : active_) InsertInOrder(ClearanceTo(i, p), k, out, &n);
     return n;
   }
-  if (indexed_) {
+  if (UsesIndex(active_.size())) {
     IndexedNearestK(p, time_, k, false, out, &n, nullptr, nullptr);
   } else {
     CulledNearestK(p, time_, k, out, &n, nullptr, nullptr);
@@ -139,7 +139,7 @@ void World::NearestK(const Eigen::Vector3d& p, int k, ObstacleClearance* all, in
     }
     return;
   }
-  if (indexed_) {
+  if (UsesIndex(active_.size())) {
     IndexedNearestK(p, time_, k, false, all, num_all, moving, num_moving);
   } else {
     CulledNearestK(p, time_, k, all, num_all, moving, num_moving);

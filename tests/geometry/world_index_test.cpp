@@ -330,8 +330,9 @@ TEST_CASE("Flights through a large map answer alike with and without the index, 
 
 TEST_CASE("Equal clearances keep the active order with the index", "[world][index]") {
   // Two spheres mirrored about p at the same clearance to the bit, the moving pair (listed
-  // after the statics) at it too: the lists follow active() order.
-  const auto scenario = std::make_shared<const Scenario>(Scenario::FromYaml(R"(
+  // after the statics) at it too: the lists follow active() order. 60 small spheres far away
+  // make it a map the index serves (World::kIndexMinObstacles).
+  std::string yaml = R"(
 name: ties
 bounds: {min: [0, 0, 0], max: [60, 60, 30]}
 start: [5, 5, 5]
@@ -341,13 +342,20 @@ static_obstacles:
   - {name: west, shape: sphere, radius: 2, position: [25, 30, 10]}
   - {name: far, shape: box, size: [1, 1, 1], position: [50, 10, 10]}
   - {name: box_n, shape: box, size: [2, 2, 2], position: [30, 36.5, 10]}
-dynamic_obstacles:
+)";
+  for (int k = 0; k < 60; ++k) {
+    yaml += "  - {name: pad" + std::to_string(k) + ", shape: sphere, radius: 0.25, position: [" +
+            std::to_string(k) + ", 59, 29]}\n";
+  }
+  yaml += R"(dynamic_obstacles:
   - {name: north, shape: sphere, radius: 1, trajectory: {type: static, position: [30, 34, 10]}}
   - {name: south, shape: sphere, radius: 1, trajectory: {type: static, position: [30, 26, 10]}}
-)",
-                                                                               "ties.yaml"));
+)";
+  const auto scenario = std::make_shared<const Scenario>(Scenario::FromYaml(yaml, "ties.yaml"));
   World indexed(scenario, 0.5);
   REQUIRE(indexed.indexed());
+  REQUIRE(static_cast<int>(indexed.active().size()) >= World::kIndexMinObstacles);
+  const int north = scenario->num_static(), south = north + 1;
   const Eigen::Vector3d p(30, 30, 10);
   ObstacleClearance all[5], moving[5];
   int n_all = 0, n_moving = 0;
@@ -355,14 +363,16 @@ dynamic_obstacles:
   REQUIRE(n_all == 5);
   REQUIRE(n_moving == 2);
   // east, west, north, south at 2.5 m (in active() order), then box_n at 5.5 − 0.5 = 5 m.
-  const std::vector<std::string> order = {"east", "west", "north", "south", "box_n"};
-  for (int k = 0; k < 5; ++k) CHECK(scenario->obstacles()[all[k].obstacle].name == order[k]);
+  const std::vector<int> order = {0, 1, north, south, 3};
+  for (int k = 0; k < 5; ++k) CHECK(all[k].obstacle == order[k]);
   CHECK(all[3].distance_m == 2.5);
-  CHECK(scenario->obstacles()[moving[0].obstacle].name == "north");
+  CHECK(moving[0].obstacle == north);
+  ObstacleClearance first;
+  REQUIRE(indexed.NearestK(p, 1, &first) == 1);
+  CHECK(first.obstacle == 0);
   std::vector<int> near;
   indexed.CandidatesNear(p, 2.6, 0.0, &near);
-  REQUIRE(near.size() == 4);
-  CHECK(near == std::vector<int>{0, 1, 4, 5});
+  CHECK(near == std::vector<int>{0, 1, north, south});
 }
 
 TEST_CASE("The index switch: the default, copies, and the process-wide default",

@@ -82,6 +82,11 @@ class AabbTree {
  public:
   /** At most this many boxes in a leaf. */
   static constexpr int kLeafSize = 4;
+  /**
+   * Room a depth-first traversal's stack needs: it holds at most depth + 1 nodes, and a median
+   * split keeps the depth at ⌈log2(n / kLeafSize)⌉ + 1, far below this for any int-indexed set.
+   */
+  static constexpr int kMaxDepth = 72;
 
   /** One node: the union of its boxes, and where its children or items are. */
   struct Node {
@@ -188,9 +193,6 @@ class AabbTree {
   }
 
  private:
-  // The traversal stack holds at most depth + 1 nodes; a median split keeps the depth at
-  // ⌈log2(n / kLeafSize)⌉ + 1, far below this for any int-indexed set.
-  static constexpr int kMaxDepth = 72;
   // Makes nodes_[self] over order[begin, end) and, below it, its subtree.
   void Build(int self, std::vector<int>* order, int begin, int end, const std::vector<Aabb>& boxes,
              const std::vector<int>& ids);

@@ -81,7 +81,8 @@ double RayCast(const World& world, const Eigen::Vector3d& origin,
  * for CastMany, the ball of the range) reaches, in the order Add gave them: the same minimum,
  * bit for bit, as examining every shape (set_indexed(false)), since a shape whose box lies
  * beyond the range cannot be hit within it. Shapes added after the index was built are
- * examined every time until BuildIndex is called again.
+ * examined every time until BuildIndex is called again; scenes of fewer than
+ * World::kIndexMinObstacles shapes examine every shape.
  */
 class RayScene {
  public:
@@ -155,6 +156,11 @@ class RayScene {
   // cannot rule out by keep(lo, hi), then every shape added after it was built.
   template <class Keep, class Buffer>
   void Candidates(const Keep& keep, Buffer* out) const;
+  // Whether casts go through the index: one is there, it is on, and there are at least
+  // World::kIndexMinObstacles shapes (fewer are faster to examine one by one).
+  bool UsesIndex() const {
+    return index_ && indexed_ && size() >= World::kIndexMinObstacles;
+  }
 
   std::vector<Prepared> shapes_;
   std::shared_ptr<const AabbTree> index_;  // ids: positions in shapes_

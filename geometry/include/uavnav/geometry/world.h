@@ -99,6 +99,13 @@ class ObstacleVisitor {
 class World {
  public:
   /**
+   * With fewer active obstacles than this (static ones for the static-obstacle queries), the
+   * queries walk them all even when indexed(): faster there (bench/index_bench.cpp,
+   * BM_WorldNearestK: the crossover lies between 32 and 64 obstacles). The answers are the same.
+   */
+  static constexpr int kIndexMinObstacles = 48;
+
+  /**
    * @param scenario the obstacles; shared, never modified.
    * @param uav_radius_m radius of the UAV sphere (0 for a point query), metres.
    * @throws ConfigError if uav_radius_m is negative or not finite.
@@ -292,6 +299,10 @@ class World {
 
  private:
   struct Impl;
+  // Whether a query over n obstacles goes through the index.
+  bool UsesIndex(size_t n) const {
+    return indexed_ && !exhaustive_ && n >= static_cast<size_t>(kIndexMinObstacles);
+  }
   // One FCL query against obstacle i centred at `center` with that pose (fcl::Transform3d).
   ObstacleClearance Query(int i, const Eigen::Vector3d& p, const Eigen::Vector3d& center,
                           const Eigen::Isometry3d& pose) const;

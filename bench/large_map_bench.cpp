@@ -1,0 +1,237 @@
+// Cost against the map (DESIGN §8, §15; issue 33): seeded maps of N static and M moving
+// obstacles (geometry::RandomMapScenario: boxes, cylinders and spheres over a 0.5–1.4 km
+// square, moving spheres on the six trajectory kinds, a 250 m mission across the middle),
+// N ∈ {10, 100, 1000, 5000}, M ∈ {10, 100, 500}, with the spatial index (index:1) and without
+// it (index:0, geometry::SetSpatialIndexDefault(false) while the env, the planners and the
+// ray scene are built: the culled walk over every obstacle of before). Every method flies the
+// navigator's env (configs/env/navigator.yaml with navigator_sac.ckpt's settings: egocentric
+// observation with 34 rays, 0.5 s decisions over 0.1 s physics); an iteration is one decision
+// (action_repeat = 5 physics steps), episode resets excluded (PauseTiming).
+//
+//   BM_LargeEnvStep            UavNavEnv::Step of the straight-to-goal action
+//   BM_LargeSupervisedStep     the same through SafetySupervisor::Step (default config)
+//   BM_LargeRayCast            one set of the 34 rays (RayScene::CastMany, 15 m, static
+//                              obstacles) from 256 seeded points near the mission line
+//   BM_LargeNavigatorDecision  the navigator's decision: its policy on the observation
+//                              (PolicyController, models/navigator_sac.ckpt, deterministic), the
+//                              supervisor and one env step (which makes the next observation)
+//   BM_LargeTrackerDecision    the RRT* tracker's decision (MakeBaselineController
+//                              "rrtstar_tracker", replans included) with the supervisor
+//   BM_LargeEnvMemory          heap and VmRSS growth of one env on a 5000 + 500 map (scenario,
+//                              World, FCL shapes, index, env, one Reset); run it alone:
+//                              --benchmark_filter=BM_LargeEnvMemory
+//
+// scripts/bench_large runs them pinned and plots docs/speed_large_maps.png (docs/speed.md).
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "uavnav/core/random.h"
+#include "uavnav/geometry/random_map.h"
+#include "uavnav/geometry/ray_cast.h"
+#include "uavnav/geometry/world.h"
+#include "uavnav/hybrid/baseline_controllers.h"
+#include "uavnav/hybrid/checkpoint_env.h"
+#include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/env_config.h"
+#include "uavnav/hybrid/policy_controller.h"
+#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/uav_nav_env.h"
+
+namespace {
+
+using namespace uavnav;
+
+constexpr const char* kNavigator = UAVNAV_SOURCE_DIR "/models/navigator_sac.ckpt";
+
+// The map of N static and M moving obstacles (seed 33), built once per process.
+std::shared_ptr<const geometry::Scenario> LargeMap(int num_static, int num_moving) {
+  static std::map<std::pair<int, int>, std::shared_ptr<const geometry::Scenario>> maps;
+  auto& map = maps[{num_static, num_moving}];
+  if (!map) {
+    geometry::RandomMapSpec spec;
+    spec.num_static = num_static;
+    spec.num_moving = num_moving;
+    spec.seed = 33;
+    map = geometry::RandomMapScenario(spec);
+  }
+  return map;
+}
+
+// The navigator's env settings: its env file with the checkpoint's recorded ones applied.
+hybrid::EnvConfig NavigatorEnv(const hybrid::PolicyController& navigator) {
+  return hybrid::ApplyEnvMetadata(
+      hybrid::LoadEnvConfig(UAVNAV_SOURCE_DIR "/configs/env/navigator.yaml"), navigator.metadata());
+}
+
+// Sets the default of geometry::SpatialIndexDefault for what is built in its lifetime.
+class IndexScope {
+ public:
+  explicit IndexScope(bool on) : before_(geometry::SpatialIndexDefault()) {
+    geometry::SetSpatialIndexDefault(on);
+  }
+  ~IndexScope() { geometry::SetSpatialIndexDefault(before_); }
+
+ private:
+  bool before_;
+};
+
+struct Args {
+  int num_static, num_moving;
+  bool indexed;
+  explicit Args(const benchmark::State& state)
+      : num_static(static_cast<int>(state.range(0))),
+        num_moving(static_cast<int>(state.range(1))),
+        indexed(state.range(2) != 0) {}
+};
+
+// Flies decisions of `controller` (with the supervisor when given) until the benchmark stops;
+// an episode that ends is followed, untimed, by the next seed's.
+void FlyDecisions(benchmark::State& state, hybrid::UavNavEnv& env, hybrid::Controller& controller,
+                  hybrid::SafetySupervisor* supervisor) {
+  uint64_t seed = 0;
+  const auto reset = [&] {
+    policy::Observation obs = env.Reset(seed);
+    controller.Reset(env, seed);
+    if (supervisor) supervisor->Reset();
+    ++seed;
+    return obs;
+  };
+  policy::Observation obs = reset();
+  int64_t decisions = 0;
+  for (auto _ : state) {
+    if (!env.running()) {
+      state.PauseTiming();
+      obs = reset();
+      state.ResumeTiming();
+    }
+    const policy::Action a = controller.Act(env, obs);
+    obs = supervisor ? supervisor->Step(env, a).observation : env.Step(a).observation;
+    benchmark::DoNotOptimize(obs.data());
+    ++decisions;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["episodes"] = static_cast<double>(seed);
+  state.counters["indexed"] = env.world().indexed() ? 1 : 0;
+  if (supervisor && supervisor->stats().steps > 0) {
+    state.counters["supervised_fraction"] =
+        static_cast<double>(supervisor->stats().supervised_steps) / supervisor->stats().steps;
+  }
+}
+
+void RunStraight(benchmark::State& state, bool supervised) {
+  const Args args(state);
+  const IndexScope scope(args.indexed);
+  const hybrid::PolicyController navigator(kNavigator);
+  const auto scenario = LargeMap(args.num_static, args.num_moving);
+  hybrid::UavNavEnv env(scenario, NavigatorEnv(navigator));
+  hybrid::StraightController straight;
+  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
+  FlyDecisions(state, env, straight, supervised ? &supervisor : nullptr);
+}
+
+void BM_LargeEnvStep(benchmark::State& state) { RunStraight(state, false); }
+void BM_LargeSupervisedStep(benchmark::State& state) { RunStraight(state, true); }
+
+void BM_LargeNavigatorDecision(benchmark::State& state) {
+  const Args args(state);
+  const IndexScope scope(args.indexed);
+  hybrid::PolicyController navigator(kNavigator);
+  hybrid::UavNavEnv env(LargeMap(args.num_static, args.num_moving), NavigatorEnv(navigator));
+  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
+  FlyDecisions(state, env, navigator, &supervisor);
+}
+
+void BM_LargeTrackerDecision(benchmark::State& state) {
+  const Args args(state);
+  const IndexScope scope(args.indexed);
+  const hybrid::PolicyController navigator(kNavigator);
+  const auto scenario = LargeMap(args.num_static, args.num_moving);
+  const hybrid::EnvConfig config = NavigatorEnv(navigator);
+  hybrid::UavNavEnv env(scenario, config);
+  const std::unique_ptr<hybrid::Controller> tracker =
+      hybrid::MakeBaselineController("rrtstar_tracker", scenario, config);
+  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
+  FlyDecisions(state, env, *tracker, &supervisor);
+}
+
+void BM_LargeRayCast(benchmark::State& state) {
+  const Args args(state);
+  const IndexScope scope(args.indexed);
+  const auto scenario = LargeMap(args.num_static, args.num_moving);
+  const geometry::World world(scenario, 0.3);
+  const geometry::RayScene scene = geometry::RayScene::FromWorld(world, geometry::RayTargets::kStatic);
+  // Points within 10 m of the mission line (where the flights go), seeded.
+  std::vector<Eigen::Vector3d> points;
+  core::Rng rng(2024);
+  for (int k = 0; k < 256; ++k) {
+    const Eigen::Vector3d on = scenario->start() + rng.Uniform() * (scenario->goal() - scenario->start());
+    points.push_back(on + Eigen::Vector3d(rng.Uniform(-10, 10), rng.Uniform(-10, 10),
+                                          rng.Uniform(-5, 5)));
+  }
+  const std::vector<Eigen::Vector3d>& directions = hybrid::UavNavEnv::RayDirections();
+  std::vector<double> ranges(directions.size());
+  size_t next = 0;
+  for (auto _ : state) {
+    scene.CastMany(points[next], directions, 15.0, ranges.data());
+    benchmark::DoNotOptimize(ranges.data());
+    next = (next + 1) & 255;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["indexed"] = scene.indexed() ? 1 : 0;
+}
+
+void LargeArgs(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{10, 100, 1000, 5000}, {10, 100, 500}, {0, 1}})->ArgNames({"N", "M", "index"});
+}
+BENCHMARK(BM_LargeEnvStep)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeSupervisedStep)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeRayCast)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeNavigatorDecision)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeTrackerDecision)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+
+// The process's resident set, kB (/proc/self/status VmRSS).
+double ResidentKb() {
+  FILE* status = std::fopen("/proc/self/status", "r");
+  if (!status) return -1;
+  char line[256];
+  double kb = -1;
+  while (std::fgets(line, sizeof(line), status)) {
+    if (std::strncmp(line, "VmRSS:", 6) == 0) kb = std::atof(line + 6);
+  }
+  std::fclose(status);
+  return kb;
+}
+
+void BM_LargeEnvMemory(benchmark::State& state) {
+  const hybrid::PolicyController navigator(kNavigator);
+  const hybrid::EnvConfig config = NavigatorEnv(navigator);
+  for (auto _ : state) {
+    const double rss0 = ResidentKb();
+    const size_t heap0 = mallinfo2().uordblks;
+    geometry::RandomMapSpec spec;
+    spec.num_static = 5000;
+    spec.num_moving = 500;
+    spec.seed = 34;  // not the cached maps: built here
+    const auto scenario = geometry::RandomMapScenario(spec);
+    const size_t heap1 = mallinfo2().uordblks;
+    hybrid::UavNavEnv env(scenario, config);
+    env.Reset(0);
+    const size_t heap2 = mallinfo2().uordblks;
+    const double rss2 = ResidentKb();
+    state.counters["scenario_heap_MB"] = (heap1 - heap0) / 1e6;
+    state.counters["env_heap_MB"] = (heap2 - heap1) / 1e6;
+    state.counters["total_heap_MB"] = (heap2 - heap0) / 1e6;
+    state.counters["rss_growth_MB"] = (rss2 - rss0) / 1e3;
+  }
+}
+BENCHMARK(BM_LargeEnvMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
