@@ -6,7 +6,9 @@
 // ray scene are built: the culled walk over every obstacle of before). Every method flies the
 // navigator's env (configs/env/navigator.yaml with navigator_sac.ckpt's settings: egocentric
 // observation with 34 rays, 0.5 s decisions over 0.1 s physics); an iteration is one decision
-// (action_repeat = 5 physics steps), episode resets excluded (PauseTiming).
+// (action_repeat = 5 physics steps), episode resets excluded (PauseTiming). The flights run a
+// fixed number of decisions from seed 0 on (2000, the tracker 1000: about 4 and 2 episodes),
+// so that every repetition, and index on and off, time the very same decisions.
 //
 //   BM_LargeEnvStep            UavNavEnv::Step of the straight-to-goal action
 //   BM_LargeSupervisedStep     the same through SafetySupervisor::Step (default config)
@@ -191,11 +193,17 @@ void BM_LargeRayCast(benchmark::State& state) {
 void LargeArgs(benchmark::internal::Benchmark* b) {
   b->ArgsProduct({{10, 100, 1000, 5000}, {10, 100, 500}, {0, 1}})->ArgNames({"N", "M", "index"});
 }
-BENCHMARK(BM_LargeEnvStep)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LargeSupervisedStep)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeEnvStep)->Apply(LargeArgs)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeSupervisedStep)->Apply(LargeArgs)->Iterations(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LargeRayCast)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LargeNavigatorDecision)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_LargeTrackerDecision)->Apply(LargeArgs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeNavigatorDecision)
+    ->Apply(LargeArgs)
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LargeTrackerDecision)
+    ->Apply(LargeArgs)
+    ->Iterations(1000)
+    ->Unit(benchmark::kMicrosecond);
 
 // The process's resident set, kB (/proc/self/status VmRSS).
 double ResidentKb() {
@@ -210,21 +218,27 @@ double ResidentKb() {
   return kb;
 }
 
+// Bytes the allocator has handed out and not got back (small blocks and mmapped ones).
+double HeapInUseBytes() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd);
+}
+
 void BM_LargeEnvMemory(benchmark::State& state) {
   const hybrid::PolicyController navigator(kNavigator);
   const hybrid::EnvConfig config = NavigatorEnv(navigator);
   for (auto _ : state) {
     const double rss0 = ResidentKb();
-    const size_t heap0 = mallinfo2().uordblks;
+    const double heap0 = HeapInUseBytes();
     geometry::RandomMapSpec spec;
     spec.num_static = 5000;
     spec.num_moving = 500;
     spec.seed = 34;  // not the cached maps: built here
     const auto scenario = geometry::RandomMapScenario(spec);
-    const size_t heap1 = mallinfo2().uordblks;
+    const double heap1 = HeapInUseBytes();
     hybrid::UavNavEnv env(scenario, config);
     env.Reset(0);
-    const size_t heap2 = mallinfo2().uordblks;
+    const double heap2 = HeapInUseBytes();
     const double rss2 = ResidentKb();
     state.counters["scenario_heap_MB"] = (heap1 - heap0) / 1e6;
     state.counters["env_heap_MB"] = (heap2 - heap1) / 1e6;

@@ -100,17 +100,61 @@ void ClearanceField::NearSegment(const Eigen::Vector3d& a, const Eigen::Vector3d
   std::sort(near->begin(), near->end());
 }
 
+bool ClearanceField::ObstacleClears(int index, const Eigen::Vector3d& p, double required_m) const {
+  const int num_spheres = static_cast<int>(spheres_.size());
+  if (index < num_spheres) return !(SphereClearance(static_cast<size_t>(index), p) < required_m);
+  return StaticClears(index - num_spheres, p, required_m);
+}
+
 bool ClearanceField::ClearanceAtLeast(const Eigen::Vector3d& p, double required_m,
                                       const std::vector<int>& near) const {
-  const int num_spheres = static_cast<int>(spheres_.size());
   for (int index : near) {
-    if (index < num_spheres) {
-      if (SphereClearance(static_cast<size_t>(index), p) < required_m) return false;
-      continue;
-    }
-    if (!StaticClears(index - num_spheres, p, required_m)) return false;
+    if (!ObstacleClears(index, p, required_m)) return false;
   }
   return true;
+}
+
+void ClearanceField::StateReaches(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  double required_m, int n, const std::vector<int>& near,
+                                  std::vector<Reach>* out) const {
+  out->clear();
+  const int num_spheres = static_cast<int>(spheres_.size());
+  const auto& obstacles = world_->scenario().obstacles();
+  const Eigen::Vector3d d = b - a;
+  const double dd = d.squaredNorm();
+  for (int index : near) {
+    Eigen::Vector3d center;
+    double radius;
+    if (index < num_spheres) {
+      center = spheres_[static_cast<size_t>(index)].center;
+      radius = spheres_[static_cast<size_t>(index)].radius_m;
+    } else {
+      center = world_->ObstaclePosition(index - num_spheres);
+      radius = obstacles[index - num_spheres].shape.BoundingRadius();
+    }
+    // |a + u·d − c| ≤ R on u ∈ [lo, hi]: outside it the bounding sphere clears required_m.
+    const double reach = radius + uav_radius_m_ + required_m + kIndexSlackM;
+    const Eigen::Vector3d w = a - center;
+    double lo = 0.0, hi = 1.0;
+    if (dd > 0.0) {
+      const double half_b = w.dot(d);
+      const double disc = half_b * half_b - dd * (w.squaredNorm() - reach * reach);
+      if (disc < 0.0) continue;
+      const double root = std::sqrt(disc);
+      lo = (-half_b - root) / dd;
+      hi = (-half_b + root) / dd;
+    } else if (w.norm() > reach) {
+      continue;
+    }
+    // One state more either side: the states' interpolation and the roots round differently.
+    const double first = std::max(1.0, std::floor(lo * n) - 1.0);
+    const double last = std::min(static_cast<double>(n), std::ceil(hi * n) + 1.0);
+    if (first > last) continue;
+    out->push_back({index, static_cast<int>(first), static_cast<int>(last)});
+  }
+  std::sort(out->begin(), out->end(), [](const Reach& x, const Reach& y) {
+    return x.first_state < y.first_state || (x.first_state == y.first_state && x.index < y.index);
+  });
 }
 
 double ClearanceField::Clearance(const Eigen::Vector3d& p) const {

@@ -125,20 +125,23 @@ class ClearanceMotionValidator : public ob::MotionValidator {
   // given) gets the state before it, as DiscreteMotionValidator reports it.
   bool Check(const ob::State* s1, const ob::State* s2,
              std::pair<ob::State*, double>* last_valid) const {
-    field_->NearSegment(ToVector(s1), ToVector(s2), required_m_, &near_);
+    const Eigen::Vector3d a = ToVector(s1), b = ToVector(s2);
+    field_->NearSegment(a, b, required_m_, &near_);
     if (near_.empty()) return true;
-    const unsigned int n = std::max(1u, space_->validSegmentCount(s1, s2));
+    const int n = static_cast<int>(std::max(1u, space_->validSegmentCount(s1, s2)));
+    // Each state asks only the obstacles that can reach it (ClearanceField::StateReaches).
+    field_->StateReaches(a, b, required_m_, n, near_, &reaches_);
     ob::State* test = si_->allocState();
-    bool valid = true;
-    unsigned int j = 1;
-    for (; j <= n && valid; ++j) {
+    const int failed = field_->FirstFailingState(n, required_m_, reaches_, &active_, [&](int j) {
       // s2 itself rather than the interpolation at 1, which can round differently.
-      if (j < n) space_->interpolate(s1, s2, static_cast<double>(j) / n, test);
-      valid = field_->ClearanceAtLeast(ToVector(j < n ? test : s2), required_m_, near_);
-    }
+      if (j == n) return b;
+      space_->interpolate(s1, s2, static_cast<double>(j) / n, test);
+      return ToVector(test);
+    });
     si_->freeState(test);
+    const bool valid = failed == 0;
     if (!valid && last_valid != nullptr) {
-      last_valid->second = static_cast<double>(j - 2) / n;
+      last_valid->second = static_cast<double>(failed - 1) / n;
       if (last_valid->first != nullptr) {
         space_->interpolate(s1, s2, last_valid->second, last_valid->first);
       }
@@ -151,6 +154,8 @@ class ClearanceMotionValidator : public ob::MotionValidator {
   double required_m_;
   bool monotone_altitude_;
   mutable std::vector<int> near_;
+  mutable std::vector<ClearanceField::Reach> reaches_;
+  mutable std::vector<int> active_;
 };
 
 }  // namespace

@@ -61,7 +61,59 @@ class ClearanceField {
   bool ClearanceAtLeast(const Eigen::Vector3d& p, double required_m,
                         const std::vector<int>& near) const;
 
+  /** An obstacle of NearSegment's list and the states of a motion that it can reach. */
+  struct Reach {
+    int index;        // into NearSegment's numbering (spheres first, then static obstacles)
+    int first_state;  // the states j in [first_state, last_state] of 1..n
+    int last_state;
+  };
+  /**
+   * For a motion a→b checked at the states j = 1..n (the points a + (j/n)(b − a), up to the
+   * rounding of their interpolation), the obstacles of `near` with the states each can reach:
+   * where the segment passes within its bounding sphere grown by required_m, the UAV radius and
+   * 1 µm, widened by a state either side; sorted by first_state, those that reach none left out.
+   * Every state outside an obstacle's range clears it by more than required_m. Reuses *out.
+   */
+  void StateReaches(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double required_m, int n,
+                    const std::vector<int>& near, std::vector<Reach>* out) const;
+  /**
+   * The first j in 1..n for which ClearanceAtLeast(state(j), required_m) is false, 0 when there
+   * is none: each state asks only the obstacles whose Reach holds it, and states that no
+   * obstacle reaches are passed without calling state(j). `active` is scratch (reused).
+   */
+  template <class State>
+  int FirstFailingState(int n, double required_m, const std::vector<Reach>& reaches,
+                        std::vector<int>* active, State&& state) const {
+    active->clear();
+    size_t next = 0;
+    for (int j = 1; j <= n; ++j) {
+      while (next < reaches.size() && reaches[next].first_state <= j) {
+        active->push_back(static_cast<int>(next++));
+      }
+      for (size_t k = 0; k < active->size();) {
+        if (reaches[(*active)[k]].last_state < j) {
+          (*active)[k] = active->back();
+          active->pop_back();
+        } else {
+          ++k;
+        }
+      }
+      if (active->empty()) {
+        if (next == reaches.size()) return 0;  // no obstacle reaches the rest
+        j = reaches[next].first_state - 1;     // on to the next one that reaches a state
+        continue;
+      }
+      const Eigen::Vector3d p = state(j);
+      for (int k : *active) {
+        if (!ObstacleClears(reaches[k].index, p, required_m)) return j;
+      }
+    }
+    return 0;
+  }
+
  private:
+  /** Whether obstacle `index` (NearSegment's numbering) keeps required_m of clearance at p. */
+  bool ObstacleClears(int index, const Eigen::Vector3d& p, double required_m) const;
   /** False when static obstacle i's clearance at p is below required_m (bounds, then exact). */
   bool StaticClears(int i, const Eigen::Vector3d& p, double required_m) const;
   /** The clearance from p to sphere k, metres. */

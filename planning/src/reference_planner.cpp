@@ -108,20 +108,22 @@ bool ReferencePlanner::PathValid(const Path& path, const std::vector<SphereObsta
     if (!p.allFinite() || !impl_->InBounds(p)) return false;
   }
   if (!field.ClearanceAtLeast(path.front(), required)) return false;
-  std::vector<int> near;
+  std::vector<int> near, active;
+  std::vector<ClearanceField::Reach> reaches;
   for (size_t i = 1; i < path.size(); ++i) {
     const Eigen::Vector3d& a = path[i - 1];
     const Eigen::Vector3d& b = path[i];
     if (config.monotone_altitude && b.z() < a.z() - 1e-9) return false;
     // The states OMPL's discrete motion check would ask about, each only about the obstacles
-    // that can reach the segment.
+    // that can reach it.
     field.NearSegment(a, b, required, &near);
     if (near.empty()) continue;
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / config.validity_resolution_m)));
-    for (int j = 1; j <= n; ++j) {
-      const Eigen::Vector3d q = j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
-      if (!field.ClearanceAtLeast(q, required, near)) return false;
-    }
+    field.StateReaches(a, b, required, n, near, &reaches);
+    const int failed = field.FirstFailingState(n, required, reaches, &active, [&](int j) {
+      return j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
+    });
+    if (failed != 0) return false;
   }
   return true;
 }

@@ -161,6 +161,8 @@ TEST_CASE("The RRT* tracker commands the same flights with and without the index
   }
   CHECK(commands > 100);
   CHECK(fast.stats().replans == slow.stats().replans);
+  CHECK(fast.stats().replan_iterations > 0);  // RRT* ran around moving obstacles
+  CHECK(fast.stats().replan_iterations == slow.stats().replan_iterations);
 }
 
 }  // namespace
