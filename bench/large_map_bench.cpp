@@ -17,6 +17,7 @@
 //   BM_LargeNavigatorDecision  the navigator's decision: its policy on the observation
 //                              (PolicyController, models/navigator_sac.ckpt, deterministic), the
 //                              supervisor and one env step (which makes the next observation)
+//   BM_SmallMapNavigatorDecision  the same on an 80 m map of 10 + 10 (today's suites' size)
 //   BM_LargeTrackerDecision    the RRT* tracker's decision (MakeBaselineController
 //                              "rrtstar_tracker", replans included) with the supervisor
 //   BM_LargeEnvMemory          heap and VmRSS growth of one env on a 5000 + 500 map (scenario,
@@ -32,6 +33,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -53,14 +55,17 @@ using namespace uavnav;
 
 constexpr const char* kNavigator = UAVNAV_SOURCE_DIR "/models/navigator_sac.ckpt";
 
-// The map of N static and M moving obstacles (seed 33), built once per process.
-std::shared_ptr<const geometry::Scenario> LargeMap(int num_static, int num_moving) {
-  static std::map<std::pair<int, int>, std::shared_ptr<const geometry::Scenario>> maps;
-  auto& map = maps[{num_static, num_moving}];
+// The map of N static and M moving obstacles (seed 33; side 0: from N), built once per process.
+std::shared_ptr<const geometry::Scenario> LargeMap(int num_static, int num_moving,
+                                                   double side_m = 0.0) {
+  static std::map<std::tuple<int, int, double>, std::shared_ptr<const geometry::Scenario>> maps;
+  auto& map = maps[{num_static, num_moving, side_m}];
   if (!map) {
     geometry::RandomMapSpec spec;
     spec.num_static = num_static;
     spec.num_moving = num_moving;
+    spec.side_m = side_m;
+    if (side_m > 0) spec.mission_m = 0.75 * side_m;
     spec.seed = 33;
     map = geometry::RandomMapScenario(spec);
   }
@@ -142,14 +147,32 @@ void RunStraight(benchmark::State& state, bool supervised) {
 void BM_LargeEnvStep(benchmark::State& state) { RunStraight(state, false); }
 void BM_LargeSupervisedStep(benchmark::State& state) { RunStraight(state, true); }
 
-void BM_LargeNavigatorDecision(benchmark::State& state) {
-  const Args args(state);
-  const IndexScope scope(args.indexed);
+void FlyNavigator(benchmark::State& state, std::shared_ptr<const geometry::Scenario> map,
+                  bool indexed) {
+  const IndexScope scope(indexed);
   hybrid::PolicyController navigator(kNavigator);
-  hybrid::UavNavEnv env(LargeMap(args.num_static, args.num_moving), NavigatorEnv(navigator));
+  hybrid::UavNavEnv env(std::move(map), NavigatorEnv(navigator));
   hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
   FlyDecisions(state, env, navigator, &supervisor);
 }
+
+void BM_LargeNavigatorDecision(benchmark::State& state) {
+  const Args args(state);
+  FlyNavigator(state, LargeMap(args.num_static, args.num_moving), args.indexed);
+}
+
+// The navigator's decision on a small dense map, the size of today's suites: 10 static and 10
+// moving obstacles over 80 m × 80 m (a 60 m mission), with and without the index (the same
+// path below World::kIndexMinObstacles): the other reference for the 5000 + 500 cost.
+void BM_SmallMapNavigatorDecision(benchmark::State& state) {
+  FlyNavigator(state, LargeMap(10, 10, 80.0), state.range(0) != 0);
+}
+BENCHMARK(BM_SmallMapNavigatorDecision)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("index")
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_LargeTrackerDecision(benchmark::State& state) {
   const Args args(state);
