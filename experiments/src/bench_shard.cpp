@@ -8,6 +8,8 @@
 
 #include "shard_json.h"
 #include "uavnav/core/atomic_file.h"
+#include "uavnav/core/build_info.h"
+#include "uavnav/experiments/episode_csv.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/experiments/seed_statistics.h"
 #include "uavnav/geometry/config_error.h"
@@ -22,7 +24,7 @@ using internal::Get;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kBenchShardFormat = "uavnav-bench-shard";
-constexpr int kBenchShardVersion = 2;  // 2: episode rows carry start and goal
+constexpr int kBenchShardVersion = 3;  // 2: episode rows carry start and goal; 3: and difficulty
 
 Json NumberOrNull(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
@@ -103,7 +105,8 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.run.training_seed = seed;
       r.run.checkpoint = seed < 0 ? m.checkpoint : SeedCheckpoint(m.checkpoint, seed);
       r.env = hybrid::LoadEnvConfig(m.env);
-      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, scenario, &r.env);
+      r.controller = hybrid::MakeController(m.controller, r.run.checkpoint, scenario, &r.env,
+                                            true, m.guided);
       if (m.disturbances) r.env.disturbances = *m.disturbances;
       r.run.profile = ToString(r.env.profile);
       r.run.observation = ToString(r.env.observation);
@@ -123,6 +126,7 @@ PreparedBench Prepare(const BenchConfig& config, int threads) {
       r.run.eval.fingerprint =
           EvalFingerprint(config.scenario, r.env, m.controller, r.run.checkpoint, r.evaluation);
       AddMissionFingerprint(m.start, m.goal, &r.run.eval.fingerprint);
+      if (m.guided) r.run.eval.fingerprint["guided"] = true;
       run_fingerprints.push_back({{"method", m.name},
                                   {"training_seed", seed < 0 ? Json(nullptr) : Json(seed)},
                                   {"fingerprint", r.run.eval.fingerprint}});
@@ -251,10 +255,11 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
   summary["scenario"] = whole.scenario_name;
   summary["reference_path_length"] =
       whole.reference_path_length_m > 0 ? Json(whole.reference_path_length_m) : Json(nullptr);
+  summary["uavnav_version"] = core::VersionString();  // the build that wrote this summary
   summary["methods"] = Json::object();
   summary["skipped"] = whole.skipped;
   std::ostringstream episodes_csv;
-  episodes_csv << hybrid::EpisodeCsvHeader();
+  episodes_csv << EpisodeCsvHeader();
 
   // Runs of one method are consecutive (config order, then its seeds).
   for (size_t first = 0; first < whole.runs.size();) {
@@ -271,9 +276,10 @@ BenchResult WriteBenchResults(const BenchShard& whole, const std::string& out_di
       episodes.insert(episodes.end(), run.eval.episodes.begin(), run.eval.episodes.end());
       supervisor.Merge(run.eval.supervisor_stats);
       seconds += run.eval.seconds;
-      for (const hybrid::EpisodeInfo& e : run.eval.episodes) {
-        steps += e.steps;
-        episodes_csv << hybrid::EpisodeCsvRow(RunRowName(run), e);
+      for (size_t i = 0; i < run.eval.episodes.size(); ++i) {
+        steps += run.eval.episodes[i].steps;
+        episodes_csv << EpisodeCsvRow(RunRowName(run), run.eval.episodes[i],
+                                      run.eval.difficulty.at(i));
       }
       if (run.training_seed >= 0) {
         const Metrics m = ComputeMetrics(run.eval.episodes, 0.0, 0.0);

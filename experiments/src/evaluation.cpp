@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "uavnav/experiments/benchmark.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/experiments/reference_path.h"
 #include "uavnav/geometry/config_error.h"
 
@@ -48,6 +49,8 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   config.Validate();
   EvaluationResult result;
   result.episodes.resize(config.episodes);
+  result.difficulty.resize(config.episodes);
+  const geometry::DifficultySettings difficulty = DifficultySettingsFor(env_config);
   result.recordings.resize(std::min(config.record_episodes, config.episodes));
   const int threads = std::min(config.threads, config.episodes);
   std::vector<hybrid::SupervisorStats> stats(threads);
@@ -73,29 +76,32 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
 
   auto worker = [&](int w) {
     hybrid::UavNavEnv env(scenario, env_config);
-    std::unique_ptr<hybrid::Controller> own = controller.Clone();
-    std::unique_ptr<hybrid::SafetySupervisor> supervisor;
-    if (config.supervisor)
-      supervisor = std::make_unique<hybrid::SafetySupervisor>(config.supervisor_config);
+    env.set_observations_written(false);  // the stack writes the one observation it decides on
+    // Every method flies through the flight stack, on what the UAV perceives.
+    std::optional<hybrid::SupervisorConfig> supervisor;
+    if (config.supervisor) supervisor = config.supervisor_config;
+    hybrid::FlightStack stack(controller.Clone(), supervisor);
     EpisodeRecorder recorder;
     for (int i = next++; i < config.episodes; i = next++) {
       const uint64_t seed = config.seed + static_cast<uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
-      policy::Observation obs = env.Reset(seed);
-      own->Reset(env, seed);
-      if (supervisor) supervisor->Reset();
+      env.Reset(seed);
+      // The difficulty is measurement, not flight: its time is left out of ms_per_step.
+      const auto measure0 = std::chrono::steady_clock::now();
+      result.difficulty[i] = geometry::MeasureDifficulty(env.world(), difficulty);
+      const auto measured = std::chrono::steady_clock::now() - measure0;
+      hybrid::ResetFlight(env, stack, seed);
       // Recording costs one branch per step when off.
       const bool record = i < static_cast<int>(result.recordings.size());
       if (record) recorder.Begin(env, seed);
       hybrid::SupervisorDecision decision;
       while (env.running()) {
-        const policy::Action action = own->Act(env, obs);
-        obs = supervisor ? supervisor->Step(env, action, record ? &decision : nullptr).observation
-                         : env.Step(action).observation;
+        hybrid::FlyDecision(env, stack, record ? &decision : nullptr);
         if (record) recorder.Record(env, supervisor ? &decision : nullptr);
       }
       if (record) result.recordings[i] = recorder.Finish(env);
-      seconds[w] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds[w] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - measured).count();
       steps[w] += env.episode_info().steps;
       result.episodes[i] = env.episode_info();
       if (per_layout) {
@@ -128,7 +134,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
         progress(finished, config.episodes);
       }
     }
-    if (supervisor) stats[w] = supervisor->stats();
+    if (stack.supervisor()) stats[w] = stack.supervisor()->stats();
   };
   if (threads == 1) {
     worker(0);
@@ -158,6 +164,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       result.recordings[d.episode].reference_path_m = ReferenceWaypoints(d.scene, env_config);
     }
   }
+  // Difficulty against the reference path_length_ratio uses (the layout's, else the one given).
+  for (int i = 0; i < config.episodes; ++i) {
+    const double own_reference = result.episodes[i].reference_path_length_m;
+    result.difficulty[i].reference_over_straight = geometry::ReferenceOverStraight(
+        own_reference > 0 ? own_reference : config.reference_path_length_m,
+        result.difficulty[i].straight_line_m);
+  }
   double total_seconds = 0;
   long long total_steps = 0;
   for (int w = 0; w < threads; ++w) {
@@ -168,6 +181,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   result.metrics = ComputeMetrics(result.episodes, config.reference_path_length_m,
                                   total_steps > 0 ? 1e3 * total_seconds / total_steps : kNaN);
   return result;
+}
+
+geometry::DifficultySettings DifficultySettingsFor(const hybrid::EnvConfig& env) {
+  geometry::DifficultySettings settings;
+  settings.uav_radius_m = env.uav_radius_m;
+  settings.uav_speed_limit_mps = env.max_horizontal_speed_mps;
+  return settings;
 }
 
 Metrics ComputeMetrics(const std::vector<hybrid::EpisodeInfo>& episodes, double reference_length_m,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "uavnav/core/build_info.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace uavnav::experiments {
@@ -46,6 +47,7 @@ RecordedScene RecordScene(const geometry::Scenario& scenario) {
 Recording MakeRecording(const geometry::Scenario& scenario, const hybrid::EnvConfig& env,
                         const planning::Path& reference) {
   Recording rec;
+  rec.uavnav_version = core::VersionString();
   rec.scenario = RecordScene(scenario);
   rec.uav_radius_m = env.uav_radius_m;
   rec.safety_distance_m = env.safety_distance_m;

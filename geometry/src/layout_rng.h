@@ -2,6 +2,7 @@
 /** @file Internal: the layout generator's portable random stream (SplitMix64). */
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 #include "uavnav/core/random.h"
@@ -35,6 +36,11 @@ class LayoutRng {
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) v[i] = Uniform(b.min[i], b.max[i]);
     return v;
+  }
+  // x >= 0 rounded stochastically: floor(x) plus one with probability frac(x) (unbiased).
+  int RoundStochastically(double x) {
+    const double whole = std::floor(x);
+    return static_cast<int>(whole) + (Unit() < x - whole ? 1 : 0);
   }
 
  private:
