@@ -108,20 +108,22 @@ bool ReferencePlanner::PathValid(const Path& path, const std::vector<SphereObsta
     if (!p.allFinite() || !impl_->InBounds(p)) return false;
   }
   if (!field.ClearanceAtLeast(path.front(), required)) return false;
-  std::vector<int> near;
+  std::vector<int> near, active;
+  std::vector<ClearanceField::Reach> reaches;
   for (size_t i = 1; i < path.size(); ++i) {
     const Eigen::Vector3d& a = path[i - 1];
     const Eigen::Vector3d& b = path[i];
     if (config.monotone_altitude && b.z() < a.z() - 1e-9) return false;
     // The states OMPL's discrete motion check would ask about, each only about the obstacles
-    // that can reach the segment.
+    // that can reach it.
     field.NearSegment(a, b, required, &near);
     if (near.empty()) continue;
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / config.validity_resolution_m)));
-    for (int j = 1; j <= n; ++j) {
-      const Eigen::Vector3d q = j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
-      if (!field.ClearanceAtLeast(q, required, near)) return false;
-    }
+    field.StateReaches(a, b, required, n, near, &reaches);
+    const int failed = field.FirstFailingState(n, required, reaches, &active, [&](int j) {
+      return j == n ? b : Eigen::Vector3d(a + (static_cast<double>(j) / n) * (b - a));
+    });
+    if (failed != 0) return false;
   }
   return true;
 }
@@ -130,7 +132,7 @@ double ReferencePlanner::PathClearance(const Path& path, const std::vector<Spher
                                        double step_m) const {
   if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
   const ClearanceField field(&impl_->world, impl_->config.uav_radius_m, &impl_->frozen_dynamic,
-                             &extra);
+                             &extra, /*index_spheres=*/true);
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : SamplePath(path, step_m))
     best = std::min(best, field.Clearance(p));
@@ -153,7 +155,7 @@ PlanResult ReferencePlanner::Plan(const PlanQuery& query) const {
   result.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
 
   const ClearanceField field(&impl_->world, config.uav_radius_m, &impl_->frozen_dynamic,
-                             &query.extra_obstacles);
+                             &query.extra_obstacles, /*index_spheres=*/true);
   // 2 mm above the safety distance: the clearance between checks 0.1 m apart dips < 1 mm.
   const double required = config.safety_distance_m + kValidityMarginM;
 
