@@ -49,6 +49,8 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   config.Validate();
   EvaluationResult result;
   result.episodes.resize(config.episodes);
+  result.difficulty.resize(config.episodes);
+  const geometry::DifficultySettings difficulty = DifficultySettingsFor(env_config);
   result.recordings.resize(std::min(config.record_episodes, config.episodes));
   const int threads = std::min(config.threads, config.episodes);
   std::vector<hybrid::SupervisorStats> stats(threads);
@@ -74,6 +76,7 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
 
   auto worker = [&](int w) {
     hybrid::UavNavEnv env(scenario, env_config);
+    env.set_observations_written(false);  // the stack writes the one observation it decides on
     // Every method flies through the flight stack, on what the UAV perceives.
     std::optional<hybrid::SupervisorConfig> supervisor;
     if (config.supervisor) supervisor = config.supervisor_config;
@@ -83,6 +86,10 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       const uint64_t seed = config.seed + static_cast<uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
       env.Reset(seed);
+      // The difficulty is measurement, not flight: its time is left out of ms_per_step.
+      const auto measure0 = std::chrono::steady_clock::now();
+      result.difficulty[i] = geometry::MeasureDifficulty(env.world(), difficulty);
+      const auto measured = std::chrono::steady_clock::now() - measure0;
       hybrid::ResetFlight(env, stack, seed);
       // Recording costs one branch per step when off.
       const bool record = i < static_cast<int>(result.recordings.size());
@@ -93,7 +100,8 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
         if (record) recorder.Record(env, supervisor ? &decision : nullptr);
       }
       if (record) result.recordings[i] = recorder.Finish(env);
-      seconds[w] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds[w] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - measured).count();
       steps[w] += env.episode_info().steps;
       result.episodes[i] = env.episode_info();
       if (per_layout) {
@@ -156,6 +164,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
       result.recordings[d.episode].reference_path_m = ReferenceWaypoints(d.scene, env_config);
     }
   }
+  // Difficulty against the reference path_length_ratio uses (the layout's, else the one given).
+  for (int i = 0; i < config.episodes; ++i) {
+    const double own_reference = result.episodes[i].reference_path_length_m;
+    result.difficulty[i].reference_over_straight = geometry::ReferenceOverStraight(
+        own_reference > 0 ? own_reference : config.reference_path_length_m,
+        result.difficulty[i].straight_line_m);
+  }
   double total_seconds = 0;
   long long total_steps = 0;
   for (int w = 0; w < threads; ++w) {
@@ -166,6 +181,13 @@ EvaluationResult Evaluate(std::shared_ptr<const geometry::Scenario> scenario,
   result.metrics = ComputeMetrics(result.episodes, config.reference_path_length_m,
                                   total_steps > 0 ? 1e3 * total_seconds / total_steps : kNaN);
   return result;
+}
+
+geometry::DifficultySettings DifficultySettingsFor(const hybrid::EnvConfig& env) {
+  geometry::DifficultySettings settings;
+  settings.uav_radius_m = env.uav_radius_m;
+  settings.uav_speed_limit_mps = env.max_horizontal_speed_mps;
+  return settings;
 }
 
 Metrics ComputeMetrics(const std::vector<hybrid::EpisodeInfo>& episodes, double reference_length_m,
