@@ -87,7 +87,7 @@ class NavigationNode {
         env_(setup.env),
         frame_(setup.config.frames.map),
         core_(setup.map, setup.env, std::move(setup.controller), setup.supervisor, setup.config) {
-    const double rate = un::Param<double>(p, "rate", 50.0);
+    const double rate = un::Param<double>(p, "rate", 100.0);
     const double marker_rate = un::Param<double>(p, "marker_rate", 5.0);
     plan_reference_ = un::Param<bool>(p, "plan_reference", true);
     if (!(rate > 0)) throw uavnav::core::ConfigError("rosparam", "~rate", "must be > 0");
