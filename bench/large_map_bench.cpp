@@ -46,7 +46,7 @@
 #include "uavnav/hybrid/controller.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/policy_controller.h"
-#include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace {
@@ -106,7 +106,7 @@ void FlyDecisions(benchmark::State& state, hybrid::UavNavEnv& env, hybrid::Contr
   uint64_t seed = 0;
   const auto reset = [&] {
     policy::Observation obs = env.Reset(seed);
-    controller.Reset(env, seed);
+    hybrid::ResetIn(controller, env, seed);
     if (supervisor) supervisor->Reset();
     ++seed;
     return obs;
@@ -119,8 +119,8 @@ void FlyDecisions(benchmark::State& state, hybrid::UavNavEnv& env, hybrid::Contr
       obs = reset();
       state.ResumeTiming();
     }
-    const policy::Action a = controller.Act(env, obs);
-    obs = supervisor ? supervisor->Step(env, a).observation : env.Step(a).observation;
+    const policy::Action a = hybrid::ActIn(controller, env, obs);
+    obs = supervisor ? hybrid::SupervisedStep(env, *supervisor, a).observation : env.Step(a).observation;
     benchmark::DoNotOptimize(obs.data());
     ++decisions;
   }
