@@ -15,6 +15,12 @@ if(NOT TARGET uavnav::ros)
   return()
 endif()
 
+# Debian's ROS runs Python scripts at configure time that import its own modules: they need
+# Debian's python3, not one found first on PATH (pyenv's, on these machines). python/ sets the
+# same when it is built; the sanitize preset does not build it.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's python3 (ROS needs its modules)")
+endif()
 find_package(roscpp QUIET)
 find_package(rosbag QUIET)
 set(UAVNAV_ROS_HEADERS nav_msgs/Odometry.h nav_msgs/Path.h geometry_msgs/TwistStamped.h
