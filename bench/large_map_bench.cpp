@@ -10,13 +10,15 @@
 // fixed number of decisions from seed 0 on (2000, the tracker 1000: about 4 and 2 episodes),
 // so that every repetition, and index on and off, time the very same decisions.
 //
-//   BM_LargeEnvStep            UavNavEnv::Step of the straight-to-goal action
-//   BM_LargeSupervisedStep     the same through SafetySupervisor::Step (default config)
+//   BM_LargeEnvStep            a decision of the straight-to-goal flyer, no supervisor
+//                              (FlyDecision: its observation and one env step)
+//   BM_LargeSupervisedStep     the same with the supervisor (default config)
 //   BM_LargeRayCast            one set of the 34 rays (RayScene::CastMany, 15 m, static
 //                              obstacles) from 256 seeded points near the mission line
-//   BM_LargeNavigatorDecision  the navigator's decision: its policy on the observation
-//                              (PolicyController, models/navigator_sac.ckpt, deterministic), the
-//                              supervisor and one env step (which makes the next observation)
+//   BM_LargeNavigatorDecision  the navigator's decision (hybrid::FlyDecision through a
+//                              FlightStack): the observation, its policy (PolicyController,
+//                              models/navigator_sac.ckpt, deterministic), the supervisor and one
+//                              env step
 //   BM_SmallMapNavigatorDecision  the same on an 80 m map of 10 + 10 (today's suites' size)
 //   BM_LargeTrackerDecision    the RRT* tracker's decision (MakeBaselineController
 //                              "rrtstar_tracker", replans included) with the supervisor
@@ -32,6 +34,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -44,9 +47,12 @@
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/controller.h"
+#include "uavnav/hybrid/flight_stack.h"
+#include "uavnav/hybrid/observation_builder.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/safety_supervisor.h"
+#include "uavnav/hybrid/simulated_flight.h"
 #include "uavnav/hybrid/uav_nav_env.h"
 
 namespace {
@@ -99,34 +105,34 @@ struct Args {
         indexed(state.range(2) != 0) {}
 };
 
-// Flies decisions of `controller` (with the supervisor when given) until the benchmark stops;
-// an episode that ends is followed, untimed, by the next seed's.
-void FlyDecisions(benchmark::State& state, hybrid::UavNavEnv& env, hybrid::Controller& controller,
-                  hybrid::SafetySupervisor* supervisor) {
+// Flies decisions of `controller` through a FlightStack (with the supervisor when asked) until
+// the benchmark stops; an episode that ends is followed, untimed, by the next seed's.
+void FlyDecisions(benchmark::State& state, hybrid::UavNavEnv& env,
+                  std::unique_ptr<hybrid::Controller> controller, bool supervised) {
+  hybrid::FlightStack stack(std::move(controller),
+                            supervised ? std::optional<hybrid::SupervisorConfig>(
+                                             hybrid::SupervisorConfig{})
+                                       : std::nullopt);
   uint64_t seed = 0;
   const auto reset = [&] {
-    policy::Observation obs = env.Reset(seed);
-    controller.Reset(env, seed);
-    if (supervisor) supervisor->Reset();
+    env.Reset(seed);
+    hybrid::ResetFlight(env, stack, seed);
     ++seed;
-    return obs;
   };
-  policy::Observation obs = reset();
-  int64_t decisions = 0;
+  reset();
   for (auto _ : state) {
     if (!env.running()) {
       state.PauseTiming();
-      obs = reset();
+      reset();
       state.ResumeTiming();
     }
-    const policy::Action a = controller.Act(env, obs);
-    obs = supervisor ? supervisor->Step(env, a).observation : env.Step(a).observation;
-    benchmark::DoNotOptimize(obs.data());
-    ++decisions;
+    const policy::StepResult r = hybrid::FlyDecision(env, stack);
+    benchmark::DoNotOptimize(r.reward);
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["episodes"] = static_cast<double>(seed);
   state.counters["indexed"] = env.world().indexed() ? 1 : 0;
+  const hybrid::SafetySupervisor* supervisor = stack.supervisor();
   if (supervisor && supervisor->stats().steps > 0) {
     state.counters["supervised_fraction"] =
         static_cast<double>(supervisor->stats().supervised_steps) / supervisor->stats().steps;
@@ -139,9 +145,7 @@ void RunStraight(benchmark::State& state, bool supervised) {
   const hybrid::PolicyController navigator(kNavigator);
   const auto scenario = LargeMap(args.num_static, args.num_moving);
   hybrid::UavNavEnv env(scenario, NavigatorEnv(navigator));
-  hybrid::StraightController straight;
-  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
-  FlyDecisions(state, env, straight, supervised ? &supervisor : nullptr);
+  FlyDecisions(state, env, std::make_unique<hybrid::StraightController>(), supervised);
 }
 
 void BM_LargeEnvStep(benchmark::State& state) { RunStraight(state, false); }
@@ -150,10 +154,9 @@ void BM_LargeSupervisedStep(benchmark::State& state) { RunStraight(state, true);
 void FlyNavigator(benchmark::State& state, std::shared_ptr<const geometry::Scenario> map,
                   bool indexed) {
   const IndexScope scope(indexed);
-  hybrid::PolicyController navigator(kNavigator);
-  hybrid::UavNavEnv env(std::move(map), NavigatorEnv(navigator));
-  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
-  FlyDecisions(state, env, navigator, &supervisor);
+  auto navigator = std::make_unique<hybrid::PolicyController>(kNavigator);
+  hybrid::UavNavEnv env(std::move(map), NavigatorEnv(*navigator));
+  FlyDecisions(state, env, std::move(navigator), true);
 }
 
 void BM_LargeNavigatorDecision(benchmark::State& state) {
@@ -181,10 +184,8 @@ void BM_LargeTrackerDecision(benchmark::State& state) {
   const auto scenario = LargeMap(args.num_static, args.num_moving);
   const hybrid::EnvConfig config = NavigatorEnv(navigator);
   hybrid::UavNavEnv env(scenario, config);
-  const std::unique_ptr<hybrid::Controller> tracker =
-      hybrid::MakeBaselineController("rrtstar_tracker", scenario, config);
-  hybrid::SafetySupervisor supervisor{hybrid::SupervisorConfig{}};
-  FlyDecisions(state, env, *tracker, &supervisor);
+  FlyDecisions(state, env, hybrid::MakeBaselineController("rrtstar_tracker", scenario, config),
+               true);
 }
 
 void BM_LargeRayCast(benchmark::State& state) {
@@ -201,7 +202,7 @@ void BM_LargeRayCast(benchmark::State& state) {
     points.push_back(on + Eigen::Vector3d(rng.Uniform(-10, 10), rng.Uniform(-10, 10),
                                           rng.Uniform(-5, 5)));
   }
-  const std::vector<Eigen::Vector3d>& directions = hybrid::UavNavEnv::RayDirections();
+  const std::vector<Eigen::Vector3d>& directions = hybrid::ObservationBuilder::RayDirections();
   std::vector<double> ranges(directions.size());
   size_t next = 0;
   for (auto _ : state) {

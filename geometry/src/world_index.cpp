@@ -109,9 +109,11 @@ void World::IndexedNearestK(const Eigen::Vector3d& p, double t, int k, bool stat
 }
 
 void World::ForEachWithin(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
-                          ObstacleVisitor visit) const {
+                          ObstacleVisitor visit, bool static_only) const {
+  const auto& obstacles = scenario_->obstacles();
   if (!UsesIndex(active_.size())) {
     for (int i : active_) {
+      if (static_only && obstacles[i].dynamic) continue;
       if (SweepLowerBound(i, p, extrapolation_s) < range_m && !visit(i)) return;
     }
     return;
@@ -130,7 +132,7 @@ void World::ForEachWithin(const Eigen::Vector3d& p, double range_m, double extra
     return true;
   };
   geometry.static_tree->VisitNear(p, static_reach, take);
-  geometry.dynamic_tree->VisitNear(p, dynamic_reach, take);
+  if (!static_only) geometry.dynamic_tree->VisitNear(p, dynamic_reach, take);
   std::sort(ranks.begin(), ranks.end());
   for (int rank : ranks) {
     if (!visit(active_[rank])) return;
@@ -138,12 +140,15 @@ void World::ForEachWithin(const Eigen::Vector3d& p, double range_m, double extra
 }
 
 void World::CandidatesNear(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
-                           std::vector<int>* out) const {
+                           std::vector<int>* out, bool static_only) const {
   out->clear();
-  ForEachWithin(p, range_m, extrapolation_s, [out](int i) {
-    out->push_back(i);
-    return true;
-  });
+  ForEachWithin(
+      p, range_m, extrapolation_s,
+      [out](int i) {
+        out->push_back(i);
+        return true;
+      },
+      static_only);
 }
 
 void World::ForEachOnRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -143,6 +143,13 @@ void CompareAt(const Trio& w, const Eigen::Vector3d& p, test::Rng& rng, bool ful
     w.unindexed.CandidatesNear(p, range, extrapolation, &unindexed);
     CHECK(got == walked);
     CHECK(unindexed == walked);
+    // The map's static part alone (a UAV's moving obstacles come from tracks).
+    std::vector<int> walked_static, got_static;
+    for (int i : walked) {
+      if (!exhaustive.scenario().obstacles()[i].dynamic) walked_static.push_back(i);
+    }
+    w.indexed.CandidatesNear(p, range, extrapolation, &got_static, /*static_only=*/true);
+    CHECK(got_static == walked_static);
   }
 }
 

@@ -203,15 +203,18 @@ class World {
    * UAV at p wherever its trajectory puts it (with extrapolation_s > 0: also when its centre is
    * moved on at its velocity for up to extrapolation_s seconds, as SweepLowerBound). What a
    * caller walking active() and skipping by SweepLowerBound would visit, in the same order,
-   * without walking every obstacle (with the index). Stops when `visit` returns false.
+   * without walking every obstacle (with the index). For an obstacle that does not move,
+   * SweepLowerBound is ClearanceLowerBound at its centre. Stops when `visit` returns false.
    * @param range_m metres (any value; +inf visits every active obstacle).
    * @param extrapolation_s seconds, ≥ 0 (a negative value is taken as 0 for the index's reach).
+   * @param static_only visit only the static obstacles (not Obstacle::dynamic): the map's part
+   *   of what a UAV knows, its moving obstacles coming from tracks instead.
    */
   void ForEachWithin(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
-                     ObstacleVisitor visit) const;
+                     ObstacleVisitor visit, bool static_only = false) const;
   /** ForEachWithin's obstacles into *out (cleared first; its storage is reused), active() order. */
   void CandidatesNear(const Eigen::Vector3d& p, double range_m, double extrapolation_s,
-                      std::vector<int>* out) const;
+                      std::vector<int>* out, bool static_only = false) const;
 
   /**
    * Visits, in active() order, every active obstacle (only the static ones with static_only)
