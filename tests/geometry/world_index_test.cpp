@@ -17,6 +17,7 @@
 #include "uavnav/geometry/layout.h"
 #include "uavnav/geometry/random_map.h"
 #include "uavnav/geometry/ray_cast.h"
+#include "uavnav/geometry/tracked_obstacle.h"
 #include "uavnav/geometry/world.h"
 
 namespace uavnav::geometry {
@@ -333,6 +334,38 @@ TEST_CASE("Flights through a large map answer alike with and without the index, 
   }
   CHECK(steps > 1500);
   CHECK(close > 50);  // steps within 1 m of an obstacle (or inside)
+}
+
+TEST_CASE("Tracks within a range are TrackAll's entries that can come that near",
+          "[world][index]") {
+  const auto scenario = LargeMap(1500, 400, 300.0, 16);
+  World world(scenario, 0.3);
+  world.SetEpisode(SampleEpisode(*scenario, 2));
+  test::Rng rng(3316);
+  int kept = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    world.SetTime(rng.Uniform(0, 300));
+    const Eigen::Vector3d p = RandomPoint(world, rng);
+    const double range = rng.Uniform(0, 30);
+    std::vector<TrackedObstacle> all, near, expected;
+    TrackAll(world, &all);
+    TrackWithin(world, p, range, &near);
+    for (const TrackedObstacle& t : all) {
+      if (world.SweepLowerBound(t.obstacle, p, 0.0) < range) {
+        expected.push_back(t);
+      } else {
+        CHECK(world.ClearanceTo(t.obstacle, p).distance_m >= range);  // what is left out
+      }
+    }
+    REQUIRE(near.size() == expected.size());
+    for (size_t k = 0; k < near.size(); ++k) {
+      CHECK(near[k].obstacle == expected[k].obstacle);
+      CHECK(testing::SameVector(near[k].center, expected[k].center));
+      CHECK(testing::SameVector(near[k].velocity, expected[k].velocity));
+    }
+    kept += static_cast<int>(near.size());
+  }
+  CHECK(kept > 100);
 }
 
 TEST_CASE("Equal clearances keep the active order with the index", "[world][index]") {

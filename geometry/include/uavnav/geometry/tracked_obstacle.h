@@ -38,4 +38,15 @@ std::vector<TrackedObstacle> TrackAll(const World& world);
 /** TrackAll into `out` (cleared first; its capacity is reused). */
 void TrackAll(const World& world, std::vector<TrackedObstacle>* out);
 
+/**
+ * TrackAll's entries for the moving obstacles that can come within range_m of a UAV at p: those
+ * with World::SweepLowerBound(i, p, 0) < range_m (every other one keeps clearance ≥ range_m
+ * wherever its trajectory puts it), in active() order, into `out` (cleared first). Found
+ * through the World's spatial index (World::ForEachWithin), so its cost follows the obstacles
+ * near p rather than their number: a perfect sensor of range range_m, for readers that need
+ * nothing farther.
+ */
+void TrackWithin(const World& world, const Eigen::Vector3d& p, double range_m,
+                 std::vector<TrackedObstacle>* out);
+
 }  // namespace uavnav::geometry
