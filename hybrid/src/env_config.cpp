@@ -1,6 +1,7 @@
 #include "uavnav/hybrid/env_config.h"
 
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -47,6 +48,7 @@ const internal::YamlFields<EnvConfig>& Fields() {
           .Double("dt", &EnvConfig::dt)
           .Int("action_repeat", &EnvConfig::action_repeat)
           .Int("max_steps", &EnvConfig::max_steps)
+          .Double("time_budget_factor", &EnvConfig::time_budget_factor)
           .Double("uav_radius", &EnvConfig::uav_radius_m)
           .Double("safety_distance", &EnvConfig::safety_distance_m)
           .Double("caution_distance", &EnvConfig::caution_distance_m)
@@ -115,6 +117,7 @@ void EnvConfig::Validate(const std::string& source) const {
   if (max_steps < 1) {
     throw ConfigError(source, "max_steps", "must be >= 1, got " + std::to_string(max_steps));
   }
+  RequireNonNegative(source, "time_budget_factor", time_budget_factor);
   RequireNonNegative(source, "uav_radius", uav_radius_m);
   RequirePositive(source, "safety_distance", safety_distance_m);
   RequireFinite(source, "caution_distance", caution_distance_m);
@@ -165,9 +168,25 @@ EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& sou
 
 std::map<std::string, std::string> FieldValues(const EnvConfig& config) {
   std::map<std::string, std::string> values = Fields().Values(config);
+  // So does a time budget (0: off, the fixed max_steps of every env before it).
+  if (config.time_budget_factor == 0.0) values.erase("time_budget_factor");
   // Only a block that is on joins (an env without one keeps its fingerprint).
   values.merge(FieldValues(config.disturbances));
   return values;
+}
+
+int EpisodeMaxSteps(const EnvConfig& config, const Eigen::Vector3d& start,
+                    const Eigen::Vector3d& goal) {
+  if (config.time_budget_factor <= 0.0) return config.max_steps;
+  const Eigen::Vector3d d = goal - start;
+  const double vertical_limit =
+      d.z() >= 0.0 ? config.max_vertical_speed_mps : -config.min_vertical_speed_mps;
+  double least_s = d.head<2>().norm() / config.max_horizontal_speed_mps;
+  if (vertical_limit > 0.0) least_s = std::max(least_s, std::abs(d.z()) / vertical_limit);
+  const double decisions =
+      std::ceil(config.time_budget_factor * least_s / (config.dt * config.action_repeat));
+  // Capped where an int counter of decisions stays exact.
+  return static_cast<int>(std::min<double>(std::max<double>(config.max_steps, decisions), 1e9));
 }
 
 }  // namespace uavnav::hybrid

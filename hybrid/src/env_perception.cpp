@@ -1,5 +1,6 @@
 // UavNavEnv's disturbances (DESIGN §12): what the UAV perceives, and how the vehicle responds.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "uavnav/hybrid/uav_nav_env.h"
@@ -38,11 +39,17 @@ VehicleResponse UavNavEnv::Response() const {
   return response;
 }
 
-const PerceivedState& UavNavEnv::true_perception() const {
+const PerceivedState& UavNavEnv::true_perception(double track_range_m) const {
   if (truth_stale_) PerceiveTruth();
-  // Evaluating every moving obstacle is only needed by the state's readers, not the observation.
-  if (tracks_stale_) {
-    geometry::TrackAll(world_, &truth_.tracks);
+  // The observation reads the clearance pass's lists, not the tracks: they are evaluated only
+  // as far as a reader asks for.
+  if (tracks_stale_ || truth_.tracks_range_m < track_range_m) {
+    if (std::isinf(track_range_m)) {
+      geometry::TrackAll(world_, &truth_.tracks);
+    } else {
+      geometry::TrackWithin(world_, state_.position, track_range_m, &truth_.tracks);
+    }
+    truth_.tracks_range_m = track_range_m;
     tracks_stale_ = false;
   }
   return truth_;

@@ -218,6 +218,8 @@ SupervisorDecision SafetySupervisor::DecideOnTruth(const PerceivedState& state,
   const double clearance = state.min_clearance_m;
   const geometry::World& map = *state.map;
   const UavState now{state.position, state.velocity};
+  UAVNAV_DEMAND(state.tracks_range_m >= TrackRange(state.velocity, context, map.max_speed_bound()),
+                "SafetySupervisor::Decide: the state's tracks do not reach TrackRange");
 
   if (!proposed_velocity.allFinite()) {
     decision.trigger = Trigger::kNonFiniteAction;

@@ -41,7 +41,7 @@ policy::StepResult FlyProposal(UavNavEnv& env, const Eigen::Vector3d& proposed,
 policy::StepResult FlyStack(UavNavEnv& env, FlightStack& stack, SupervisorDecision* decision) {
   const SafetySupervisor* supervisor = stack.supervisor();
   const auto supervise = [&](const UavNavEnv& e) {
-    const FlightCommand c = stack.Supervise(SupervisorState(e, supervisor->config()));
+    const FlightCommand c = stack.Supervise(SupervisorState(e, *supervisor));
     stack.ObserveClearance(e.min_clearance());
     return c;
   };
@@ -53,8 +53,11 @@ policy::StepResult FlyStack(UavNavEnv& env, FlightStack& stack, SupervisorDecisi
 
 }  // namespace
 
-const PerceivedState& SupervisorState(const UavNavEnv& env, const SupervisorConfig& config) {
-  return config.view == SupervisorView::kTruth ? env.true_perception() : env.perception();
+const PerceivedState& SupervisorState(const UavNavEnv& env, const SafetySupervisor& supervisor) {
+  const double range = supervisor.TrackRange(env.ground_velocity(), env.flight_context(),
+                                             env.world().max_speed_bound());
+  return supervisor.config().view == SupervisorView::kTruth ? env.true_perception(range)
+                                                            : env.perception(range);
 }
 
 void ResetFlight(const UavNavEnv& env, FlightStack& stack, uint64_t seed) {
@@ -62,14 +65,14 @@ void ResetFlight(const UavNavEnv& env, FlightStack& stack, uint64_t seed) {
 }
 
 policy::StepResult FlyDecision(UavNavEnv& env, FlightStack& stack, SupervisorDecision* decision) {
-  stack.Propose(env.perception());
+  stack.Propose(env.perception(stack.proposal_track_range_m()));
   return FlyStack(env, stack, decision);
 }
 
 policy::StepResult FlyAction(UavNavEnv& env, FlightStack& stack,
                              const Eigen::Ref<const policy::Action>& action,
                              SupervisorDecision* decision) {
-  stack.ProposeAction(env.perception(), action);
+  stack.ProposeAction(env.perception(0.0), action);  // the action is given: no track is read
   return FlyStack(env, stack, decision);
 }
 
@@ -78,7 +81,7 @@ policy::StepResult SupervisedStep(UavNavEnv& env, SafetySupervisor& supervisor,
                                   SupervisorDecision* decision) {
   const Eigen::Vector3d velocity = ProposedVelocity(env.frame(), env.config(), proposed);
   const auto supervise = [&](const UavNavEnv& e) {
-    const FlightCommand c = SupervisedCommand(&supervisor, SupervisorState(e, supervisor.config()),
+    const FlightCommand c = SupervisedCommand(&supervisor, SupervisorState(e, supervisor),
                                               e.flight_context(), velocity);
     supervisor.ObserveClearance(e.min_clearance());
     return c;
@@ -90,7 +93,7 @@ policy::StepResult SupervisedStep(UavNavEnv& env, SafetySupervisor& supervisor,
 
 SupervisorDecision DecideIn(const UavNavEnv& env, SafetySupervisor& supervisor,
                             const Eigen::Ref<const policy::Action>& proposed) {
-  return supervisor.Decide(SupervisorState(env, supervisor.config()), env.flight_context(),
+  return supervisor.Decide(SupervisorState(env, supervisor), env.flight_context(),
                            ProposedVelocity(env.frame(), env.config(), proposed));
 }
 

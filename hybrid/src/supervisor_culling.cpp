@@ -25,6 +25,25 @@ int SmallestBelow(const double* values, int n, double limit) {
 
 }  // namespace
 
+double SafetySupervisor::TrackRange(const Eigen::Vector3d& velocity, const FlightContext& context,
+                                    double obstacle_speed_bound_mps) const {
+  if (exhaustive_) return kInf;
+  // PredictKinematics moves each velocity axis toward the (clamped) command, never past it:
+  // the next position is at most one step of max(|v|, the policy's limit) per axis away.
+  const planning::VelocityLimits& limits = context.policy_limits.velocity;
+  const Eigen::Vector3d axis_limit(limits.max_horizontal_speed_mps,
+                                   limits.max_horizontal_speed_mps,
+                                   std::max(-limits.min_vertical_speed_mps,
+                                            limits.max_vertical_speed_mps));
+  const double dt = context.config.dt;
+  const double step = dt * velocity.cwiseAbs().cwiseMax(axis_limit).norm();
+  // A track left out has clearance ≥ the range now, so ≥ the range less both steps at the
+  // predicted position (clearance is 1-Lipschitz in the UAV-to-centre vector): no trigger.
+  const double trigger_reach = config_.trigger_ratio * context.config.safety_distance_m + step +
+                               dt * obstacle_speed_bound_mps + 4 * kPredictionSlackM;
+  return std::max(config_.prediction_range_m, trigger_reach);
+}
+
 bool SafetySupervisor::PredictedBelow(const PerceivedState& state, const FlightContext& context,
                                       const Eigen::Vector3d& next, double threshold) const {
   const geometry::World& map = *state.map;
@@ -61,7 +80,8 @@ bool SafetySupervisor::PredictedBelow(const PerceivedState& state, const FlightC
     return false;  // every known obstacle is listed, or the others are too far
   }
   bool found = false;
-  ForEachKnown(state, [&](const Known& q) {
+  // Static obstacles of bound ≥ threshold + slack are skipped below: only nearer ones visited.
+  ForEachKnownNear(state, next, threshold + 2 * kPredictionSlackM, [&](const Known& q) {
     if (found) return;
     for (int k = 0; k < listed; ++k) {
       if (nearest[k].obstacle == q.obstacle) return;
@@ -86,7 +106,7 @@ void SafetySupervisor::FindNearby(const PerceivedState& state) {
   const int listed = state.num_closest;
   const bool others_far =
       listed < kObservedObstacles || state.closest[listed - 1].distance_m >= range;
-  ForEachKnown(state, [&](const Known& q) {
+  ForEachKnownNear(state, p, range, [&](const Known& q) {
     if (others_far) {
       bool is_listed = false;
       for (int k = 0; k < listed; ++k) is_listed |= state.closest[k].obstacle == q.obstacle;

@@ -36,4 +36,21 @@ void SafetySupervisor::ForEachKnown(const PerceivedState& state, Visit visit) {
   }
 }
 
+template <typename Visit>
+void SafetySupervisor::ForEachKnownNear(const PerceivedState& state, const Eigen::Vector3d& p,
+                                        double range_m, Visit visit) {
+  const geometry::World& map = *state.map;
+  // A static obstacle's SweepLowerBound is its ClearanceLowerBound at its centre.
+  map.ForEachWithin(
+      p, range_m, 0.0,
+      [&](int i) {
+        visit(Known{i, map.ObstaclePosition(i), Eigen::Vector3d::Zero()});
+        return true;
+      },
+      /*static_only=*/true);
+  for (const geometry::TrackedObstacle& t : state.tracks) {
+    visit(Known{t.obstacle, t.center, t.velocity});
+  }
+}
+
 }  // namespace uavnav::hybrid

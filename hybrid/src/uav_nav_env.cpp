@@ -78,6 +78,7 @@ policy::Observation UavNavEnv::Reset(uint64_t seed) {
   state_.position = scenario().start();
   state_.velocity.setZero();
   goal_distance_ = (goal() - state_.position).norm();
+  max_steps_ = EpisodeMaxSteps(config_, state_.position, goal());
   last_terms_ = RewardTerms{};
   info_ = EpisodeInfo{};
   info_.seed = seed;
@@ -240,7 +241,7 @@ policy::StepResult UavNavEnv::Advance(const SubstepCommand& command, const Subst
   } else if (success) {
     info_.outcome = Outcome::kSuccess;
     result.terminated = true;
-  } else if (info_.steps >= config_.max_steps) {
+  } else if (info_.steps >= max_steps_) {
     info_.outcome = Outcome::kTimeout;
     result.truncated = true;
   }

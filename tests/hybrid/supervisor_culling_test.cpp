@@ -13,6 +13,7 @@
 
 #include "same_bits.h"
 #include "uavnav/core/random.h"
+#include "uavnav/geometry/random_map.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/simulated_flight.h"
 
@@ -212,6 +213,77 @@ TEST_CASE("Supervised episodes fly the same with and without culling", "[supervi
   CHECK(sa.trigger_steps == sb.trigger_steps);
   CHECK(sa.fallbacks == sb.fallbacks);
   CHECK(SameBits(sa.min_clearance_m, sb.min_clearance_m));
+}
+
+TEST_CASE("Decisions on the truth's ranged tracks equal those on every track (large map)",
+          "[supervisor][culling][index]") {
+  // 1500 static and 300 moving obstacles over 300 m: most tracks are far from the UAV, so the
+  // truth view's tracks (SafetySupervisor::TrackRange) are a small part of TrackAll's.
+  geometry::RandomMapSpec spec;
+  spec.num_static = 1500;
+  spec.num_moving = 300;
+  spec.side_m = 300.0;
+  spec.mission_m = 220.0;
+  spec.seed = 3301;
+  UavNavEnv env(geometry::RandomMapScenario(spec), Env("navigator.yaml"));
+  SupervisorConfig oracle;
+  oracle.prediction = PredictionMode::kOracle;
+  SupervisorConfig short_range;
+  short_range.prediction_range_m = 3.0;
+  for (const SupervisorConfig& config : {SupervisorConfig{}, oracle, short_range}) {
+    SafetySupervisor ranged(config), every(config);
+    std::mt19937_64 rng(77);
+    int supervised = 0, predicted = 0;
+    size_t ranged_tracks = 0, all_tracks = 0;
+    uint64_t seed = 10;
+    env.Reset(seed);
+    policy::Action action(3);
+    const UavNavEnv::SubstepHook hook = [&](const UavNavEnv& e, UavNavEnv::SubstepCommand* cmd) {
+      const double range =
+          ranged.TrackRange(e.ground_velocity(), e.flight_context(), e.world().max_speed_bound());
+      const PerceivedState near = e.true_perception(range);  // copies: the env refills them
+      const PerceivedState all = e.true_perception();
+      REQUIRE(std::isinf(all.tracks_range_m));
+      ranged_tracks += near.tracks.size();
+      all_tracks += all.tracks.size();
+      const SupervisorDecision a =
+          ranged.Decide(near, e.flight_context(), ProposedVelocity(e.frame(), e.config(), action));
+      const SupervisorDecision b = every.Decide(all, e.flight_context(), ProposedVelocity(e.frame(), e.config(), action));
+      REQUIRE(a.trigger == b.trigger);
+      REQUIRE(a.maneuver == b.maneuver);
+      REQUIRE(SameVector(a.velocity_command, b.velocity_command));
+      REQUIRE(SameBits(a.chosen_clearance, b.chosen_clearance));
+      for (int k = 0; k < kNumManeuvers; ++k) {
+        REQUIRE(SameBits(a.predicted_clearance[k], b.predicted_clearance[k]));
+      }
+      supervised += a.supervising();
+      predicted += a.trigger == Trigger::kPredicted;
+      if (a.supervising()) {
+        cmd->velocity = a.velocity_command;
+        cmd->limits = e.emergency_limits();
+      }
+    };
+    // Toward the nearest moving obstacle with noise: many takeovers, many tracks near.
+    for (int d = 0; d < 1500; ++d) {
+      const PerceivedState& s = env.true_perception();
+      Eigen::Vector3d aim = env.goal();
+      double nearest = 1e9;
+      for (const geometry::TrackedObstacle& t : s.tracks) {
+        const double dist = (t.center - env.position()).norm();
+        if (dist < nearest) nearest = dist, aim = t.center;
+      }
+      Eigen::Vector3f a = env.VelocityCommandToAction(2.0 * (aim - env.position()).normalized());
+      for (int i = 0; i < 3; ++i) {
+        const float noise = static_cast<float>(0.8 * core::UniformUnit(rng) - 0.4);
+        action[i] = std::clamp(a[i] + noise, -1.0f, 1.0f);
+      }
+      const policy::StepResult r = env.Step(action, hook);
+      if (r.terminated || r.truncated) env.Reset(++seed);
+    }
+    CHECK(supervised > 100);
+    CHECK(predicted > 10);
+    CHECK(ranged_tracks * 3 < all_tracks);  // the ranged view is a small part (about 1/5 here)
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
  */
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -60,6 +61,13 @@ class Controller {
   virtual policy::Action Act(const ControlInput& input) = 0;
   /** An independent copy with the same settings (for another evaluation thread). */
   virtual std::unique_ptr<Controller> Clone() const = 0;
+  /**
+   * How far from the UAV Act reads PerceivedState::tracks, metres: +inf (the default) for a
+   * controller that reads every track, 0 for one that reads none (the observation's nearest
+   * lists come from the state builder). The simulator fills the tracks this far (and no
+   * farther) for it.
+   */
+  virtual double track_range_m() const { return std::numeric_limits<double>::infinity(); }
 };
 
 /**

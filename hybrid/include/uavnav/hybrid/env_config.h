@@ -4,6 +4,7 @@
  * Settings of the navigation MDP (DESIGN §3), from configs/env/{paper,hybrid}.yaml.
  */
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 
@@ -101,8 +102,16 @@ struct EnvConfig {
    * docs/training.md).
    */
   int action_repeat = 1;
-  /** Decisions (env steps) per episode before truncation (a timeout). */
+  /** Decisions (env steps) per episode before truncation (a timeout); see time_budget_factor. */
   int max_steps = 500;
+  /**
+   * 0 (the default): every episode has max_steps decisions. > 0: an episode's time budget
+   * follows its mission — max(max_steps, ⌈factor · T / (dt · action_repeat)⌉) decisions, T the
+   * least time of its straight start–goal line at the policy's speed limits (the larger of the
+   * horizontal distance over max_horizontal_speed and the climb or descent over its vertical
+   * limit), so that a 1 km mission is not cut off at 250 s (EpisodeMaxSteps).
+   */
+  double time_budget_factor = 0.0;
   /** Radius of the UAV sphere used for clearances, metres. */
   double uav_radius_m = 0.3;
   /** Safety distance: clearance below it is a collision (paper) or a violation (hybrid), metres. */
@@ -179,6 +188,13 @@ EnvConfig LoadEnvConfig(const std::string& path);
  * these values equal).
  */
 EnvConfig BuiltInHybridEnvConfig();
+
+/**
+ * The decisions an episode from `start` to `goal` may take before its timeout: max_steps, or
+ * with time_budget_factor > 0 the budget that follows the mission (EnvConfig::time_budget_factor).
+ */
+int EpisodeMaxSteps(const EnvConfig& config, const Eigen::Vector3d& start,
+                    const Eigen::Vector3d& goal);
 
 /** Same as LoadEnvConfig for YAML text; `source` names it in error messages. */
 EnvConfig EnvConfigFromYaml(const std::string& yaml_text, const std::string& source);

@@ -88,6 +88,14 @@ class FlightStack {
     if (supervisor_) supervisor_->ObserveClearance(clearance_m);
   }
 
+  /**
+   * How far from the UAV Propose reads the state's tracks, metres (the controller's
+   * Controller::track_range_m; 0 without a controller): the observation reads none.
+   */
+  double proposal_track_range_m() const {
+    return controller_ ? controller_->track_range_m() : 0.0;
+  }
+
   /** The last observation written by Propose/ProposeAction. */
   const policy::Observation& observation() const { return observation_; }
   /** The last action proposed. */

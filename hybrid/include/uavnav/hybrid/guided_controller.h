@@ -63,6 +63,8 @@ class GuidedController : public Controller {
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<GuidedController>(*this);
   }
+  /** The route reads the static map only: the inner controller's range. */
+  double track_range_m() const override { return inner_->track_range_m(); }
 
   /** The route being followed (empty without a plan). */
   const planning::Path& route() const { return route_; }

@@ -153,6 +153,14 @@ struct PerceivedState {
   /** The moving obstacles as tracked now (lost tracks are absent), in the map's active() order. */
   std::vector<geometry::TrackedObstacle> tracks;
   /**
+   * How far `tracks` reach, metres: every moving obstacle the sensors know of that can come
+   * within this clearance of `position` is in `tracks` (+inf: every one they know of). The
+   * simulator's truth view fills only the range its readers need (Controller::track_range_m,
+   * SafetySupervisor::TrackRange), so that a decision does not evaluate every moving obstacle
+   * of a large map; the estimate and the ROS node fill every track (+inf).
+   */
+  double tracks_range_m = std::numeric_limits<double>::infinity();
+  /**
    * The known obstacles (static and tracked) of smallest clearance from `position`,
    * ascending, first num_closest valid; the supervisor's trigger reads them.
    */

@@ -35,6 +35,8 @@ class PolicyController : public Controller {
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<PolicyController>(path_, deterministic_);
   }
+  /** The policy reads its observation only: no track. */
+  double track_range_m() const override { return 0.0; }
 
   /** The checkpoint's metadata (env settings it was trained with). */
   const policy::Metadata& metadata() const { return metadata_; }

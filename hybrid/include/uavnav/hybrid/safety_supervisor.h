@@ -151,6 +151,17 @@ class SafetySupervisor {
   /** Counts a clearance the flight reached (stats().min_clearance_m), metres. */
   void ObserveClearance(double clearance_m);
 
+  /**
+   * How far from the UAV the truth view (a state that is not `estimated`) reads
+   * PerceivedState::tracks, metres, for a UAV at `velocity` in `context` among moving
+   * obstacles no faster than `obstacle_speed_bound_mps`: a decision on a state whose tracks
+   * reach this far (PerceivedState::tracks_range_m) is the decision on every track, bit for
+   * bit. The larger of prediction_range and the predicted trigger's reach (its threshold, one
+   * step of the UAV and of the fastest obstacle); +inf with set_exhaustive(true).
+   */
+  double TrackRange(const Eigen::Vector3d& velocity, const FlightContext& context,
+                    double obstacle_speed_bound_mps) const;
+
   /** The velocity command of a maneuver in the perceived state. */
   Eigen::Vector3d ManeuverCommand(const PerceivedState& state, const FlightContext& context,
                                   Maneuver maneuver) const;
@@ -184,6 +195,12 @@ class SafetySupervisor {
   // active() order, then the tracks in their order (the env's active() order).
   template <typename Visit>
   static void ForEachKnown(const PerceivedState& state, Visit visit);
+  // ForEachKnown's visits of every track and of the static obstacles i with
+  // map.ClearanceLowerBound(i, p, centre) < range_m (found through the map's index), in the
+  // same order: what a ForEachKnown visitor that skips static obstacles by that bound sees.
+  template <typename Visit>
+  static void ForEachKnownNear(const PerceivedState& state, const Eigen::Vector3d& p,
+                               double range_m, Visit visit);
 
   // The UAV positions after 1..steps steps of the command at `limits` from `start`, into
   // path[0..steps); whether the unclamped path would leave the flight volume.

@@ -14,10 +14,11 @@
 namespace uavnav::hybrid {
 
 /**
- * What the supervisor of `stack` decides on in `env`: env.perception() (what the UAV knows),
- * or with SupervisorView::kTruth the truth (env.true_perception(), an oracle for analysis).
+ * What `supervisor` decides on in `env`: env.perception() (what the UAV knows), or with
+ * SupervisorView::kTruth the truth (env.true_perception(), an oracle for analysis); the truth's
+ * tracks as far as SafetySupervisor::TrackRange.
  */
-const PerceivedState& SupervisorState(const UavNavEnv& env, const SupervisorConfig& config);
+const PerceivedState& SupervisorState(const UavNavEnv& env, const SafetySupervisor& supervisor);
 
 /** Starts the stack's flight on the env's episode (call after env.Reset(seed)). */
 void ResetFlight(const UavNavEnv& env, FlightStack& stack, uint64_t seed);
@@ -49,9 +50,14 @@ policy::StepResult SupervisedStep(UavNavEnv& env, SafetySupervisor& supervisor,
 SupervisorDecision DecideIn(const UavNavEnv& env, SafetySupervisor& supervisor,
                             const Eigen::Ref<const policy::Action>& proposed);
 
-/** A controller's input from the env's perception and an observation of it. */
-inline ControlInput InputOf(const UavNavEnv& env, const policy::Observation& observation) {
-  return ControlInput{env.perception(), env.flight_context(), env.frame(), observation};
+/**
+ * A controller's input from the env's perception (its tracks as far as track_range_m) and an
+ * observation of it.
+ */
+inline ControlInput InputOf(const UavNavEnv& env, const policy::Observation& observation,
+                            double track_range_m = std::numeric_limits<double>::infinity()) {
+  return ControlInput{env.perception(track_range_m), env.flight_context(), env.frame(),
+                      observation};
 }
 
 /** controller.Reset on the env's episode (after env.Reset(seed)). */
@@ -62,7 +68,7 @@ inline void ResetIn(Controller& controller, const UavNavEnv& env, uint64_t seed)
 /** controller.Act on the env's perception and observation. */
 inline policy::Action ActIn(Controller& controller, const UavNavEnv& env,
                             const policy::Observation& observation) {
-  return controller.Act(InputOf(env, observation));
+  return controller.Act(InputOf(env, observation, controller.track_range_m()));
 }
 
 }  // namespace uavnav::hybrid

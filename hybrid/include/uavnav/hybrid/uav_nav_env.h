@@ -288,21 +288,31 @@ class UavNavEnv : public policy::Environment {
   const EpisodeInfo& episode_info() const { return info_; }
   /** Decisions (env steps) taken in this episode. */
   int steps() const { return info_.steps; }
+  /** Decisions this episode may take before its timeout (EpisodeMaxSteps of its mission). */
+  int max_steps() const { return max_steps_; }
   /** Physics substeps taken in this episode (steps() · action_repeat unless it ended early). */
   int64_t physics_steps() const { return physics_steps_; }
   /** True after Reset and before the episode ended. */
   bool running() const { return reset_done_ && info_.outcome == Outcome::kRunning; }
-  /** What the UAV knows now (the truth unless sensing disturbances are on). */
-  const PerceivedState& perception() const {
-    return estimating_ ? perception_ : true_perception();
+  /**
+   * What the UAV knows now (the truth unless sensing disturbances are on). The truth's tracks
+   * reach at least track_range_m (PerceivedState::tracks_range_m; the estimate's: every track).
+   */
+  const PerceivedState& perception(
+      double track_range_m = std::numeric_limits<double>::infinity()) const {
+    return estimating_ ? perception_ : true_perception(track_range_m);
   }
   /**
-   * The truth as a PerceivedState (own state exact, every active moving obstacle tracked
-   * exactly, the clearance pass's nearest lists), whatever the disturbances: what the UAV
-   * knows without them, and the oracle view of SupervisorView::kTruth under them. Filled when
-   * first asked for after each physics step.
+   * The truth as a PerceivedState (own state exact, the clearance pass's nearest lists, the
+   * active moving obstacles tracked exactly), whatever the disturbances: what the UAV knows
+   * without them, and the oracle view of SupervisorView::kTruth under them. Its tracks are
+   * every moving obstacle that can come within track_range_m of the UAV (geometry::TrackWithin;
+   * +inf: geometry::TrackAll), so that a reader of the nearest ones does not pay for every
+   * trajectory of a large map. Filled when first asked for after each physics step (the tracks
+   * again when a longer range is asked for).
    */
-  const PerceivedState& true_perception() const;
+  const PerceivedState& true_perception(
+      double track_range_m = std::numeric_limits<double>::infinity()) const;
   /** This episode's disturbances (their drawn level, the wind now). */
   const DisturbanceProcess& disturbance() const { return disturbance_; }
   /** The velocity over ground, m/s: velocity() plus the wind. */
@@ -374,6 +384,7 @@ class UavNavEnv : public policy::Environment {
   // obstacles of the episode.
   DisturbanceProcess disturbance_;
   bool disturbed_ = false;   // any disturbance on
+  int max_steps_ = 0;         // this episode's (EpisodeMaxSteps)
   bool estimating_ = false;  // sensing disturbances on: perception_ is an estimate
   bool wind_on_ = false;
   std::vector<UavState> history_;
@@ -382,7 +393,7 @@ class UavNavEnv : public policy::Environment {
   std::vector<PerceivedObstacle> seen_;  // the estimate's obstacles, ascending distance (scratch)
   mutable PerceivedState truth_;   // true_perception(), filled on demand
   mutable bool truth_stale_ = true;
-  mutable bool tracks_stale_ = true;
+  mutable bool tracks_stale_ = true;  // truth_.tracks are not of this physics step
   RewardTerms last_terms_;
   EpisodeInfo info_;
   bool reset_done_ = false;
