@@ -158,6 +158,38 @@ TEST_CASE("max_steps counts decisions, time counts substeps", "[env][repeat]") {
   CHECK(env.episode_info().time_s == Approx(1.5));
 }
 
+TEST_CASE("A time budget follows the mission's length", "[env][repeat]") {
+  EnvConfig config = Repeat(5, 0.1);  // 0.5 s decisions, 1.5 m/s horizontal
+  config.min_vertical_speed_mps = -0.75;
+  config.max_vertical_speed_mps = 0.75;
+  config.max_steps = 3;
+  // Off: the fixed count, whatever the mission.
+  CHECK(EpisodeMaxSteps(config, {0, 0, 0}, {3000, 4000, 0}) == 3);
+  config.time_budget_factor = 2.0;
+  // 5000 m across at 1.5 m/s: 3333.3 s, twice that over 0.5 s decisions = 13333.3 → 13334.
+  CHECK(EpisodeMaxSteps(config, {0, 0, 0}, {3000, 4000, 0}) == 13334);
+  // A climb that takes longer than the horizontal leg: 30 m at 0.75 m/s = 40 s → 160 decisions.
+  CHECK(EpisodeMaxSteps(config, {0, 0, 0}, {30, 0, 30}) == 160);
+  CHECK(EpisodeMaxSteps(config, {0, 0, 30}, {30, 0, 0}) == 160);  // and a descent
+  // Never below max_steps: a 1 m hop keeps the fixed count.
+  CHECK(EpisodeMaxSteps(config, {0, 0, 0}, {1, 0, 0}) == 3);
+  // The env times out after the episode's own budget: 40 m at 1.5 m/s is 26.7 s, × 2 / 0.5 s
+  // = 106.7 → 107 decisions.
+  UavNavEnv env(Scene("[10, 10, 5]", "[50, 10, 5]", kFar), config);
+  env.Reset(0);
+  CHECK(env.max_steps() == 107);
+  policy::StepResult r;
+  int steps = 0;
+  do {
+    r = env.Step(kStill);
+    ++steps;
+  } while (!r.truncated && !r.terminated);
+  CHECK(steps == 107);
+  CHECK(env.episode_info().outcome == Outcome::kTimeout);
+  CHECK_THROWS_WITH(EnvConfigFromYaml("time_budget_factor: -1\n", "t.yaml"),
+                    "t.yaml: time_budget_factor: must be >= 0, got -1");
+}
+
 TEST_CASE("The supervisor decides before every substep of a decision", "[env][repeat][supervisor]") {
   const auto scene = Scene("[10, 30, 5]", "[50, 30, 5]", FastCrosser(0.2));
 

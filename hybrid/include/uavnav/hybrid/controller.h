@@ -81,6 +81,8 @@ class StraightController : public Controller {
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<StraightController>(*this);
   }
+  /** Blind to obstacles: no track. */
+  double track_range_m() const override { return 0.0; }
 };
 
 /** Uniform random actions in [-1, 1]³, seeded by the episode seed (repeatable). */
@@ -92,6 +94,8 @@ class RandomController : public Controller {
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<RandomController>(*this);
   }
+  /** Blind to obstacles: no track. */
+  double track_range_m() const override { return 0.0; }
 
  private:
   std::mt19937_64 rng_{0};
