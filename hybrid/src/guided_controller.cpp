@@ -58,7 +58,11 @@ GuidedController::GuidedController(const GuidedController& other)
       best_progress_m_(other.best_progress_m_),
       mark_progress_m_(other.mark_progress_m_),
       mark_time_s_(other.mark_time_s_),
-      plans_(other.plans_) {}
+      plans_(other.plans_),
+      first_route_map_(other.first_route_map_),
+      first_route_start_(other.first_route_start_),
+      first_route_goal_(other.first_route_goal_),
+      first_route_(other.first_route_) {}
 
 void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p) {
   planning::PlannerConfig planner = config_.planner;
@@ -95,7 +99,23 @@ void GuidedController::Reset(const PerceivedState& state, const FlightContext& c
   observation_.resize(builder_.dim());
   goal_ = state.goal;
   plans_ = 0;
-  Plan(*state.map, state.position);
+  // The first route depends on the map, the start and the goal only (the planner's seed is
+  // fixed): a flight of the same mission on the same map (every episode of a fixed scenario, the
+  // episodes of one layout) reuses it.
+  const std::shared_ptr<const geometry::Scenario>& map = state.map->scenario_ptr();
+  if (first_route_map_ == map && first_route_start_ == state.position &&
+      first_route_goal_ == goal_) {
+    route_ = first_route_;
+    route_length_m_ = planning::PathLength(route_);
+    progress_m_ = best_progress_m_ = mark_progress_m_ = 0.0;
+    plans_ = 1;
+  } else {
+    Plan(*state.map, state.position);
+    first_route_map_ = map;
+    first_route_start_ = state.position;
+    first_route_goal_ = goal_;
+    first_route_ = route_;
+  }
   mark_time_s_ = state.time_s;
   guided_ = state;
   if (!route_.empty()) guided_.goal = planning::PathPointAt(route_, config_.lookahead_m);

@@ -200,6 +200,25 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
   obs = env.CurrentObservation();
   while (env.running()) obs = env.Step(ActIn(alone, env, obs)).observation;
   CHECK(env.episode_info().outcome == Outcome::kCollision);
+  // A second flight of the same mission on the same map reuses the first route, equal to a
+  // fresh controller's plan; another start plans anew.
+  const planning::Path first = guided.route();
+  env.Reset(1);
+  ResetIn(guided, env, 1);
+  CHECK(guided.plans() == 1);
+  GuidedController fresh(std::make_unique<GoalSeeker>(), guidance);
+  ResetIn(fresh, env, 1);
+  REQUIRE(fresh.route().size() == first.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    CHECK(testing::SameVector(guided.route()[k], fresh.route()[k]));
+    CHECK(testing::SameVector(first[k], fresh.route()[k]));
+  }
+  const auto moved = std::make_shared<const geometry::Scenario>(
+      scene->WithMission(Eigen::Vector3d(10, 20, 5), std::nullopt));
+  UavNavEnv other(moved, config);
+  other.Reset(0);
+  ResetIn(guided, other, 0);
+  CHECK(guided.route().front().isApprox(Eigen::Vector3d(10, 20, 5)));
   CHECK_THROWS_WITH(GuidedController(nullptr, guidance),
                     "GuidedController: inner: must not be null");
   guidance.lookahead_m = 0;

@@ -6,6 +6,7 @@
  * flies to as its goal — the planner and SAC as one hybrid.
  */
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -91,6 +92,11 @@ class GuidedController : public Controller {
   double mark_progress_m_ = 0.0;     // progress at the last stall check
   double mark_time_s_ = 0.0;         // time of the last stall check
   int plans_ = 0;
+  // The last flight's first route and what it was planned for (Reset reuses it).
+  std::shared_ptr<const geometry::Scenario> first_route_map_;
+  Eigen::Vector3d first_route_start_ = Eigen::Vector3d::Constant(std::nan(""));
+  Eigen::Vector3d first_route_goal_ = Eigen::Vector3d::Constant(std::nan(""));
+  planning::Path first_route_;
 };
 
 }  // namespace uavnav::hybrid
