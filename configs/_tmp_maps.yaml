@@ -1,0 +1,18 @@
+# The held-out whole-area maps suite (issue #32, DESIGN §14): every method on the same 2000
+# test episodes of configs/scenarios/maps_test.yaml (100 maps x 10 missions x 2 episodes: each
+# map its own area, 80-140 m across and 25-40 m high, filled with pillar forests, walls with
+# gaps, U-shaped pockets, dead ends, overhangs and low ceilings placed without regard to any
+# mission; each mission drawn anywhere in it, climbing or descending, 20-150 m), a map stream
+# no training run flies; episode i seeded 1000000 + i; path / reference uses each mission's
+# own RRT* reference in the method's envelope; episodes.csv carries each episode's difficulty
+# (scripts/plot_results --by-difficulty).
+# Like for like: the navigator and the navigator_env/* baselines fly the same env
+# (configs/env/navigator.yaml); the classic baselines appear with the supervisor too.
+scenario: scenarios/maps_test.yaml
+episodes: 2000
+seed: 1000000
+supervisor: supervisor.yaml
+methods:
+  - {name: navigator/sac+supervisor, checkpoint: "../models/seeds/navigator_sac_seed{seed}.policy", seeds: [1], env: env/navigator.yaml, supervisor: true}
+  - {name: navigator_env/rrtstar_tracker+supervisor, controller: rrtstar_tracker, env: env/navigator.yaml, supervisor: true}
+  - {name: navigator_env/potential_field+supervisor, controller: potential_field, env: env/navigator.yaml, supervisor: true}
