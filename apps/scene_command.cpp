@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli_util.h"
 #include "commands.h"
@@ -13,6 +15,7 @@
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/layout.h"
+#include "uavnav/geometry/map_file.h"
 #include "uavnav/geometry/scene_summary.h"
 #include "uavnav/planning/layout_path_check.h"
 
@@ -61,6 +64,12 @@ void AddSceneCommand(CLI::App& app) {
       core::WriteFileAtomically(*export_path, geometry::ScenarioToYaml(scenario));
     }
     const geometry::SceneSummary summary = geometry::Summarize(scenario);
+    // A map file's obstacles are summarised per map, not one by one (thousands of them).
+    std::vector<char> from_map(scenario.obstacles().size(), 0);
+    for (const geometry::ScenarioMapFile& m : scenario.map_files()) {
+      std::fill(from_map.begin() + m.first_obstacle,
+                from_map.begin() + m.first_obstacle + m.summary.obstacles, 1);
+    }
     if (*json) {
       Json out;
       out["name"] = summary.name;
@@ -85,8 +94,31 @@ void AddSceneCommand(CLI::App& app) {
       out["dynamic_count"] = scenario.num_dynamic();
       out["active_dynamic_per_episode"] = scenario.active_dynamic_count();
       out["random_phase"] = scenario.episode().random_phase;
+      out["maps"] = Json::array();
+      for (const geometry::ScenarioMapFile& m : scenario.map_files()) {
+        const geometry::MapFileSummary& ms = m.summary;
+        Json jm = {{"file", ms.file},
+                   {"path", m.spec.path},
+                   {"name", m.spec.name},
+                   {"kind", geometry::ToString(ms.kind)},
+                   {"obstacles", ms.obstacles},
+                   {"first_obstacle", m.first_obstacle},
+                   {"bounds", {{"min", ToJson(ms.bounds_min_m)}, {"max", ToJson(ms.bounds_max_m)}}},
+                   {"load_seconds", ms.load_seconds}};
+        if (ms.kind == geometry::MapFileKind::kOctomap) {
+          jm["voxels"] = ms.voxels;
+          jm["leaves"] = ms.leaves;
+          jm["resolution"] = ms.resolution_m;
+        } else {
+          jm["triangles"] = ms.triangles;
+          jm["vertices"] = ms.vertices;
+        }
+        out["maps"].push_back(std::move(jm));
+      }
       out["obstacles"] = Json::array();
-      for (const auto& o : summary.obstacles) {
+      for (size_t k = 0; k < summary.obstacles.size(); ++k) {
+        if (from_map[k]) continue;
+        const auto& o = summary.obstacles[k];
         out["obstacles"].push_back({{"name", o.name},
                                     {"dynamic", o.dynamic},
                                     {"shape", o.shape},
@@ -128,9 +160,27 @@ void AddSceneCommand(CLI::App& app) {
     std::printf("  %d static, %d dynamic (%d active per episode, %s phases)\n\n",
                 scenario.num_static(), scenario.num_dynamic(), scenario.active_dynamic_count(),
                 scenario.episode().random_phase ? "random" : "file");
+    for (const geometry::ScenarioMapFile& m : scenario.map_files()) {
+      const geometry::MapFileSummary& ms = m.summary;
+      if (ms.kind == geometry::MapFileKind::kOctomap) {
+        std::printf("  map %s: %s, octomap, %lld occupied voxels (%lld leaves, resolution %g m) "
+                    "-> %d boxes\n",
+                    m.spec.name.c_str(), ms.file.c_str(), ms.voxels, ms.leaves, ms.resolution_m,
+                    ms.obstacles);
+      } else {
+        std::printf("  map %s: %s, mesh, %lld triangles, %lld vertices -> %d chunks\n",
+                    m.spec.name.c_str(), ms.file.c_str(), ms.triangles, ms.vertices, ms.obstacles);
+      }
+      std::printf("    bounds [%g %g %g] - [%g %g %g] m, loaded in %.3f s\n", ms.bounds_min_m.x(),
+                  ms.bounds_min_m.y(), ms.bounds_min_m.z(), ms.bounds_max_m.x(),
+                  ms.bounds_max_m.y(), ms.bounds_max_m.z(), ms.load_seconds);
+    }
+    if (!scenario.map_files().empty()) std::printf("\n");
     std::printf("  %-12s %-8s %-10s %8s %8s %9s %9s %9s %9s\n", "obstacle", "shape", "motion",
                 "period s", "v max", "to line", "start cl", "goal cl", "bound r");
-    for (const auto& o : summary.obstacles) {
+    for (size_t k = 0; k < summary.obstacles.size(); ++k) {
+      if (from_map[k]) continue;
+      const auto& o = summary.obstacles[k];
       std::printf("  %-12s %-8s %-10s %8.1f %8.2f %9.2f %9.2f %9.2f %9.2f\n", o.name.c_str(),
                   o.shape.c_str(), o.trajectory.c_str(), o.period_s, o.max_speed_mps,
                   o.min_distance_to_line_m, o.min_start_clearance_m, o.min_goal_clearance_m,

@@ -37,7 +37,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "chromium | firefox-esr, python3-matpl
 # (NOTES.md), by their Debian -dev packages.
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME uavnav-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
-set(dev_depends "uavnav (= ${PROJECT_VERSION}), libeigen3-dev, libfcl-dev, libccd-dev, libyaml-cpp-dev, libompl-dev, libboost-serialization-dev, libboost-filesystem-dev, libboost-system-dev, nlohmann-json3-dev, libssl-dev")
+set(dev_depends "uavnav (= ${PROJECT_VERSION}), libeigen3-dev, libfcl-dev, liboctomap-dev, libassimp-dev, libccd-dev, libyaml-cpp-dev, libompl-dev, libboost-serialization-dev, libboost-filesystem-dev, libboost-system-dev, nlohmann-json3-dev, libssl-dev")
 # A build with OpenBLAS (policy/CMakeLists.txt) exports its libopenblas.so to the consumers.
 if(TARGET uavnav_policy)
   get_target_property(policy_links uavnav_policy LINK_LIBRARIES)

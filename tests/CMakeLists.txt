@@ -36,6 +36,12 @@ if(TARGET uavnav_planning_tests)
   target_link_libraries(uavnav_planning_tests PRIVATE ${OMPL_LIBRARIES})
 endif()
 
+# tests/geometry/map_file_test.cpp writes its OctoMaps with the octomap API (docs/map_files.md).
+if(TARGET uavnav_geometry_tests)
+  find_package(octomap REQUIRED)
+  target_link_libraries(uavnav_geometry_tests PRIVATE octomap)
+endif()
+
 # The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
 add_subdirectory(fuzz)
 

@@ -8,6 +8,7 @@
 
 #include "uavnav/experiments/recording.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::experiments {
 namespace {
@@ -175,8 +176,24 @@ geometry::Shape ParseShape(const Reader& r, const nlohmann::json& o, const std::
     const std::vector<double> size = r.Milli(o, "size", path, 2);
     s.radius_m = size[0];
     s.height_m = size[1];
+  } else if (type == "mesh") {
+    s.type = geometry::ShapeType::kMesh;
+    auto mesh = std::make_shared<geometry::TriangleMesh>();
+    mesh->vertices = ToPoints(r.Milli(o, "vertices", path, -1, 3));
+    const long long n = static_cast<long long>(mesh->vertices.size());
+    const std::vector<int64_t> indices =
+        r.Codes(o, "triangles", path, -1, 0, std::max(0LL, n - 1));
+    if (indices.size() % 3 != 0 || indices.empty() || n == 0) {
+      r.Fail(path + ".triangles", "expected a non-empty multiple of 3 vertex indices");
+    }
+    for (size_t k = 0; k < indices.size(); k += 3) {
+      mesh->triangles.emplace_back(static_cast<int>(indices[k]), static_cast<int>(indices[k + 1]),
+                                   static_cast<int>(indices[k + 2]));
+    }
+    mesh->Finalize();
+    s.mesh = std::move(mesh);
   } else {
-    r.Fail(path + ".shape", "expected sphere, box or cylinder, got '" + type + "'");
+    r.Fail(path + ".shape", "expected sphere, box, cylinder or mesh, got '" + type + "'");
   }
   return s;
 }

@@ -5,6 +5,7 @@
 
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/recording.h"
+#include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::experiments {
 namespace {
@@ -37,6 +38,8 @@ Json ShapeSize(const geometry::Shape& s) {
       return MilliVector(s.box_size_m);
     case geometry::ShapeType::kCylinder:
       return Json::array({Milli(s.radius_m), Milli(s.height_m)});
+    case geometry::ShapeType::kMesh:
+      return Json::array();  // its "vertices" and "triangles" instead (MeshJson)
   }
   return Json::array();
 }
@@ -60,6 +63,17 @@ Json ObstaclesJson(const std::vector<RecordedObstacle>& obstacles) {
     jo["name"] = o.name;
     jo["shape"] = geometry::ToString(o.shape.type);
     jo["size"] = ShapeSize(o.shape);
+    if (o.shape.type == geometry::ShapeType::kMesh && o.shape.mesh) {
+      // A map file's mesh chunk: local vertices (millimetres, flat) and triangles (indices).
+      Json vertices = Json::array();
+      for (const Eigen::Vector3d& v : o.shape.mesh->vertices) AppendMilli(v, &vertices);
+      Json triangles = Json::array();
+      for (const Eigen::Vector3i& t : o.shape.mesh->triangles) {
+        for (int k = 0; k < 3; ++k) triangles.push_back(t[k]);
+      }
+      jo["vertices"] = std::move(vertices);
+      jo["triangles"] = std::move(triangles);
+    }
     jo["rotation"] = Json::array({Micro(o.rotation.w()), Micro(o.rotation.x()),
                                   Micro(o.rotation.y()), Micro(o.rotation.z())});
     jo["dynamic"] = o.dynamic;

@@ -129,6 +129,11 @@ EpisodeDifficulty MeasureDifficulty(const World& world, const DifficultySettings
     const Obstacle& o = scenario.obstacles()[i];
     const Trajectory& motion = world.trajectory(i);
     if (!motion.is_dynamic()) {
+      // Far from the segment (a map's many pieces): the count is the same without a search.
+      const Eigen::Vector3d center = o.trajectory.Position(0.0);
+      if (DistanceToSegment(center, a, b) - o.shape.BoundingRadius() > settings.near_line_m) {
+        continue;
+      }
       near += StaticSegmentDistance(o, a, b) <= settings.near_line_m;
       continue;
     }

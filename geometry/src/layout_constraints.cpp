@@ -74,7 +74,13 @@ std::string CheckStatic(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   }
   const double cut = limits.uav_radius_m + limits.safety_distance_m;
   int cutting = 0;
-  for (const Obstacle& o : statics) cutting += SegmentDistance(o, a, b) < cut;
+  for (const Obstacle& o : statics) {
+    // Far from the segment (a map's many pieces): not cutting, without sampling it.
+    if (DistanceToSegment(o.trajectory.Position(0.0), a, b) - o.shape.BoundingRadius() >= cut) {
+      continue;
+    }
+    cutting += SegmentDistance(o, a, b) < cut;
+  }
   if (cutting < limits.cutting_static) {
     *detail = std::to_string(cutting) + " of the required " +
               std::to_string(limits.cutting_static) + " static obstacles cut the segment";

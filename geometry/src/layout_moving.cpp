@@ -191,6 +191,8 @@ Shape DrawShape(LayoutRng& rng, const ShapeRange& range) {
     case ShapeType::kBox:
       shape.box_size_m = rng.Box(range.box_size_m);
       break;
+    case ShapeType::kMesh:  // map files only: a layout never draws one (ShapeTypeNames)
+      break;
   }
   return shape;
 }

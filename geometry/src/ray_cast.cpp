@@ -54,6 +54,9 @@ RayScene::Prepared RayScene::Prepare(const Obstacle& obstacle, const Eigen::Vect
       s.radius = obstacle.shape.radius_m;
       s.half = Eigen::Vector3d(0.0, 0.0, 0.5 * obstacle.shape.height_m);
       break;
+    case ShapeType::kMesh:
+      s.mesh = obstacle.shape.mesh;
+      break;
   }
   return s;
 }
@@ -135,6 +138,8 @@ double RayScene::HitLocal(const Prepared& s, const Eigen::Vector3d& q, const Eig
       }
       return best;
     }
+    case ShapeType::kMesh:
+      return s.mesh ? RayHitMesh(*s.mesh, q, e) : kInf;
   }
   return kInf;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "layout_parser.h"
+#include "map_file_parser.h"
 #include "uavnav/geometry/config_error.h"
 #include "uavnav/geometry/world.h"
 #include "yaml_reader.h"
@@ -188,7 +189,7 @@ class ScenarioParser {
     r.RequireMap(root, "");
     r.CheckKeys(root, "",
                 {"name", "bounds", "min_altitude", "start", "goal", "static_obstacles",
-                 "dynamic_obstacles", "episode", "layout"});
+                 "dynamic_obstacles", "maps", "episode", "layout"});
     Scenario s;
     s.source_ = source;
     s.name_ = root["name"].IsDefined() ? r.String(root, "", "name") : std::string("unnamed");
@@ -227,6 +228,19 @@ class ScenarioParser {
         s.obstacles_.push_back(std::move(obstacle));
         if (!dynamic) ++s.num_static_;
       }
+    }
+
+    if (root["maps"].IsDefined()) {
+      // Map files' obstacles are static: after the file's static primitives, before the moving.
+      std::vector<Obstacle> loaded;
+      for (ScenarioMapFile& map : internal::ParseMapFiles(r, root["maps"], source, &names, &loaded)) {
+        map.first_obstacle += s.num_static_;
+        s.map_files_.push_back(std::move(map));
+      }
+      s.obstacles_.insert(s.obstacles_.begin() + s.num_static_,
+                          std::make_move_iterator(loaded.begin()),
+                          std::make_move_iterator(loaded.end()));
+      s.num_static_ += static_cast<int>(loaded.size());
     }
 
     if (root["layout"].IsDefined()) {

@@ -1,8 +1,11 @@
 // ScenarioToYaml: a fixed scenario written back as YAML that loads to the same obstacles.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "uavnav/core/yaml_reader.h"
 #include "uavnav/geometry/layout.h"
@@ -98,12 +101,37 @@ std::string ScenarioToYaml(const Scenario& s) {
   out += "min_altitude: " + Num(s.min_altitude()) + "\n";
   out += "start: " + Vec(s.start()) + "\n";
   out += "goal: " + Vec(s.goal()) + "\n";
+  // A map file's obstacles are written as its `maps:` entry (absolute path), not one by one:
+  // they load back the same, after the static primitives.
+  std::vector<char> from_map(s.num_static(), 0);
+  for (const ScenarioMapFile& m : s.map_files()) {
+    for (int i = m.first_obstacle; i < m.first_obstacle + m.summary.obstacles; ++i) from_map[i] = 1;
+  }
+  const int primitives =
+      s.num_static() - static_cast<int>(std::count(from_map.begin(), from_map.end(), 1));
   out += "static_obstacles:";
-  out += s.num_static() == 0 ? " []\n" : "\n";
+  out += primitives == 0 ? " []\n" : "\n";
   for (int i = 0; i < s.num_static(); ++i) {
+    if (from_map[i]) continue;
     const Obstacle& o = s.obstacles()[i];
     out += "  - {name: " + core::YamlScalar(o.name) + ", " + ShapeFields(o) +
            ", position: " + Vec(o.trajectory.params().center_m) + "}\n";
+  }
+  if (!s.map_files().empty()) {
+    out += "maps:\n";
+    for (const ScenarioMapFile& m : s.map_files()) {
+      const MapFileSpec& spec = m.spec;
+      out += "  - {file: " +
+             core::YamlScalar(std::filesystem::absolute(spec.path).lexically_normal().string()) +
+             ", name: " + core::YamlScalar(spec.name) + ", position: " + Vec(spec.position_m) +
+             ", rpy: " + Vec(spec.rpy_deg) + ", scale: " + Vec(spec.scale);
+      if (m.summary.kind == MapFileKind::kOctomap) {
+        out += ", occupancy_threshold: " + Num(spec.occupancy_threshold);
+      } else {
+        out += ", max_triangles_per_chunk: " + std::to_string(spec.max_triangles_per_chunk);
+      }
+      out += "}\n";
+    }
   }
   out += "dynamic_obstacles:";
   out += s.num_dynamic() == 0 ? " []\n" : "\n";

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "uavnav/geometry/triangle_mesh.h"
+
 namespace uavnav::geometry {
 
 const core::EnumNames<ShapeType>& ShapeTypeNames() {
@@ -13,7 +15,9 @@ const core::EnumNames<ShapeType>& ShapeTypeNames() {
   return names;
 }
 
-std::string ToString(ShapeType type) { return ShapeTypeNames().ToString(type); }
+std::string ToString(ShapeType type) {
+  return type == ShapeType::kMesh ? std::string("mesh") : ShapeTypeNames().ToString(type);
+}
 
 double Shape::BoundingRadius() const {
   switch (type) {
@@ -23,6 +27,8 @@ double Shape::BoundingRadius() const {
       return 0.5 * box_size_m.norm();
     case ShapeType::kCylinder:
       return std::hypot(radius_m, 0.5 * height_m);
+    case ShapeType::kMesh:
+      return mesh ? mesh->bounding_radius_m : 0.0;
   }
   return 0.0;
 }
@@ -40,6 +46,14 @@ Eigen::Vector3d Shape::WorldHalfExtents(const Eigen::Matrix3d& rotation) const {
         const double a = std::abs(rotation(j, 2));
         e[j] = a * 0.5 * height_m + radius_m * std::sqrt(std::max(0.0, 1.0 - a * a));
       }
+      return e;
+    }
+    case ShapeType::kMesh: {
+      // The turned vertices' largest reach along each world axis (exact; the box is symmetric).
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      if (!mesh) return e;
+      if (rotation.isIdentity(0.0)) return mesh->half_extents_m;
+      for (const Eigen::Vector3d& v : mesh->vertices) e = e.cwiseMax((rotation * v).cwiseAbs());
       return e;
     }
   }

@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/triangle_mesh.h"
 #include "world_impl.h"
 
 namespace uavnav::geometry {
@@ -24,6 +25,8 @@ std::shared_ptr<const fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) 
       return std::make_shared<fcl::Boxd>(shape.box_size_m);
     case ShapeType::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.radius_m, shape.height_m);
+    case ShapeType::kMesh:
+      return nullptr;  // answered by triangle_mesh.h's closed forms (Query)
   }
   return nullptr;
 }
@@ -36,6 +39,10 @@ double InnerRadius(const Shape& shape) {
       return 0.5 * shape.box_size_m.minCoeff();
     case ShapeType::kCylinder:
       return std::min(shape.radius_m, 0.5 * shape.height_m);
+    case ShapeType::kMesh:
+      // No sphere lies inside a surface; the upper bound |p − c| + (c to surface) holds with
+      // this negative radius (ClearanceUpperBound).
+      return shape.mesh ? -shape.mesh->origin_to_surface_m : 0.0;
   }
   return 0.0;
 }
@@ -179,6 +186,11 @@ double SignedDistanceToShape(const Obstacle& obstacle, const Eigen::Vector3d& ce
       }
       break;
     }
+    case ShapeType::kMesh:
+      // A surface: the unsigned distance to the nearest triangle (triangle_mesh.h).
+      distance = shape.mesh ? DistanceToMesh(*shape.mesh, q, &nearest)
+                            : std::numeric_limits<double>::infinity();
+      break;
     default:
       distance = std::numeric_limits<double>::quiet_NaN();
   }
@@ -309,6 +321,13 @@ ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vec
                                const Eigen::Isometry3d& pose) const {
   ObstacleClearance out;
   out.obstacle = i;
+  if (!impl_->geometry->shapes[i]) {
+    // A mesh chunk: the exact closed form, less the UAV radius (negative when they overlap).
+    out.distance_m =
+        SignedDistanceToShape(scenario_->obstacles()[i], center, p, &out.nearest_point) -
+        uav_radius_;
+    return out;
+  }
   fcl::Transform3d uav_pose = fcl::Transform3d::Identity();
   uav_pose.translation() = p;
   fcl::DistanceResultd result;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/hybrid/safety_supervisor.h"
 
 namespace uavnav::ros {
@@ -223,6 +224,16 @@ void AppendStaticMarkers(const geometry::Scenario& map, const std::string& frame
         m.type = visualization_msgs::Marker::CYLINDER;
         m.scale.x = m.scale.y = 2.0 * o.shape.radius_m;
         m.scale.z = o.shape.height_m;
+        break;
+      case geometry::ShapeType::kMesh:
+        // A map file's mesh chunk: its triangles, local frame (the pose above places them).
+        m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+        m.scale.x = m.scale.y = m.scale.z = 1.0;
+        if (o.shape.mesh) {
+          for (const Eigen::Vector3i& t : o.shape.mesh->triangles) {
+            for (int k = 0; k < 3; ++k) m.points.push_back(ToPoint(o.shape.mesh->vertices[t[k]]));
+          }
+        }
         break;
     }
     m.color.r = m.color.g = m.color.b = 0.6f;

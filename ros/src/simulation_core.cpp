@@ -64,6 +64,10 @@ ObstacleSnapshot SimulationCore::Obstacles(const FrameNames& frames, double stam
         m.type = kMarkerCylinder;
         m.scale = Eigen::Vector3d(2.0 * o.shape.radius_m, 2.0 * o.shape.radius_m, o.shape.height_m);
         break;
+      case geometry::ShapeType::kMesh:  // map files are static: never a track; its box
+        m.type = kMarkerCube;
+        m.scale = 2.0 * o.shape.WorldHalfExtents(Eigen::Matrix3d::Identity());
+        break;
     }
     m.position = t.center;
     m.orientation = Eigen::Quaterniond(o.rotation);

@@ -38,6 +38,8 @@ bool SameShape(const geometry::Shape& a, const geometry::Shape& b, double tolera
     case geometry::ShapeType::kCylinder:
       return std::abs(a.radius_m - b.radius_m) <= tolerance &&
              std::abs(a.height_m - b.height_m) <= tolerance;
+    case geometry::ShapeType::kMesh:
+      return a.mesh == b.mesh;
   }
   return false;
 }

@@ -41,6 +41,13 @@ function textSprite(text, color) {
 
 function shapeGeometry(o) {
   if (o.shape === 'sphere') return new THREE.SphereGeometry(o.size[0], 32, 16);
+  if (o.shape === 'mesh') {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(Array.from(o.vertices), 3));
+    g.setIndex(o.triangles);
+    g.computeVertexNormals();
+    return g;
+  }
   if (o.shape === 'box') return new THREE.BoxGeometry(o.size[0], o.size[1], o.size[2]);
   // three.js cylinders run along local y; ours along local z.
   const g = new THREE.CylinderGeometry(o.size[0], o.size[0], o.size[1], 40);
@@ -75,10 +82,26 @@ function buildWorld(rec, sc, scene) {
   const box = new THREE.Box3(new THREE.Vector3(x0, y0, z0), new THREE.Vector3(x1, y1, z1));
   group.add(new THREE.Box3Helper(box, 0x6c757d));
 
+  // Static obstacles share one material; a map file's voxel boxes (thousands) are drawn as one
+  // instanced mesh, each obstacle keeping an invisible stand-in for its pose.
+  const staticMaterial = new THREE.MeshStandardMaterial({ color: 0x8a9bb0, roughness: 0.8, transparent: true, opacity: 0.9, side: THREE.DoubleSide });
+  const staticBoxes = sc.obstacles.filter((o) => !o.dynamic && o.shape === 'box').length;
+  const instanced = staticBoxes > 200
+    ? new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1), staticMaterial, staticBoxes) : null;
+  let instance = 0;
   const obstacles = sc.obstacles.map((o) => {
+    if (instanced && !o.dynamic && o.shape === 'box') {
+      const mesh = new THREE.Object3D();
+      mesh.quaternion.set(o.rotation[1], o.rotation[2], o.rotation[3], o.rotation[0]);
+      mesh.position.set(...o.position);
+      mesh.scale.set(o.size[0], o.size[1], o.size[2]);
+      mesh.updateMatrix();
+      instanced.setMatrixAt(instance++, mesh.matrix);
+      return { mesh, path: null };
+    }
     const material = o.dynamic
       ? new THREE.MeshStandardMaterial({ color: 0xf4a261, roughness: 0.6, transparent: true, opacity: 0.85 })
-      : new THREE.MeshStandardMaterial({ color: 0x8a9bb0, roughness: 0.8, transparent: true, opacity: 0.9 });
+      : staticMaterial;
     const mesh = new THREE.Mesh(shapeGeometry(o), material);
     mesh.quaternion.set(o.rotation[1], o.rotation[2], o.rotation[3], o.rotation[0]);
     mesh.position.set(...o.position);
@@ -94,6 +117,10 @@ function buildWorld(rec, sc, scene) {
     }
     return { mesh, path };
   });
+  if (instanced) {
+    instanced.instanceMatrix.needsUpdate = true;
+    group.add(instanced);
+  }
 
   const start = new THREE.Mesh(new THREE.SphereGeometry(0.5, 24, 12),
     new THREE.MeshStandardMaterial({ color: 0x2a9d8f }));

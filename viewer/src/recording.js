@@ -32,6 +32,11 @@ function decodeScene(s, key, id) {
       trajectory: o.trajectory,
       position: Array.from(metres(o.position, `${key}.obstacles[${i}].position`)),
       path: metres(o.path, `${key}.obstacles[${i}].path`),
+      // A map file's mesh chunk: local vertices (metres, flat) and triangle indices.
+      ...(o.shape === 'mesh' ? {
+        vertices: metres(o.vertices, `${key}.obstacles[${i}].vertices`),
+        triangles: Array.from(o.triangles || []),
+      } : {}),
     })),
   };
 }

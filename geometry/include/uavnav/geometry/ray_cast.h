@@ -13,7 +13,8 @@
  *    along) counts as a hit, at the touching point;
  *  - distances are from the origin to the obstacle surface; the UAV radius is not subtracted.
  * Closed forms: sphere, a quadratic; box, the slab method in the box's local frame (its fixed
- * rotation); cylinder, the lateral quadratic in the local frame plus the two end caps.
+ * rotation); cylinder, the lateral quadratic in the local frame plus the two end caps; a mesh
+ * chunk, Möller–Trumbore against each triangle (RayHitMesh: a surface, no inside).
  */
 
 #include <memory>
@@ -23,6 +24,7 @@
 
 #include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/geometry/world.h"
 
 namespace uavnav::geometry {
@@ -134,6 +136,7 @@ class RayScene {
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
     double bounding_radius = 0.0;
     Aabb box;  // world frame, for the index
+    std::shared_ptr<const TriangleMesh> mesh;  // a kMesh chunk's triangles, local frame
   };
   // The friends are the free functions above (doxygen would take them for members here).
   /// @cond

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "uavnav/geometry/layout.h"
+#include "uavnav/geometry/map_file_spec.h"
 #include "uavnav/geometry/shape.h"
 #include "uavnav/geometry/trajectory.h"
 
@@ -109,6 +110,11 @@ class Scenario {
   const LayoutSpec* layout() const { return layout_.get(); }
   /** True when the scenario has a `layout:` section. */
   bool has_layout() const { return layout_ != nullptr; }
+  /**
+   * The `maps:` entries (map files, docs/map_files.md), in file order. Their obstacles are
+   * static ones, after the file's `static_obstacles` (each entry's first_obstacle onwards).
+   */
+  const std::vector<ScenarioMapFile>& map_files() const { return map_files_; }
 
  private:
   Scenario() = default;
@@ -126,6 +132,7 @@ class Scenario {
   int num_static_ = 0;
   EpisodeConfig episode_;
   std::shared_ptr<const LayoutSpec> layout_;
+  std::vector<ScenarioMapFile> map_files_;
 };
 
 }  // namespace uavnav::geometry

@@ -4,6 +4,7 @@
  * Obstacle shapes.
  */
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -12,13 +13,19 @@
 
 namespace uavnav::geometry {
 
-/** The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md). */
-enum class ShapeType { kSphere, kBox, kCylinder };
+struct TriangleMesh;
 
-/** The names of the shape kinds in files: "sphere", "box", "cylinder". */
+/**
+ * The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md), and a
+ * chunk of a map file's triangle mesh (kMesh, closed forms of triangle_mesh.h; only from map
+ * files, never named in a scenario's obstacle lists).
+ */
+enum class ShapeType { kSphere, kBox, kCylinder, kMesh };
+
+/** The names of the shape kinds a file may name: "sphere", "box", "cylinder" (not "mesh"). */
 const core::EnumNames<ShapeType>& ShapeTypeNames();
 
-/** "sphere", "box" or "cylinder". */
+/** "sphere", "box", "cylinder" or "mesh". */
 std::string ToString(ShapeType type);
 
 /**
@@ -34,6 +41,8 @@ struct Shape {
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Ones();
   /** Cylinder full height along local z, metres. */
   double height_m = 1.0;
+  /** The triangles of a kMesh chunk, local frame (shared, immutable); null otherwise. */
+  std::shared_ptr<const TriangleMesh> mesh;
 
   /** Radius of the smallest sphere about the centre that contains the shape, metres. */
   double BoundingRadius() const;

@@ -1,0 +1,28 @@
+#pragma once
+// Internal: the map file readers (octomap_file.cpp, mesh_file.cpp) and what they share.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/map_file.h"
+
+namespace uavnav::geometry::internal {
+
+/** The one-line error for a bad map file: "<path>: <detail>". */
+[[noreturn]] inline void FailMap(const MapFileSpec& spec, const std::string& detail) {
+  throw ConfigError(spec.path, "", detail);
+}
+
+/** The map's rotation, file frame to world (RotationFromRpy of spec.rpy_deg). */
+Eigen::Matrix3d MapRotation(const MapFileSpec& spec);
+
+/** An OctoMap's bytes (binary: a .bt file, else an .ot file) as merged box obstacles. */
+LoadedMap ReadOctomap(const std::string& bytes, bool binary, const MapFileSpec& spec);
+
+/** A mesh file's bytes (extension with its dot: .obj, .stl, .ply) as mesh-chunk obstacles. */
+LoadedMap ReadMesh(const std::string& bytes, const std::string& extension,
+                   const MapFileSpec& spec);
+
+}  // namespace uavnav::geometry::internal
