@@ -10,5 +10,7 @@ foreach(module geometry planning policy hybrid experiments)
     target_link_libraries(uavnav_bench PRIVATE uavnav::${module})
   endif()
 endforeach()
-target_link_libraries(uavnav_bench PRIVATE fcl benchmark::benchmark_main uavnav_warnings)
+# bench/map_file_bench.cpp writes its synthetic scan with the octomap API.
+find_package(octomap REQUIRED)
+target_link_libraries(uavnav_bench PRIVATE fcl octomap benchmark::benchmark_main uavnav_warnings)
 target_compile_definitions(uavnav_bench PRIVATE UAVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -37,10 +37,13 @@ if(TARGET uavnav_planning_tests)
 endif()
 
 # tests/geometry/map_file_test.cpp writes its OctoMaps with the octomap API (docs/map_files.md).
-if(TARGET uavnav_geometry_tests)
-  find_package(octomap REQUIRED)
-  target_link_libraries(uavnav_geometry_tests PRIVATE octomap)
-endif()
+# tests/experiments/map_file_flight_test.cpp likewise.
+find_package(octomap REQUIRED)
+foreach(module geometry experiments)
+  if(TARGET uavnav_${module}_tests)
+    target_link_libraries(uavnav_${module}_tests PRIVATE octomap)
+  endif()
+endforeach()
 
 # The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
 add_subdirectory(fuzz)

@@ -9,9 +9,10 @@ set(UAVNAV_FUZZ_SECONDS 30 CACHE STRING
     "Seconds each target fuzzes under ctest -L fuzz (the environment variable of the same name overrides)")
 
 set(FUZZ_TARGETS scenario env_config supervisor_config training_config bench_config sweep_config
-                 checkpoint recording)
+                 checkpoint recording map_file)
 set(FUZZ_LINK_scenario uavnav::planning)  # the layout generator's path check is OMPL's
 set(FUZZ_LINK_checkpoint uavnav::policy)
+set(FUZZ_LINK_map_file uavnav::geometry)  # OctoMap and mesh files (docs/map_files.md)
 set(FUZZ_LINK_env_config uavnav::hybrid)
 set(FUZZ_LINK_supervisor_config uavnav::hybrid)
 foreach(target ${FUZZ_TARGETS})

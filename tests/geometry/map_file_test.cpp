@@ -300,7 +300,15 @@ TEST_CASE("A mesh cube: clearance and rays exact against the box's closed forms,
   const MapFileSummary& summary = scenario->map_files()[0].summary;
   CHECK(summary.kind == MapFileKind::kMesh);
   CHECK(summary.triangles == 12);
-  CHECK(summary.obstacles == 6);  // 12 triangles, 2 a chunk
+  // 12 triangles, at most 2 a chunk (median cuts: 6 + 6, 3 + 3, then 1 + 2).
+  CHECK(summary.obstacles == 8);
+  size_t triangles = 0;
+  for (const Obstacle& o : scenario->obstacles()) {
+    REQUIRE(o.shape.type == ShapeType::kMesh);
+    CHECK(o.shape.mesh->triangles.size() <= 2);
+    triangles += o.shape.mesh->triangles.size();
+  }
+  CHECK(triangles == 12);
   World world(scenario, 0.0);
   Rng rng(3);
   for (int k = 0; k < 500; ++k) {
@@ -404,13 +412,13 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   WriteText(d + "deep.bt", "# Octomap OcTree binary file\nid OcTree\nsize 1\nres 0.1\ndata\n" +
                                std::string(40, '\xff'));
   REQUIRE_THROWS_WITH(load("{file: deep.bt}"),
-                      d + "deep.bt: malformed: a node at byte 85 has children below the tree's "
+                      d + "deep.bt: malformed: a node at byte 89 has children below the tree's "
                           "depth of 16");
   WriteText(d + "res.bt", "# Octomap OcTree binary file\nid OcTree\nres -1\ndata\n\x00\x00");
   REQUIRE_THROWS_WITH(load("{file: res.bt}"),
                       d + "res.bt: header: res must be a resolution in [1e-4, 1e3] m, got -1");
   WriteText(d + "free.bt", std::string("# Octomap OcTree binary file\nid OcTree\nres 0.1\ndata\n") +
-                               std::string("\xaa\xaa", 2));  // eight free leaves
+                               std::string("\x55\x55", 2));  // eight free leaves
   REQUIRE_THROWS_WITH(load("{file: free.bt}"),
                       d + "free.bt: no occupied voxel (at occupancy_threshold 0.5)");
   WriteText(d + "kind.ot", "# Octomap OcTree file\nid CountingOcTree\nres 0.1\ndata\n");
@@ -447,7 +455,8 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   REQUIRE_THROWS_WITH(load("{file: cube.obj, colour: red}"),
                       Catch::Contains("maps[0]") && Catch::Contains("colour"));
   // Start inside the map's solid voxels.
-  REQUIRE_THROWS_WITH(Load("name: in\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [1, -2, 3]\n"
+  REQUIRE_THROWS_WITH(Load("name: in\nbounds: {min: [-9, -9, -9], max: [60, 60, 30]}\n"
+                           "min_altitude: -9\nstart: [1, -2, 3]\n"
                            "goal: [55, 55, 5]\nmaps: [{file: ball.bt, name: ball}]\n", dir),
                       Catch::Contains("start: inside obstacle 'ball_b"));
 }

@@ -55,6 +55,8 @@ inline double TrueSdf(const geometry::Obstacle& o, const Eigen::Vector3d& c,
       return SdfBox(q, 0.5 * o.shape.box_size_m);
     case geometry::ShapeType::kCylinder:
       return SdfCylinder(q, o.shape.radius_m, 0.5 * o.shape.height_m);
+    case geometry::ShapeType::kMesh:  // map files: tests/geometry/map_file_test.cpp
+      break;
   }
   return NAN;
 }
