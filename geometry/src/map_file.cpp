@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,6 +57,10 @@ LoadedMap LoadMapFile(const MapFileSpec& spec) {
   const fs::file_status status = fs::status(spec.path, error);
   if (error || !fs::exists(status)) internal::FailMap(spec, "no such map file");
   if (!fs::is_regular_file(status)) internal::FailMap(spec, "not a regular file");
+  // A scan of a city at 5 cm is a few hundred MB; a larger "file" is a mistake (or /proc).
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{4} << 30;
+  const std::uintmax_t bytes_on_disk = fs::file_size(spec.path, error);
+  if (error || bytes_on_disk > kMaxBytes) internal::FailMap(spec, "larger than 4 GiB or unsized");
   std::ifstream in(spec.path, std::ios::binary);
   if (!in) internal::FailMap(spec, "cannot open the map file");
   std::ostringstream buffer;
