@@ -108,6 +108,7 @@ void AddSceneCommand(CLI::App& app) {
         if (ms.kind == geometry::MapFileKind::kOctomap) {
           jm["voxels"] = ms.voxels;
           jm["leaves"] = ms.leaves;
+          jm["boxes"] = ms.boxes;
           jm["resolution"] = ms.resolution_m;
         } else {
           jm["triangles"] = ms.triangles;
@@ -164,9 +165,9 @@ void AddSceneCommand(CLI::App& app) {
       const geometry::MapFileSummary& ms = m.summary;
       if (ms.kind == geometry::MapFileKind::kOctomap) {
         std::printf("  map %s: %s, octomap, %lld occupied voxels (%lld leaves, resolution %g m) "
-                    "-> %d boxes\n",
+                    "-> %lld boxes in %d chunks\n",
                     m.spec.name.c_str(), ms.file.c_str(), ms.voxels, ms.leaves, ms.resolution_m,
-                    ms.obstacles);
+                    ms.boxes, ms.obstacles);
       } else {
         std::printf("  map %s: %s, mesh, %lld triangles, %lld vertices -> %d chunks\n",
                     m.spec.name.c_str(), ms.file.c_str(), ms.triangles, ms.vertices, ms.obstacles);

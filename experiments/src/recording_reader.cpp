@@ -8,6 +8,7 @@
 
 #include "uavnav/experiments/recording.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::experiments {
@@ -192,8 +193,23 @@ geometry::Shape ParseShape(const Reader& r, const nlohmann::json& o, const std::
     }
     mesh->Finalize();
     s.mesh = std::move(mesh);
+  } else if (type == "voxels") {
+    s.type = geometry::ShapeType::kBoxSet;
+    auto set = std::make_shared<geometry::BoxSet>();
+    const std::vector<double> flat = r.Milli(o, "boxes", path, -1, 6);
+    if (flat.empty()) r.Fail(path + ".boxes", "expected at least one box");
+    for (size_t k = 0; k < flat.size(); k += 6) {
+      const Eigen::Vector3d size(flat[k + 3], flat[k + 4], flat[k + 5]);
+      if (!(size.array() > 0).all()) {
+        r.Fail(path + ".boxes", "box " + std::to_string(k / 6) + ": edges must be > 0");
+      }
+      set->centers.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+      set->halves.push_back(0.5 * size);
+    }
+    set->Finalize();
+    s.boxes = std::move(set);
   } else {
-    r.Fail(path + ".shape", "expected sphere, box, cylinder or mesh, got '" + type + "'");
+    r.Fail(path + ".shape", "expected sphere, box, cylinder, mesh or voxels, got '" + type + "'");
   }
   return s;
 }

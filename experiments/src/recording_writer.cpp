@@ -5,6 +5,7 @@
 
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/experiments/recording.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::experiments {
@@ -39,7 +40,8 @@ Json ShapeSize(const geometry::Shape& s) {
     case geometry::ShapeType::kCylinder:
       return Json::array({Milli(s.radius_m), Milli(s.height_m)});
     case geometry::ShapeType::kMesh:
-      return Json::array();  // its "vertices" and "triangles" instead (MeshJson)
+    case geometry::ShapeType::kBoxSet:
+      return Json::array();  // its "vertices" and "triangles", or "boxes", instead
   }
   return Json::array();
 }
@@ -73,6 +75,15 @@ Json ObstaclesJson(const std::vector<RecordedObstacle>& obstacles) {
       }
       jo["vertices"] = std::move(vertices);
       jo["triangles"] = std::move(triangles);
+    }
+    if (o.shape.type == geometry::ShapeType::kBoxSet && o.shape.boxes) {
+      // An OctoMap's chunk: per box its centre and full edges, local frame (millimetres, flat).
+      Json boxes = Json::array();
+      for (size_t k = 0; k < o.shape.boxes->centers.size(); ++k) {
+        AppendMilli(o.shape.boxes->centers[k], &boxes);
+        AppendMilli(2.0 * o.shape.boxes->halves[k], &boxes);
+      }
+      jo["boxes"] = std::move(boxes);
     }
     jo["rotation"] = Json::array({Micro(o.rotation.w()), Micro(o.rotation.x()),
                                   Micro(o.rotation.y()), Micro(o.rotation.z())});

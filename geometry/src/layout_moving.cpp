@@ -192,6 +192,7 @@ Shape DrawShape(LayoutRng& rng, const ShapeRange& range) {
       shape.box_size_m = rng.Box(range.box_size_m);
       break;
     case ShapeType::kMesh:  // map files only: a layout never draws one (ShapeTypeNames)
+    case ShapeType::kBoxSet:
       break;
   }
   return shape;

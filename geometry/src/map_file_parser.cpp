@@ -18,7 +18,7 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
     r.RequireMap(e, path);
     r.CheckKeys(e, path,
                 {"file", "name", "position", "yaw", "rpy", "scale", "occupancy_threshold",
-                 "max_triangles_per_chunk"});
+                 "max_boxes_per_chunk", "max_triangles_per_chunk"});
     MapFileSpec spec;
     spec.file = r.String(e, path, "file");
     if (spec.file.empty()) r.Fail(Reader::Join(path, "file"), "must not be empty");
@@ -46,6 +46,14 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
       spec.occupancy_threshold = r.Number(e["occupancy_threshold"], key);
       if (!(spec.occupancy_threshold > 0 && spec.occupancy_threshold < 1)) {
         r.Fail(key, "must be in (0, 1), got " + FormatNumber(spec.occupancy_threshold));
+      }
+    }
+    if (e["max_boxes_per_chunk"].IsDefined()) {
+      const std::string key = Reader::Join(path, "max_boxes_per_chunk");
+      if (!octomap) r.Fail(key, "applies to OctoMap files (.bt, .ot) only");
+      spec.max_boxes_per_chunk = r.Integer(e["max_boxes_per_chunk"], key);
+      if (spec.max_boxes_per_chunk < 1 || spec.max_boxes_per_chunk > 100000) {
+        r.Fail(key, "must be in [1, 100000], got " + std::to_string(spec.max_boxes_per_chunk));
       }
     }
     if (e["max_triangles_per_chunk"].IsDefined()) {

@@ -1,4 +1,4 @@
-// OctoMap files (.bt, .ot) as merged box obstacles (map_file.h).
+// OctoMap files (.bt, .ot) as chunks of merged boxes (map_file.h).
 //
 // liboctomap reads a tree's data without checking the stream: a truncated file makes it read
 // garbage (and recurse without a depth limit), so the header and the node stream are checked
@@ -15,6 +15,7 @@
 #include <octomap/OcTree.h>
 
 #include "map_file_internal.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/map_file.h"
 
 namespace uavnav::geometry::internal {
@@ -178,24 +179,74 @@ LoadedMap Convert(Tree& tree, const MapFileSpec& spec, double resolution_m) {
                       FormatNumber(spec.occupancy_threshold) + ")");
   }
   for (const VoxelBox& box : MergeVoxels(std::move(cells))) boxes.push_back(box);
+  map.summary.boxes = static_cast<long long>(boxes.size());
+
+  // Chunks of at most spec.max_boxes_per_chunk boxes, by median cuts of their centres along
+  // the longest axis (grid units, the file's frame): spatially coherent, so that the index
+  // culls them; each chunk one obstacle, its boxes in its frame (the map's axes, its centre).
   const Eigen::Matrix3d rotation = MapRotation(spec);
   const double center_key = 32768.0;  // octomap's key of the cell whose low corner is at 0
-  map.obstacles.reserve(boxes.size());
+  const auto local_center = [&](const VoxelBox& b) {  // file frame, metres, scaled
+    return Eigen::Vector3d(
+        (resolution_m * (b.lo.cast<double>().array() - center_key + 0.5 * b.size.cast<double>().array()))
+            .matrix()
+            .cwiseProduct(spec.scale));
+  };
+  std::vector<int> order(boxes.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::vector<std::pair<size_t, size_t>> chunks;
+  const size_t limit = static_cast<size_t>(std::max(1, spec.max_boxes_per_chunk));
+  std::vector<std::pair<size_t, size_t>> todo = {{0, order.size()}};
+  while (!todo.empty()) {
+    const auto [begin, end] = todo.back();
+    todo.pop_back();
+    if (end - begin <= limit) {
+      chunks.emplace_back(begin, end);
+      continue;
+    }
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (size_t k = begin; k < end; ++k) {
+      const Eigen::Vector3d c = local_center(boxes[order[k]]);
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    int axis;
+    (hi - lo).maxCoeff(&axis);
+    const size_t mid = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                     [&](int a, int b) { return local_center(boxes[a])[axis] < local_center(boxes[b])[axis]; });
+    todo.emplace_back(mid, end);
+    todo.emplace_back(begin, mid);
+  }
+  std::sort(chunks.begin(), chunks.end());
+
   Eigen::Vector3d lo_world = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi_world = -lo_world;
-  for (size_t k = 0; k < boxes.size(); ++k) {
-    const VoxelBox& b = boxes[k];
-    const Eigen::Vector3d local_center =
-        resolution_m * (b.lo.cast<double>().array() - center_key + 0.5 * b.size.cast<double>().array())
-                           .matrix();
+  map.obstacles.reserve(chunks.size());
+  for (size_t c = 0; c < chunks.size(); ++c) {
+    auto set = std::make_shared<BoxSet>();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (size_t k = chunks[c].first; k < chunks[c].second; ++k) {
+      const VoxelBox& b = boxes[order[k]];
+      const Eigen::Vector3d half = (0.5 * resolution_m * b.size.cast<double>()).cwiseProduct(spec.scale);
+      set->centers.push_back(local_center(b));
+      set->halves.push_back(half);
+      lo = lo.cwiseMin(set->centers.back() - half);
+      hi = hi.cwiseMax(set->centers.back() + half);
+    }
+    const Eigen::Vector3d middle = 0.5 * (lo + hi);  // file frame
+    for (Eigen::Vector3d& center : set->centers) center -= middle;
+    set->Finalize();
     Obstacle o;
-    o.name = spec.name + "_b" + std::to_string(k);
-    o.shape.type = ShapeType::kBox;
-    o.shape.box_size_m = (resolution_m * b.size.cast<double>()).cwiseProduct(spec.scale);
+    o.name = spec.name + "_v" + std::to_string(c);
+    o.shape.type = ShapeType::kBoxSet;
+    o.shape.boxes = std::move(set);
     o.rotation = rotation;
     o.rpy_deg = spec.rpy_deg;
     TrajectoryParams q;
-    q.center_m = spec.position_m + rotation * local_center.cwiseProduct(spec.scale);
+    q.center_m = spec.position_m + rotation * middle;
     o.trajectory = Trajectory(q);
     const Eigen::Vector3d e = o.shape.WorldHalfExtents(o.rotation);
     lo_world = lo_world.cwiseMin(q.center_m - e);

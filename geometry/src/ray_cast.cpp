@@ -57,6 +57,9 @@ RayScene::Prepared RayScene::Prepare(const Obstacle& obstacle, const Eigen::Vect
     case ShapeType::kMesh:
       s.mesh = obstacle.shape.mesh;
       break;
+    case ShapeType::kBoxSet:
+      s.boxes = obstacle.shape.boxes;
+      break;
   }
   return s;
 }
@@ -140,6 +143,8 @@ double RayScene::HitLocal(const Prepared& s, const Eigen::Vector3d& q, const Eig
     }
     case ShapeType::kMesh:
       return s.mesh ? RayHitMesh(*s.mesh, q, e) : kInf;
+    case ShapeType::kBoxSet:
+      return s.boxes ? RayHitBoxSet(*s.boxes, q, e) : kInf;
   }
   return kInf;
 }

@@ -126,7 +126,8 @@ std::string ScenarioToYaml(const Scenario& s) {
              ", name: " + core::YamlScalar(spec.name) + ", position: " + Vec(spec.position_m) +
              ", rpy: " + Vec(spec.rpy_deg) + ", scale: " + Vec(spec.scale);
       if (m.summary.kind == MapFileKind::kOctomap) {
-        out += ", occupancy_threshold: " + Num(spec.occupancy_threshold);
+        out += ", occupancy_threshold: " + Num(spec.occupancy_threshold) +
+               ", max_boxes_per_chunk: " + std::to_string(spec.max_boxes_per_chunk);
       } else {
         out += ", max_triangles_per_chunk: " + std::to_string(spec.max_triangles_per_chunk);
       }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::geometry {
@@ -16,7 +17,9 @@ const core::EnumNames<ShapeType>& ShapeTypeNames() {
 }
 
 std::string ToString(ShapeType type) {
-  return type == ShapeType::kMesh ? std::string("mesh") : ShapeTypeNames().ToString(type);
+  if (type == ShapeType::kMesh) return "mesh";
+  if (type == ShapeType::kBoxSet) return "voxels";
+  return ShapeTypeNames().ToString(type);
 }
 
 double Shape::BoundingRadius() const {
@@ -29,6 +32,8 @@ double Shape::BoundingRadius() const {
       return std::hypot(radius_m, 0.5 * height_m);
     case ShapeType::kMesh:
       return mesh ? mesh->bounding_radius_m : 0.0;
+    case ShapeType::kBoxSet:
+      return boxes ? boxes->bounding_radius_m : 0.0;
   }
   return 0.0;
 }
@@ -56,6 +61,8 @@ Eigen::Vector3d Shape::WorldHalfExtents(const Eigen::Matrix3d& rotation) const {
       for (const Eigen::Vector3d& v : mesh->vertices) e = e.cwiseMax((rotation * v).cwiseAbs());
       return e;
     }
+    case ShapeType::kBoxSet:
+      return boxes ? boxes->WorldHalfExtents(rotation) : Eigen::Vector3d::Zero();
   }
   return Eigen::Vector3d::Zero();
 }

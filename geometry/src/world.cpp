@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 #include "world_impl.h"
 
@@ -26,7 +27,8 @@ std::shared_ptr<const fcl::CollisionGeometryd> MakeGeometry(const Shape& shape) 
     case ShapeType::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.radius_m, shape.height_m);
     case ShapeType::kMesh:
-      return nullptr;  // answered by triangle_mesh.h's closed forms (Query)
+    case ShapeType::kBoxSet:
+      return nullptr;  // answered by triangle_mesh.h's and box_set.h's closed forms (Query)
   }
   return nullptr;
 }
@@ -43,6 +45,8 @@ double InnerRadius(const Shape& shape) {
       // No sphere lies inside a surface; the upper bound |p − c| + (c to surface) holds with
       // this negative radius (ClearanceUpperBound).
       return shape.mesh ? -shape.mesh->origin_to_surface_m : 0.0;
+    case ShapeType::kBoxSet:
+      return shape.boxes ? -shape.boxes->origin_to_surface_m : 0.0;
   }
   return 0.0;
 }
@@ -191,6 +195,11 @@ double SignedDistanceToShape(const Obstacle& obstacle, const Eigen::Vector3d& ce
       distance = shape.mesh ? DistanceToMesh(*shape.mesh, q, &nearest)
                             : std::numeric_limits<double>::infinity();
       break;
+    case ShapeType::kBoxSet:
+      // A solid: the smallest of the boxes' signed distances (box_set.h).
+      distance = shape.boxes ? SignedDistanceToBoxSet(*shape.boxes, q, &nearest)
+                             : std::numeric_limits<double>::infinity();
+      break;
     default:
       distance = std::numeric_limits<double>::quiet_NaN();
   }
@@ -322,7 +331,8 @@ ObstacleClearance World::Query(int i, const Eigen::Vector3d& p, const Eigen::Vec
   ObstacleClearance out;
   out.obstacle = i;
   if (!impl_->geometry->shapes[i]) {
-    // A mesh chunk: the exact closed form, less the UAV radius (negative when they overlap).
+    // A map chunk (mesh, boxes): the exact closed forms, less the UAV radius (negative when
+    // they overlap).
     out.distance_m =
         SignedDistanceToShape(scenario_->obstacles()[i], center, p, &out.nearest_point) -
         uav_radius_;

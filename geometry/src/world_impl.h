@@ -137,12 +137,12 @@ inline double SweepDistanceLowerBound(const ObstacleGeometry& g, int i, const Ei
 /**
  * The analytic signed distance from p to obstacle i's surface, d = p − centre: what
  * SignedDistanceToShape computes, without the nearest point (a sphere's is its cheap bound);
- * for a mesh chunk, the signed distance to its world-frame box, a lower bound on it.
+ * for a map chunk (mesh, boxes), the signed distance to its world-frame box, a lower bound.
  */
 inline double ShapeSignedDistance(const ObstacleGeometry& g, int i, const Eigen::Vector3d& d) {
   const Shape& shape = g.shape[i];
   if (shape.type == ShapeType::kSphere) return d.norm() - shape.radius_m;
-  if (shape.type == ShapeType::kMesh) {
+  if (shape.type == ShapeType::kMesh || shape.type == ShapeType::kBoxSet) {
     // A lower bound only (the box holds every triangle); the exact distance is the query's.
     const Eigen::Vector3d q = d.cwiseAbs() - g.half_extents_m[i];
     return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/hybrid/safety_supervisor.h"
 
@@ -232,6 +233,25 @@ void AppendStaticMarkers(const geometry::Scenario& map, const std::string& frame
         if (o.shape.mesh) {
           for (const Eigen::Vector3i& t : o.shape.mesh->triangles) {
             for (int k = 0; k < 3; ++k) m.points.push_back(ToPoint(o.shape.mesh->vertices[t[k]]));
+          }
+        }
+        break;
+      case geometry::ShapeType::kBoxSet:
+        // An OctoMap chunk's boxes: their faces as triangles, local frame.
+        m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+        m.scale.x = m.scale.y = m.scale.z = 1.0;
+        if (o.shape.boxes) {
+          static const int kFaces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},
+                                            {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},
+                                            {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+          const geometry::BoxSet& set = *o.shape.boxes;
+          for (size_t b = 0; b < set.centers.size(); ++b) {
+            for (const auto& f : kFaces) {
+              for (int k : f) {
+                const Eigen::Vector3d corner(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+                m.points.push_back(ToPoint(set.centers[b] + set.halves[b].cwiseProduct(corner)));
+              }
+            }
           }
         }
         break;

@@ -65,6 +65,7 @@ ObstacleSnapshot SimulationCore::Obstacles(const FrameNames& frames, double stam
         m.scale = Eigen::Vector3d(2.0 * o.shape.radius_m, 2.0 * o.shape.radius_m, o.shape.height_m);
         break;
       case geometry::ShapeType::kMesh:  // map files are static: never a track; its box
+      case geometry::ShapeType::kBoxSet:
         m.type = kMarkerCube;
         m.scale = 2.0 * o.shape.WorldHalfExtents(Eigen::Matrix3d::Identity());
         break;

@@ -40,6 +40,8 @@ bool SameShape(const geometry::Shape& a, const geometry::Shape& b, double tolera
              std::abs(a.height_m - b.height_m) <= tolerance;
     case geometry::ShapeType::kMesh:
       return a.mesh == b.mesh;
+    case geometry::ShapeType::kBoxSet:
+      return a.boxes == b.boxes;
   }
   return false;
 }

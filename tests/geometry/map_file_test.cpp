@@ -137,18 +137,32 @@ TEST_CASE("An OctoMap's voxels: clearance exact to their union, within the resol
   const double yaw = 35, pitch = 10, roll = -20, scale = 1.5;
   const Eigen::Matrix3d rotation = RotationFromRpy(roll * kPi / 180, pitch * kPi / 180, yaw * kPi / 180);
   const std::string file = GENERATE(as<std::string>{}, "ball.bt", "ball.ot");
+  // Chunks of 1 box (each box its own obstacle), 7 and the default 64: the same answers.
+  const int per_chunk = GENERATE(1, 7, 64);
   const auto scenario = Load(
       "name: ball\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\n"
       "goal: [55, 55, 5]\nmaps:\n  - {file: " + file + ", name: ball, position: [30, 28, 4], "
-      "rpy: [-20, 10, 35], scale: 1.5}\n", dir);
+      "rpy: [-20, 10, 35], scale: 1.5, max_boxes_per_chunk: " + std::to_string(per_chunk) + "}\n",
+      dir);
   REQUIRE(scenario->map_files().size() == 1);
   const MapFileSummary& summary = scenario->map_files()[0].summary;
   CHECK(summary.kind == MapFileKind::kOctomap);
   CHECK(summary.voxels == static_cast<long long>(cells.size()));
   CHECK(summary.resolution_m == kRes);
-  // Merged: far fewer boxes than voxels.
-  CHECK(summary.obstacles * 4 < summary.voxels);
+  // Merged: far fewer boxes than voxels; chunks of at most per_chunk boxes.
+  CHECK(summary.boxes * 4 < summary.voxels);
+  // Median cuts: at least ceil(boxes / per_chunk) chunks, at most twice that.
+  const long long fewest = (summary.boxes + per_chunk - 1) / per_chunk;
+  CHECK(summary.obstacles >= fewest);
+  CHECK(summary.obstacles <= 2 * fewest);
   CHECK(scenario->num_static() == summary.obstacles);
+  long long boxes = 0;
+  for (const Obstacle& o : scenario->obstacles()) {
+    REQUIRE(o.shape.type == ShapeType::kBoxSet);
+    CHECK(static_cast<int>(o.shape.boxes->centers.size()) <= per_chunk);
+    boxes += static_cast<long long>(o.shape.boxes->centers.size());
+  }
+  CHECK(boxes == summary.boxes);
 
   std::vector<Eigen::Vector3d> world_cells;
   for (const Eigen::Vector3d& c : cells) world_cells.push_back(position + rotation * (scale * c));
@@ -458,7 +472,7 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   REQUIRE_THROWS_WITH(Load("name: in\nbounds: {min: [-9, -9, -9], max: [60, 60, 30]}\n"
                            "min_altitude: -9\nstart: [1, -2, 3]\n"
                            "goal: [55, 55, 5]\nmaps: [{file: ball.bt, name: ball}]\n", dir),
-                      Catch::Contains("start: inside obstacle 'ball_b"));
+                      Catch::Contains("start: inside obstacle 'ball_v"));
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ inline double TrueSdf(const geometry::Obstacle& o, const Eigen::Vector3d& c,
     case geometry::ShapeType::kCylinder:
       return SdfCylinder(q, o.shape.radius_m, 0.5 * o.shape.height_m);
     case geometry::ShapeType::kMesh:  // map files: tests/geometry/map_file_test.cpp
+    case geometry::ShapeType::kBoxSet:
       break;
   }
   return NAN;

@@ -41,6 +41,27 @@ function textSprite(text, color) {
 
 function shapeGeometry(o) {
   if (o.shape === 'sphere') return new THREE.SphereGeometry(o.size[0], 32, 16);
+  if (o.shape === 'voxels') {
+    // Every box's 12 triangles in one geometry (not indexed: flat normals per face).
+    const corners = [[0, 2, 3], [0, 3, 1], [4, 5, 7], [4, 7, 6], [0, 1, 5], [0, 5, 4],
+      [2, 6, 7], [2, 7, 3], [0, 4, 6], [0, 6, 2], [1, 3, 7], [1, 7, 5]];
+    const b = o.boxes;
+    const positions = new Float32Array((b.length / 6) * 108);
+    let at = 0;
+    for (let k = 0; k < b.length; k += 6) {
+      for (const face of corners) {
+        for (const c of face) {
+          positions[at++] = b[k] + (c & 1 ? 0.5 : -0.5) * b[k + 3];
+          positions[at++] = b[k + 1] + (c & 2 ? 0.5 : -0.5) * b[k + 4];
+          positions[at++] = b[k + 2] + (c & 4 ? 0.5 : -0.5) * b[k + 5];
+        }
+      }
+    }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    g.computeVertexNormals();
+    return g;
+  }
   if (o.shape === 'mesh') {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.Float32BufferAttribute(Array.from(o.vertices), 3));

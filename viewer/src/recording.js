@@ -37,6 +37,8 @@ function decodeScene(s, key, id) {
         vertices: metres(o.vertices, `${key}.obstacles[${i}].vertices`),
         triangles: Array.from(o.triangles || []),
       } : {}),
+      // An OctoMap's chunk: per box its local centre and full edges (metres, flat).
+      ...(o.shape === 'voxels' ? { boxes: metres(o.boxes, `${key}.obstacles[${i}].boxes`) } : {}),
     })),
   };
 }

@@ -23,7 +23,7 @@ struct MapFileSpec {
   std::string file;
   /** The path it is read from (relative names: from the scenario file's folder). */
   std::string path;
-  /** Prefix of its obstacles' names (`<name>_b<k>` boxes, `<name>_m<k>` mesh chunks). */
+  /** Prefix of its obstacles' names (`<name>_v<k>` voxel chunks, `<name>_m<k>` mesh chunks). */
   std::string name = "map";
   /** Where the file's origin goes, world frame, metres. */
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -34,6 +34,8 @@ struct MapFileSpec {
   /** OctoMap only: occupancy probability above which a leaf is occupied (the file's tree
    * default, 0.5, when not given). Unknown space is free. */
   double occupancy_threshold = 0.5;
+  /** OctoMap only: most merged boxes in one chunk obstacle. */
+  int max_boxes_per_chunk = 64;
   /** Meshes only: most triangles in one chunk obstacle. */
   int max_triangles_per_chunk = 128;
 };
@@ -48,13 +50,15 @@ struct MapFileSummary {
   long long voxels = 0;
   /** OctoMap: occupied leaves of the (pruned) tree as stored. */
   long long leaves = 0;
+  /** OctoMap: disjoint boxes the voxels were merged into (the chunks hold them). */
+  long long boxes = 0;
   /** OctoMap: the tree's resolution, metres (before scaling). */
   double resolution_m = 0.0;
   /** Mesh: triangles kept (degenerate and non-finite ones dropped). */
   long long triangles = 0;
   /** Mesh: vertices. */
   long long vertices = 0;
-  /** Obstacles made from it (boxes or mesh chunks). */
+  /** Obstacles made from it (box-set or mesh chunks). */
   int obstacles = 0;
   /** World-frame box around its obstacles, metres (pose and scale applied). */
   Eigen::Vector3d bounds_min_m = Eigen::Vector3d::Zero();

@@ -14,7 +14,8 @@
  *  - distances are from the origin to the obstacle surface; the UAV radius is not subtracted.
  * Closed forms: sphere, a quadratic; box, the slab method in the box's local frame (its fixed
  * rotation); cylinder, the lateral quadratic in the local frame plus the two end caps; a mesh
- * chunk, Möller–Trumbore against each triangle (RayHitMesh: a surface, no inside).
+ * chunk, Möller–Trumbore against each triangle (RayHitMesh: a surface, no inside); a box set,
+ * the slab method per box (RayHitBoxSet).
  */
 
 #include <memory>
@@ -24,6 +25,7 @@
 
 #include "uavnav/geometry/aabb_tree.h"
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/geometry/world.h"
 
@@ -137,6 +139,7 @@ class RayScene {
     double bounding_radius = 0.0;
     Aabb box;  // world frame, for the index
     std::shared_ptr<const TriangleMesh> mesh;  // a kMesh chunk's triangles, local frame
+    std::shared_ptr<const BoxSet> boxes;       // a kBoxSet chunk's boxes, local frame
   };
   // The friends are the free functions above (doxygen would take them for members here).
   /// @cond

@@ -14,18 +14,20 @@
 namespace uavnav::geometry {
 
 struct TriangleMesh;
+struct BoxSet;
 
 /**
- * The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md), and a
- * chunk of a map file's triangle mesh (kMesh, closed forms of triangle_mesh.h; only from map
- * files, never named in a scenario's obstacle lists).
+ * The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md), and the
+ * two chunks of map files (docs/map_files.md; never named in a scenario's obstacle lists): a
+ * triangle mesh's (kMesh, triangle_mesh.h) and an OctoMap's voxels merged into boxes (kBoxSet,
+ * box_set.h), answered by their own closed forms.
  */
-enum class ShapeType { kSphere, kBox, kCylinder, kMesh };
+enum class ShapeType { kSphere, kBox, kCylinder, kMesh, kBoxSet };
 
 /** The names of the shape kinds a file may name: "sphere", "box", "cylinder" (not "mesh"). */
 const core::EnumNames<ShapeType>& ShapeTypeNames();
 
-/** "sphere", "box", "cylinder" or "mesh". */
+/** "sphere", "box", "cylinder", "mesh" or "voxels" (kBoxSet). */
 std::string ToString(ShapeType type);
 
 /**
@@ -43,6 +45,8 @@ struct Shape {
   double height_m = 1.0;
   /** The triangles of a kMesh chunk, local frame (shared, immutable); null otherwise. */
   std::shared_ptr<const TriangleMesh> mesh;
+  /** The boxes of a kBoxSet chunk, local frame (shared, immutable); null otherwise. */
+  std::shared_ptr<const BoxSet> boxes;
 
   /** Radius of the smallest sphere about the centre that contains the shape, metres. */
   double BoundingRadius() const;
