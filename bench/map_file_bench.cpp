@@ -50,7 +50,7 @@ struct Building {
 
 std::vector<Building> Buildings(core::Rng& rng) {
   std::vector<Building> out;
-  for (int k = 0; k < 9; ++k) {
+  for (int k = 0; k < 6; ++k) {
     Building b;
     b.cx = 15 + rng.Uniform() * 90;
     b.cy = 15 + rng.Uniform() * 90;
@@ -76,7 +76,7 @@ const std::string& ScanMapPath() {
       for (double y = 0; y < kArea; y += 0.2) {
         double near = 1e9;
         for (const auto& s : sensors) near = std::min(near, std::hypot(x - s[0], y - s[1]));
-        if (rng.Uniform() > std::exp(-near / 12.0)) continue;
+        if (rng.Uniform() > std::exp(-near / 6.0)) continue;
         hit(x, y, Terrain(x, y));
       }
     }
@@ -87,7 +87,7 @@ const std::string& ScanMapPath() {
       const auto point = [&](double u, double v, double z) {
         hit(b.cx + c * u - s * v, b.cy + s * u + c * v, base + z);
       };
-      for (double z = 0; z <= b.height; z += 0.15) {
+      for (double z = 0; z <= b.height; z += 0.18) {
         for (double u = -b.sx / 2; u <= b.sx / 2; u += 0.15) {
           point(u, -b.sy / 2, z), point(u, b.sy / 2, z);
         }
@@ -100,7 +100,7 @@ const std::string& ScanMapPath() {
       }
     }
     // Trees: a trunk and a noisy crown (points on a jittered sphere).
-    for (int k = 0; k < 60; ++k) {
+    for (int k = 0; k < 30; ++k) {
       const double x = rng.Uniform() * kArea, y = rng.Uniform() * kArea;
       const double base = Terrain(x, y), crown = 2 + 2 * rng.Uniform();
       for (double z = 0; z < 4; z += 0.15) hit(x, y, base + z);
@@ -179,6 +179,7 @@ void Load(benchmark::State& state, const std::string& path) {
     state.counters["obstacles"] = m.obstacles;
     state.counters["voxels"] = static_cast<double>(m.voxels);
     state.counters["leaves"] = static_cast<double>(m.leaves);
+    state.counters["boxes"] = static_cast<double>(m.boxes);
     state.counters["triangles"] = static_cast<double>(m.triangles);
     state.counters["load_s"] = m.load_seconds;
     state.counters["scenario_heap_MB"] = (heap1 - heap0) / 1e6;

@@ -11,6 +11,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+double RayEntersLocalBox(const Eigen::Vector3d& half, const Eigen::Vector3d& q,
+                         const Eigen::Vector3d& e) {
+  double t_near = -kInf, t_far = kInf;
+  for (int i = 0; i < 3; ++i) {
+    if (e[i] == 0.0) {
+      if (std::abs(q[i]) > half[i]) return kInf;
+      continue;
+    }
+    const double inv = 1.0 / e[i];
+    double t1 = (-half[i] - q[i]) * inv;
+    double t2 = (half[i] - q[i]) * inv;
+    if (t1 > t2) std::swap(t1, t2);
+    t_near = std::max(t_near, t1);
+    t_far = std::min(t_far, t2);
+  }
+  if (t_near > t_far || t_far < 0.0) return kInf;
+  return std::max(t_near, 0.0);
+}
+
 void BoxSet::Finalize() {
   bounding_radius_m = 0.0;
   half_extents_m.setZero();
@@ -65,6 +84,8 @@ double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p, Eigen
 }
 
 double RayHitBoxSet(const BoxSet& set, const Eigen::Vector3d& q0, const Eigen::Vector3d& e) {
+  // A ray that misses the chunk's box (grown by 1 µm for rounding) misses every box in it.
+  if (RayEntersLocalBox(set.half_extents_m.array() + 1e-6, q0, e) == kInf) return kInf;
   double best = kInf;
   for (size_t k = 0; k < set.centers.size(); ++k) {
     const Eigen::Vector3d q = q0 - set.centers[k];

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "uavnav/geometry/box_set.h"  // RayEntersLocalBox
+
 namespace uavnav::geometry {
 namespace {
 
@@ -100,6 +102,8 @@ double DistanceToMesh(const TriangleMesh& mesh, const Eigen::Vector3d& p, Eigen:
 }
 
 double RayHitMesh(const TriangleMesh& mesh, const Eigen::Vector3d& q, const Eigen::Vector3d& e) {
+  // A ray that misses the chunk's box (grown by 1 µm for rounding) misses every triangle.
+  if (RayEntersLocalBox(mesh.half_extents_m.array() + 1e-6, q, e) == kInf) return kInf;
   double best = kInf;
   const auto& v = mesh.vertices;
   for (const Eigen::Vector3i& t : mesh.triangles) {

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "fuzz_support.h"
+#include "uavnav/geometry/box_set.h"
 #include "uavnav/geometry/map_file.h"
 #include "uavnav/geometry/ray_cast.h"
 #include "uavnav/geometry/triangle_mesh.h"
@@ -33,8 +34,15 @@ void CheckObstacle(const Obstacle& o) {
     }
     return;
   }
+  if (o.shape.type == ShapeType::kBoxSet) {
+    if (!o.shape.boxes || o.shape.boxes->centers.empty()) uavnav::fuzz::Fail("an empty box set");
+    for (const Eigen::Vector3d& h : o.shape.boxes->halves) {
+      if (!h.allFinite() || (h.array() <= 0).any()) uavnav::fuzz::Fail("a box without a size");
+    }
+    return;
+  }
   if (o.shape.type != ShapeType::kMesh || !o.shape.mesh || o.shape.mesh->triangles.empty()) {
-    uavnav::fuzz::Fail("a map obstacle that is neither a box nor a mesh chunk");
+    uavnav::fuzz::Fail("a map obstacle that is neither a voxel nor a mesh chunk");
   }
   const int n = static_cast<int>(o.shape.mesh->vertices.size());
   for (const Eigen::Vector3i& t : o.shape.mesh->triangles) {

@@ -48,4 +48,11 @@ double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p, Eigen
  */
 double RayHitBoxSet(const BoxSet& set, const Eigen::Vector3d& q, const Eigen::Vector3d& e);
 
+/**
+ * Where the ray q + t·e, t ≥ 0, enters the box [−half, half] (0 from inside or on it; the slab
+ * method), +inf when it misses.
+ */
+double RayEntersLocalBox(const Eigen::Vector3d& half, const Eigen::Vector3d& q,
+                         const Eigen::Vector3d& e);
+
 }  // namespace uavnav::geometry
