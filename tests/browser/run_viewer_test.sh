@@ -23,3 +23,8 @@ mkdir -p "$work"
 "$cli" view "$work/generated.json" --out "$work/generated.html"
 node "$here/viewer_test.cjs" "$work/viewer.html" "$work/bench/recordings/bench.json" "$work/viewer_screenshot.png" "$cli" \
   "$work/generated.html" "$work/generated.json"
+# A scenario with map files: voxel and mesh chunks drawn (docs/map_files.md).
+"$cli" eval --controller straight --scenario "$here/../../configs/scenarios/map_files_example.yaml" \
+  --episodes 1 --quiet --threads 1 --record "$work/maps.json" > /dev/null
+"$cli" view "$work/maps.json" --out "$work/maps.html"
+node "$here/map_viewer_test.cjs" "$work/maps.html" "$work/maps.json" "$work/maps_screenshot.png"

@@ -447,6 +447,9 @@ function start(raw) {
         dynamic: world.scene.obstacles[i].dynamic,
         visible: o.mesh.visible,
         position: o.mesh.position.toArray(),
+        // Triangles drawn for it (a map's voxel or mesh chunk: all of its boxes' or triangles).
+        triangles: o.mesh.geometry ? (o.mesh.geometry.index ? o.mesh.geometry.index.count
+          : o.mesh.geometry.getAttribute('position').count) / 3 : 0,
       })),
     }),
   });
