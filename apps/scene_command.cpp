@@ -109,6 +109,7 @@ void AddSceneCommand(CLI::App& app) {
           jm["voxels"] = ms.voxels;
           jm["leaves"] = ms.leaves;
           jm["boxes"] = ms.boxes;
+          jm["dropped_voxels"] = ms.dropped_voxels;
           jm["resolution"] = ms.resolution_m;
         } else {
           jm["triangles"] = ms.triangles;
@@ -168,6 +169,9 @@ void AddSceneCommand(CLI::App& app) {
                     "-> %lld boxes in %d chunks\n",
                     m.spec.name.c_str(), ms.file.c_str(), ms.voxels, ms.leaves, ms.resolution_m,
                     ms.boxes, ms.obstacles);
+        if (m.spec.drop_isolated_voxels) {
+          std::printf("    %lld isolated voxels dropped\n", ms.dropped_voxels);
+        }
       } else {
         std::printf("  map %s: %s, mesh, %lld triangles, %lld vertices -> %d chunks\n",
                     m.spec.name.c_str(), ms.file.c_str(), ms.triangles, ms.vertices, ms.obstacles);

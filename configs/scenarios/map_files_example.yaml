@@ -4,8 +4,11 @@
 # and a pyramid) turned -15° and scaled by 1.2, beside one primitive and two moving spheres.
 # Relative map file names are read from this file's folder.
 #   uavnav scene --scenario configs/scenarios/map_files_example.yaml
-#   uavnav eval --controller rrtstar_tracker --supervisor on --episodes 5 \
+#   uavnav eval --controller rrtstar_tracker --supervisor on --episodes 6 \
+#     --env configs/env/navigator.yaml --scenario configs/scenarios/map_files_example.yaml
+#   uavnav eval --checkpoint models/navigator_sac.ckpt --supervisor on --episodes 6 \
 #     --scenario configs/scenarios/map_files_example.yaml
+# (both 6/6 successes, no collision; a 92 m mission needs the navigator env's 250 s budget).
 name: map_files_example
 bounds: {min: [0, 0, 0], max: [100, 60, 30]}
 min_altitude: 0.5

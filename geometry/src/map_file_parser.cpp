@@ -18,7 +18,7 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
     r.RequireMap(e, path);
     r.CheckKeys(e, path,
                 {"file", "name", "position", "yaw", "rpy", "scale", "occupancy_threshold",
-                 "max_boxes_per_chunk", "max_triangles_per_chunk"});
+                 "drop_isolated_voxels", "max_boxes_per_chunk", "max_triangles_per_chunk"});
     MapFileSpec spec;
     spec.file = r.String(e, path, "file");
     if (spec.file.empty()) r.Fail(Reader::Join(path, "file"), "must not be empty");
@@ -47,6 +47,11 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
       if (!(spec.occupancy_threshold > 0 && spec.occupancy_threshold < 1)) {
         r.Fail(key, "must be in (0, 1), got " + FormatNumber(spec.occupancy_threshold));
       }
+    }
+    if (e["drop_isolated_voxels"].IsDefined()) {
+      const std::string key = Reader::Join(path, "drop_isolated_voxels");
+      if (!octomap) r.Fail(key, "applies to OctoMap files (.bt, .ot) only");
+      spec.drop_isolated_voxels = r.Bool(e["drop_isolated_voxels"], key);
     }
     if (e["max_boxes_per_chunk"].IsDefined()) {
       const std::string key = Reader::Join(path, "max_boxes_per_chunk");

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <octomap/ColorOcTree.h>
@@ -177,6 +178,39 @@ LoadedMap Convert(Tree& tree, const MapFileSpec& spec, double resolution_m) {
   if (map.summary.leaves == 0) {
     FailMap(spec, "no occupied voxel (at occupancy_threshold " +
                       FormatNumber(spec.occupancy_threshold) + ")");
+  }
+  if (spec.drop_isolated_voxels) {
+    // Speckle: a single voxel with no occupied voxel among its 26 neighbours (a coarse leaf's
+    // cells are each other's neighbours; leaves kept whole are kept).
+    std::unordered_set<uint64_t> occupied;
+    const auto pack = [](int x, int y, int z) {
+      return (static_cast<uint64_t>(z & 0xFFFF) << 32) | (static_cast<uint64_t>(y & 0xFFFF) << 16) |
+             static_cast<uint64_t>(x & 0xFFFF);
+    };
+    for (const Eigen::Vector3i& c : cells) occupied.insert(pack(c.x(), c.y(), c.z()));
+    std::vector<Eigen::Vector3i> kept;
+    kept.reserve(cells.size());
+    for (const Eigen::Vector3i& c : cells) {
+      bool neighbour = false;
+      for (int dz = -1; dz <= 1 && !neighbour; ++dz)
+        for (int dy = -1; dy <= 1 && !neighbour; ++dy)
+          for (int dx = -1; dx <= 1 && !neighbour; ++dx) {
+            if ((dx | dy | dz) == 0) continue;
+            neighbour = occupied.count(pack(c.x() + dx, c.y() + dy, c.z() + dz)) > 0;
+          }
+      // Beside a leaf kept whole (its cells are not listed): within one cell of its box.
+      for (size_t k = 0; k < boxes.size() && !neighbour; ++k) {
+        const Eigen::Vector3i lo = boxes[k].lo.array() - 1;
+        const Eigen::Vector3i hi = (boxes[k].lo + boxes[k].size).array();
+        neighbour = (c.array() >= lo.array()).all() && (c.array() <= hi.array()).all();
+      }
+      if (neighbour) kept.push_back(c);
+    }
+    map.summary.dropped_voxels = static_cast<long long>(cells.size() - kept.size());
+    cells.swap(kept);
+    if (cells.empty() && boxes.empty()) {
+      FailMap(spec, "no occupied voxel left after drop_isolated_voxels");
+    }
   }
   for (const VoxelBox& box : MergeVoxels(std::move(cells))) boxes.push_back(box);
   map.summary.boxes = static_cast<long long>(boxes.size());

@@ -127,7 +127,8 @@ std::string ScenarioToYaml(const Scenario& s) {
              ", rpy: " + Vec(spec.rpy_deg) + ", scale: " + Vec(spec.scale);
       if (m.summary.kind == MapFileKind::kOctomap) {
         out += ", occupancy_threshold: " + Num(spec.occupancy_threshold) +
-               ", max_boxes_per_chunk: " + std::to_string(spec.max_boxes_per_chunk);
+               ", max_boxes_per_chunk: " + std::to_string(spec.max_boxes_per_chunk) +
+               ", drop_isolated_voxels: " + (spec.drop_isolated_voxels ? "true" : "false");
       } else {
         out += ", max_triangles_per_chunk: " + std::to_string(spec.max_triangles_per_chunk);
       }

@@ -207,6 +207,34 @@ TEST_CASE("An OctoMap's voxels: clearance exact to their union, within the resol
   }
 }
 
+TEST_CASE("drop_isolated_voxels drops speckle and nothing else", "[map_files][octomap]") {
+  const std::string dir = testing::TempDir("map_file_speckle");
+  WriteBall(dir + "/ball.bt", dir + "/ball.ot");
+  octomap::OcTree tree(kRes);
+  REQUIRE(tree.readBinary(dir + "/ball.bt"));
+  // Three lone voxels, and a pair of touching ones (diagonal neighbours: kept).
+  for (const octomap::point3d& p : {octomap::point3d(9.1, 9.1, 9.1), octomap::point3d(-7.1, 3.1, 1.1),
+                                    octomap::point3d(4.1, -9.1, 6.1), octomap::point3d(8.1, -8.1, 2.1),
+                                    octomap::point3d(8.1 + kRes, -8.1 + kRes, 2.1 + kRes)}) {
+    tree.updateNode(p, true);
+  }
+  REQUIRE(tree.writeBinary(dir + "/speckled.bt"));
+  const auto load = [&](const std::string& file, const std::string& extra) {
+    return Load("name: s\nbounds: {min: [-20, -20, -20], max: [60, 60, 30]}\nmin_altitude: -20\n"
+                "start: [50, 50, 5]\ngoal: [55, 55, 5]\nmaps:\n  - {file: " + file + extra + "}\n", dir);
+  };
+  const auto ball = load("ball.bt", "");
+  const auto kept = load("speckled.bt", "");
+  const auto dropped = load("speckled.bt", ", drop_isolated_voxels: true");
+  const MapFileSummary& b = ball->map_files()[0].summary;
+  CHECK(kept->map_files()[0].summary.voxels == b.voxels + 5);
+  CHECK(kept->map_files()[0].summary.dropped_voxels == 0);
+  const MapFileSummary& d = dropped->map_files()[0].summary;
+  CHECK(d.voxels == b.voxels + 5);
+  CHECK(d.dropped_voxels == 3);
+  CHECK(d.boxes == b.boxes + 2);
+}
+
 TEST_CASE("MergeVoxels covers exactly the cells with disjoint boxes", "[map_files][octomap]") {
   Rng rng(11);
   for (int trial = 0; trial < 20; ++trial) {
@@ -464,6 +492,8 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
                       yaml + ": maps[0].rpy: give yaw or rpy, not both");
   REQUIRE_THROWS_WITH(load("{file: cube.obj, occupancy_threshold: 0.7}"),
                       yaml + ": maps[0].occupancy_threshold: applies to OctoMap files (.bt, .ot) only");
+  REQUIRE_THROWS_WITH(load("{file: cube.obj, drop_isolated_voxels: true}"),
+                      yaml + ": maps[0].drop_isolated_voxels: applies to OctoMap files (.bt, .ot) only");
   REQUIRE_THROWS_WITH(load("{file: ball.bt, occupancy_threshold: 1}"),
                       yaml + ": maps[0].occupancy_threshold: must be in (0, 1), got 1");
   REQUIRE_THROWS_WITH(load("{file: cube.obj, colour: red}"),

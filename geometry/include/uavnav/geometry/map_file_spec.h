@@ -34,6 +34,9 @@ struct MapFileSpec {
   /** OctoMap only: occupancy probability above which a leaf is occupied (the file's tree
    * default, 0.5, when not given). Unknown space is free. */
   double occupancy_threshold = 0.5;
+  /** OctoMap only: drop occupied voxels none of whose 26 neighbours is occupied (a scan's
+   * speckle, as octomap_server's filter_speckles); off: every occupied voxel is kept. */
+  bool drop_isolated_voxels = false;
   /** OctoMap only: most merged boxes in one chunk obstacle. */
   int max_boxes_per_chunk = 64;
   /** Meshes only: most triangles in one chunk obstacle. */
@@ -50,6 +53,8 @@ struct MapFileSummary {
   long long voxels = 0;
   /** OctoMap: occupied leaves of the (pruned) tree as stored. */
   long long leaves = 0;
+  /** OctoMap: occupied voxels dropped as isolated (MapFileSpec::drop_isolated_voxels). */
+  long long dropped_voxels = 0;
   /** OctoMap: disjoint boxes the voxels were merged into (the chunks hold them). */
   long long boxes = 0;
   /** OctoMap: the tree's resolution, metres (before scaling). */
