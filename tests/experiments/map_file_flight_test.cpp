@@ -17,6 +17,9 @@
 
 #include "test_files.h"
 #include "uavnav/experiments/eval_run.h"
+#include "uavnav/experiments/recording.h"
+#include "uavnav/geometry/box_set.h"
+#include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/planning/layout_path_check.h"
@@ -183,6 +186,46 @@ TEST_CASE("Missions inside a mesh map are drawn clear of it and flown without a 
       "pillars", "{file: pillars.obj, name: pillars, position: [30, 30, 0], yaw: 20, scale: 1.5, "
                  "max_triangles_per_chunk: 24}");
   FlyMissions(path, kPillars, kPillarsPosition, kPillarsYawDeg, kPillarsScale);
+}
+
+TEST_CASE("A recording of a scenario with map files keeps its voxel and mesh chunks",
+          "[map_files][recording]") {
+  const std::string dir = testing::TempDir("map_recording");
+  EvalOptions options;
+  options.controller = "straight";
+  options.scenario = UAVNAV_SOURCE_DIR "/configs/scenarios/map_files_example.yaml";
+  options.episodes = 1;
+  options.threads = 1;
+  options.reference = false;
+  options.record = dir + "/maps.json";
+  RunEval(MakeEvalRequest(options, "test"));
+  const Recording rec = LoadRecording(dir + "/maps.json");
+  const geometry::Scenario scenario = geometry::Scenario::LoadFile(options.scenario);
+  REQUIRE(rec.scenario.obstacles.size() == scenario.obstacles().size());
+  int voxels = 0, meshes = 0;
+  for (size_t i = 0; i < rec.scenario.obstacles.size(); ++i) {
+    const geometry::Shape& got = rec.scenario.obstacles[i].shape;
+    const geometry::Shape& want = scenario.obstacles()[i].shape;
+    REQUIRE(got.type == want.type);
+    if (want.type == geometry::ShapeType::kBoxSet) {
+      ++voxels;
+      REQUIRE(got.boxes->centers.size() == want.boxes->centers.size());
+      for (size_t k = 0; k < want.boxes->centers.size(); ++k) {  // millimetres
+        CHECK((got.boxes->centers[k] - want.boxes->centers[k]).cwiseAbs().maxCoeff() <= 5e-4);
+        CHECK((got.boxes->halves[k] - want.boxes->halves[k]).cwiseAbs().maxCoeff() <= 5e-4);
+      }
+    }
+    if (want.type == geometry::ShapeType::kMesh) {
+      ++meshes;
+      CHECK(got.mesh->triangles == want.mesh->triangles);
+      REQUIRE(got.mesh->vertices.size() == want.mesh->vertices.size());
+      for (size_t k = 0; k < want.mesh->vertices.size(); ++k) {
+        CHECK((got.mesh->vertices[k] - want.mesh->vertices[k]).cwiseAbs().maxCoeff() <= 5e-4);
+      }
+    }
+  }
+  CHECK(voxels == 1);
+  CHECK(meshes == 1);
 }
 
 }  // namespace

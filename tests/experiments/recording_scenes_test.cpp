@@ -279,7 +279,7 @@ TEST_CASE("Bad scenes are refused naming the key and the problem", "[recording]"
   refuse([](auto& j) { j["episodes"][0]["scene"] = -1; },
          "r.json: episodes[0].moving_obstacles[0]: expected an integer in [0, -1], got 5");
   refuse([](auto& j) { j["scenes"][0]["obstacles"][2]["shape"] = "cone"; },
-         "r.json: scenes[0].obstacles[2].shape: expected sphere, box or cylinder, got 'cone'");
+         "r.json: scenes[0].obstacles[2].shape: expected sphere, box, cylinder, mesh or voxels, got 'cone'");
   refuse([](auto& j) { j["scenes"][0].erase("goal"); }, "r.json: scenes[0].goal: missing");
   refuse([](auto& j) { j["scenes"][0]["start"].erase(0); },
          "r.json: scenes[0].start: expected 3 entries, got 2");

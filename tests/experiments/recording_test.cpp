@@ -211,7 +211,7 @@ TEST_CASE("Bad recordings are refused naming the key and the problem", "[recordi
       [](auto& j) { j["episodes"][0]["outcome"] = "crash"; },
       "r.json: episodes[0].outcome: expected success, collision, timeout or running, got 'crash'");
   refuse([](auto& j) { j["scenario"]["obstacles"][2]["shape"] = "cone"; },
-         "r.json: scenario.obstacles[2].shape: expected sphere, box or cylinder, got 'cone'");
+         "r.json: scenario.obstacles[2].shape: expected sphere, box, cylinder, mesh or voxels, got 'cone'");
   refuse([](auto& j) { j["scenario"].erase("uav_radius"); },
          "r.json: scenario.uav_radius: missing");
 
