@@ -40,6 +40,17 @@ std::string FirstLine(const char* text) {
   return s.empty() ? std::string("unreadable") : s;
 }
 
+// Appends a triangle (world frame) unless it is degenerate (zero area adds nothing that its
+// neighbours lack).
+void AddTriangle(const Eigen::Vector3i& t, Soup* soup) {
+  const Eigen::Vector3d& a = soup->vertices[t[0]];
+  const Eigen::Vector3d& b = soup->vertices[t[1]];
+  const Eigen::Vector3d& c = soup->vertices[t[2]];
+  if (!((b - a).cross(c - a).squaredNorm() > 1e-24)) return;
+  soup->triangles.push_back(t);
+  soup->centroids.push_back((a + b + c) / 3.0);
+}
+
 // Appends the node's meshes (their vertices through the accumulated node transform).
 void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
              const MapFileSpec& spec, const Eigen::Matrix3d& rotation, Soup* soup, int depth) {
@@ -67,17 +78,37 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
         }
         t[k] = base + static_cast<int>(face.mIndices[k]);
       }
-      const Eigen::Vector3d& a = soup->vertices[t[0]];
-      const Eigen::Vector3d& b = soup->vertices[t[1]];
-      const Eigen::Vector3d& c = soup->vertices[t[2]];
-      // Degenerate (zero-area) triangles add nothing that their neighbours lack.
-      if (!((b - a).cross(c - a).squaredNorm() > 1e-24)) continue;
-      soup->triangles.push_back(t);
-      soup->centroids.push_back((a + b + c) / 3.0);
+      AddTriangle(t, soup);
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
     Collect(scene, *node.mChildren[c], transform, spec, rotation, soup, depth + 1);
+  }
+}
+
+// A PLY file (ply_file.cpp): its polygons fanned into triangles.
+void CollectPly(const std::string& bytes, const MapFileSpec& spec, const Eigen::Matrix3d& rotation,
+                Soup* soup) {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::vector<int64_t>> faces;
+  ReadPly(bytes, spec, &vertices, &faces);
+  for (size_t v = 0; v < vertices.size(); ++v) {
+    if (!vertices[v].allFinite()) {
+      FailMap(spec, "malformed: vertex " + std::to_string(v) + " is not finite");
+    }
+    soup->vertices.push_back(spec.position_m + rotation * vertices[v].cwiseProduct(spec.scale));
+  }
+  for (size_t f = 0; f < faces.size(); ++f) {
+    for (const int64_t index : faces[f]) {
+      if (index < 0 || index >= static_cast<int64_t>(vertices.size())) {
+        FailMap(spec, "malformed: face " + std::to_string(f) + " names a missing vertex");
+      }
+    }
+    for (size_t k = 1; k + 1 < faces[f].size(); ++k) {
+      AddTriangle(Eigen::Vector3i(static_cast<int>(faces[f][0]), static_cast<int>(faces[f][k]),
+                                  static_cast<int>(faces[f][k + 1])),
+                  soup);
+    }
   }
 }
 
@@ -103,10 +134,29 @@ void Split(const Soup& soup, std::vector<int>& order, size_t begin, size_t end, 
   Split(soup, order, mid, end, limit, chunks);
 }
 
+void ReadWithAssimp(const std::string& bytes, const std::string& extension,
+                    const MapFileSpec& spec, Soup* soup);
+LoadedMap Chunk(Soup& soup, const MapFileSpec& spec);
+
 }  // namespace
 
 LoadedMap ReadMesh(const std::string& bytes, const std::string& extension,
                    const MapFileSpec& spec) {
+  Soup soup;
+  if (extension == ".ply") {
+    CollectPly(bytes, spec, MapRotation(spec), &soup);
+  } else {
+    ReadWithAssimp(bytes, extension, spec, &soup);
+  }
+  if (soup.triangles.empty()) FailMap(spec, "no triangle in the mesh");
+  return Chunk(soup, spec);
+}
+
+namespace {
+
+// OBJ and STL through assimp.
+void ReadWithAssimp(const std::string& bytes, const std::string& extension,
+                    const MapFileSpec& spec, Soup* soup) {
   Assimp::Importer importer;
   // Meshes only: no normals, materials or animations are needed.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -118,10 +168,11 @@ LoadedMap ReadMesh(const std::string& bytes, const std::string& extension,
     FailMap(spec, "malformed " + extension.substr(1) + " mesh: " +
                       FirstLine(importer.GetErrorString()));
   }
-  Soup soup;
-  Collect(*scene, *scene->mRootNode, aiMatrix4x4(), spec, MapRotation(spec), &soup, 0);
-  if (soup.triangles.empty()) FailMap(spec, "no triangle in the mesh");
+  Collect(*scene, *scene->mRootNode, aiMatrix4x4(), spec, MapRotation(spec), soup, 0);
+}
 
+// The soup split into chunk obstacles.
+LoadedMap Chunk(Soup& soup, const MapFileSpec& spec) {
   std::vector<int> order(soup.triangles.size());
   std::iota(order.begin(), order.end(), 0);
   std::vector<std::pair<size_t, size_t>> chunks;
@@ -173,5 +224,7 @@ LoadedMap ReadMesh(const std::string& bytes, const std::string& extension,
   map.summary.bounds_max_m = hi_world;
   return map;
 }
+
+}  // namespace
 
 }  // namespace uavnav::geometry::internal

@@ -484,6 +484,35 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
     }
   }
 
+  // Truncated PLY files (assimp 5.2.5 crashed, aborted or hung on each: ply_file.cpp reads them).
+  const std::string ply_head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  WriteText(d + "cut.ply", ply_head + std::string(20, '\0'));
+  REQUIRE_THROWS_WITH(load("{file: cut.ply}"),
+                      d + "cut.ply: truncated ply: 3 vertex elements do not fit in the file");
+  WriteText(d + "cutface.ply", ply_head + std::string(36, '\0') + std::string("\x03\x00\x00\x00\x00", 5));
+  REQUIRE_THROWS_WITH(load("{file: cutface.ply}"),
+                      d + "cutface.ply: truncated ply: the data ends at byte " +
+                          std::to_string(ply_head.size() + 41) + " inside an element");
+  WriteText(d + "nohead.ply", ply_head.substr(0, 60));
+  REQUIRE_THROWS_WITH(load("{file: nohead.ply}"),
+                      d + "nohead.ply: malformed ply: the header has no end_header line");
+  const std::string ascii_head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  WriteText(d + "nofaces.ply", ascii_head + "0 0 0\n1 0 0\n0 1 0\n");
+  REQUIRE_THROWS_WITH(load("{file: nofaces.ply}"),
+                      d + "nofaces.ply: truncated ply: the data ends at byte " +
+                          std::to_string(ascii_head.size() + 18) + " before the last element");
+  WriteText(d + "index.ply", ascii_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  REQUIRE_THROWS_WITH(load("{file: index.ply}"),
+                      d + "index.ply: malformed: face 0 names a missing vertex");
+  WriteText(d + "many.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                            "property float x\nproperty float y\nproperty float z\nend_header\n");
+  REQUIRE_THROWS_WITH(load("{file: many.ply}"),
+                      d + "many.ply: truncated ply: 4000000000 vertex elements do not fit in the file");
+
   // The entry's own keys: the scenario's errors.
   WriteText(d + "cube.obj", CubeObj());
   const std::string yaml = d + "scenario.yaml";
