@@ -36,6 +36,15 @@ if(TARGET uavnav_planning_tests)
   target_link_libraries(uavnav_planning_tests PRIVATE ${OMPL_LIBRARIES})
 endif()
 
+# tests/geometry/map_file_test.cpp writes its OctoMaps with the octomap API (docs/map_files.md).
+# tests/experiments/map_file_flight_test.cpp likewise.
+find_package(octomap REQUIRED)
+foreach(module geometry experiments)
+  if(TARGET uavnav_${module}_tests)
+    target_link_libraries(uavnav_${module}_tests PRIVATE octomap)
+  endif()
+endforeach()
+
 # The fuzz harnesses, replaying their seed corpora and regression inputs (tests/fuzz).
 add_subdirectory(fuzz)
 

@@ -8,6 +8,8 @@
 
 #include "uavnav/experiments/recording.h"
 #include "uavnav/geometry/config_error.h"
+#include "uavnav/geometry/box_set.h"
+#include "uavnav/geometry/triangle_mesh.h"
 
 namespace uavnav::experiments {
 namespace {
@@ -175,8 +177,39 @@ geometry::Shape ParseShape(const Reader& r, const nlohmann::json& o, const std::
     const std::vector<double> size = r.Milli(o, "size", path, 2);
     s.radius_m = size[0];
     s.height_m = size[1];
+  } else if (type == "mesh") {
+    s.type = geometry::ShapeType::kMesh;
+    auto mesh = std::make_shared<geometry::TriangleMesh>();
+    mesh->vertices = ToPoints(r.Milli(o, "vertices", path, -1, 3));
+    const long long n = static_cast<long long>(mesh->vertices.size());
+    const std::vector<int64_t> indices =
+        r.Codes(o, "triangles", path, -1, 0, std::max(0LL, n - 1));
+    if (indices.size() % 3 != 0 || indices.empty() || n == 0) {
+      r.Fail(path + ".triangles", "expected a non-empty multiple of 3 vertex indices");
+    }
+    for (size_t k = 0; k < indices.size(); k += 3) {
+      mesh->triangles.emplace_back(static_cast<int>(indices[k]), static_cast<int>(indices[k + 1]),
+                                   static_cast<int>(indices[k + 2]));
+    }
+    mesh->Finalize();
+    s.mesh = std::move(mesh);
+  } else if (type == "voxels") {
+    s.type = geometry::ShapeType::kBoxSet;
+    auto set = std::make_shared<geometry::BoxSet>();
+    const std::vector<double> flat = r.Milli(o, "boxes", path, -1, 6);
+    if (flat.empty()) r.Fail(path + ".boxes", "expected at least one box");
+    for (size_t k = 0; k < flat.size(); k += 6) {
+      const Eigen::Vector3d size(flat[k + 3], flat[k + 4], flat[k + 5]);
+      if (!(size.array() > 0).all()) {
+        r.Fail(path + ".boxes", "box " + std::to_string(k / 6) + ": edges must be > 0");
+      }
+      set->centers.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+      set->halves.push_back(0.5 * size);
+    }
+    set->Finalize();
+    s.boxes = std::move(set);
   } else {
-    r.Fail(path + ".shape", "expected sphere, box or cylinder, got '" + type + "'");
+    r.Fail(path + ".shape", "expected sphere, box, cylinder, mesh or voxels, got '" + type + "'");
   }
   return s;
 }

@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include "uavnav/geometry/box_set.h"
+#include "uavnav/geometry/triangle_mesh.h"
+
 namespace uavnav::geometry {
 
 const core::EnumNames<ShapeType>& ShapeTypeNames() {
@@ -13,7 +16,11 @@ const core::EnumNames<ShapeType>& ShapeTypeNames() {
   return names;
 }
 
-std::string ToString(ShapeType type) { return ShapeTypeNames().ToString(type); }
+std::string ToString(ShapeType type) {
+  if (type == ShapeType::kMesh) return "mesh";
+  if (type == ShapeType::kBoxSet) return "voxels";
+  return ShapeTypeNames().ToString(type);
+}
 
 double Shape::BoundingRadius() const {
   switch (type) {
@@ -23,6 +30,10 @@ double Shape::BoundingRadius() const {
       return 0.5 * box_size_m.norm();
     case ShapeType::kCylinder:
       return std::hypot(radius_m, 0.5 * height_m);
+    case ShapeType::kMesh:
+      return mesh ? mesh->bounding_radius_m : 0.0;
+    case ShapeType::kBoxSet:
+      return boxes ? boxes->bounding_radius_m : 0.0;
   }
   return 0.0;
 }
@@ -42,6 +53,16 @@ Eigen::Vector3d Shape::WorldHalfExtents(const Eigen::Matrix3d& rotation) const {
       }
       return e;
     }
+    case ShapeType::kMesh: {
+      // The turned vertices' largest reach along each world axis (exact; the box is symmetric).
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      if (!mesh) return e;
+      if (rotation.isIdentity(0.0)) return mesh->half_extents_m;
+      for (const Eigen::Vector3d& v : mesh->vertices) e = e.cwiseMax((rotation * v).cwiseAbs());
+      return e;
+    }
+    case ShapeType::kBoxSet:
+      return boxes ? boxes->WorldHalfExtents(rotation) : Eigen::Vector3d::Zero();
   }
   return Eigen::Vector3d::Zero();
 }

@@ -4,6 +4,7 @@
  * Obstacle shapes.
  */
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -12,13 +13,21 @@
 
 namespace uavnav::geometry {
 
-/** The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md). */
-enum class ShapeType { kSphere, kBox, kCylinder };
+struct TriangleMesh;
+struct BoxSet;
 
-/** The names of the shape kinds in files: "sphere", "box", "cylinder". */
+/**
+ * The primitive kinds FCL answers in closed form against the UAV sphere (NOTES.md), and the
+ * two chunks of map files (docs/map_files.md; never named in a scenario's obstacle lists): a
+ * triangle mesh's (kMesh, triangle_mesh.h) and an OctoMap's voxels merged into boxes (kBoxSet,
+ * box_set.h), answered by their own closed forms.
+ */
+enum class ShapeType { kSphere, kBox, kCylinder, kMesh, kBoxSet };
+
+/** The names of the shape kinds a file may name: "sphere", "box", "cylinder" (not "mesh"). */
 const core::EnumNames<ShapeType>& ShapeTypeNames();
 
-/** "sphere", "box" or "cylinder". */
+/** "sphere", "box", "cylinder", "mesh" or "voxels" (kBoxSet). */
 std::string ToString(ShapeType type);
 
 /**
@@ -34,6 +43,10 @@ struct Shape {
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Ones();
   /** Cylinder full height along local z, metres. */
   double height_m = 1.0;
+  /** The triangles of a kMesh chunk, local frame (shared, immutable); null otherwise. */
+  std::shared_ptr<const TriangleMesh> mesh;
+  /** The boxes of a kBoxSet chunk, local frame (shared, immutable); null otherwise. */
+  std::shared_ptr<const BoxSet> boxes;
 
   /** Radius of the smallest sphere about the centre that contains the shape, metres. */
   double BoundingRadius() const;
