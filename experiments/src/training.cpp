@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "training_env.h"
 #include "training_internal.h"
 #include "uavnav/core/atomic_file.h"
 #include "uavnav/core/build_info.h"
@@ -42,10 +43,8 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   TrainingConfig config = config_in;
   if (seed_override >= 0) config.trainer.seed = static_cast<uint64_t>(seed_override);
   config.Validate();
-  auto scenario =
-      std::make_shared<const geometry::Scenario>(geometry::Scenario::LoadFile(config.scenario));
   const hybrid::EnvConfig env_config = hybrid::LoadEnvConfig(config.env);
-  hybrid::UavNavEnv env(scenario, env_config);
+  internal::TrainingEnv env(config, env_config);
   const TrainingOutputs files = TrainingOutputs::In(out_dir);
 
   std::error_code ec;
@@ -67,9 +66,11 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   policy::Rng init_rng(policy::MixSeed(config.trainer.seed, 0x1417));
   std::unique_ptr<policy::Agent> agent =
       policy::MakeAgent(config.agent, env.observation_dim(), env.action_dim(), init_rng);
+  if (!resume && !config.init_checkpoint.empty()) agent->Load(config.init_checkpoint);
   policy::Trainer trainer(config.trainer, env.observation_dim(), env.action_dim());
-  policy::Metadata metadata = hybrid::EnvMetadata(env_config, scenario->name());
+  policy::Metadata metadata = hybrid::EnvMetadata(env_config, env.name());
   if (!config.name.empty()) metadata["train.name"] = config.name;
+  if (config.guided) metadata["train.guided"] = "true";
   metadata["uavnav_version"] = core::VersionString();  // the build that trained it
 
   std::deque<double> recent_returns;
@@ -92,7 +93,7 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   }
 
   auto on_episode = [&](const policy::EpisodeStats& s) {
-    const std::string outcome = ToString(env.episode_info().outcome);
+    const std::string outcome = ToString(env.env().episode_info().outcome);
     // The moving averages use the return as logged, so that a resumed run (which reads them
     // back from the log) computes the same figures.
     char logged_return[32];
@@ -120,23 +121,35 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   std::unique_ptr<hybrid::Controller> demonstrator;
   policy::Trainer::WarmupPolicy warmup;
   if (!config.warmup_controller.empty()) {
-    demonstrator = hybrid::MakeBaselineController(config.warmup_controller, scenario, env_config);
+    if (config.guided || env.size() > 1) {
+      throw ConfigError(config.name, "warmup_controller",
+                        "demonstrations fly one scenario, unguided (no scenarios, guided: false)");
+    }
+    demonstrator = hybrid::MakeBaselineController(config.warmup_controller,
+                                                  env.env().scenario_ptr(), env_config);
     warmup = [&env, &demonstrator](const policy::Observation& obs,
                                    Eigen::Ref<policy::Action> action) {
-      if (env.steps() == 0) hybrid::ResetIn(*demonstrator, env, env.episode_info().seed);
-      action = hybrid::ActIn(*demonstrator, env, obs);
+      hybrid::UavNavEnv& e = env.env();
+      if (e.steps() == 0) hybrid::ResetIn(*demonstrator, e, e.episode_info().seed);
+      action = hybrid::ActIn(*demonstrator, e, obs);
     };
   }
   // The best validation so far decides which policy best_model.ckpt holds.
   std::optional<Validation> best;
-  auto record = [&best](const Validation& v) {
-    const bool is_best = !best || v.BetterThan(*best);
+  auto record = [&best, &config](const Validation& v) {
+    const bool is_best = !best || v.BetterThan(*best, config.validation_violation_weight);
     if (is_best) best = v;
     return is_best;
   };
-  std::optional<hybrid::UavNavEnv> validation_env;
-  if (config.validation_episodes > 0) {
-    validation_env.emplace(scenario, env_config);
+  std::vector<int64_t> validation_episodes;
+  int64_t validation_total = 0;
+  for (const TrainingScenario& s : internal::TrainingScenarios(config)) {
+    validation_episodes.push_back(s.validation_episodes);
+    validation_total += s.validation_episodes;
+  }
+  std::optional<internal::TrainingEnv> validation_env;
+  if (validation_total > 0) {
+    validation_env.emplace(config, env_config);
     // On resume, the log keeps the rows up to the checkpoint (consistent with it).
     std::string csv = std::string(internal::kValidationHeader) + "\n";
     if (resume) {
@@ -149,7 +162,7 @@ void Train(const TrainingConfig& config_in, const std::string& out_dir, int64_t 
   auto validate = [&] {
     if (!validation_env) return;
     const Validation v =
-        internal::Validate(*validation_env, *agent, config.validation_episodes, trainer.episode());
+        internal::Validate(*validation_env, *agent, validation_episodes, trainer.episode());
     const bool is_best = record(v);
     // The best model first, then the row that names it: a crash in between leaves a log
     // that does not yet claim it.

@@ -1,5 +1,6 @@
 // Loading and checking a training config (configs/train/*.yaml).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -36,6 +37,23 @@ void TrainingConfig::Validate(const std::string& source) const {
     throw ConfigError(source, "checkpoint_every",
                       "must be >= 1, got " + std::to_string(checkpoint_every));
   }
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string key = "scenarios[" + std::to_string(i) + "]";
+    if (scenarios[i].scenario.empty()) throw ConfigError(source, key + ".scenario", "is required");
+    if (!std::isfinite(scenarios[i].weight) || !(scenarios[i].weight > 0)) {
+      throw ConfigError(source, key + ".weight",
+                        "must be a finite number > 0, got " + std::to_string(scenarios[i].weight));
+    }
+    if (scenarios[i].validation_episodes < 0) {
+      throw ConfigError(source, key + ".validation_episodes",
+                        "must be >= 0, got " + std::to_string(scenarios[i].validation_episodes));
+    }
+  }
+  if (!std::isfinite(validation_violation_weight) || validation_violation_weight < 0) {
+    throw ConfigError(source, "validation_violation_weight",
+                      "must be a finite number >= 0, got " +
+                          std::to_string(validation_violation_weight));
+  }
   if (!warmup_controller.empty())
     hybrid::RequireBaselineController(warmup_controller, source, "warmup_controller");
   try {
@@ -64,14 +82,41 @@ TrainingConfig LoadTrainingConfig(const std::string& path) {
       .String("scenario", &TrainingConfig::scenario)
       .String("env", &TrainingConfig::env)
       .String("warmup_controller", &TrainingConfig::warmup_controller)
+      .String("init_checkpoint", &TrainingConfig::init_checkpoint)
       .Integer("episodes", &TrainingConfig::episodes)
       .Integer("checkpoint_every", &TrainingConfig::checkpoint_every)
       .Integer("validation_episodes", &TrainingConfig::validation_episodes)
+      .Double("validation_violation_weight", &TrainingConfig::validation_violation_weight)
+      .Bool("guided", &TrainingConfig::guided)
+      .Custom("scenarios",
+              [](const std::string& source, const std::string& key, const YAML::Node& node,
+                 TrainingConfig* c) {
+                if (!node.IsSequence() || node.size() == 0) {
+                  throw ConfigError(source, key,
+                                    "expected a non-empty list of {scenario, weight, "
+                                    "validation_episodes}, got " +
+                                        core::DescribeYaml(node));
+                }
+                const auto fields =
+                    core::YamlFields<TrainingScenario>()
+                        .String("scenario", &TrainingScenario::scenario)
+                        .Double("weight", &TrainingScenario::weight)
+                        .Integer("validation_episodes", &TrainingScenario::validation_episodes);
+                for (size_t i = 0; i < node.size(); ++i) {
+                  TrainingScenario entry;
+                  fields.Read(node[i], source, &entry, key + "[" + std::to_string(i) + "]");
+                  c->scenarios.push_back(entry);
+                }
+              })
       .Read(top, path, &config);
   if (config.name.empty()) config.name = fs::path(path).stem().string();
   const std::string base = fs::path(path).parent_path().string();
   config.scenario = core::ResolvePath(base, config.scenario);
+  for (TrainingScenario& entry : config.scenarios)
+    entry.scenario = core::ResolvePath(base, entry.scenario);
   config.env = core::ResolvePath(base, config.env);
+  if (!config.init_checkpoint.empty())
+    config.init_checkpoint = core::ResolvePath(base, config.init_checkpoint);
 
   using policy::AgentConfig;
   ReadSection(root, "agent", path,

@@ -33,16 +33,31 @@ struct Validation {
   int64_t episode = 0;
   double success_rate = 0, collision_rate = 0, timeout_rate = 0, mean_return = 0;
   double mean_final_goal_distance = 0;
-  // Most successes, then fewest collisions, then the highest return.
-  bool BetterThan(const Validation& o) const {
+  /** Episodes that came within the safety distance of an obstacle. */
+  double safety_violation_rate = 0;
+  // With violation_weight w > 0 the highest success − collisions − w · violations first;
+  // then most successes, fewest collisions, the highest return.
+  bool BetterThan(const Validation& o, double violation_weight = 0.0) const {
+    if (violation_weight > 0) {
+      const double score =
+          success_rate - collision_rate - violation_weight * safety_violation_rate;
+      const double other =
+          o.success_rate - o.collision_rate - violation_weight * o.safety_violation_rate;
+      if (score != other) return score > other;
+    }
     if (success_rate != o.success_rate) return success_rate > o.success_rate;
     if (collision_rate != o.collision_rate) return collision_rate < o.collision_rate;
     return mean_return > o.mean_return;
   }
 };
 
-/** Validates `agent` on `episodes` episodes of `env` (seeds kValidationSeed + i). */
-Validation Validate(hybrid::UavNavEnv& env, policy::Agent& agent, int64_t episodes,
+class TrainingEnv;
+
+/**
+ * Validates `agent` on each component of `env`: its `episodes[k]` episodes (seeds
+ * kValidationSeed + i), pooled over the components.
+ */
+Validation Validate(TrainingEnv& env, policy::Agent& agent, const std::vector<int64_t>& episodes,
                     int64_t at_episode);
 
 /** Rows of validation.csv up to `last_episode` (dropping later ones, as after a resume). */

@@ -103,8 +103,7 @@ void GuidedController::Reset(const PerceivedState& state, const FlightContext& c
   inner_->Reset(guided_, context, seed);
 }
 
-policy::Action GuidedController::Act(const ControlInput& input) {
-  const PerceivedState& s = input.state;
+void GuidedController::Guide(const PerceivedState& s) {
   guided_ = s;
   if (!route_.empty()) {
     progress_m_ = planning::ProjectOntoPath(route_, s.position, progress_m_ - 0.5,
@@ -122,6 +121,10 @@ policy::Action GuidedController::Act(const ControlInput& input) {
   }
   builder_.UpdateFrame(guided_);
   builder_.Write(guided_, &observation_);
+}
+
+policy::Action GuidedController::Act(const ControlInput& input) {
+  Guide(input.state);
   const policy::Action inner =
       inner_->Act(ControlInput{guided_, input.context, builder_.frame(), observation_});
   if (inner.size() != 3 || !inner.allFinite()) return inner;  // the supervisor's to handle

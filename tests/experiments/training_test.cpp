@@ -207,7 +207,7 @@ TEST_CASE("Validation logs every checkpoint and keeps the best policy", "[traini
   REQUIRE(rows.size() == 4);  // header + episodes 2, 4, 6
   CHECK(rows[0] ==
         "episode,success_rate,collision_rate,timeout_rate,mean_return,"
-        "mean_final_goal_distance,best");
+        "mean_final_goal_distance,safety_violation_rate,best");
   CHECK(rows[1].rfind("2,", 0) == 0);
   CHECK(rows[3].rfind("6,", 0) == 0);
   CHECK(rows[1].back() == '1');  // the first validation is the best so far by definition

@@ -12,6 +12,7 @@
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/guided_controller.h"
+#include "uavnav/hybrid/guided_env.h"
 #include "uavnav/hybrid/policy_controller.h"
 #include "uavnav/hybrid/simulated_flight.h"
 
@@ -205,6 +206,54 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
   guidance.lookahead_m = 0;
   CHECK_THROWS_WITH(GuidedController(std::make_unique<StraightController>(), guidance),
                     "GuidanceConfig: lookahead_m: must be a finite number > 0, got 0.000000");
+}
+
+TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided", "[flight_stack][guided]") {
+  // The navigator policy flown guided (GuidedController around it) and the same policy acting
+  // on GuidedEnv's observations: the same observations, the same episode, bit for bit.
+  const auto scene = Scene("missions_train.yaml");
+  const EnvConfig config = NavigatorEnv();
+  const GuidanceConfig guidance = GuidanceConfig::For(config);
+  PolicyController reference(Model("navigator_sac.ckpt"));
+  for (const uint64_t seed : {500000ull, 500013ull}) {
+    UavNavEnv flown_env(scene, config);
+    GuidedController guided(std::make_unique<PolicyController>(Model("navigator_sac.ckpt")),
+                            guidance);
+    flown_env.Reset(seed);
+    ResetIn(guided, flown_env, seed);
+    policy::Observation obs = flown_env.CurrentObservation();
+    std::vector<policy::Observation> flown_observations;
+    while (flown_env.running()) {
+      const policy::Action action = ActIn(guided, flown_env, obs);
+      flown_observations.push_back(guided.observation());
+      obs = flown_env.Step(action).observation;
+    }
+
+    UavNavEnv trained_env(scene, config);
+    GuidedEnv trained(&trained_env, guidance);
+    policy::Observation seen = trained.Reset(seed);
+    ResetIn(reference, trained_env, seed);
+    size_t step = 0;
+    for (;;) {
+      REQUIRE(step < flown_observations.size());
+      CHECK(seen == flown_observations[step]);
+      const policy::Action action = reference.Act(
+          ControlInput{trained.guidance().guided_state(), trained_env.flight_context(),
+                       trained.guidance().frame(), seen});
+      const policy::StepResult r = trained.Step(action);
+      ++step;
+      if (r.terminated || r.truncated) break;
+      seen = r.observation;
+    }
+    CHECK(step == flown_observations.size());
+    CheckSameInfo(trained_env.episode_info(), flown_env.episode_info());
+  }
+  UavNavEnv env(scene, config);
+  CHECK_THROWS_WITH(GuidedEnv(nullptr, guidance), "GuidedEnv: env: must not be null");
+  GuidedEnv wrapped(&env, guidance);
+  wrapped.Reset(0);
+  CHECK_THROWS_WITH(wrapped.Step(policy::Action::Zero(2)),
+                    "GuidedEnv::Step: action must have 3 entries, got 2");
 }
 
 }  // namespace uavnav::hybrid

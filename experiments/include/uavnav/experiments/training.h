@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "uavnav/hybrid/checkpoint_env.h"
 #include "uavnav/hybrid/env_config.h"
@@ -14,6 +15,16 @@
 #include "uavnav/policy/trainer.h"
 
 namespace uavnav::experiments {
+
+/** One scenario of a training mixture (TrainingConfig::scenarios). */
+struct TrainingScenario {
+  /** The scenario file (a generator such as configs/scenarios/maps_train.yaml). */
+  std::string scenario;
+  /** Its share of the training episodes: a relative weight (> 0). */
+  double weight = 1.0;
+  /** Validation episodes flown on it at every checkpoint (seeds kValidationSeed + i, >= 0). */
+  int64_t validation_episodes = 0;
+};
 
 /**
  * A training run (a YAML file under configs/train/). Relative paths in the file are resolved
@@ -28,6 +39,33 @@ struct TrainingConfig {
   std::string name;
   /** The training scenario (paper: 5 static + 5 of 8 dynamic per episode). */
   std::string scenario = "configs/scenarios/paper_train.yaml";
+  /**
+   * A mixture instead of `scenario` (empty: train on `scenario`): each training episode flies
+   * the scenario drawn by weight from its own seed, so a run is repeatable and every component
+   * is met throughout training (no curriculum); validation flies each component's
+   * validation_episodes and pools them (validation_episodes is then unused).
+   */
+  std::vector<TrainingScenario> scenarios;
+  /**
+   * Train and validate the policy guided (hybrid::GuidedEnv with GuidanceConfig::For(env)): it
+   * observes the look-ahead point of a route on the static map as its goal, as it does when
+   * flown with `uavnav eval --guided` or bench `guided: true`.
+   */
+  bool guided = false;
+  /**
+   * How best_model.ckpt weighs safety violations (episodes that came within the safety
+   * distance): 0 keeps the rule of validation_episodes; w > 0 keeps the validation of the
+   * highest success rate − collision rate − w · violation rate (then the rule of
+   * validation_episodes).
+   */
+  double validation_violation_weight = 0.0;
+  /**
+   * Start from a trained agent's state (networks, targets, optimiser moments, α of a Save()
+   * file such as models/navigator_sac.ckpt; it must match agent's algorithm and sizes) instead
+   * of fresh weights (empty: fresh). The replay buffer, exploration and the episode count start
+   * anew; a resumed run reads its own checkpoint instead.
+   */
+  std::string init_checkpoint;
   /** The environment config (profile, observation, rewards, limits). */
   std::string env = "configs/env/hybrid.yaml";
   /** Episodes to train (paper: 2000). */
@@ -57,8 +95,10 @@ struct TrainingConfig {
 };
 
 /**
- * Loads a training config: top-level keys name, scenario, env, episodes, checkpoint_every,
- * validation_episodes, warmup_controller, and the sections agent (AgentConfig fields),
+ * Loads a training config: top-level keys name, scenario, scenarios (a list of maps with keys
+ * scenario, weight, validation_episodes), guided, env, episodes, checkpoint_every,
+ * validation_episodes, validation_violation_weight, warmup_controller, init_checkpoint, and the
+ * sections agent (AgentConfig fields),
  * trainer (seed, replay_capacity, learning_starts, keep_warmup, update_threads,
  * updates_per_step), exploration (ExplorationConfig fields), lr_schedule (LrScheduleConfig).
  * @throws geometry::ConfigError naming the file, key and value.

@@ -64,6 +64,21 @@ class GuidedController : public Controller {
     return std::make_unique<GuidedController>(*this);
   }
 
+  /**
+   * Act's route step without the inner controller: advances the progress along the route from
+   * `state` (replanning when it stalls) and writes what the inner controller sees — the state
+   * with the look-ahead goal (guided_state()), its frame (frame()) and its observation
+   * (observation()). Act calls it once a decision; a learner that acts in the inner
+   * controller's place (GuidedEnv, training) calls it instead, so both see the same.
+   */
+  void Guide(const PerceivedState& state);
+  /** The perceived state with the look-ahead point as the goal (after Reset or Guide). */
+  const PerceivedState& guided_state() const { return guided_; }
+  /** The inner controller's observation frame: its actions are read in it. */
+  const ActionFrame& frame() const { return builder_.frame(); }
+  /** The inner controller's observation of guided_state() (after Guide). */
+  const policy::Observation& observation() const { return observation_; }
+
   /** The route being followed (empty without a plan). */
   const planning::Path& route() const { return route_; }
   /** Route plans made since Reset (1 after a successful Reset, more after stalls). */
