@@ -11,20 +11,21 @@
 #    tenth of the paper's exploration: it already flies);
 #  - the env is the navigator's (configs/env/navigator.yaml), rewards unchanged.
 # Selection rule, fixed before any test episode was flown: validation every 50 episodes on
-# 150 maps_train + 100 traffic_train + 100 missions_train episodes (seeds 500000+i of each
+# 100 maps_train + 50 traffic_train + 50 missions_train episodes (seeds 500000+i of each
 # stream, guided, no supervisor); best_model.ckpt is the validation of the highest
-# success rate − collision rate − 0.25 · safety-violation rate (pooled over the 350), ties by
+# success rate − collision rate − 0.25 · safety-violation rate (pooled over the 200), ties by
 # success, collisions, return (validation_violation_weight: one point of success is worth four
-# points of episodes within 2 m).
+# points of episodes within 2 m). 200, not more: a guided validation episode plans its route
+# (≈ 0.2 s of CPU), and 350 every 50 episodes cost 5 min a time on the shared machine.
 name: navigator_maps_sac
 scenarios:
-  - {scenario: ../scenarios/maps_train.yaml, weight: 2, validation_episodes: 150}
-  - {scenario: ../scenarios/traffic_train.yaml, weight: 1, validation_episodes: 100}
-  - {scenario: ../scenarios/missions_train.yaml, weight: 1, validation_episodes: 100}
+  - {scenario: ../scenarios/maps_train.yaml, weight: 2, validation_episodes: 100}
+  - {scenario: ../scenarios/traffic_train.yaml, weight: 1, validation_episodes: 50}
+  - {scenario: ../scenarios/missions_train.yaml, weight: 1, validation_episodes: 50}
 guided: true
 init_checkpoint: ../../models/navigator_sac.ckpt
 env: ../env/navigator.yaml
-episodes: 600
+episodes: 400
 checkpoint_every: 50
 validation_violation_weight: 0.25
 agent:
