@@ -127,6 +127,16 @@ TEST_CASE("Bad training configs name the file, key and value", "[training][error
       Catch::Contains("keep_warmup: learning_starts (100000) must be below replay_capacity"));
   REQUIRE_THROWS_WITH(load("trainer: {learning_starts: 1.5}\n"),
                       Catch::Contains("trainer.learning_starts: expected an integer"));
+  REQUIRE_THROWS_WITH(load("scenarios: []\n"),
+                      Catch::Contains("t.yaml: scenarios: expected a non-empty list"));
+  REQUIRE_THROWS_WITH(load("scenarios: [{scenario: a.yaml, weight: 0}]\n"),
+                      Catch::Contains("t.yaml: scenarios[0].weight: must be a finite number > 0"));
+  REQUIRE_THROWS_WITH(load("scenarios: [{weight: 1}]\n"),
+                      Catch::Contains("t.yaml: scenarios[0].scenario: is required"));
+  REQUIRE_THROWS_WITH(load("scenarios: [{scenario: a.yaml, share: 1}]\n"),
+                      Catch::Contains("t.yaml: scenarios[0].share: unknown key"));
+  REQUIRE_THROWS_WITH(load("validation_violation_weight: -1\n"),
+                      Catch::Contains("t.yaml: validation_violation_weight: must be a finite"));
 }
 
 TEST_CASE("Training writes the log, the checkpoints and a usable model", "[training]") {
@@ -314,6 +324,57 @@ TEST_CASE("A navigator trains on the missions suite and flies a mission it is gi
   for (int step = 0; step < 5 && flight.running(); ++step)
     o = flight.Step(hybrid::ActIn(controller, flight, o)).observation;
   CHECK(flight.steps() >= 1);
+}
+
+TEST_CASE("A guided run on a mixture starts from a checkpoint and validates every component",
+          "[training][mission][guided]") {
+  const std::string dir = testing::TempDir("train_mixture");
+  std::ofstream(dir + "/env.yaml") << "observation: egocentric\naction_repeat: 5\nmax_steps: 20\n"
+                                      "min_vertical_speed: -0.75\nmax_vertical_speed: 0.75\n";
+  const std::string agent =
+      "agent: {algorithm: sac, actor_hidden: [16, 16], critic_hidden: [16, 16], batch_size: 16}\n"
+      "trainer: {seed: 4, replay_capacity: 500, learning_starts: 20}\n";
+  std::ofstream(dir + "/base.yaml") << "name: base_sac\nscenario: " << UAVNAV_SOURCE_DIR
+                                    << "/configs/scenarios/missions_train.yaml\n"
+                                    << "env: env.yaml\nepisodes: 2\ncheckpoint_every: 2\n"
+                                    << agent;
+  Train(LoadTrainingConfig(dir + "/base.yaml"), dir + "/base", -1, false);
+  const std::string scenarios = std::string(UAVNAV_SOURCE_DIR) + "/configs/scenarios/";
+  std::ofstream(dir + "/mix.yaml")
+      << "name: mix_sac\nscenarios:\n"
+      << "  - {scenario: " << scenarios << "traffic_train.yaml, weight: 1, validation_episodes: 2}\n"
+      << "  - {scenario: " << scenarios << "missions_train.yaml, weight: 3, validation_episodes: 1}\n"
+      << "guided: true\ninit_checkpoint: base/model.ckpt\nvalidation_violation_weight: 0.5\n"
+      << "env: env.yaml\nepisodes: 4\ncheckpoint_every: 2\n"
+      << agent;
+  const TrainingConfig config = LoadTrainingConfig(dir + "/mix.yaml");
+  REQUIRE(config.scenarios.size() == 2);
+  CHECK(config.scenarios[1].weight == 3.0);
+  CHECK(config.scenarios[0].validation_episodes == 2);
+  CHECK(fs::exists(config.scenarios[0].scenario));  // resolved against the config's folder
+  CHECK(config.init_checkpoint == dir + "/base/model.ckpt");
+  CHECK(config.guided);
+  Train(config, dir + "/mix", -1, false);
+  const TrainingOutputs files = TrainingOutputs::In(dir + "/mix");
+  hybrid::PolicyController controller(files.final_model);
+  CHECK(controller.metadata().at("train.scenario") == "traffic_train+missions_train");
+  CHECK(controller.metadata().at("train.guided") == "true");
+  // Pooled over 2 + 1 validation episodes: every rate is a multiple of 1/3.
+  const auto rows = Lines(files.validation_csv);
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0] ==
+        "episode,success_rate,collision_rate,timeout_rate,mean_return,"
+        "mean_final_goal_distance,safety_violation_rate,best");
+  for (size_t i = 1; i < rows.size(); ++i) {
+    double success = 0, collision = 0, timeout = 0, violation = 0;
+    REQUIRE(std::sscanf(rows[i].c_str(), "%*d,%lf,%lf,%lf,%*f,%*f,%lf", &success, &collision,
+                        &timeout, &violation) == 4);
+    CHECK(success + collision + timeout == Approx(1.0).margin(1e-3));
+    CHECK(std::fmod(3 * violation + 1e-3, 1.0) < 2e-3);
+  }
+  // The same config trains the same run (the mixture draws from the episode seeds alone).
+  Train(config, dir + "/mix_again", -1, false);
+  CHECK(Lines(TrainingOutputs::In(dir + "/mix_again").validation_csv) == rows);
 }
 
 }  // namespace
