@@ -20,6 +20,10 @@ methods:
   - {name: navigator_robust/sac, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml}
   - {name: navigator_robust/sac+supervisor, checkpoint: "../models/seeds/navigator_robust_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/navigator.yaml, supervisor: true}
   - {name: general/sac+supervisor, checkpoint: "../models/seeds/general_sac_seed{seed}.policy", seeds: [1, 2, 3, 4, 5], env: env/general_rays.yaml, supervisor: true}
+  # The map navigator (issue #32 item 3, configs/train/navigator_maps.yaml): the navigator
+  # trained further, guided, on maps_train + traffic_train + missions_train; flown guided as it
+  # was trained (docs/training.md, "The map navigator").
+  - {name: navigator_maps_guided/sac+supervisor, checkpoint: "../models/seeds/navigator_maps_sac_seed{seed}.policy", seeds: [1], env: env/navigator.yaml, supervisor: true, guided: true}
   - {name: navigator_env/rrtstar_tracker, controller: rrtstar_tracker, env: env/navigator.yaml}
   - {name: navigator_env/rrtstar_tracker+supervisor, controller: rrtstar_tracker, env: env/navigator.yaml, supervisor: true}
   - {name: navigator_env/potential_field, controller: potential_field, env: env/navigator.yaml}
