@@ -50,9 +50,9 @@ void TrainingConfig::Validate(const std::string& source) const {
     }
   }
   if (!std::isfinite(validation_violation_weight) || validation_violation_weight < 0) {
-    throw ConfigError(source, "validation_violation_weight",
-                      "must be a finite number >= 0, got " +
-                          std::to_string(validation_violation_weight));
+    throw ConfigError(
+        source, "validation_violation_weight",
+        "must be a finite number >= 0, got " + std::to_string(validation_violation_weight));
   }
   if (!warmup_controller.empty())
     hybrid::RequireBaselineController(warmup_controller, source, "warmup_controller");

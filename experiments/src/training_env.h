@@ -52,7 +52,8 @@ class TrainingEnv : public policy::Environment {
   std::string name_;
 };
 
-/** The run's components as the config gives them: scenarios, or {scenario, 1, validation_episodes}. */
+/** The run's components as the config gives them: scenarios, or {scenario, 1, validation_episodes}.
+ */
 std::vector<TrainingScenario> TrainingScenarios(const TrainingConfig& config);
 
 }  // namespace uavnav::experiments::internal

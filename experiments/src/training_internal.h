@@ -39,8 +39,7 @@ struct Validation {
   // then most successes, fewest collisions, the highest return.
   bool BetterThan(const Validation& o, double violation_weight = 0.0) const {
     if (violation_weight > 0) {
-      const double score =
-          success_rate - collision_rate - violation_weight * safety_violation_rate;
+      const double score = success_rate - collision_rate - violation_weight * safety_violation_rate;
       const double other =
           o.success_rate - o.collision_rate - violation_weight * o.safety_violation_rate;
       if (score != other) return score > other;

@@ -19,8 +19,7 @@ UavNavEnv* RequireEnv(UavNavEnv* env) {
 
 // The learner acts in the inner controller's place: the placeholder is never asked to act.
 GuidedEnv::GuidedEnv(UavNavEnv* env, GuidanceConfig config)
-    : env_(RequireEnv(env)),
-      guidance_(std::make_unique<StraightController>(), std::move(config)) {}
+    : env_(RequireEnv(env)), guidance_(std::make_unique<StraightController>(), std::move(config)) {}
 
 policy::Observation GuidedEnv::Reset(uint64_t seed) {
   env_->Reset(seed);

@@ -34,7 +34,7 @@ class GuidedEnv : public policy::Environment {
 
   int observation_dim() const override { return env_->observation_dim(); }
   int action_dim() const override { return env_->action_dim(); }
-  /** Resets the env and the guidance (a route from the start) and returns the guided observation. */
+  /** Resets the env and the guidance (a route from the start); returns the guided observation. */
   policy::Observation Reset(uint64_t seed) override;
   /**
    * One decision: the action (clipped to [-1, 1]) read in the guidance's frame and flown as
