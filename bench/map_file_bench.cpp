@@ -13,6 +13,7 @@
 //   BM_MeshMapNearest3, BM_MeshMapRays   the same on the mesh map
 #include <benchmark/benchmark.h>
 #include <malloc.h>
+#include <octomap/OcTree.h>
 
 #include <cmath>
 #include <cstdio>
@@ -21,8 +22,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <octomap/OcTree.h>
 
 #include "uavnav/core/random.h"
 #include "uavnav/geometry/map_file.h"
@@ -66,7 +65,8 @@ std::vector<Building> Buildings(core::Rng& rng) {
 // The synthetic scan as a .bt; returns its path.
 const std::string& ScanMapPath() {
   static const std::string path = [] {
-    const std::string p = (std::filesystem::temp_directory_path() / "uavnav_bench_scan.bt").string();
+    const std::string p =
+        (std::filesystem::temp_directory_path() / "uavnav_bench_scan.bt").string();
     core::Rng rng(2024);
     octomap::OcTree tree(0.2);
     const auto hit = [&](double x, double y, double z) { tree.updateNode(x, y, z, true, true); };
@@ -113,8 +113,7 @@ const std::string& ScanMapPath() {
     }
     // Speckle: isolated false returns.
     for (int k = 0; k < 3000; ++k) {
-      hit(rng.Uniform() * kArea, rng.Uniform() * kArea,
-          2 + rng.Uniform() * 25);
+      hit(rng.Uniform() * kArea, rng.Uniform() * kArea, 2 + rng.Uniform() * 25);
     }
     tree.updateInnerOccupancy();
     tree.writeBinary(p);
@@ -126,7 +125,8 @@ const std::string& ScanMapPath() {
 // A terrain grid (triangulated) with the same buildings as boxes (OBJ); returns its path.
 const std::string& MeshMapPath() {
   static const std::string path = [] {
-    const std::string p = (std::filesystem::temp_directory_path() / "uavnav_bench_mesh.obj").string();
+    const std::string p =
+        (std::filesystem::temp_directory_path() / "uavnav_bench_mesh.obj").string();
     std::ofstream out(p);
     const int n = 220;  // (n-1)² · 2 ≈ 9.6e4 terrain triangles
     const double step = kArea / (n - 1);
@@ -136,7 +136,8 @@ const std::string& MeshMapPath() {
     for (int i = 0; i + 1 < n; ++i)
       for (int j = 0; j + 1 < n; ++j) {
         const int a = i * n + j + 1, b = (i + 1) * n + j + 1;
-        out << "f " << a << " " << b << " " << b + 1 << "\nf " << a << " " << b + 1 << " " << a + 1 << "\n";
+        out << "f " << a << " " << b << " " << b + 1 << "\nf " << a << " " << b + 1 << " " << a + 1
+            << "\n";
       }
     int base = n * n + 1;
     core::Rng rng(2024);
@@ -161,9 +162,10 @@ const std::string& MeshMapPath() {
 }
 
 std::shared_ptr<const geometry::Scenario> MapScenario(const std::string& map_path) {
-  const std::string yaml = "name: bench_map\nbounds: {min: [0, 0, 0], max: [120, 120, 40]}\n"
-                           "start: [1, 1, 38]\ngoal: [119, 119, 38]\nmaps:\n  - {file: " +
-                           map_path + "}\n";
+  const std::string yaml =
+      "name: bench_map\nbounds: {min: [0, 0, 0], max: [120, 120, 40]}\n"
+      "start: [1, 1, 38]\ngoal: [119, 119, 38]\nmaps:\n  - {file: " +
+      map_path + "}\n";
   return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(yaml, "bench"));
 }
 
@@ -173,7 +175,8 @@ void Load(benchmark::State& state, const std::string& path) {
     const auto scenario = MapScenario(path);
     const double heap1 = HeapInUseBytes();
     const geometry::World world(scenario, 0.3);
-    const geometry::RayScene rays = geometry::RayScene::FromWorld(world, geometry::RayTargets::kStatic);
+    const geometry::RayScene rays =
+        geometry::RayScene::FromWorld(world, geometry::RayTargets::kStatic);
     const double heap2 = HeapInUseBytes();
     const geometry::MapFileSummary& m = scenario->map_files()[0].summary;
     state.counters["obstacles"] = m.obstacles;
@@ -215,7 +218,8 @@ void Nearest3(benchmark::State& state, const std::string& path) {
 void Rays(benchmark::State& state, const std::string& path) {
   const auto scenario = MapScenario(path);
   const geometry::World world(scenario, 0.3);
-  const geometry::RayScene scene = geometry::RayScene::FromWorld(world, geometry::RayTargets::kStatic);
+  const geometry::RayScene scene =
+      geometry::RayScene::FromWorld(world, geometry::RayTargets::kStatic);
   std::vector<Eigen::Vector3d> directions;
   for (int k = 0; k < 34; ++k) {  // a Fibonacci sphere, as many rays as the observation's
     const double z = 1 - 2 * (k + 0.5) / 34, r = std::sqrt(1 - z * z), phi = k * 2.399963229728653;

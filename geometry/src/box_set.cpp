@@ -51,7 +51,8 @@ Eigen::Vector3d BoxSet::WorldHalfExtents(const Eigen::Matrix3d& rotation) const 
   return e;
 }
 
-double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p, Eigen::Vector3d* nearest) {
+double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p,
+                              Eigen::Vector3d* nearest) {
   double best = kInf;
   size_t best_k = 0;
   for (size_t k = 0; k < set.centers.size(); ++k) {

@@ -41,8 +41,8 @@ LoadedMap LoadMapData(const std::string& bytes, const std::string& extension,
   } else if (ext == ".obj" || ext == ".stl" || ext == ".ply") {
     map = internal::ReadMesh(bytes, ext, spec);
   } else {
-    internal::FailMap(spec, "unknown map format '" + extension +
-                                "' (expected .bt, .ot, .obj, .stl or .ply)");
+    internal::FailMap(
+        spec, "unknown map format '" + extension + "' (expected .bt, .ot, .obj, .stl or .ply)");
   }
   map.summary.file = spec.file.empty() ? spec.path : spec.file;
   map.summary.load_seconds =

@@ -24,7 +24,8 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
     if (spec.file.empty()) r.Fail(Reader::Join(path, "file"), "must not be empty");
     namespace fs = std::filesystem;
     const fs::path file(spec.file);
-    spec.path = file.is_absolute() ? file.string() : (fs::path(source).parent_path() / file).string();
+    spec.path =
+        file.is_absolute() ? file.string() : (fs::path(source).parent_path() / file).string();
     spec.name = e["name"].IsDefined() ? r.String(e, path, "name") : "map" + std::to_string(k);
     if (e["position"].IsDefined()) spec.position_m = r.Vector3(e, path, "position");
     if (e["yaw"].IsDefined() && e["rpy"].IsDefined()) {
@@ -76,8 +77,9 @@ std::vector<ScenarioMapFile> ParseMapFiles(const Reader& r, const YAML::Node& no
     entry.first_obstacle = static_cast<int>(obstacles->size());
     for (Obstacle& o : map.obstacles) {
       if (!names->insert(o.name).second) {
-        r.Fail(Reader::Join(path, "name"), "obstacle name '" + o.name + "' is taken (give the "
-                                           "map another name)");
+        r.Fail(Reader::Join(path, "name"), "obstacle name '" + o.name +
+                                               "' is taken (give the "
+                                               "map another name)");
       }
       obstacles->push_back(std::move(o));
     }

@@ -1,11 +1,11 @@
 #pragma once
 // Internal: the scenario's `maps:` list (map_file.h loads each entry).
 
+#include <yaml-cpp/yaml.h>
+
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "uavnav/geometry/map_file_spec.h"
 #include "uavnav/geometry/scenario.h"

@@ -2,7 +2,12 @@
 // triangles posed and scaled into the world frame, then split by a median cut of their
 // centroids along the longest axis until a chunk holds at most max_triangles_per_chunk, so that
 // the spatial index culls chunks the way it culls primitives.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -10,12 +15,6 @@
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Geometry>
-
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "map_file_internal.h"
 #include "uavnav/geometry/map_file.h"
@@ -134,8 +133,8 @@ void Split(const Soup& soup, std::vector<int>& order, size_t begin, size_t end, 
   Split(soup, order, mid, end, limit, chunks);
 }
 
-void ReadWithAssimp(const std::string& bytes, const std::string& extension,
-                    const MapFileSpec& spec, Soup* soup);
+void ReadWithAssimp(const std::string& bytes, const std::string& extension, const MapFileSpec& spec,
+                    Soup* soup);
 LoadedMap Chunk(Soup& soup, const MapFileSpec& spec);
 
 }  // namespace
@@ -155,18 +154,19 @@ LoadedMap ReadMesh(const std::string& bytes, const std::string& extension,
 namespace {
 
 // OBJ and STL through assimp.
-void ReadWithAssimp(const std::string& bytes, const std::string& extension,
-                    const MapFileSpec& spec, Soup* soup) {
+void ReadWithAssimp(const std::string& bytes, const std::string& extension, const MapFileSpec& spec,
+                    Soup* soup) {
   Assimp::Importer importer;
   // Meshes only: no normals, materials or animations are needed.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType;
-  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags,
-                                                     extension.c_str() + 1);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags =
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, extension.c_str() + 1);
   if (scene == nullptr || scene->mRootNode == nullptr) {
-    FailMap(spec, "malformed " + extension.substr(1) + " mesh: " +
-                      FirstLine(importer.GetErrorString()));
+    FailMap(spec,
+            "malformed " + extension.substr(1) + " mesh: " + FirstLine(importer.GetErrorString()));
   }
   Collect(*scene, *scene->mRootNode, aiMatrix4x4(), spec, MapRotation(spec), soup, 0);
 }
@@ -176,8 +176,8 @@ LoadedMap Chunk(Soup& soup, const MapFileSpec& spec) {
   std::vector<int> order(soup.triangles.size());
   std::iota(order.begin(), order.end(), 0);
   std::vector<std::pair<size_t, size_t>> chunks;
-  Split(soup, order, 0, order.size(), static_cast<size_t>(std::max(1, spec.max_triangles_per_chunk)),
-        &chunks);
+  Split(soup, order, 0, order.size(),
+        static_cast<size_t>(std::max(1, spec.max_triangles_per_chunk)), &chunks);
 
   LoadedMap map;
   map.summary.kind = MapFileKind::kMesh;

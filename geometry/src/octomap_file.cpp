@@ -3,6 +3,9 @@
 // liboctomap reads a tree's data without checking the stream: a truncated file makes it read
 // garbage (and recurse without a depth limit), so the header and the node stream are checked
 // here first, without allocating, and only a well-formed stream is handed to it.
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,9 +14,6 @@
 #include <string>
 #include <unordered_set>
 #include <vector>
-
-#include <octomap/ColorOcTree.h>
-#include <octomap/OcTree.h>
 
 #include "map_file_internal.h"
 #include "uavnav/geometry/box_set.h"
@@ -59,8 +59,8 @@ Header ReadHeader(const std::string& bytes, bool binary, const MapFileSpec& spec
     at = end + 1;
     if (line_number == 1) {
       if (line.compare(0, first.size(), first) != 0) {
-        FailMap(spec, std::string("not a ") + kind + " file: the first line is not '" + first +
-                          "'");
+        FailMap(spec,
+                std::string("not a ") + kind + " file: the first line is not '" + first + "'");
       }
       continue;
     }
@@ -221,10 +221,10 @@ LoadedMap Convert(Tree& tree, const MapFileSpec& spec, double resolution_m) {
   const Eigen::Matrix3d rotation = MapRotation(spec);
   const double center_key = 32768.0;  // octomap's key of the cell whose low corner is at 0
   const auto local_center = [&](const VoxelBox& b) {  // file frame, metres, scaled
-    return Eigen::Vector3d(
-        (resolution_m * (b.lo.cast<double>().array() - center_key + 0.5 * b.size.cast<double>().array()))
-            .matrix()
-            .cwiseProduct(spec.scale));
+    return Eigen::Vector3d((resolution_m * (b.lo.cast<double>().array() - center_key +
+                                            0.5 * b.size.cast<double>().array()))
+                               .matrix()
+                               .cwiseProduct(spec.scale));
   };
   std::vector<int> order(boxes.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
@@ -248,8 +248,9 @@ LoadedMap Convert(Tree& tree, const MapFileSpec& spec, double resolution_m) {
     int axis;
     (hi - lo).maxCoeff(&axis);
     const size_t mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                     [&](int a, int b) { return local_center(boxes[a])[axis] < local_center(boxes[b])[axis]; });
+    std::nth_element(
+        order.begin() + begin, order.begin() + mid, order.begin() + end,
+        [&](int a, int b) { return local_center(boxes[a])[axis] < local_center(boxes[b])[axis]; });
     todo.emplace_back(mid, end);
     todo.emplace_back(begin, mid);
   }
@@ -264,7 +265,8 @@ LoadedMap Convert(Tree& tree, const MapFileSpec& spec, double resolution_m) {
     Eigen::Vector3d hi = -lo;
     for (size_t k = chunks[c].first; k < chunks[c].second; ++k) {
       const VoxelBox& b = boxes[order[k]];
-      const Eigen::Vector3d half = (0.5 * resolution_m * b.size.cast<double>()).cwiseProduct(spec.scale);
+      const Eigen::Vector3d half =
+          (0.5 * resolution_m * b.size.cast<double>()).cwiseProduct(spec.scale);
       set->centers.push_back(local_center(b));
       set->halves.push_back(half);
       lo = lo.cwiseMin(set->centers.back() - half);

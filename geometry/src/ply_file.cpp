@@ -116,8 +116,8 @@ class Reader {
 
 }  // namespace
 
-void ReadPly(const std::string& bytes, const MapFileSpec& spec, std::vector<Eigen::Vector3d>* vertices,
-             std::vector<std::vector<int64_t>>* faces) {
+void ReadPly(const std::string& bytes, const MapFileSpec& spec,
+             std::vector<Eigen::Vector3d>* vertices, std::vector<std::vector<int64_t>>* faces) {
   // The header: text lines up to end_header, at most 64 KB.
   size_t at = 0;
   Format format = Format::kAscii;
@@ -146,10 +146,14 @@ void ReadPly(const std::string& bytes, const MapFileSpec& spec, std::vector<Eige
     if (key == "format") {
       std::string name, version;
       words >> name >> version;
-      if (name == "ascii") format = Format::kAscii;
-      else if (name == "binary_little_endian") format = Format::kLittle;
-      else if (name == "binary_big_endian") format = Format::kBig;
-      else bad("unknown format '" + name + "'");
+      if (name == "ascii")
+        format = Format::kAscii;
+      else if (name == "binary_little_endian")
+        format = Format::kLittle;
+      else if (name == "binary_big_endian")
+        format = Format::kBig;
+      else
+        bad("unknown format '" + name + "'");
       seen_format = true;
     } else if (key == "element") {
       Element e;
@@ -209,7 +213,8 @@ void ReadPly(const std::string& bytes, const MapFileSpec& spec, std::vector<Eige
         indices = static_cast<int>(k);
       }
     }
-    if (vertex && (ix < 0 || iy < 0 || iz < 0)) FailMap(spec, "malformed ply: vertices without x, y, z");
+    if (vertex && (ix < 0 || iy < 0 || iz < 0))
+      FailMap(spec, "malformed ply: vertices without x, y, z");
     if (vertex) vertices->reserve(e.count);
     for (uint64_t n = 0; n < e.count; ++n) {
       Eigen::Vector3d v = Eigen::Vector3d::Zero();

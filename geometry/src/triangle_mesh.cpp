@@ -1,10 +1,9 @@
 #include "uavnav/geometry/triangle_mesh.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Geometry>
 
 #include "uavnav/geometry/box_set.h"  // RayEntersLocalBox
 
@@ -68,7 +67,8 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
   if (!(std::abs(sum) > 0.0) || !std::isfinite(sum)) {
     // Degenerate (collinear) triangle: the nearest of its three edges.
     Eigen::Vector3d best = ClosestPointOnSegment(p, a, b);
-    for (const Eigen::Vector3d& q : {ClosestPointOnSegment(p, b, c), ClosestPointOnSegment(p, a, c)}) {
+    for (const Eigen::Vector3d& q :
+         {ClosestPointOnSegment(p, b, c), ClosestPointOnSegment(p, a, c)}) {
       if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
     }
     return best;
@@ -77,7 +77,8 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
   return a + ab * (vb * denom) + ac * (vc * denom);  // face interior
 }
 
-double DistanceToMesh(const TriangleMesh& mesh, const Eigen::Vector3d& p, Eigen::Vector3d* nearest) {
+double DistanceToMesh(const TriangleMesh& mesh, const Eigen::Vector3d& p,
+                      Eigen::Vector3d* nearest) {
   double best2 = kInf;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
   const auto& v = mesh.vertices;

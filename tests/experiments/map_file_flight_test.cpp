@@ -4,8 +4,9 @@
 // endpoints keep their clearance from the map (checked against the voxels / boxes by brute
 // force), and the RRT* tracker and the shipped navigator, both with the supervisor, fly them
 // through the existing eval path without a collision.
-#include <catch2/catch.hpp>
+#include <octomap/OcTree.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -13,15 +14,13 @@
 #include <string>
 #include <vector>
 
-#include <octomap/OcTree.h>
-
 #include "test_files.h"
 #include "uavnav/experiments/eval_run.h"
 #include "uavnav/experiments/recording.h"
 #include "uavnav/geometry/box_set.h"
-#include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/scenario.h"
+#include "uavnav/geometry/triangle_mesh.h"
 #include "uavnav/planning/layout_path_check.h"
 
 namespace uavnav::experiments {
@@ -35,9 +34,9 @@ struct Block {
 };
 
 // The town: four blocks and a wall across the middle with a gap (file frame).
-const std::vector<Block> kTown = {
-    {{-20, -20, 0}, {-12, -12, 18}}, {{10, -22, 0}, {18, -14, 12}}, {{-22, 12, 0}, {-14, 20, 15}},
-    {{12, 10, 0}, {20, 18, 20}},     {{-25, -1, 0}, {-3, 1, 10}},   {{3, -1, 0}, {25, 1, 10}}};
+const std::vector<Block> kTown = {{{-20, -20, 0}, {-12, -12, 18}}, {{10, -22, 0}, {18, -14, 12}},
+                                  {{-22, 12, 0}, {-14, 20, 15}},   {{12, 10, 0}, {20, 18, 20}},
+                                  {{-25, -1, 0}, {-3, 1, 10}},     {{3, -1, 0}, {25, 1, 10}}};
 constexpr double kTownRes = 0.5;
 const Eigen::Vector3d kTownPosition(40, 40, 0);
 constexpr double kTownYawDeg = 30;
@@ -56,9 +55,11 @@ void WriteTown(const std::string& path) {
 
 // Pillars as one OBJ: boxes [lo, hi] (file frame), 12 triangles each; 2 m square, 9 m apart.
 const std::vector<Block> kPillars = {
-    {{-9.5, -9.5, 0}, {-7.5, -7.5, 25}}, {{-1, -11, 0}, {1, -9, 25}},   {{8.5, -8.5, 0}, {10.5, -6.5, 25}},
-    {{-10, 0.5, 0}, {-8, 2.5, 25}},      {{-0.5, -0.5, 0}, {1.5, 1.5, 25}}, {{7.5, 1.5, 0}, {9.5, 3.5, 25}},
-    {{-8.5, 8.5, 0}, {-6.5, 10.5, 25}},  {{0.5, 8.5, 0}, {2.5, 10.5, 25}},  {{9.5, 9.5, 0}, {11.5, 11.5, 25}}};
+    {{-9.5, -9.5, 0}, {-7.5, -7.5, 25}}, {{-1, -11, 0}, {1, -9, 25}},
+    {{8.5, -8.5, 0}, {10.5, -6.5, 25}},  {{-10, 0.5, 0}, {-8, 2.5, 25}},
+    {{-0.5, -0.5, 0}, {1.5, 1.5, 25}},   {{7.5, 1.5, 0}, {9.5, 3.5, 25}},
+    {{-8.5, 8.5, 0}, {-6.5, 10.5, 25}},  {{0.5, 8.5, 0}, {2.5, 10.5, 25}},
+    {{9.5, 9.5, 0}, {11.5, 11.5, 25}}};
 const Eigen::Vector3d kPillarsPosition(30, 30, 0);
 constexpr double kPillarsYawDeg = 20;
 constexpr double kPillarsScale = 1.5;
@@ -87,7 +88,8 @@ double BlocksDistance(const std::vector<Block>& blocks, const Eigen::Vector3d& p
                       double yaw_deg, double scale, const Eigen::Vector3d& p) {
   const double c = std::cos(yaw_deg * kPi / 180), s = std::sin(yaw_deg * kPi / 180);
   const Eigen::Vector3d d = p - position;
-  const Eigen::Vector3d q = Eigen::Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z()) / scale;
+  const Eigen::Vector3d q =
+      Eigen::Vector3d(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z()) / scale;
   double best = kInf;
   for (const Block& b : blocks) {
     const Eigen::Vector3d center = 0.5 * (b.lo + b.hi), half = 0.5 * (b.hi - b.lo);
@@ -98,11 +100,14 @@ double BlocksDistance(const std::vector<Block>& blocks, const Eigen::Vector3d& p
 }
 
 std::string MissionScenario(const std::string& name, const std::string& map_entry) {
-  return "name: " + name + "\n"
+  return "name: " + name +
+         "\n"
          "bounds: {min: [0, 0, 0], max: [80, 80, 30]}\n"
          "min_altitude: 0.5\n"
          "start: [2, 2, 2]\ngoal: [78, 78, 2]\n"
-         "maps:\n  - " + map_entry + "\n"
+         "maps:\n  - " +
+         map_entry +
+         "\n"
          "layout:\n"
          "  seed: 5\n"
          "  episodes_per_layout: 1\n"
@@ -111,7 +116,8 @@ std::string MissionScenario(const std::string& name, const std::string& map_entr
          "  corridor: {along: [0.2, 0.8], half_width: 4, vertical: [-1, 1]}\n"
          "  static: {}\n"
          "  dynamic: {count: 0, shapes: {sphere: {weight: 1, radius: [1, 1.5]}},\n"
-         "            trajectories: {circular: {speed: [0.4, 1.0], radius: [2, 3], planes: [xy]}}}\n"
+         "            trajectories: {circular: {speed: [0.4, 1.0], radius: [2, 3], planes: "
+         "[xy]}}}\n"
          "  constraints:\n"
          "    cutting_static: 0\n"
          "    endpoint_clearance: 4.0\n"
@@ -183,8 +189,9 @@ TEST_CASE("Missions inside a mesh map are drawn clear of it and flown without a 
   WritePillars(dir + "/pillars.obj");
   const std::string path = dir + "/pillars.yaml";
   std::ofstream(path) << MissionScenario(
-      "pillars", "{file: pillars.obj, name: pillars, position: [30, 30, 0], yaw: 20, scale: 1.5, "
-                 "max_triangles_per_chunk: 24}");
+      "pillars",
+      "{file: pillars.obj, name: pillars, position: [30, 30, 0], yaw: 20, scale: 1.5, "
+      "max_triangles_per_chunk: 24}");
   FlyMissions(path, kPillars, kPillarsPosition, kPillarsYawDeg, kPillarsScale);
 }
 

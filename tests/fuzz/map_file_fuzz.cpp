@@ -77,7 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Eigen::Vector3d p = center + Eigen::Vector3d(0.3, 0.2, 0.1);
   const double d = uavnav::geometry::SignedDistanceToShape(first, center, p, nullptr);
   if (std::isnan(d)) uavnav::fuzz::Fail("a NaN distance to a map obstacle");
-  const double t = uavnav::geometry::RayCastObstacle(first, center, p, Eigen::Vector3d::UnitX(), 100.0);
+  const double t =
+      uavnav::geometry::RayCastObstacle(first, center, p, Eigen::Vector3d::UnitX(), 100.0);
   if (std::isnan(t)) uavnav::fuzz::Fail("a NaN ray to a map obstacle");
   return 0;
 }

@@ -4,8 +4,11 @@
 // and a tetrahedron written as OBJ / STL / PLY text (clearance against the box's closed form and
 // against point-triangle distances computed another way, rays against the slab method), the
 // voxel merge's cover, and the one-line errors for missing, truncated and malformed files.
-#include <catch2/catch.hpp>
+#include "uavnav/geometry/map_file.h"
 
+#include <octomap/OcTree.h>
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -14,12 +17,9 @@
 #include <string>
 #include <vector>
 
-#include <octomap/OcTree.h>
-
 #include "test_files.h"
 #include "test_support.h"
 #include "uavnav/geometry/config_error.h"
-#include "uavnav/geometry/map_file.h"
 #include "uavnav/geometry/ray_cast.h"
 #include "uavnav/geometry/world.h"
 
@@ -72,10 +72,9 @@ std::vector<Eigen::Vector3d> WriteBall(const std::string& bt, const std::string&
     for (int j = -n; j <= n; ++j) {
       for (int k = -n; k <= n; ++k) {
         // Cell centres on the octomap grid: (m + 0.5) · res.
-        const Eigen::Vector3d c(
-            (std::floor(kBallCenterFile.x() / kRes) + i + 0.5) * kRes,
-            (std::floor(kBallCenterFile.y() / kRes) + j + 0.5) * kRes,
-            (std::floor(kBallCenterFile.z() / kRes) + k + 0.5) * kRes);
+        const Eigen::Vector3d c((std::floor(kBallCenterFile.x() / kRes) + i + 0.5) * kRes,
+                                (std::floor(kBallCenterFile.y() / kRes) + j + 0.5) * kRes,
+                                (std::floor(kBallCenterFile.z() / kRes) + k + 0.5) * kRes);
         if ((c - kBallCenterFile).norm() > kBallRadius) continue;
         tree.updateNode(octomap::point3d(c.x(), c.y(), c.z()), true);
         centres.push_back(c);
@@ -135,14 +134,18 @@ TEST_CASE("An OctoMap's voxels: clearance exact to their union, within the resol
   // A pose (position, full rotation) and a uniform scale.
   const Eigen::Vector3d position(30, 28, 4);
   const double yaw = 35, pitch = 10, roll = -20, scale = 1.5;
-  const Eigen::Matrix3d rotation = RotationFromRpy(roll * kPi / 180, pitch * kPi / 180, yaw * kPi / 180);
+  const Eigen::Matrix3d rotation =
+      RotationFromRpy(roll * kPi / 180, pitch * kPi / 180, yaw * kPi / 180);
   const std::string file = GENERATE(as<std::string>{}, "ball.bt", "ball.ot");
   // Chunks of 1 box (each box its own obstacle), 7 and the default 64: the same answers.
   const int per_chunk = GENERATE(1, 7, 64);
   const auto scenario = Load(
       "name: ball\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\n"
-      "goal: [55, 55, 5]\nmaps:\n  - {file: " + file + ", name: ball, position: [30, 28, 4], "
-      "rpy: [-20, 10, 35], scale: 1.5, max_boxes_per_chunk: " + std::to_string(per_chunk) + "}\n",
+      "goal: [55, 55, 5]\nmaps:\n  - {file: " +
+          file +
+          ", name: ball, position: [30, 28, 4], "
+          "rpy: [-20, 10, 35], scale: 1.5, max_boxes_per_chunk: " +
+          std::to_string(per_chunk) + "}\n",
       dir);
   REQUIRE(scenario->map_files().size() == 1);
   const MapFileSummary& summary = scenario->map_files()[0].summary;
@@ -190,8 +193,8 @@ TEST_CASE("An OctoMap's voxels: clearance exact to their union, within the resol
       CHECK(std::abs(got - ball_distance) <= scale * kRes * std::sqrt(3.0));
     }
   }
-  WARN("octomap ball: worst |clearance - voxel union| " << worst_union << " m, worst |clearance - ball| "
-                                                        << worst_ball << " m");
+  WARN("octomap ball: worst |clearance - voxel union| "
+       << worst_union << " m, worst |clearance - ball| " << worst_ball << " m");
 
   // Rays: the 34 directions of the observation's sensor, from points around the ball.
   const RayScene scene = RayScene::FromWorld(world, RayTargets::kStatic);
@@ -213,15 +216,19 @@ TEST_CASE("drop_isolated_voxels drops speckle and nothing else", "[map_files][oc
   octomap::OcTree tree(kRes);
   REQUIRE(tree.readBinary(dir + "/ball.bt"));
   // Three lone voxels, and a pair of touching ones (diagonal neighbours: kept).
-  for (const octomap::point3d& p : {octomap::point3d(9.1, 9.1, 9.1), octomap::point3d(-7.1, 3.1, 1.1),
-                                    octomap::point3d(4.1, -9.1, 6.1), octomap::point3d(8.1, -8.1, 2.1),
-                                    octomap::point3d(8.1 + kRes, -8.1 + kRes, 2.1 + kRes)}) {
+  for (const octomap::point3d& p :
+       {octomap::point3d(9.1, 9.1, 9.1), octomap::point3d(-7.1, 3.1, 1.1),
+        octomap::point3d(4.1, -9.1, 6.1), octomap::point3d(8.1, -8.1, 2.1),
+        octomap::point3d(8.1 + kRes, -8.1 + kRes, 2.1 + kRes)}) {
     tree.updateNode(p, true);
   }
   REQUIRE(tree.writeBinary(dir + "/speckled.bt"));
   const auto load = [&](const std::string& file, const std::string& extra) {
-    return Load("name: s\nbounds: {min: [-20, -20, -20], max: [60, 60, 30]}\nmin_altitude: -20\n"
-                "start: [50, 50, 5]\ngoal: [55, 55, 5]\nmaps:\n  - {file: " + file + extra + "}\n", dir);
+    return Load(
+        "name: s\nbounds: {min: [-20, -20, -20], max: [60, 60, 30]}\nmin_altitude: -20\n"
+        "start: [50, 50, 5]\ngoal: [55, 55, 5]\nmaps:\n  - {file: " +
+            file + extra + "}\n",
+        dir);
   };
   const auto ball = load("ball.bt", "");
   const auto kept = load("speckled.bt", "");
@@ -299,14 +306,16 @@ std::string TetStl() {
 }
 
 std::string TetPly() {
-  std::string s = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                  "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
-                  "end_header\n";
+  std::string s =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
   for (const auto& v : kTet) {
     s += std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
   }
   for (const auto& f : kTetFaces) {
-    s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
+         "\n";
   }
   return s;
 }
@@ -338,7 +347,8 @@ TEST_CASE("A mesh cube: clearance and rays exact against the box's closed forms,
   const auto scenario = Load(
       "name: cube\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\n"
       "goal: [55, 55, 5]\nmaps:\n  - {file: cube.obj, position: [20, 25, 8], rpy: [15, -25, 40], "
-      "scale: [3, 2, 1.5], max_triangles_per_chunk: 2}\n", dir);
+      "scale: [3, 2, 1.5], max_triangles_per_chunk: 2}\n",
+      dir);
   const MapFileSummary& summary = scenario->map_files()[0].summary;
   CHECK(summary.kind == MapFileKind::kMesh);
   CHECK(summary.triangles == 12);
@@ -395,7 +405,9 @@ TEST_CASE("A mesh tetrahedron (STL and PLY): clearance against point-triangle di
   const std::string file = GENERATE(as<std::string>{}, "tet.stl", "tet.ply");
   const auto scenario = Load(
       "name: tet\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\n"
-      "goal: [55, 55, 5]\nmaps:\n  - {file: " + file + ", position: [30, 30, 10], yaw: 90}\n", dir);
+      "goal: [55, 55, 5]\nmaps:\n  - {file: " +
+          file + ", position: [30, 30, 10], yaw: 90}\n",
+      dir);
   CHECK(scenario->map_files()[0].summary.triangles == 4);
   const Eigen::Matrix3d rotation = RotationFromRpy(0, 0, kPi / 2);
   Eigen::Vector3d v[4];
@@ -403,10 +415,12 @@ TEST_CASE("A mesh tetrahedron (STL and PLY): clearance against point-triangle di
   World world(scenario, 0.25);
   Rng rng(5);
   for (int k = 0; k < 500; ++k) {
-    const Eigen::Vector3d p = Eigen::Vector3d(30, 30, 10) +
-                              Eigen::Vector3d(rng.Uniform(-6, 6), rng.Uniform(-6, 6), rng.Uniform(-4, 8));
+    const Eigen::Vector3d p =
+        Eigen::Vector3d(30, 30, 10) +
+        Eigen::Vector3d(rng.Uniform(-6, 6), rng.Uniform(-6, 6), rng.Uniform(-4, 8));
     double truth = kInf;
-    for (const auto& f : kTetFaces) truth = std::min(truth, TriangleDistance(p, v[f[0]], v[f[1]], v[f[2]]));
+    for (const auto& f : kTetFaces)
+      truth = std::min(truth, TriangleDistance(p, v[f[0]], v[f[1]], v[f[2]]));
     CHECK(world.MinClearance(p) == Approx(truth - 0.25).margin(1e-9));
   }
 }
@@ -415,7 +429,8 @@ TEST_CASE("A mesh tetrahedron (STL and PLY): clearance against point-triangle di
 
 std::string MapScenario(const std::string& entry) {
   return "name: bad\nbounds: {min: [0, 0, 0], max: [60, 60, 30]}\nstart: [5, 5, 5]\n"
-         "goal: [55, 55, 5]\nmaps:\n  - " + entry + "\n";
+         "goal: [55, 55, 5]\nmaps:\n  - " +
+         entry + "\n";
 }
 
 TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors naming the file",
@@ -426,8 +441,9 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   REQUIRE_THROWS_WITH(load("{file: nowhere.bt}"), d + "nowhere.bt: no such map file");
   REQUIRE_THROWS_WITH(load("{file: x.xyz}"), d + "x.xyz: no such map file");
   WriteText(d + "x.xyz", "data");
-  REQUIRE_THROWS_WITH(load("{file: x.xyz}"),
-                      d + "x.xyz: unknown map format '.xyz' (expected .bt, .ot, .obj, .stl or .ply)");
+  REQUIRE_THROWS_WITH(
+      load("{file: x.xyz}"),
+      d + "x.xyz: unknown map format '.xyz' (expected .bt, .ot, .obj, .stl or .ply)");
   WriteText(d + "empty.obj", "");
   REQUIRE_THROWS_WITH(load("{file: empty.obj}"), d + "empty.obj: the map file is empty");
 
@@ -435,13 +451,11 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   const std::string bt = ReadBytes(d + "ball.bt");
   const std::string ot = ReadBytes(d + "ball.ot");
   WriteText(d + "cut.bt", bt.substr(0, bt.size() - 7));
-  REQUIRE_THROWS_WITH(load("{file: cut.bt}"),
-                      d + "cut.bt: truncated: the tree data ends at byte " +
-                          std::to_string(bt.size() - 7) + " inside a node");
+  REQUIRE_THROWS_WITH(load("{file: cut.bt}"), d + "cut.bt: truncated: the tree data ends at byte " +
+                                                  std::to_string(bt.size() - 7) + " inside a node");
   WriteText(d + "cut.ot", ot.substr(0, ot.size() - 3));
-  REQUIRE_THROWS_WITH(load("{file: cut.ot}"),
-                      d + "cut.ot: truncated: the tree data ends at byte " +
-                          std::to_string(ot.size() - 3) + " inside a node");
+  REQUIRE_THROWS_WITH(load("{file: cut.ot}"), d + "cut.ot: truncated: the tree data ends at byte " +
+                                                  std::to_string(ot.size() - 3) + " inside a node");
   WriteText(d + "head.bt", bt.substr(0, 20));
   REQUIRE_THROWS_WITH(load("{file: head.bt}"),
                       d + "head.bt: not a .bt (binary OctoMap) file: the header ends before its "
@@ -468,7 +482,8 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
                       d + "kind.ot: unsupported tree type 'CountingOcTree' (expected OcTree or "
                           "ColorOcTree)");
 
-  WriteText(d + "junk.stl", std::string("solid x\n facet normal 0 0 0\n  outer loop\n   vertex 1 2"));
+  WriteText(d + "junk.stl",
+            std::string("solid x\n facet normal 0 0 0\n  outer loop\n   vertex 1 2"));
   REQUIRE_THROWS_AS(load("{file: junk.stl}"), ConfigError);
   WriteText(d + "lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
   REQUIRE_THROWS_AS(load("{file: lines.obj}"), ConfigError);
@@ -491,7 +506,8 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   WriteText(d + "cut.ply", ply_head + std::string(20, '\0'));
   REQUIRE_THROWS_WITH(load("{file: cut.ply}"),
                       d + "cut.ply: truncated ply: 3 vertex elements do not fit in the file");
-  WriteText(d + "cutface.ply", ply_head + std::string(36, '\0') + std::string("\x03\x00\x00\x00\x00", 5));
+  WriteText(d + "cutface.ply",
+            ply_head + std::string(36, '\0') + std::string("\x03\x00\x00\x00\x00", 5));
   REQUIRE_THROWS_WITH(load("{file: cutface.ply}"),
                       d + "cutface.ply: truncated ply: the data ends at byte " +
                           std::to_string(ply_head.size() + 41) + " inside an element");
@@ -508,10 +524,12 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   WriteText(d + "index.ply", ascii_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   REQUIRE_THROWS_WITH(load("{file: index.ply}"),
                       d + "index.ply: malformed: face 0 names a missing vertex");
-  WriteText(d + "many.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
-                            "property float x\nproperty float y\nproperty float z\nend_header\n");
-  REQUIRE_THROWS_WITH(load("{file: many.ply}"),
-                      d + "many.ply: truncated ply: 4000000000 vertex elements do not fit in the file");
+  WriteText(d + "many.ply",
+            "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+            "property float x\nproperty float y\nproperty float z\nend_header\n");
+  REQUIRE_THROWS_WITH(
+      load("{file: many.ply}"),
+      d + "many.ply: truncated ply: 4000000000 vertex elements do not fit in the file");
 
   // The entry's own keys: the scenario's errors.
   WriteText(d + "cube.obj", CubeObj());
@@ -519,10 +537,12 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   REQUIRE_THROWS_WITH(load("{file: cube.obj, scale: 0}"), yaml + ": maps[0].scale: must be > 0");
   REQUIRE_THROWS_WITH(load("{file: cube.obj, yaw: 3, rpy: [0, 0, 3]}"),
                       yaml + ": maps[0].rpy: give yaw or rpy, not both");
-  REQUIRE_THROWS_WITH(load("{file: cube.obj, occupancy_threshold: 0.7}"),
-                      yaml + ": maps[0].occupancy_threshold: applies to OctoMap files (.bt, .ot) only");
-  REQUIRE_THROWS_WITH(load("{file: cube.obj, drop_isolated_voxels: true}"),
-                      yaml + ": maps[0].drop_isolated_voxels: applies to OctoMap files (.bt, .ot) only");
+  REQUIRE_THROWS_WITH(
+      load("{file: cube.obj, occupancy_threshold: 0.7}"),
+      yaml + ": maps[0].occupancy_threshold: applies to OctoMap files (.bt, .ot) only");
+  REQUIRE_THROWS_WITH(
+      load("{file: cube.obj, drop_isolated_voxels: true}"),
+      yaml + ": maps[0].drop_isolated_voxels: applies to OctoMap files (.bt, .ot) only");
   REQUIRE_THROWS_WITH(load("{file: ball.bt, occupancy_threshold: 1}"),
                       yaml + ": maps[0].occupancy_threshold: must be in (0, 1), got 1");
   REQUIRE_THROWS_WITH(load("{file: cube.obj, colour: red}"),
@@ -530,7 +550,8 @@ TEST_CASE("Missing, truncated and malformed map files are one-line ConfigErrors 
   // Start inside the map's solid voxels.
   REQUIRE_THROWS_WITH(Load("name: in\nbounds: {min: [-9, -9, -9], max: [60, 60, 30]}\n"
                            "min_altitude: -9\nstart: [1, -2, 3]\n"
-                           "goal: [55, 55, 5]\nmaps: [{file: ball.bt, name: ball}]\n", dir),
+                           "goal: [55, 55, 5]\nmaps: [{file: ball.bt, name: ball}]\n",
+                           dir),
                       Catch::Contains("start: inside obstacle 'ball_v"));
 }
 

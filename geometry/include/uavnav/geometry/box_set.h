@@ -7,9 +7,8 @@
  * inside one), which outside the boxes is the exact distance to their union.
  */
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace uavnav::geometry {
 
@@ -40,7 +39,8 @@ struct BoxSet {
  * inside one; +inf for an empty set); writes that box's nearest surface point (local frame)
  * when `nearest` is not null. Closed form per box, as a box obstacle's.
  */
-double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p, Eigen::Vector3d* nearest);
+double SignedDistanceToBoxSet(const BoxSet& set, const Eigen::Vector3d& p,
+                              Eigen::Vector3d* nearest);
 
 /**
  * Distance along the ray q + t·e (local frame, |e| = 1) to the first box it meets, t ≥ 0 (0

@@ -7,10 +7,9 @@
  * each), placed by a pose and a scale.
  */
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "uavnav/geometry/map_file_spec.h"
 #include "uavnav/geometry/scenario.h"

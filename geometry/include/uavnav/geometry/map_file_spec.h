@@ -5,9 +5,8 @@
  * from it (map_file.h loads them).
  */
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace uavnav::geometry {
 

@@ -10,10 +10,9 @@
  * surface (a collision), and neither can a planner's motion (docs/map_files.md).
  */
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace uavnav::geometry {
 
