@@ -145,7 +145,18 @@ def fly_with_gap(case, topic):
     t_hold, hold = holds[0]
     stop = commands[(hold.header.stamp.secs, hold.header.stamp.nsecs)][1].twist.linear
     assert (stop.x, stop.y, stop.z) == (0.0, 0.0, 0.0), "the hold command is not a stop"
-    flying_during = [t for t, m in status if t_hold < t < resumed and status_value(m, "mode") in FLYING]
+    if topic == "odometry":
+        # Flying during the silence: a flying status after the hold that was decided on odometry
+        # from before the silence ended (a status carries the stamp of the odometry it decided
+        # on). Not judged by receipt times alone: the first status decided on the resumed
+        # odometry can reach the monitor a fraction of a millisecond before that odometry does,
+        # on another subscriber's thread.
+        resumed_stamp = {t: m.header.stamp.to_sec() for t, m in monitor.snapshot(store)}[resumed]
+        flying_during = [t for t, m in status if t > t_hold and m.header.stamp.to_sec() < resumed_stamp
+                         and status_value(m, "mode") in FLYING]
+    else:
+        flying_during = [t for t, m in status
+                         if t_hold < t < resumed and status_value(m, "mode") in FLYING]
     flying_after = [t for t, m in status if t > resumed and status_value(m, "mode") in FLYING]
     print("%s: gap of %.2f s after the last message; stop command %.0f ms after the last message (%s); "
           "flying again %.0f ms after it resumed; outcome %s, min clearance %.2f m" % (
