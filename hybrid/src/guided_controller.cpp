@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "uavnav/geometry/config_error.h"
@@ -16,13 +17,26 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
   config.planner.uav_radius_m = env.uav_radius_m;
   // Routes follow the env's vertical envelope: climbing only where it cannot descend.
   config.planner.monotone_altitude = !(env.min_vertical_speed_mps < 0);
-  // Chosen on the missions_train validation stream (seeds 500000 + i, 300 episodes, with the
-  // supervisor; rule: highest success, then fewest safety violations) among look-ahead
-  // {3, 5, 8, 12} m and route clearance {2.5, 3.5, 4.5} m: 8 m and 4.5 m (100 %, 14 % of the
-  // episodes within 2 m of an obstacle; unguided 100 %, 4.7 %). Where 4.5 m leaves no route
-  // (a narrow passage), the tracker's 2.5 m.
+  // The RRT* routes (grid_route = false): chosen on the missions_train validation stream (seeds
+  // 500000 + i, 300 episodes, with the supervisor; rule: highest success, then fewest safety
+  // violations) among look-ahead {3, 5, 8, 12} m and route clearance {2.5, 3.5, 4.5} m: 8 m and
+  // 4.5 m; where 4.5 m leaves no route (a narrow passage), the tracker's 2.5 m.
   config.planner.safety_distance_m = 4.5;
   config.fallback_clearance_m = 2.5;
+  // The grid routes and how they are flown (the default): chosen on the validation streams
+  // (seeds 500000 + i of maps_train, traffic_train, missions_train, generated_train,
+  // paper_train: 200 episodes each; large_train: 50; shipped seed 1, with the supervisor; rule
+  // fixed before any test episode: highest success on the worst stream, then fewest safety
+  // violations) against the RRT* routes at 8 m — docs/layouts.md "Route guidance" has the
+  // table. The same clearances as RRT*'s (2.5 m hard, 4.5 m preferred) in one search.
+  config.grid.uav_radius_m = env.uav_radius_m;
+  config.grid.monotone_altitude = config.planner.monotone_altitude;
+  config.grid.safety_distance_m = 2.5;
+  config.grid.preferred_clearance_m = 4.5;
+  config.lookahead_min_m = 2.0;
+  config.extend_goal_m = 30.0;
+  config.extend_clearance_m = 8.0;
+  config.stall_avoid_radius_m = 4.0;
   return config;
 }
 
@@ -36,6 +50,23 @@ void GuidanceConfig::Validate(const std::string& source) const {
   positive("lookahead_m", lookahead_m);
   positive("stall_time_s", stall_time_s);
   positive("stall_progress_m", stall_progress_m);
+  positive("coarse_above_m", coarse_above_m);
+  positive("coarse_resolution_m", coarse_resolution_m);
+  const auto non_negative = [&](const char* field, double value) {
+    if (!std::isfinite(value) || value < 0) {
+      throw geometry::ConfigError(source, field,
+                                  "must be a finite number >= 0, got " + std::to_string(value));
+    }
+  };
+  non_negative("lookahead_min_m", lookahead_min_m);
+  non_negative("extend_goal_m", extend_goal_m);
+  non_negative("extend_clearance_m", extend_clearance_m);
+  non_negative("stall_avoid_radius_m", stall_avoid_radius_m);
+  if (lookahead_min_m > lookahead_m) {
+    throw geometry::ConfigError(source, "lookahead_min_m",
+                                "must be <= lookahead_m, got " + std::to_string(lookahead_min_m));
+  }
+  if (grid_route) grid.Validate(source + ": grid");
 }
 
 GuidedController::GuidedController(std::unique_ptr<Controller> inner, GuidanceConfig config)
@@ -62,9 +93,23 @@ GuidedController::GuidedController(const GuidedController& other)
       first_route_map_(other.first_route_map_),
       first_route_start_(other.first_route_start_),
       first_route_goal_(other.first_route_goal_),
-      first_route_(other.first_route_) {}
+      first_route_(other.first_route_),
+      avoid_(other.avoid_) {}
 
-void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p) {
+planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eigen::Vector3d& p) {
+  if (config_.grid_route) {
+    if (!grid_ || grid_->scenario() != map.scenario_ptr()) {
+      planning::GridRouteConfig grid = config_.grid;
+      const geometry::Scenario& scenario = map.scenario();
+      const Eigen::Vector3d extent = scenario.bounds_max() - scenario.bounds_min();
+      if (extent.head<2>().maxCoeff() > config_.coarse_above_m) grid.resolution_m = config_.coarse_resolution_m;
+      grid_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), grid);
+    }
+    planning::Path route = grid_->Plan(p, goal_, avoid_).waypoints;
+    // The marks of stalls can close the only way (or hold the start): then without them.
+    if (route.empty() && !avoid_.empty()) route = grid_->Plan(p, goal_).waypoints;
+    return route;
+  }
   planning::PlannerConfig planner = config_.planner;
   planner.seed += static_cast<uint32_t>(plans_);
   planning::PlanQuery query;
@@ -76,10 +121,18 @@ void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p
     planner.safety_distance_m = config_.fallback_clearance_m;
     plan = planning::ReferencePlanner(map.scenario_ptr(), planner).Plan(query);
   }
-  const bool first = plans_++ == 0;
   if (plan.waypoints.size() >= 2 &&
       (plan.solved() || plan.status == planning::PlanStatus::kApproximate)) {
-    route_ = plan.waypoints;
+    return plan.waypoints;
+  }
+  return {};
+}
+
+void GuidedController::Plan(const geometry::World& map, const Eigen::Vector3d& p) {
+  planning::Path route = PlanRoute(map, p);
+  const bool first = plans_++ == 0;
+  if (route.size() >= 2) {
+    route_ = std::move(route);
     route_length_m_ = planning::PathLength(route_);
     progress_m_ = best_progress_m_ = mark_progress_m_ = 0.0;
   } else if (first) {
@@ -99,6 +152,7 @@ void GuidedController::Reset(const PerceivedState& state, const FlightContext& c
   observation_.resize(builder_.dim());
   goal_ = state.goal;
   plans_ = 0;
+  avoid_.clear();
   // The first route depends on the map, the start and the goal only (the planner's seed is
   // fixed): a flight of the same mission on the same map (every episode of a fixed scenario, the
   // episodes of one layout) reuses it.
@@ -131,12 +185,34 @@ void GuidedController::Guide(const PerceivedState& s) {
     best_progress_m_ = std::max(best_progress_m_, progress_m_);
     if (s.time_s - mark_time_s_ >= config_.stall_time_s) {
       // Stalled (e.g. in a pocket the route did not foresee): a new route from here.
-      if (best_progress_m_ - mark_progress_m_ < config_.stall_progress_m) Plan(*s.map, s.position);
+      if (best_progress_m_ - mark_progress_m_ < config_.stall_progress_m) {
+        if (config_.grid_route && config_.stall_avoid_radius_m > 0) {
+          // Keep the next routes off the point this one could not be flown to (not the goal's, nor
+          // the UAV's own neighbourhood).
+          const Eigen::Vector3d blocked = planning::PathPointAt(route_, progress_m_ + config_.lookahead_m);
+          const double radius = std::min({config_.stall_avoid_radius_m, (blocked - goal_).norm() - 1.0,
+                                          (blocked - s.position).norm() - 1.0});
+          if (radius > 0) avoid_.push_back({blocked, radius});
+        }
+        Plan(*s.map, s.position);
+      }
       mark_progress_m_ = best_progress_m_;
       mark_time_s_ = s.time_s;
     }
-    if (!route_.empty() && route_length_m_ - progress_m_ > config_.lookahead_m) {
-      guided_.goal = planning::PathPointAt(route_, progress_m_ + config_.lookahead_m);
+    double lookahead = config_.lookahead_m;
+    double clearance = std::numeric_limits<double>::infinity();
+    if (config_.lookahead_min_m > 0) {
+      clearance = s.map->MinStaticClearance(s.position);
+      lookahead = std::clamp(clearance, config_.lookahead_min_m, config_.lookahead_m);
+    }
+    if (!route_.empty() && route_length_m_ - progress_m_ > lookahead) {
+      guided_.goal = planning::PathPointAt(route_, progress_m_ + lookahead);
+      if (config_.extend_goal_m > 0 && clearance >= config_.extend_clearance_m) {
+        const Eigen::Vector3d d = guided_.goal - s.position;
+        const double n = d.norm();
+        const double far = std::min(route_length_m_ - progress_m_, config_.extend_goal_m);
+        if (n > 1e-6 && far > n) guided_.goal = s.position + d * (far / n);
+      }
     }
   }
   builder_.UpdateFrame(guided_);

@@ -227,6 +227,119 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
                     "GuidanceConfig: lookahead_m: must be a finite number > 0, got 0.000000");
 }
 
+TEST_CASE("Guidance looks nearer by the static obstacles and farther in the open",
+          "[flight_stack][guided]") {
+  // The wall scene of the test above: open at the start, the wall's end 2-8 m off mid-way.
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: wall\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
+      "goal: [50, 30, 5]\nstatic_obstacles:\n"
+      "  - {name: wall, shape: box, size: [2, 44, 20], position: [30, 38, 10]}\n",
+      "wall"));
+  const EnvConfig config = NavigatorEnv();
+  UavNavEnv env(scene, config);
+  const GuidanceConfig guidance = GuidanceConfig::For(config);
+  REQUIRE(guidance.grid_route);
+  GuidedController guided(std::make_unique<GoalSeeker>(), guidance);
+  env.Reset(0);
+  ResetIn(guided, env, 0);
+  const planning::Path route = guided.route();
+  const double length = planning::PathLength(route);
+  int open = 0, near = 0;
+  policy::Observation obs = env.CurrentObservation();
+  while (env.running()) {
+    const PerceivedState& state = env.perception();
+    guided.Guide(state);
+    const Eigen::Vector3d handed = guided.guided_state().goal;
+    const double clearance = env.world().MinStaticClearance(state.position);
+    const double progress = planning::ProjectOntoPath(route, state.position, 0.0, length);
+    const double left = length - progress;
+    if (left > guidance.extend_goal_m + 1.0 && clearance >= guidance.extend_clearance_m) {
+      // In the open: towards the point lookahead_m ahead, extend_goal_m away.
+      ++open;
+      const Eigen::Vector3d ahead = planning::PathPointAt(route, progress + guidance.lookahead_m);
+      CHECK((handed - state.position).norm() == Approx(guidance.extend_goal_m).margin(0.5));
+      CHECK((handed - state.position).normalized().dot((ahead - state.position).normalized()) >
+            0.99);
+    } else if (left > guidance.lookahead_m + 1.0 && clearance < guidance.lookahead_m) {
+      // By the wall: the route's point at the clearance ahead (at least lookahead_min_m).
+      ++near;
+      const double lookahead = std::max(clearance, guidance.lookahead_min_m);
+      CHECK(handed.isApprox(planning::PathPointAt(route, progress + lookahead), 0.05));
+    }
+    obs = env.Step(ActIn(guided, env, obs)).observation;
+  }
+  CHECK(env.episode_info().outcome == Outcome::kSuccess);
+  CHECK(open > 5);
+  CHECK(near > 5);
+}
+
+namespace {
+// Holds still: guidance sees its progress stall.
+class Hover : public Controller {
+ public:
+  std::string name() const override { return "hover"; }
+  policy::Action Act(const ControlInput& input) override {
+    return input.ToAction(Eigen::Vector3d::Zero());
+  }
+  std::unique_ptr<Controller> Clone() const override { return std::make_unique<Hover>(); }
+};
+}  // namespace
+
+TEST_CASE("A stalled flight's next grid route keeps clear of where it could not go",
+          "[flight_stack][guided]") {
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: open\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
+      "goal: [50, 30, 5]\n",
+      "open"));
+  const EnvConfig config = NavigatorEnv();
+  UavNavEnv env(scene, config);
+  const GuidanceConfig guidance = GuidanceConfig::For(config);
+  GuidedController guided(std::make_unique<Hover>(), guidance);
+  env.Reset(0);
+  ResetIn(guided, env, 0);
+  const planning::Path first = guided.route();
+  // With no obstacle the route is the straight line.
+  REQUIRE(first.size() == 2);
+  // The point the hovering UAV was to fly to when the first stall is seen.
+  const Eigen::Vector3d blocked = planning::PathPointAt(first, guidance.lookahead_m);
+  policy::Observation obs = env.CurrentObservation();
+  while (env.running() && guided.plans() < 2) obs = env.Step(ActIn(guided, env, obs)).observation;
+  REQUIRE(guided.plans() == 2);
+  CHECK(env.time() >= guidance.stall_time_s - 1e-9);
+  // The second route goes round a sphere of stall_avoid_radius_m about that point.
+  const planning::Path second = guided.route();
+  CHECK(second.size() > 2);
+  double least = 1e9;
+  for (const Eigen::Vector3d& p : planning::SamplePath(second, 0.05)) least = std::min(least, (p - blocked).norm());
+  CHECK(least >= guidance.stall_avoid_radius_m + config.uav_radius_m + guidance.grid.safety_distance_m - 1e-6);
+  CHECK(second.back() == first.back());
+  // Without the marks (stall_avoid_radius_m = 0) the replan is the straight line again.
+  GuidanceConfig plain = guidance;
+  plain.stall_avoid_radius_m = 0;
+  GuidedController again(std::make_unique<Hover>(), plain);
+  env.Reset(0);
+  ResetIn(again, env, 0);
+  obs = env.CurrentObservation();
+  while (env.running() && again.plans() < 2) obs = env.Step(ActIn(again, env, obs)).observation;
+  REQUIRE(again.plans() == 2);
+  CHECK(again.route().size() == 2);
+}
+
+TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
+  const auto bad = [](auto edit, const char* message) {
+    GuidanceConfig config = GuidanceConfig::For(NavigatorEnv());
+    edit(config);
+    CHECK_THROWS_WITH(GuidedController(std::make_unique<StraightController>(), config),
+                      Catch::Contains(message));
+  };
+  bad([](GuidanceConfig& c) { c.lookahead_min_m = -1; }, "lookahead_min_m: must be a finite number >= 0");
+  bad([](GuidanceConfig& c) { c.lookahead_min_m = 9; }, "lookahead_min_m: must be <= lookahead_m");
+  bad([](GuidanceConfig& c) { c.extend_goal_m = NAN; }, "extend_goal_m");
+  bad([](GuidanceConfig& c) { c.stall_avoid_radius_m = -2; }, "stall_avoid_radius_m");
+  bad([](GuidanceConfig& c) { c.coarse_resolution_m = 0; }, "coarse_resolution_m");
+  bad([](GuidanceConfig& c) { c.grid.resolution_m = 0; }, "GuidanceConfig: grid: resolution_m");
+}
+
 TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided", "[flight_stack][guided]") {
   // The navigator policy flown guided (GuidedController around it) and the same policy acting
   // on GuidedEnv's observations: the same observations, the same episode, bit for bit.

@@ -13,6 +13,7 @@
 #include "uavnav/hybrid/controller.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/observation_builder.h"
+#include "uavnav/planning/grid_route.h"
 #include "uavnav/planning/path.h"
 #include "uavnav/planning/planner_config.h"
 
@@ -22,16 +23,51 @@ namespace uavnav::hybrid {
 struct GuidanceConfig {
   /** Distance along the route from the UAV's projection to the inner controller's goal, m (> 0). */
   double lookahead_m = 8.0;
+  /**
+   * Near the static obstacles the look-ahead shrinks to the UAV's clearance to them, down to
+   * this, m (0: always lookahead_m), so that the line to the look-ahead point does not cut a
+   * corner of the route.
+   */
+  double lookahead_min_m = 0.0;
+  /**
+   * Hand the inner controller the look-ahead direction at up to this distance (the route's
+   * remaining length at most) rather than the look-ahead point itself, so that it does not read
+   * a goal a few metres off, m (0: the look-ahead point).
+   */
+  double extend_goal_m = 0.0;
+  /** The goal is extended only where the UAV's clearance to the static obstacles is at least this, m. */
+  double extend_clearance_m = 8.0;
   /** Replan from where the UAV is when its route progress grew less than stall_progress_m in this long, s (> 0). */
   double stall_time_s = 15.0;
   /** Progress along the route that counts as moving on, metres (> 0). */
   double stall_progress_m = 2.0;
-  /** The route planner (OMPL RRT* on the static map; iteration budgets keep it repeatable). */
+  /**
+   * Grid routes: a stall marks a sphere of this radius about the look-ahead point the flight
+   * could not reach, which the later routes of the flight keep clear of (the static map alone
+   * would give the same route again), m (0: none).
+   */
+  double stall_avoid_radius_m = 0.0;
+  /** Plan routes with `grid` (A* on a lattice) rather than `planner` (OMPL RRT*). */
+  bool grid_route = true;
+  /** The lattice route planner (deterministic; a preferred clearance in one search). */
+  planning::GridRouteConfig grid;
+  /**
+   * On maps wider than coarse_above_m (x or y) the lattice is coarse_resolution_m apart instead
+   * of grid.resolution_m: on kilometre maps a 1 m lattice costs seconds a route (the search
+   * floods the space behind long walls), a 2 m one milliseconds.
+   */
+  double coarse_above_m = 250.0;
+  /** The lattice spacing on maps wider than coarse_above_m, m (> 0). */
+  double coarse_resolution_m = 2.0;
+  /** The RRT* route planner (on the static map; iteration budgets keep it repeatable). */
   planning::PlannerConfig planner;
-  /** The planner's safety distance for a second try when the first finds no path, m (0: none). */
+  /** RRT*'s safety distance for a second try when the first finds no path, m (0: none). */
   double fallback_clearance_m = 0.0;
 
-  /** The defaults for an env: the tracker's static planner at the env's radius and envelope. */
+  /**
+   * The deployed guidance for an env (chosen on validation streams; the definition says how):
+   * routes at the env's UAV radius, climbing only where the env cannot descend.
+   */
   static GuidanceConfig For(const EnvConfig& env);
   /** @throws geometry::ConfigError "<source>: <field>: ..." for the first bad field. */
   void Validate(const std::string& source = "GuidanceConfig") const;
@@ -39,17 +75,26 @@ struct GuidanceConfig {
 
 /**
  * Wraps a controller that flies to a goal (the navigator's `egocentric` policy reads the goal
- * as a direction and a squashed distance) and hands it, instead of the mission's goal, the
- * point lookahead_m ahead along a route around the static obstacles: the route is planned at
- * Reset from the perceived start to the goal on the map (the tracker's planner, clear of the
- * static obstacles by its safety distance) and replanned from the UAV's position when its
- * progress along the route stalls (a pocket the route did not foresee, a detour around traffic).
- * Moving obstacles are left to the inner controller. Near the end the look-ahead point is the
- * goal itself. Without a route (no plan found) the inner controller flies to the goal.
+ * as a direction and a squashed distance) and hands it, instead of the mission's goal, a point
+ * ahead along a route around the static obstacles. The route is planned at Reset from the
+ * perceived start to the goal on the map — by default A* on a lattice (planning::GridRoutePlanner:
+ * deterministic, 2.5 m from the static obstacles and 4.5 m where there is room), else the
+ * tracker's RRT* — and replanned from the UAV's position when its progress along the route
+ * stalls (a pocket the route did not foresee, a detour around traffic); a grid replan keeps
+ * clear of the points earlier routes could not be flown to. Moving obstacles are left to the
+ * inner controller. Without a route (no plan found) the inner controller flies to the goal.
  *
- * The inner controller sees a copy of the perceived state with the look-ahead point as its goal,
- * and an observation written for it (its own ObservationBuilder, frame and all); its action is
- * turned into the world velocity it flies and handed on in the caller's frame.
+ * The point handed on: lookahead_m along the route from the UAV's projection on it, nearer
+ * (down to lookahead_min_m) where the UAV is nearer than that to a static obstacle, so that the
+ * line to it does not cut the route's corners; in the open (clearance ≥ extend_clearance_m)
+ * pushed out along the same direction to extend_goal_m (at most what is left of the route), so
+ * that the policy does not read a goal a few metres off (it rushes at near goals: safety
+ * violations in traffic fell from 52 % to 16 % of the episodes on traffic_train's validation
+ * stream). Near the end it is the goal itself.
+ *
+ * The inner controller sees a copy of the perceived state with that point as its goal, and an
+ * observation written for it (its own ObservationBuilder, frame and all); its action is turned
+ * into the world velocity it flies and handed on in the caller's frame.
  */
 class GuidedController : public Controller {
  public:
@@ -90,8 +135,10 @@ class GuidedController : public Controller {
   const Controller& inner() const { return *inner_; }
 
  private:
-  // Plans route_ from p to goal_ on the map (seed offset plans_).
+  // Plans route_ from p to goal_ on the map (RRT*: seed offset plans_).
   void Plan(const geometry::World& map, const Eigen::Vector3d& p);
+  // The route from p to goal_ (empty: none), by the configured planner.
+  planning::Path PlanRoute(const geometry::World& map, const Eigen::Vector3d& p);
 
   std::unique_ptr<Controller> inner_;
   GuidanceConfig config_;
@@ -112,6 +159,9 @@ class GuidedController : public Controller {
   Eigen::Vector3d first_route_start_ = Eigen::Vector3d::Constant(std::nan(""));
   Eigen::Vector3d first_route_goal_ = Eigen::Vector3d::Constant(std::nan(""));
   planning::Path first_route_;
+  std::vector<planning::SphereObstacle> avoid_;  // where the flight stalled (grid routes)
+  // The lattice planner of the last map (its clearance index), built on first use; not copied.
+  std::unique_ptr<planning::GridRoutePlanner> grid_;
 };
 
 }  // namespace uavnav::hybrid
