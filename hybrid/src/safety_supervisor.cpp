@@ -176,9 +176,9 @@ int SafetySupervisor::ChooseManeuverExhaustive(
   });
   paths_.resize(steps);
   const UavState start{state.position, state.velocity};
-  int best = -1, best_any = -1;
+  std::array<bool, kNumManeuvers> leaves{};
   for (int k = 0; k < kNumManeuvers; ++k) {
-    const bool leaves =
+    leaves[k] =
         PredictPath(start, context, commands[k], steps, context.emergency_limits, paths_.data());
     double lowest = std::numeric_limits<double>::infinity();
     for (int n = 1; n <= steps; ++n) {
@@ -189,16 +189,8 @@ int SafetySupervisor::ChooseManeuverExhaustive(
       }
     }
     decision->predicted_clearance[k] = lowest;
-    if (best_any < 0 ||
-        decision->predicted_clearance[k] > decision->predicted_clearance[best_any]) {
-      best_any = k;
-    }
-    if (!leaves &&
-        (best < 0 || decision->predicted_clearance[k] > decision->predicted_clearance[best])) {
-      best = k;
-    }
   }
-  return best < 0 ? best_any : best;  // every maneuver leaves the flight volume: least bad
+  return internal::ChooseManeuverFrom(decision->predicted_clearance, leaves);
 }
 
 SupervisorDecision SafetySupervisor::Decide(const PerceivedState& state,

@@ -123,7 +123,7 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(const PerceivedState& stat
   FlightVolume unbounded;
   unbounded.min = Eigen::Vector3d::Constant(-1e9);
   unbounded.max = Eigen::Vector3d::Constant(1e9);
-  int best = -1, best_any = -1;
+  std::array<bool, kNumManeuvers> leaves{};
   std::array<Eigen::Vector3d, kNumManeuvers> commands;
   for (int k = 0; k < kNumManeuvers; ++k) {
     commands[k] = ManeuverCommandFrom(state, context, self.position, self.velocity,
@@ -131,19 +131,16 @@ SupervisorDecision SafetySupervisor::DecideOnEstimate(const PerceivedState& stat
                                       threat_clearance.distance_m, kManeuvers[k]);
     UavState predicted = self;
     double worst = std::numeric_limits<double>::infinity();
-    bool leaves = false;
     for (int n = 1; n <= steps; ++n) {
-      leaves |= !Inside(
+      leaves[k] |= !Inside(
           volume, PredictKinematics(predicted, commands[k], limits, unbounded, dt, told).position);
       predicted = PredictKinematics(predicted, commands[k], limits, volume, dt, told);
       for (const Believed* b : nearby)
         worst = std::min(worst, clearance(*b, predicted.position, n * dt));
     }
     decision.predicted_clearance[k] = worst;
-    if (best_any < 0 || worst > decision.predicted_clearance[best_any]) best_any = k;
-    if (!leaves && (best < 0 || worst > decision.predicted_clearance[best])) best = k;
   }
-  if (best < 0) best = best_any;
+  const int best = internal::ChooseManeuverFrom(decision.predicted_clearance, leaves);
   decision.maneuver = kManeuvers[best];
   decision.velocity_command = commands[best];
   decision.chosen_clearance = decision.predicted_clearance[best];

@@ -154,18 +154,29 @@ int SafetySupervisor::ChooseManeuver(const PerceivedState& state, const FlightCo
       path_drifts_[m] = std::max(path_drifts_[m], (path[k] - state.position).norm());
     }
   }
-  // The first largest predicted clearance among the maneuvers that stay inside (all of them
-  // when none does); one that falls to the best so far stops early.
+  // internal::ChooseManeuverFrom's choice: the first largest predicted clearance among the
+  // maneuvers that stay inside (all of them when none does), then, only when that one keeps no
+  // positive clearance, those that leave, which must beat it; one that falls to the best so far
+  // stops early.
   int best = -1;
-  for (int m = 0; m < kNumManeuvers; ++m) {
-    if (any_inside && leaves[m]) {
-      decision->predicted_clearance[m] = std::numeric_limits<double>::quiet_NaN();
-      continue;
-    }
+  const auto predict = [&](int m) {
     const double to_beat = best < 0 ? -kInf : decision->predicted_clearance[best];
     decision->predicted_clearance[m] = PathClearance(state, m, steps, to_beat);
     if (best < 0 || decision->predicted_clearance[m] > decision->predicted_clearance[best]) {
       best = m;
+    }
+  };
+  for (int m = 0; m < kNumManeuvers; ++m) {
+    if (!any_inside || !leaves[m]) predict(m);
+  }
+  if (!any_inside) return best;
+  const bool inside_keeps_clearance = decision->predicted_clearance[best] > 0;
+  for (int m = 0; m < kNumManeuvers; ++m) {
+    if (!leaves[m]) continue;
+    if (inside_keeps_clearance) {
+      decision->predicted_clearance[m] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      predict(m);
     }
   }
   return best;

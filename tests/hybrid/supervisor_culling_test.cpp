@@ -170,6 +170,54 @@ TEST_CASE("Culled supervisor decisions equal the exhaustive ones", "[supervisor]
   CHECK(total.not_predicted > 10);
 }
 
+TEST_CASE("Culled decisions equal the exhaustive ones when a maneuver leaving the volume wins",
+          "[supervisor][culling]") {
+  // On the floor under a descending box (supervisor_test.cpp): climb, the one maneuver that
+  // stays inside, flies into it; the turns, which leave through the floor, are predicted and
+  // flown. Drop phases over a period, so that the box meets the UAV at every stage.
+  int supervised = 0, leaving_flown = 0;
+  for (int k = 0; k < 20; ++k) {
+    const std::string yaml =
+        "name: floor\nstart: [10, 30, 0.5]\ngoal: [50, 30, 0.5]\ndynamic_obstacles:\n  - {name: "
+        "dropping, shape: box, size: [1.75, 2.125, 1.625], trajectory: {type: vertical, center: "
+        "[25, 30, 4.625], amplitude: 2.125, angular_speed: 0.6, phase: " +
+        std::to_string(0.5 * k) + "}}\n";
+    UavNavEnv env(
+        std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(yaml, "floor")),
+        EnvConfig{});
+    env.Reset(0);
+    SafetySupervisor culled{SupervisorConfig{}}, exhaustive{SupervisorConfig{}};
+    exhaustive.set_exhaustive(true);
+    culled.Reset();
+    exhaustive.Reset();
+    Coverage coverage;
+    policy::Action action(3);
+    const UavNavEnv::SubstepHook hook = [&](const UavNavEnv& e, UavNavEnv::SubstepCommand* cmd) {
+      const SupervisorDecision a = hybrid::DecideIn(e, culled, action);
+      const SupervisorDecision b = hybrid::DecideIn(e, exhaustive, action);
+      CheckSame(a, b, &coverage);
+      const double climb = b.predicted_clearance[static_cast<int>(Maneuver::kClimb)];
+      leaving_flown += a.supervising() && a.maneuver != Maneuver::kClimb && !(climb > 0) &&
+                       a.chosen_clearance > climb;
+      if (a.supervising()) {
+        cmd->velocity = a.velocity_command;
+        cmd->limits = e.emergency_limits();
+      }
+    };
+    while (env.running()) {
+      const Eigen::Vector3f a =
+          env.VelocityCommandToAction(2.0 * (env.goal() - env.position()).normalized());
+      for (int i = 0; i < 3; ++i) action[i] = a[i];
+      env.Step(action, hook);
+    }
+    INFO("phase " << 0.5 * k);
+    CHECK(env.episode_info().outcome == Outcome::kSuccess);
+    supervised += coverage.supervised;
+  }
+  CHECK(supervised > 50);
+  CHECK(leaving_flown > 10);
+}
+
 TEST_CASE("Supervised episodes fly the same with and without culling", "[supervisor][culling]") {
   const auto scenario = Load("paper_test.yaml");
   UavNavEnv env_a(scenario, Env("hybrid.yaml")), env_b(scenario, Env("hybrid.yaml"));

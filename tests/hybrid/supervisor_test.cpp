@@ -151,6 +151,32 @@ TEST_CASE("Near the altitude floor with an obstacle below, dive is never chosen"
   CHECK(t.min_altitude >= 0.5);
 }
 
+TEST_CASE("On the altitude floor under a descending box, it slides away, not up into it",
+          "[supervisor]") {
+  // The UAV flies along the floor (z = 0.5 m, its top at 0.8 m); a box drops toward it and
+  // turns back with its bottom at 2.5 - 0.8125 = 1.6875 m, so the straight flyer passes under
+  // it. The threat is above: every maneuver but climb points down, into the floor, and their
+  // paths leave the volume. Flying only the one that stays inside, the supervisor climbed into
+  // the box (large_test episode 1000043, potential_field+supervisor); the turns, clamped to the
+  // floor as the vehicle is, slide out from under it.
+  const auto scene = Scene("[10, 30, 0.5]", "[50, 30, 0.5]",
+                           "dynamic_obstacles:\n  - {name: dropping, shape: box, size: [1.75, "
+                           "2.125, 1.625], trajectory: {type: vertical, center: [25, 30, 4.625], "
+                           "amplitude: 2.125, angular_speed: 0.6, phase: 6.5}}\n");
+  StraightController straight;
+  const EpisodeTrace alone = Fly(scene, straight, nullptr);
+  CHECK(alone.outcome == Outcome::kSuccess);
+  CHECK(alone.min_clearance > 0.8);
+  SafetySupervisor supervisor{SupervisorConfig{}};
+  const EpisodeTrace t = Fly(scene, straight, &supervisor);
+  CHECK(t.outcome == Outcome::kSuccess);
+  CHECK(t.min_clearance > 0.0);
+  CHECK(t.info.supervisor_interventions >= 1);
+  CHECK(supervisor.stats().fallbacks == 0);
+  CHECK(CountManeuver(t, Maneuver::kLeftTurn) + CountManeuver(t, Maneuver::kRightTurn) > 0);
+  CHECK(t.min_altitude >= 0.5);
+}
+
 // A static sphere of radius 1.25 at (20, 30, 5) and a UAV of radius 0.25 at rest at x: the
 // clearance is 20 - x - 1.5 exactly (binary-exact numbers throughout).
 std::shared_ptr<const geometry::Scenario> StillScene(double x) {

@@ -50,8 +50,9 @@ struct SupervisorDecision {
    * Predicted minimum clearance over the horizon of every maneuver, metres: exact for the
    * chosen one. A maneuver whose prediction fell to the best one's so far stops there (it
    * cannot win) and reports the value reached, between its exact one and the chosen one's; a
-   * maneuver that would leave the flight volume while another would not is not predicted
-   * (NaN). With SafetySupervisor::set_exhaustive, every entry is exact.
+   * maneuver that would leave the flight volume while another would not and keeps a positive
+   * clearance is not predicted (NaN). With SafetySupervisor::set_exhaustive, every entry is
+   * exact.
    */
   std::array<double, kNumManeuvers> predicted_clearance{};
   /** The chosen maneuver's predicted minimum clearance, metres. */
@@ -113,8 +114,12 @@ Eigen::Vector3d ProposedVelocity(const ActionFrame& frame, const EnvConfig& conf
  *   left = ℓ + b·n, right = −ℓ + b·n, dive = −ẑ + b·n, climb = ẑ + b·n, tilt = n,
  * each normalised and flown at the env's emergency_speed (b = retreat_blend) within its
  * emergency limits (FlightContext::emergency_limits: ±emergency_speed per axis, emergency_accel).
- * A maneuver whose predicted path would leave the bounds or go below the altitude floor is
- * only chosen when every maneuver would.
+ * A maneuver whose predicted path would leave the bounds or go below the altitude floor (the
+ * path is clamped to the volume, as the vehicle's is: it slides along the floor or the wall) is
+ * only chosen when every maneuver would, or when no maneuver that stays inside keeps a positive
+ * predicted clearance and it predicts a larger one: the volume is preferred, never at the
+ * price of a collision the prediction sees (a UAV on the floor under a descending obstacle,
+ * where every maneuver but climb points down).
  *
  * On the truth (PerceivedState::estimated false) the obstacles are the map's static ones and the
  * tracks, at their perceived centres and velocities; on an estimate, see the estimate view
@@ -128,7 +133,7 @@ Eigen::Vector3d ProposedVelocity(const ActionFrame& frame, const EnvConfig& conf
  * obstacle's largest predicted displacements), then per predicted step, smallest bound first,
  * so that the minimum is found with few exact queries. A maneuver stops as soon as it falls to
  * the best one so far, and maneuvers leaving the flight volume are not predicted while another
- * stays inside.
+ * stays inside and keeps a positive clearance.
  *
  * One instance per env (it holds the hysteresis state); not thread-safe.
  */
