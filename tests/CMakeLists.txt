@@ -62,15 +62,20 @@ endif()
 # tests/ros/ros_system_test.py with Debian's python3 and rospy; skipped, exit 77, without ROS).
 if(TARGET uavnav_node AND TARGET uavnav)
   # The real-time cases fly missions_test episode 1000013 (a 21 s mission).
-  foreach(case closed_loop odometry_gap obstacle_gap restart malformed launch_bag)
+  # nodelet flies the first 5 of closed_loop's missions through the navigation nodelet.
+  foreach(case closed_loop odometry_gap obstacle_gap restart malformed launch_bag nodelet)
     set(seed 1000013)
-    if(case STREQUAL closed_loop)
+    set(missions 20)
+    if(case STREQUAL closed_loop OR case STREQUAL nodelet)
       set(seed 1000000)
+    endif()
+    if(case STREQUAL nodelet)
+      set(missions 5)
     endif()
     add_test(NAME ros_system/${case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_system_test.py ${case}
               --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --seed ${seed}
-              --work ${CMAKE_CURRENT_BINARY_DIR}/ros_system/${case})
+              --missions ${missions} --work ${CMAKE_CURRENT_BINARY_DIR}/ros_system/${case})
     set_tests_properties(ros_system/${case} PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 900)
   endforeach()
 endif()

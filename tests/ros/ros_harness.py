@@ -6,6 +6,7 @@ never by name. Run with Debian's /usr/bin/python3 (rospy).
 """
 import math
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -48,6 +49,26 @@ def _stop_pid(pid, timeout=10.0):
         time.sleep(0.1)
     if _alive(pid):
         os.kill(pid, signal.SIGKILL)
+
+
+def _param_args(params):
+    """Private parameters as `_key:=value` arguments (booleans as true/false; None, "" left out)."""
+    argv = []
+    for key, value in params.items():
+        if value is None or value == "":
+            continue
+        if isinstance(value, bool):
+            value = "true" if value else "false"
+        argv.append("_%s:=%s" % (key, value))
+    return argv
+
+
+def nodelet_executable():
+    """Debian's `nodelet` tool (libnodeletlib-tools puts it in /usr/lib/nodelet, off PATH)."""
+    found = shutil.which("nodelet")
+    if found:
+        return found
+    return "/usr/lib/nodelet/nodelet" if os.path.exists("/usr/lib/nodelet/nodelet") else None
 
 
 class Ros:
@@ -100,13 +121,18 @@ class Ros:
         return proc
 
     def node(self, executable, name, params, log_name=None):
-        argv = [os.path.join(self.bin, executable), "__name:=" + name]
-        for key, value in params.items():
-            if value is None or value == "":
-                continue
-            if isinstance(value, bool):
-                value = "true" if value else "false"
-            argv.append("_%s:=%s" % (key, value))
+        argv = [os.path.join(self.bin, executable), "__name:=" + name] + _param_args(params)
+        return self.spawn(argv, log_name or name)
+
+    def manager(self, name, log_name=None):
+        """A nodelet manager named `name` (its nodelets' topics and parameters are their own)."""
+        return self.spawn([nodelet_executable(), "manager", "__name:=" + name], log_name or name)
+
+    def nodelet(self, plugin, name, manager, params, log_name=None):
+        """`nodelet load plugin manager` as node `name`: the nodelet's private parameters are
+        `params` (as for node()); the process keeps it loaded, stopping it unloads the nodelet."""
+        argv = [nodelet_executable(), "load", plugin, manager, "__name:=" + name]
+        argv += _param_args(params)
         return self.spawn(argv, log_name or name)
 
     def stop(self, proc, sig=signal.SIGINT, timeout=10.0):

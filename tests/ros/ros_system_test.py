@@ -13,6 +13,9 @@ Cases (one per ctest test, label ros):
                 each refused with its reason, nothing published from it, the flight unharmed
   launch_bag    the launch file headless (real time) with a rosbag of the flight, converted into a
                 recording that `uavnav view` opens
+  nodelet       uavnav/NavigationNodelet in a nodelet manager: a load without ~checkpoint or
+                ~controller refused with the node's message, then missions in lockstep as in
+                closed_loop, each the same outcome as in-process, within 1 cm at the end
 Exit code 77 (skipped) when ROS, rospy or the nodes are missing.
 """
 import argparse
@@ -31,7 +34,7 @@ FLYING = ("policy", "emergency_maneuver")
 def parse():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("case", choices=["closed_loop", "odometry_gap", "obstacle_gap", "restart", "malformed",
-                                    "launch_bag"])
+                                    "launch_bag", "nodelet"])
     p.add_argument("--build", required=True)
     p.add_argument("--source", required=True)
     p.add_argument("--work", required=True)
@@ -84,17 +87,18 @@ def in_process(case, seeds):
                         "final": [x / 1000.0 for x in e["p"][-3:]]} for e in episodes}
 
 
-def closed_loop(case):
-    seeds = list(range(case.args.seed, case.args.seed + case.args.missions))
+def lockstep_missions(case, seeds, start_nav):
+    """The missions `seeds` flown in lockstep on simulated time: uavnav_sim_node against the
+    navigation started by start_nav(seed) (a process to stop afterwards), one at a time; a row per
+    mission against `uavnav eval` of the same seeds."""
     t0 = time.monotonic()
     reference = in_process(case, seeds)
     reference_s = time.monotonic() - t0
-    case.ros.master_handle.setParam("/use_sim_time", True)
     rows = []
     for seed in seeds:
         result_file = os.path.join(case.args.work, "result_%d.json" % seed)
         start = time.monotonic()
-        nav = case.nav(case.missions, seed, synchronous=True, log="nav_%d" % seed)
+        nav = start_nav(seed)
         sim = case.sim(case.missions, seed, result_file, lockstep=True)
         try:
             sim.wait(timeout=300)
@@ -107,19 +111,73 @@ def closed_loop(case):
         rows.append(dict(seed=seed, in_process=ref["outcome"], ros=got["outcome"],
                          in_process_time_s=ref["time_s"], ros_time_s=got["time_s"],
                          final_position_gap_m=final_gap, wall_s=time.monotonic() - start))
-    same = sum(r["in_process"] == r["ros"] for r in rows)
-    collisions = sum(r["ros"] == "collision" for r in rows)
     print("seed     in-process  ROS         time in-process / ROS (s)  final gap (m)  wall (s)")
     for r in rows:
         print("%d  %-10s  %-10s  %7.1f / %7.1f             %.3g          %.1f" % (
             r["seed"], r["in_process"], r["ros"], r["in_process_time_s"], r["ros_time_s"],
             r["final_position_gap_m"], r["wall_s"]))
-    print("same outcome: %d of %d; collisions through ROS: %d; in-process reference %.1f s" % (
-        same, len(rows), collisions, reference_s))
+    print("in-process reference %.1f s" % reference_s)
+    return rows
+
+
+def closed_loop(case):
+    seeds = list(range(case.args.seed, case.args.seed + case.args.missions))
+    case.ros.master_handle.setParam("/use_sim_time", True)
+    rows = lockstep_missions(case, seeds, lambda seed: case.nav(case.missions, seed, synchronous=True,
+                                                                log="nav_%d" % seed))
+    same = sum(r["in_process"] == r["ros"] for r in rows)
+    collisions = sum(r["ros"] == "collision" for r in rows)
+    print("same outcome: %d of %d; collisions through ROS: %d" % (same, len(rows), collisions))
     with open(os.path.join(case.args.work, "closed_loop.json"), "w") as f:
         json.dump(dict(rows=rows, same=same, collisions=collisions), f, indent=2)
     assert same >= math.ceil(0.95 * len(rows)), "only %d of %d outcomes as in-process" % (same, len(rows))
     assert collisions == 0, "%d collisions through ROS" % collisions
+
+
+def nodelet(case):
+    """uavnav/NavigationNodelet in a nodelet manager: a load with bad parameters refused with the
+    node's message (the manager unharmed), then missions in lockstep against uavnav_sim_node,
+    each loaded and unloaded in the same manager, flown as `uavnav eval` flies them."""
+    from ros_harness import wait_for
+    case.ros.master_handle.setParam("/use_sim_time", True)
+    manager = case.ros.manager("uavnav_manager")
+    wait_for(lambda: any(name == "/uavnav_manager/load_nodelet"
+                         for name, _ in case.ros.master_handle.getSystemState()[2]), 60, "the manager")
+    # Neither ~checkpoint nor ~controller: the node's refusal, and `nodelet load` fails.
+    bad = case.ros.nodelet("uavnav/NavigationNodelet", "uavnav_bad", "uavnav_manager",
+                           dict(scenario=case.missions, scenario_seed=case.args.seed, env_config=case.env_config),
+                           "nodelet_bad")
+    code = bad.wait(timeout=60)
+    case.ros.stop(bad)
+    refusal = "rosparam: ~checkpoint: give exactly one of ~checkpoint (a policy) and ~controller (a baseline)"
+    print("bad parameters: `nodelet load` exit code %d; the manager's log has the refusal: %s" % (
+        code, refusal in case.ros.log_text("uavnav_manager")))
+    assert code != 0, "nodelet load succeeded without ~checkpoint or ~controller"
+    assert refusal in case.ros.log_text("uavnav_manager"), "the refusal is not in the manager's log"
+    assert manager.poll() is None, "the manager died on a failed load"
+
+    def start(seed):
+        params = dict(scenario=case.missions, scenario_seed=seed, checkpoint=case.checkpoint,
+                      env_config=case.env_config, supervisor=True, seed=seed, plan_reference=False,
+                      marker_rate=0, synchronous=True)
+        loader = case.ros.nodelet("uavnav/NavigationNodelet", "uavnav_node", "uavnav_manager", params,
+                                  "nodelet_%d" % seed)
+        # Loaded: the manager (not a node of its own) publishes cmd_vel.
+        wait_for(lambda: ["/cmd_vel", ["/uavnav_manager"]] in case.ros.master_handle.getSystemState()[0]
+                 or loader.poll() is not None, 120, "the nodelet to load")
+        assert loader.poll() is None, "nodelet load failed (see nodelet_%d.log)" % seed
+        return loader
+
+    seeds = list(range(case.args.seed, case.args.seed + case.args.missions))
+    rows = lockstep_missions(case, seeds, start)
+    assert manager.poll() is None, "the manager died"
+    for r in rows:
+        assert r["ros"] == r["in_process"], "seed %d: %s through the nodelet, %s in-process" % (
+            r["seed"], r["ros"], r["in_process"])
+        assert r["ros"] != "collision", "seed %d: collision" % r["seed"]
+        assert r["final_position_gap_m"] < 0.01, "seed %d: final position %.3f m from in-process" % (
+            r["seed"], r["final_position_gap_m"])
+    assert any(r["ros"] == "success" for r in rows), "no mission reached its goal"
 
 
 def fly_with_gap(case, topic):
@@ -335,7 +393,11 @@ def main():
         print("rospy is missing: skipped")
         return SKIP
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from ros_harness import Ros
+    from ros_harness import Ros, nodelet_executable
+    if args.case == "nodelet" and not (
+            nodelet_executable() and os.path.exists(os.path.join(args.build, "ros/uavnav/lib/libuavnav_nodelets.so"))):
+        print("the nodelet tool or the uavnav nodelets are missing: skipped")
+        return SKIP
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
     ros = Ros(args.build, args.work)
