@@ -120,13 +120,15 @@ class Ros:
         self.procs.append(proc)
         return proc
 
-    def node(self, executable, name, params, log_name=None):
-        argv = [os.path.join(self.bin, executable), "__name:=" + name] + _param_args(params)
+    def node(self, executable, name, params, log_name=None, prefix=()):
+        """A node of the package as `name` with private parameters `params`; `prefix` goes before
+        the command (e.g. chrt)."""
+        argv = list(prefix) + [os.path.join(self.bin, executable), "__name:=" + name] + _param_args(params)
         return self.spawn(argv, log_name or name)
 
-    def manager(self, name, log_name=None):
+    def manager(self, name, log_name=None, prefix=()):
         """A nodelet manager named `name` (its nodelets' topics and parameters are their own)."""
-        return self.spawn([nodelet_executable(), "manager", "__name:=" + name], log_name or name)
+        return self.spawn(list(prefix) + [nodelet_executable(), "manager", "__name:=" + name], log_name or name)
 
     def nodelet(self, plugin, name, manager, params, log_name=None):
         """`nodelet load plugin manager` as node `name`: the nodelet's private parameters are
