@@ -36,7 +36,9 @@ nlohmann::ordered_json Summary(const std::vector<double>& v) {
 
 }  // namespace
 
-LatencyBench::LatencyBench(::ros::NodeHandle& nh, const ::ros::NodeHandle& p) {
+LatencyBench::LatencyBench(::ros::NodeHandle& nh, const ::ros::NodeHandle& p,
+                           bool shut_down_when_done)
+    : shut_down_when_done_(shut_down_when_done) {
   const auto map = LoadFlightMap(RequiredParam(p, "scenario"), SeedParam(p, "scenario_seed"));
   start_ = map->start();
   goal_ = map->goal();
@@ -147,7 +149,7 @@ void LatencyBench::Finish() {
   r["modes"] = modes_;
   std::cout << r.dump(2) << std::endl;
   if (!result_file_.empty()) core::WriteFileAtomically(result_file_, r.dump(2) + "\n");
-  ::ros::shutdown();
+  if (shut_down_when_done_) ::ros::shutdown();
 }
 
 }  // namespace uavnav::ros

@@ -26,14 +26,19 @@ namespace uavnav::ros {
 /**
  * The benchmark on the handles it is given (topics `odom`, `obstacles`, `goal` out, `cmd_vel`,
  * `status` in; parameters `~scenario`, `~tracks`, `~rate`, `~duration`, `~warmup`, `~closest`,
- * `~result_file`). After `~warmup` + `~duration` seconds it prints its JSON, writes it to
- * `~result_file` and shuts ROS down (the process, or the nodelet manager). Messages go out as
- * shared pointers. Its callbacks must run one at a time.
+ * `~result_file`). After `~warmup` + `~duration` seconds it stops publishing, prints its JSON and
+ * writes it to `~result_file`. Messages go out as shared pointers. Its callbacks must run one at
+ * a time.
  */
 class LatencyBench {
  public:
-  /** Reads the parameters and starts publishing. @throws core::ConfigError on a bad parameter. */
-  LatencyBench(::ros::NodeHandle& topics, const ::ros::NodeHandle& parameters);
+  /**
+   * Reads the parameters and starts publishing; `shut_down_when_done`: ros::shutdown() once the
+   * figures are written (its own process; a nodelet leaves its manager to whoever started it).
+   * @throws core::ConfigError on a bad parameter.
+   */
+  LatencyBench(::ros::NodeHandle& topics, const ::ros::NodeHandle& parameters,
+               bool shut_down_when_done);
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -47,6 +52,7 @@ class LatencyBench {
   int tracks_ = 50;
   double rate_ = 20.0, duration_s_ = 20.0, warmup_s_ = 2.0, closest_m_ = 3.4;
   std::string result_file_;
+  bool shut_down_when_done_ = true;
   bool finished_ = false;
   ::ros::Publisher odometry_, obstacles_, goal_pub_;
   ::ros::Subscriber command_, status_;

@@ -1,6 +1,6 @@
 // The nodelet uavnav/LatencyBenchNodelet: uavnav_ros_bench's measuring side (LatencyBench) in the
 // navigation nodelet's manager, for the round trip without TCP (scripts/bench_ros --nodelet).
-// When it has measured it shuts the manager down.
+// It writes its figures to ~result_file and leaves the manager running (bench_ros stops it).
 #include <nodelet/nodelet.h>
 
 #include <exception>
@@ -16,7 +16,8 @@ class LatencyBenchNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      bench_ = std::make_unique<LatencyBench>(getNodeHandle(), getPrivateNodeHandle());
+      bench_ = std::make_unique<LatencyBench>(getNodeHandle(), getPrivateNodeHandle(),
+                                              /*shut_down_when_done=*/false);
     } catch (const std::exception& e) {
       NODELET_FATAL("%s: %s", getName().c_str(), e.what());
       throw;

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle p("~");
   try {
-    uavnav::ros::LatencyBench bench(nh, p);
+    uavnav::ros::LatencyBench bench(nh, p, /*shut_down_when_done=*/true);
     ros::spin();
   } catch (const std::exception& e) {
     std::cerr << "uavnav_ros_bench: " << e.what() << "\n";
