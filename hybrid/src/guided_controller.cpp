@@ -41,27 +41,24 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
 }
 
 void GuidanceConfig::Validate(const std::string& source) const {
-  const auto positive = [&](const char* field, double value) {
-    if (!std::isfinite(value) || !(value > 0)) {
+  // A finite number > 0 (positive) or >= 0.
+  const auto check = [&](const char* field, double value, bool positive) {
+    if (!std::isfinite(value) || value < 0 || (positive && !(value > 0))) {
       throw geometry::ConfigError(source, field,
-                                  "must be a finite number > 0, got " + std::to_string(value));
+                                  std::string("must be a finite number ") +
+                                      (positive ? "> 0" : ">= 0") + ", got " +
+                                      std::to_string(value));
     }
   };
-  positive("lookahead_m", lookahead_m);
-  positive("stall_time_s", stall_time_s);
-  positive("stall_progress_m", stall_progress_m);
-  positive("coarse_above_m", coarse_above_m);
-  positive("coarse_resolution_m", coarse_resolution_m);
-  const auto non_negative = [&](const char* field, double value) {
-    if (!std::isfinite(value) || value < 0) {
-      throw geometry::ConfigError(source, field,
-                                  "must be a finite number >= 0, got " + std::to_string(value));
-    }
-  };
-  non_negative("lookahead_min_m", lookahead_min_m);
-  non_negative("extend_goal_m", extend_goal_m);
-  non_negative("extend_clearance_m", extend_clearance_m);
-  non_negative("stall_avoid_radius_m", stall_avoid_radius_m);
+  check("lookahead_m", lookahead_m, true);
+  check("stall_time_s", stall_time_s, true);
+  check("stall_progress_m", stall_progress_m, true);
+  check("coarse_above_m", coarse_above_m, true);
+  check("coarse_resolution_m", coarse_resolution_m, true);
+  check("lookahead_min_m", lookahead_min_m, false);
+  check("extend_goal_m", extend_goal_m, false);
+  check("extend_clearance_m", extend_clearance_m, false);
+  check("stall_avoid_radius_m", stall_avoid_radius_m, false);
   if (lookahead_min_m > lookahead_m) {
     throw geometry::ConfigError(source, "lookahead_min_m",
                                 "must be <= lookahead_m, got " + std::to_string(lookahead_min_m));
@@ -102,7 +99,8 @@ planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eig
       planning::GridRouteConfig grid = config_.grid;
       const geometry::Scenario& scenario = map.scenario();
       const Eigen::Vector3d extent = scenario.bounds_max() - scenario.bounds_min();
-      if (extent.head<2>().maxCoeff() > config_.coarse_above_m) grid.resolution_m = config_.coarse_resolution_m;
+      if (extent.head<2>().maxCoeff() > config_.coarse_above_m)
+        grid.resolution_m = config_.coarse_resolution_m;
       grid_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), grid);
     }
     planning::Path route = grid_->Plan(p, goal_, avoid_).waypoints;
@@ -189,9 +187,11 @@ void GuidedController::Guide(const PerceivedState& s) {
         if (config_.grid_route && config_.stall_avoid_radius_m > 0) {
           // Keep the next routes off the point this one could not be flown to (not the goal's, nor
           // the UAV's own neighbourhood).
-          const Eigen::Vector3d blocked = planning::PathPointAt(route_, progress_m_ + config_.lookahead_m);
-          const double radius = std::min({config_.stall_avoid_radius_m, (blocked - goal_).norm() - 1.0,
-                                          (blocked - s.position).norm() - 1.0});
+          const Eigen::Vector3d blocked =
+              planning::PathPointAt(route_, progress_m_ + config_.lookahead_m);
+          const double radius =
+              std::min({config_.stall_avoid_radius_m, (blocked - goal_).norm() - 1.0,
+                        (blocked - s.position).norm() - 1.0});
           if (radius > 0) avoid_.push_back({blocked, radius});
         }
         Plan(*s.map, s.position);

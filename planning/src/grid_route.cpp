@@ -36,7 +36,8 @@ void GridRouteConfig::Validate(const std::string& source) const {
   if (!std::isfinite(uav_radius_m) || uav_radius_m < 0) {
     fail("uav_radius_m", "must be a finite number >= 0", uav_radius_m);
   }
-  if (max_expansions <= 0) fail("max_expansions", "must be > 0", static_cast<double>(max_expansions));
+  if (max_expansions <= 0)
+    fail("max_expansions", "must be > 0", static_cast<double>(max_expansions));
   if (greedier_retries < 0) fail("greedier_retries", "must be >= 0", greedier_retries);
 }
 
@@ -95,7 +96,12 @@ class Search {
   Search(const geometry::World& world, const GridRouteConfig& config,
          const std::vector<SphereObstacle>& avoid, const Eigen::Vector3d& start,
          const Eigen::Vector3d& goal, const Eigen::Vector3d& low, const Eigen::Vector3d& high)
-      : world_(world), config_(config), avoid_(avoid), start_(start), goal_(goal), low_(low),
+      : world_(world),
+        config_(config),
+        avoid_(avoid),
+        start_(start),
+        goal_(goal),
+        low_(low),
         high_(high) {}
 
   GridRoute Run() {
@@ -183,7 +189,8 @@ class Search {
     ++queries_;
     double clearance = world_.MinStaticClearance(p);
     for (const SphereObstacle& sphere : avoid_) {
-      clearance = std::min(clearance, (p - sphere.center).norm() - sphere.radius_m - config_.uav_radius_m);
+      clearance =
+          std::min(clearance, (p - sphere.center).norm() - sphere.radius_m - config_.uav_radius_m);
     }
     return clearance;
   }

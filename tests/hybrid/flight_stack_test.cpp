@@ -2,11 +2,10 @@
 // loop through it is the loop that existed before it (bit for bit).
 #include "uavnav/hybrid/flight_stack.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <string>
-
-#include <catch2/catch.hpp>
 
 #include "../same_bits.h"
 #include "uavnav/hybrid/baseline_controllers.h"
@@ -48,8 +47,8 @@ class GoalSeeker : public Controller {
  public:
   std::string name() const override { return "goal_seeker"; }
   policy::Action Act(const ControlInput& input) override {
-    return input.ToAction(
-        input.context.policy_limits.velocity.FullSpeedAlong(input.state.goal - input.state.position));
+    return input.ToAction(input.context.policy_limits.velocity.FullSpeedAlong(
+        input.state.goal - input.state.position));
   }
   std::unique_ptr<Controller> Clone() const override { return std::make_unique<GoalSeeker>(); }
 };
@@ -85,7 +84,8 @@ TEST_CASE("FillNearest from the map and the tracks gives the simulator's nearest
         }
         for (int k = 0; k < truth.num_nearest; ++k) {
           CHECK(rebuilt.nearest[k].obstacle == truth.nearest[k].obstacle);
-          CHECK(testing::SameVector(rebuilt.nearest[k].nearest_point, truth.nearest[k].nearest_point));
+          CHECK(testing::SameVector(rebuilt.nearest[k].nearest_point,
+                                    truth.nearest[k].nearest_point));
           CHECK(testing::SameVector(rebuilt.nearest[k].velocity, truth.nearest[k].velocity));
         }
         ++compared;
@@ -169,14 +169,21 @@ TEST_CASE("The stack decides from what it is told, not from the simulator", "[fl
   }
 }
 
-TEST_CASE("Guidance hands the controller the route's look-ahead point as its goal",
-          "[flight_stack][guided]") {
-  // A wall across the straight line with a gap at one end: the route goes through the gap.
-  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+namespace {
+// A wall across the straight line from (10, 30, 5) to (50, 30, 5), with a gap at one end.
+std::shared_ptr<const geometry::Scenario> WallScene() {
+  return std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
       "name: wall\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
       "goal: [50, 30, 5]\nstatic_obstacles:\n"
       "  - {name: wall, shape: box, size: [2, 44, 20], position: [30, 38, 10]}\n",
       "wall"));
+}
+}  // namespace
+
+TEST_CASE("Guidance hands the controller the route's look-ahead point as its goal",
+          "[flight_stack][guided]") {
+  // A wall across the straight line with a gap at one end: the route goes through the gap.
+  const auto scene = WallScene();
   EnvConfig config = NavigatorEnv();
   UavNavEnv env(scene, config);
   GuidanceConfig guidance = GuidanceConfig::For(config);
@@ -229,12 +236,8 @@ TEST_CASE("Guidance hands the controller the route's look-ahead point as its goa
 
 TEST_CASE("Guidance looks nearer by the static obstacles and farther in the open",
           "[flight_stack][guided]") {
-  // The wall scene of the test above: open at the start, the wall's end 2-8 m off mid-way.
-  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
-      "name: wall\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
-      "goal: [50, 30, 5]\nstatic_obstacles:\n"
-      "  - {name: wall, shape: box, size: [2, 44, 20], position: [30, 38, 10]}\n",
-      "wall"));
+  // Open at the start, the wall's end 2-8 m off mid-way.
+  const auto scene = WallScene();
   const EnvConfig config = NavigatorEnv();
   UavNavEnv env(scene, config);
   const GuidanceConfig guidance = GuidanceConfig::For(config);
@@ -310,8 +313,10 @@ TEST_CASE("A stalled flight's next grid route keeps clear of where it could not 
   const planning::Path second = guided.route();
   CHECK(second.size() > 2);
   double least = 1e9;
-  for (const Eigen::Vector3d& p : planning::SamplePath(second, 0.05)) least = std::min(least, (p - blocked).norm());
-  CHECK(least >= guidance.stall_avoid_radius_m + config.uav_radius_m + guidance.grid.safety_distance_m - 1e-6);
+  for (const Eigen::Vector3d& p : planning::SamplePath(second, 0.05))
+    least = std::min(least, (p - blocked).norm());
+  CHECK(least >= guidance.stall_avoid_radius_m + config.uav_radius_m +
+                     guidance.grid.safety_distance_m - 1e-6);
   CHECK(second.back() == first.back());
   // Without the marks (stall_avoid_radius_m = 0) the replan is the straight line again.
   GuidanceConfig plain = guidance;
@@ -332,7 +337,8 @@ TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
     CHECK_THROWS_WITH(GuidedController(std::make_unique<StraightController>(), config),
                       Catch::Contains(message));
   };
-  bad([](GuidanceConfig& c) { c.lookahead_min_m = -1; }, "lookahead_min_m: must be a finite number >= 0");
+  bad([](GuidanceConfig& c) { c.lookahead_min_m = -1; },
+      "lookahead_min_m: must be a finite number >= 0");
   bad([](GuidanceConfig& c) { c.lookahead_min_m = 9; }, "lookahead_min_m: must be <= lookahead_m");
   bad([](GuidanceConfig& c) { c.extend_goal_m = NAN; }, "extend_goal_m");
   bad([](GuidanceConfig& c) { c.stall_avoid_radius_m = -2; }, "stall_avoid_radius_m");
@@ -340,7 +346,8 @@ TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
   bad([](GuidanceConfig& c) { c.grid.resolution_m = 0; }, "GuidanceConfig: grid: resolution_m");
 }
 
-TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided", "[flight_stack][guided]") {
+TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided",
+          "[flight_stack][guided]") {
   // The navigator policy flown guided (GuidedController around it) and the same policy acting
   // on GuidedEnv's observations: the same observations, the same episode, bit for bit.
   const auto scene = Scene("missions_train.yaml");
@@ -369,9 +376,9 @@ TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided", "
     for (;;) {
       REQUIRE(step < flown_observations.size());
       CHECK(seen == flown_observations[step]);
-      const policy::Action action = reference.Act(
-          ControlInput{trained.guidance().guided_state(), trained_env.flight_context(),
-                       trained.guidance().frame(), seen});
+      const policy::Action action = reference.Act(ControlInput{trained.guidance().guided_state(),
+                                                               trained_env.flight_context(),
+                                                               trained.guidance().frame(), seen});
       const policy::StepResult r = trained.Step(action);
       ++step;
       if (r.terminated || r.truncated) break;

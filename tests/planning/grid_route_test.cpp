@@ -59,7 +59,8 @@ goal: [390, 300, 15]
 static_obstacles:
   - {name: far, shape: sphere, radius: 1.0, position: [390, 10, 5]}
 )");
-  const GridRoute route = GridRoutePlanner(scene, GridRouteConfig{}).Plan(scene->start(), scene->goal());
+  const GridRoute route =
+      GridRoutePlanner(scene, GridRouteConfig{}).Plan(scene->start(), scene->goal());
   CheckRoute(route, *scene, scene->start(), scene->goal(), 2.5);
   const double straight = (scene->goal() - scene->start()).norm();
   // A 26-connected lattice's path is a few per cent longer than the line it follows.

@@ -35,9 +35,11 @@ struct GuidanceConfig {
    * a goal a few metres off, m (0: the look-ahead point).
    */
   double extend_goal_m = 0.0;
-  /** The goal is extended only where the UAV's clearance to the static obstacles is at least this, m. */
+  /** The goal is extended only where the UAV's clearance to the static obstacles is at least this,
+   * m. */
   double extend_clearance_m = 8.0;
-  /** Replan from where the UAV is when its route progress grew less than stall_progress_m in this long, s (> 0). */
+  /** Replan from where the UAV is when its route progress grew less than stall_progress_m in this
+   * long, s (> 0). */
   double stall_time_s = 15.0;
   /** Progress along the route that counts as moving on, metres (> 0). */
   double stall_progress_m = 2.0;
@@ -150,9 +152,9 @@ class GuidedController : public Controller {
   double route_length_m_ = 0.0;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   double progress_m_ = 0.0;
-  double best_progress_m_ = 0.0;     // largest progress since the last mark
-  double mark_progress_m_ = 0.0;     // progress at the last stall check
-  double mark_time_s_ = 0.0;         // time of the last stall check
+  double best_progress_m_ = 0.0;  // largest progress since the last mark
+  double mark_progress_m_ = 0.0;  // progress at the last stall check
+  double mark_time_s_ = 0.0;      // time of the last stall check
   int plans_ = 0;
   // The last flight's first route and what it was planned for (Reset reuses it).
   std::shared_ptr<const geometry::Scenario> first_route_map_;

@@ -7,11 +7,10 @@
  * along.
  */
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "uavnav/geometry/scenario.h"
 #include "uavnav/planning/path.h"
