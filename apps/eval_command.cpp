@@ -87,8 +87,8 @@ void AddEvalCommand(CLI::App& app) {
       cmd->add_option("--record-episodes", o->record_episodes,
                       "How many episodes --record keeps (default: all, up to 20)");
   cmd->add_flag("--guided", o->guided,
-                "Route guidance: the controller flies the look-ahead point of an RRT* route "
-                "around the static obstacles as its goal, replanned when progress stalls "
+                "Route guidance: the controller flies to a point ahead on an A* lattice route "
+                "around the static obstacles, replanned when progress stalls "
                 "(docs/layouts.md; method navigator_guided/sac for the navigator)");
   cmd->add_flag("--json", a->json, "Print JSON instead of a table");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
