@@ -13,6 +13,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double RayEntersLocalBox(const Eigen::Vector3d& half, const Eigen::Vector3d& q,
                          const Eigen::Vector3d& e) {
+  if ((q.cwiseAbs().array() <= half.array()).all()) return 0.0;
+  // Slab method: intersect the parameter intervals of the three closed slabs.
   double t_near = -kInf, t_far = kInf;
   for (int i = 0; i < 3; ++i) {
     if (e[i] == 0.0) {
@@ -90,24 +92,8 @@ double RayHitBoxSet(const BoxSet& set, const Eigen::Vector3d& q0, const Eigen::V
   double best = kInf;
   for (size_t k = 0; k < set.centers.size(); ++k) {
     const Eigen::Vector3d q = q0 - set.centers[k];
-    const Eigen::Vector3d& h = set.halves[k];
-    if ((q.cwiseAbs().array() <= h.array()).all()) return 0.0;
-    double t_near = -kInf, t_far = kInf;
-    bool miss = false;
-    for (int i = 0; i < 3 && !miss; ++i) {
-      if (e[i] == 0.0) {
-        miss = std::abs(q[i]) > h[i];
-        continue;
-      }
-      const double inv = 1.0 / e[i];
-      double t1 = (-h[i] - q[i]) * inv;
-      double t2 = (h[i] - q[i]) * inv;
-      if (t1 > t2) std::swap(t1, t2);
-      t_near = std::max(t_near, t1);
-      t_far = std::min(t_far, t2);
-      miss = t_near > t_far || t_far < 0.0 || t_near >= best;
-    }
-    if (!miss) best = std::min(best, std::max(t_near, 0.0));
+    best = std::min(best, RayEntersLocalBox(set.halves[k], q, e));
+    if (best == 0.0) return 0.0;
   }
   return best;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "small_buffer.h"
+#include "uavnav/geometry/box_set.h"  // RayEntersLocalBox
 
 namespace uavnav::geometry {
 namespace {
@@ -91,27 +92,8 @@ double RayScene::HitLocal(const Prepared& s, const Eigen::Vector3d& q, const Eig
       if (disc < 0.0 || b > 0.0) return kInf;
       return -b - std::sqrt(disc);
     }
-    case ShapeType::kBox: {
-      if ((q.cwiseAbs().array() <= s.half.array()).all()) return 0.0;
-      // Slab method: intersect the parameter intervals of the three closed slabs.
-      double t_near = -kInf;
-      double t_far = kInf;
-      for (int i = 0; i < 3; ++i) {
-        if (e[i] == 0.0) {
-          if (std::abs(q[i]) > s.half[i]) return kInf;
-          continue;
-        }
-        const double inv = 1.0 / e[i];
-        double t1 = (-s.half[i] - q[i]) * inv;
-        double t2 = (s.half[i] - q[i]) * inv;
-        if (t1 > t2) std::swap(t1, t2);
-        t_near = std::max(t_near, t1);
-        t_far = std::min(t_far, t2);
-      }
-      // From outside, a hit ahead has t_near >= 0 (the excluding slab lies ahead).
-      if (t_near > t_far || t_far < 0.0) return kInf;
-      return std::max(t_near, 0.0);
-    }
+    case ShapeType::kBox:
+      return RayEntersLocalBox(s.half, q, e);
     case ShapeType::kCylinder: {
       const double r2 = s.radius * s.radius;
       const double hh = s.half.z();
