@@ -23,20 +23,10 @@ GuidanceConfig GuidanceConfig::For(const EnvConfig& env) {
   // 4.5 m; where 4.5 m leaves no route (a narrow passage), the tracker's 2.5 m.
   config.planner.safety_distance_m = 4.5;
   config.fallback_clearance_m = 2.5;
-  // The grid routes and how they are flown (the default): chosen on the validation streams
-  // (seeds 500000 + i of maps_train, traffic_train, missions_train, generated_train,
-  // paper_train: 200 episodes each; large_train: 50; shipped seed 1, with the supervisor; rule
-  // fixed before any test episode: highest success on the worst stream, then fewest safety
-  // violations) against the RRT* routes at 8 m — docs/layouts.md "Route guidance" has the
-  // table. The same clearances as RRT*'s (2.5 m hard, 4.5 m preferred) in one search.
+  // The lattice routes and how they are flown: the struct's defaults (guided_controller.h says
+  // how they were chosen), at the env's radius and envelope.
   config.grid.uav_radius_m = env.uav_radius_m;
   config.grid.monotone_altitude = config.planner.monotone_altitude;
-  config.grid.safety_distance_m = 2.5;
-  config.grid.preferred_clearance_m = 4.5;
-  config.lookahead_min_m = 2.0;
-  config.extend_goal_m = 30.0;
-  config.extend_clearance_m = 8.0;
-  config.stall_avoid_radius_m = 4.0;
   return config;
 }
 

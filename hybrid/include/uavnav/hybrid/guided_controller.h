@@ -19,7 +19,14 @@
 
 namespace uavnav::hybrid {
 
-/** Settings of GuidedController. */
+/**
+ * Settings of GuidedController. The defaults of the lattice routes and of how they are flown
+ * were chosen on validation streams (seeds 500000 + i of maps_train, traffic_train,
+ * missions_train, generated_train, paper_train: 200 episodes each; large_train: 50; the shipped
+ * navigator's seed 1, with the supervisor; the rule fixed before any test episode: the highest
+ * success on the worst stream, then the fewest safety violations) against the RRT* routes with
+ * a fixed 8 m look-ahead: docs/layouts.md, "Route guidance", has the table.
+ */
 struct GuidanceConfig {
   /** Distance along the route from the UAV's projection to the inner controller's goal, m (> 0). */
   double lookahead_m = 8.0;
@@ -28,13 +35,13 @@ struct GuidanceConfig {
    * this, m (0: always lookahead_m), so that the line to the look-ahead point does not cut a
    * corner of the route.
    */
-  double lookahead_min_m = 0.0;
+  double lookahead_min_m = 2.0;
   /**
    * Hand the inner controller the look-ahead direction at up to this distance (the route's
    * remaining length at most) rather than the look-ahead point itself, so that it does not read
    * a goal a few metres off, m (0: the look-ahead point).
    */
-  double extend_goal_m = 0.0;
+  double extend_goal_m = 30.0;
   /** The goal is extended only where the UAV's clearance to the static obstacles is at least this,
    * m. */
   double extend_clearance_m = 8.0;
@@ -48,7 +55,7 @@ struct GuidanceConfig {
    * could not reach, which the later routes of the flight keep clear of (the static map alone
    * would give the same route again), m (0: none).
    */
-  double stall_avoid_radius_m = 0.0;
+  double stall_avoid_radius_m = 4.0;
   /** Plan routes with `grid` (A* on a lattice) rather than `planner` (OMPL RRT*). */
   bool grid_route = true;
   /** The lattice route planner (deterministic; a preferred clearance in one search). */
