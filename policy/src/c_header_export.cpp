@@ -91,7 +91,7 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
   }
   std::string about = name + ".h: the deterministic policy of " + description.source +
                       ",\nwritten by `uavnav export --format c` (docs/export.md). C99 with no "
-                      "dependency but <math.h>\n(tanhf: link with -lm).\n\n  observation (" +
+                      "dependency but <math.h>\n(tanh: link with -lm).\n\n  observation (" +
                       macro + "_OBSERVATION_DIM = " + obs_dim + " floats) -> action (" + macro +
                       "_ACTION_DIM = " + act_dim + " floats in [-1, 1])\n  layers: " + shape + "\n";
   if (!description.notes.empty()) about += "\n" + description.notes + "\n";
@@ -108,6 +108,14 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
   out += "#define " + macro + "_OBSERVATION_DIM " + obs_dim + "\n";
   out += "/* Action floats " + name + "_act writes, each in [-1, 1]. */\n";
   out += "#define " + macro + "_ACTION_DIM " + act_dim + "\n";
+  out += "\n/*\n"
+         " * The layers sum in double: within 1e-5 of the library's float actions for every shipped\n"
+         " * model (float sums in another order than the library's can be 2e-5 off on an actor\n"
+         " * with large weights, docs/export.md). Where double is slow (a single-precision FPU),\n"
+         " * define " + macro + "_FLOAT_SUMS before the include: float sums, tanhf.\n */\n";
+  out += "#ifdef " + macro + "_FLOAT_SUMS\ntypedef float " + name + "_sum_t;\n#define " + macro +
+         "_TANH tanhf\n#else\ntypedef double " + name + "_sum_t;\n#define " + macro +
+         "_TANH tanh\n#endif\n";
 
   for (int l = 0; l < num_layers; ++l) {
     const ActorLayer& layer = actor.layers[l];
@@ -135,12 +143,12 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
   out +=
       "\n/*\n * The action for one observation: tanh of the last layer, ReLU between the layers, "
       "in\n"
-      " * float (the library's arithmetic; results agree within rounding, docs/export.md).\n"
+      " * " + name + "_sum_t (results agree with the library within rounding, docs/export.md).\n"
       " * Reentrant: no state, the intermediate layers live on the stack.\n */\n";
   out += "static inline void " + name + "_act(const float observation[" + macro +
          "_OBSERVATION_DIM],\n    float action[" + macro + "_ACTION_DIM]) {\n";
   for (int l = 0; l + 1 < num_layers; ++l) {
-    out += "  float hidden" + std::to_string(l) + "[" +
+    out += "  " + name + "_sum_t hidden" + std::to_string(l) + "[" +
            std::to_string(actor.layers[l].weight.rows()) + "];\n";
   }
   out += "  int i, j;\n";
@@ -150,11 +158,11 @@ std::string CHeader(const ActorNetwork& actor, const ExportDescription& descript
     const std::string input = l == 0 ? "observation" : "hidden" + std::to_string(l - 1);
     const bool last = l + 1 == num_layers;
     out += "  for (i = 0; i < " + std::to_string(layer.weight.rows()) + "; ++i) {\n";
-    out += "    float sum = " + prefix + "_bias[i];\n";
-    out += "    for (j = 0; j < " + std::to_string(layer.weight.cols()) +
-           "; ++j) sum += " + prefix + "_weight[i][j] * " + input + "[j];\n";
-    out += last ? "    action[i] = tanhf(sum);\n"
-                : "    hidden" + std::to_string(l) + "[i] = sum > 0.0f ? sum : 0.0f;\n";
+    out += "    " + name + "_sum_t sum = " + prefix + "_bias[i];\n";
+    out += "    for (j = 0; j < " + std::to_string(layer.weight.cols()) + "; ++j) sum += (" + name +
+           "_sum_t)" + prefix + "_weight[i][j] * " + input + "[j];\n";
+    out += last ? "    action[i] = (float)" + macro + "_TANH(sum);\n"
+                : "    hidden" + std::to_string(l) + "[i] = sum > 0 ? sum : 0;\n";
     out += "  }\n";
   }
   out += "}\n\n#endif /* " + macro + "_H_ */\n";

@@ -7,12 +7,13 @@ library's actions; then
 
   onnx  `uavnav export --format onnx`: onnx.checker (full check, with shape inference), the graph
         (opset 13; Gemm with transB = 1, Relu, Tanh), the metadata, and cv2.dnn.readNetFromONNX
-        run on all observations at once: every action within 1e-5 of the library's (2e-5 for
-        hybrid_td3, see MODELS); the initializers evaluated in numpy (float64) too, which shows
-        how far the library's own float32 actions are from the exact ones;
+        run on all observations at once: every action within 1e-5 of the library's; the
+        initializers evaluated in numpy (float64) too, which shows how far the library's own
+        float32 actions are from the exact ones;
   c     `uavnav export --format c`: the header compiled with gcc -std=c99 -Wall -Wextra -Werror
-        -pedantic into tests/export/c_driver.c, its actions within the same tolerance; also
-        included alone (unused), twice under two names in one file, and as C++.
+        -pedantic into tests/export/c_driver.c (sums in double), its actions within 1e-5; the
+        FLOAT_SUMS variant (float sums) within 2e-5 (FLOAT_SUMS_TOLERANCE); also included
+        alone (unused), twice under two names in one file, and as C++.
 
 Usage: check_export.py onnx|c UAVNAV_CLI TRACE_HELPER SOURCE_DIR WORK_DIR [GCC]
 Exit code 77 (ctest SKIP_RETURN_CODE) when python3-onnx / python3-opencv (onnx) or gcc (c) is
@@ -26,25 +27,22 @@ import sys
 TOLERANCE = 1e-5
 COUNT = 1000
 
-# checkpoint, scenario, env file (as configs/bench*.yaml fly them), tolerance: one of each kind.
-# hybrid_td3's actor is the one whose float32 arithmetic cannot promise 1e-5: its last layer sums
-# |w h| up to 202 (the others: <= 83), and the library's own actions are up to 9.7e-6 from the
-# same network evaluated in float64 (measured on these observations), so two float32
-# evaluations in different orders may differ by about twice that.
+# checkpoint, scenario, env file (as configs/bench*.yaml fly them): one of each kind.
 MODELS = [
-    ("models/navigator_sac.ckpt", "missions_test.yaml", "navigator.yaml", TOLERANCE),    # egocentric, SAC
-    ("models/general_sac.ckpt", "generated_test.yaml", "general_rays.yaml", TOLERANCE),  # rays, SAC
-    ("models/hybrid_sac.ckpt", "paper_test.yaml", "hybrid_extended27.yaml", TOLERANCE),  # extended27, SAC
-    ("models/hybrid_td3.ckpt", "paper_test.yaml", "hybrid_extended27.yaml", 2 * TOLERANCE),  # ... TD3
-    ("models/paper_sac.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml",
-     TOLERANCE),  # paper15, SAC
-    ("models/paper_td3.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml",
-     TOLERANCE),  # paper15, TD3
-    ("models/paper_ddpg.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml",
-     TOLERANCE),  # paper15, DDPG
-    ("models/seeds/navigator_robust_sac_seed2.policy", "missions_test.yaml", "navigator.yaml",
-     TOLERANCE),  # a policy-only file
+    ("models/navigator_sac.ckpt", "missions_test.yaml", "navigator.yaml"),    # egocentric, SAC
+    ("models/general_sac.ckpt", "generated_test.yaml", "general_rays.yaml"),  # rays, SAC
+    ("models/hybrid_sac.ckpt", "paper_test.yaml", "hybrid_extended27.yaml"),  # extended27, SAC
+    ("models/hybrid_td3.ckpt", "paper_test.yaml", "hybrid_extended27.yaml"),  # ... TD3
+    ("models/paper_sac.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml"),
+    ("models/paper_td3.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml"),
+    ("models/paper_ddpg.ckpt", "paper_test.yaml", "paper_readings/repeat5_difference_sink.yaml"),
+    ("models/seeds/navigator_robust_sac_seed2.policy", "missions_test.yaml", "navigator.yaml"),
 ]
+# The header's <NAME>_FLOAT_SUMS variant sums in float, in another order than the library's
+# float32: the two roundings add up. hybrid_td3's actor is the one where that passes 1e-5: its
+# last layer sums |w h| up to 202 (the others: <= 83), and the library's own actions are up to
+# 9.7e-6 from the same network evaluated in float64 (measured on these observations).
+FLOAT_SUMS_TOLERANCE = 2 * TOLERANCE
 
 def run(args, **kwargs):
     result = subprocess.run(args, capture_output=True, text=True, **kwargs)
@@ -62,7 +60,7 @@ def read_trace(path):
     return obs_dim, act_dim, rows
 
 
-def check_onnx(cli, model_path, path, trace, tolerance, report):
+def check_onnx(cli, model_path, path, trace, report):
     import numpy as np
     import onnx
     import onnx.numpy_helper
@@ -108,31 +106,37 @@ def check_onnx(cli, model_path, path, trace, tolerance, report):
     report.append((model_path, props["env.observation"], props["uavnav.algorithm"], len(rows),
                    "opencv %.2g, numpy %.2g" % (opencv_diff, numpy_diff)))
     assert np.isfinite(opencv).all(), model_path
-    assert opencv_diff <= tolerance, (model_path, opencv_diff, tolerance)
-    assert numpy_diff <= tolerance, (model_path, numpy_diff, tolerance)
+    assert opencv_diff <= TOLERANCE, (model_path, opencv_diff, TOLERANCE)
+    assert numpy_diff <= TOLERANCE, (model_path, numpy_diff, TOLERANCE)
 
 
-def check_c(cli, gcc, source_dir, model_path, work, trace_path, trace, tolerance, report):
+def check_c(cli, gcc, source_dir, model_path, work, trace_path, trace, report):
     obs_dim, act_dim, rows = trace
     header = os.path.join(work, "exported_policy.h")
     run([cli, "export", "--checkpoint", model_path, "--format", "c", "--name", "exported_policy",
          "--out", header])
     flags = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2"]
-    program = os.path.join(work, "c_driver")
-    run([gcc] + flags + ['-DPOLICY_HEADER="%s"' % header,
-                         os.path.join(source_dir, "tests", "export", "c_driver.c"), "-o", program, "-lm"])
-    with open(trace_path) as f:
-        out = run([program], stdin=f).split()
-    assert out[0] == "observations" and int(out[1]) == len(rows), out
-    diff = float(out[3])
+
+    def max_diff(defines):
+        program = os.path.join(work, "c_driver")
+        run([gcc] + flags + defines + ['-DPOLICY_HEADER="%s"' % header,
+                                       os.path.join(source_dir, "tests", "export", "c_driver.c"),
+                                       "-o", program, "-lm"])
+        with open(trace_path) as f:
+            out = run([program], stdin=f).split()
+        assert out[0] == "observations" and int(out[1]) == len(rows), out
+        return float(out[3])
+    diff = max_diff([])
+    float_diff = max_diff(["-DEXPORTED_POLICY_FLOAT_SUMS"])
     with open(header) as f:
         text = f.read()
 
     def field(key):
         return text.split(" *   %s = " % key, 1)[1].split("\n", 1)[0]
     report.append((model_path, field("env.observation"), field("uavnav.algorithm"), len(rows),
-                   "c %.2g" % diff))
-    assert diff <= tolerance, (model_path, diff, tolerance)
+                   "c %.2g, c float sums %.2g" % (diff, float_diff)))
+    assert diff <= TOLERANCE, (model_path, diff, TOLERANCE)
+    assert float_diff <= FLOAT_SUMS_TOLERANCE, (model_path, float_diff, FLOAT_SUMS_TOLERANCE)
     # Included and not called: no unused-variable or unused-function warning either.
     unused = os.path.join(work, "unused.c")
     with open(unused, "w") as f:
@@ -161,7 +165,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     report = []
-    for checkpoint, scenario, env, tolerance in MODELS:
+    for checkpoint, scenario, env in MODELS:
         model_path = os.path.join(source_dir, checkpoint)
         name = os.path.splitext(os.path.basename(checkpoint))[0]
         model_work = os.path.join(work, name)
@@ -172,10 +176,9 @@ def main():
         print("%s: %s" % (checkpoint, flown.strip()))
         trace = read_trace(trace_path)
         if mode == "onnx":
-            check_onnx(cli, model_path, os.path.join(model_work, name + ".onnx"), trace, tolerance,
-                       report)
+            check_onnx(cli, model_path, os.path.join(model_work, name + ".onnx"), trace, report)
         else:
-            check_c(cli, gcc, source_dir, model_path, model_work, trace_path, trace, tolerance, report)
+            check_c(cli, gcc, source_dir, model_path, model_work, trace_path, trace, report)
     if mode == "c":
         # Two policies in one file (their own prefixes), and the header from C++.
         both = os.path.join(work, "both.c")
