@@ -1,5 +1,6 @@
 #include "uavnav/ros/navigation_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -23,6 +24,18 @@ std::unique_ptr<hybrid::Controller> Required(std::unique_ptr<hybrid::Controller>
 std::shared_ptr<const geometry::Scenario> Required(std::shared_ptr<const geometry::Scenario> map) {
   if (!map) throw core::ConfigError("NavigationCore", "map", "must not be null");
   return map;
+}
+
+// The command without its outward part on each axis where the UAV is at or past the flight
+// volume's bound: the simulator stops the UAV there (kinematics' ClampToVolume), a vehicle does
+// not — a supervisor's turn flown at the floor would otherwise take it below the floor.
+Eigen::Vector3d KeepInside(const hybrid::FlightVolume& volume, const Eigen::Vector3d& position,
+                           Eigen::Vector3d velocity) {
+  for (int i = 0; i < 3; ++i) {
+    if (position[i] <= volume.min[i]) velocity[i] = std::max(velocity[i], 0.0);
+    if (position[i] >= volume.max[i]) velocity[i] = std::min(velocity[i], 0.0);
+  }
+  return velocity;
 }
 
 }  // namespace
@@ -209,7 +222,7 @@ NavigationCommand NavigationCore::Decide(double now_s) {
     hold.tracks = command.tracks;
     return hold;
   }
-  command.velocity_mps = flown.velocity_mps;
+  command.velocity_mps = KeepInside(context_.volume, state_.position, flown.velocity_mps);
   command.decision = flown.decision;
   command.emergency_limits = flown.decision.supervising();
   command.mode = command.emergency_limits ? NavigationMode::kEmergency : NavigationMode::kPolicy;

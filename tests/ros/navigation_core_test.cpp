@@ -5,6 +5,7 @@
 #include "uavnav/ros/navigation_core.h"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -36,6 +37,22 @@ class NanController : public hybrid::Controller {
     return policy::Action::Constant(3, NAN);
   }
   std::unique_ptr<Controller> Clone() const override { return std::make_unique<NanController>(); }
+};
+
+// Commands one velocity, whatever it sees.
+class FixedController : public hybrid::Controller {
+ public:
+  explicit FixedController(const Eigen::Vector3d& velocity) : velocity_(velocity) {}
+  std::string name() const override { return "fixed"; }
+  policy::Action Act(const hybrid::ControlInput& input) override {
+    return input.ToAction(velocity_);
+  }
+  std::unique_ptr<Controller> Clone() const override {
+    return std::make_unique<FixedController>(velocity_);
+  }
+
+ private:
+  Eigen::Vector3d velocity_;
 };
 
 OdometryInput Odometry(double stamp, const Eigen::Vector3d& p) {
@@ -100,6 +117,40 @@ TEST_CASE("navigation: waits for odometry, obstacles and a goal, then flies the 
   // The post (radius 1 at (30, 2)): |(25, -8)| - 1 - 0.3 m away.
   CHECK(c.clearance_m == Approx(std::hypot(25.0, 8.0) - 1.3).epsilon(1e-12));
   CHECK(core.missions() == 1);
+}
+
+TEST_CASE("navigation: no command out of the flight volume where the UAV is at its bound") {
+  hybrid::EnvConfig env;
+  env.action_repeat = 1;
+  env.min_vertical_speed_mps = -1.0;
+  const auto core_flying = [&](const Eigen::Vector3d& velocity) {
+    NavigationCore core(Corridor(), env, std::make_unique<FixedController>(velocity), std::nullopt,
+                        NavigationConfig{});
+    core.AcceptGoal(Goal({55, 10, 5}));
+    return core;
+  };
+  double t = 300.0;
+  const auto command_at = [&t](NavigationCore* core, double z) {
+    t += 0.1;
+    core->AcceptObstacles(Empty(t));
+    core->AcceptOdometry(Odometry(t, {20, 10, z}));
+    const NavigationCommand command = core->Decide(t);
+    REQUIRE(command.mode == NavigationMode::kPolicy);
+    CHECK(command.velocity_mps.x() == Approx(1.0));
+    return command.velocity_mps.z();
+  };
+  const double floor = std::max(0.0, Corridor()->min_altitude());
+  // Above the floor the controller's descent; at or below it (an estimate may be) none, and no
+  // climb added either.
+  NavigationCore down = core_flying({1.0, 0.0, -1.0});
+  CHECK(command_at(&down, 5.0) == Approx(-1.0));
+  CHECK(command_at(&down, floor + 0.05) == Approx(-1.0));
+  CHECK(command_at(&down, floor) == 0.0);
+  CHECK(command_at(&down, floor - 0.2) == 0.0);
+  // The ceiling (bounds max z = 20): the climb below it, none at it.
+  NavigationCore up = core_flying({1.0, 0.0, 1.0});
+  CHECK(command_at(&up, 19.9) == Approx(1.0));
+  CHECK(command_at(&up, 20.0) == 0.0);
 }
 
 TEST_CASE("navigation: proposes every decision interval, supervises in between") {

@@ -73,7 +73,10 @@ struct NavigationConfig {
 struct NavigationCommand {
   /** The stamp of the odometry it decided on (a watchdog hold: the time of the check), s. */
   double stamp_s = 0.0;
-  /** Velocity command, map frame (ENU), m/s; zero while holding or waiting. */
+  /**
+   * Velocity command, map frame (ENU), m/s; zero while holding or waiting. Never outward on an
+   * axis where the UAV is at or past the flight volume's bound (the floor: min_altitude).
+   */
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
   /** Whether it is flown at the emergency limits (the supervisor flies a maneuver). */
   bool emergency_limits = false;
