@@ -1,6 +1,8 @@
 // Planning: reference-path quality (RRT* 0.5 s vs InformedRRT* 10 s, medians of 10 seeds, issue
 // 5), the per-step cost of the two baseline controllers on the test scenario, and one decision of
-// the RRT* tracker as `uavnav eval` flies it in the generalist's env (issue 23).
+// the RRT* tracker as `uavnav eval` flies it in the generalist's env (issue 23), and the grid
+// route of route guidance on kilometre maps with the lattice heuristic against the straight one
+// (BM_GridRouteLargeMap/lattice:1 vs :0, issue 33).
 //
 // The quality runs take ~2 minutes, so they are registered only with
 // UAVNAV_BENCH_PLANNER_QUALITY=1 (scripts/bench_planners sets it).
@@ -11,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "uavnav/geometry/episode_sample.h"
 #include "uavnav/geometry/world.h"
@@ -18,6 +21,9 @@
 #include "uavnav/hybrid/baseline_controllers.h"
 #include "uavnav/hybrid/env_config.h"
 #include "uavnav/hybrid/uav_nav_env.h"
+#include "uavnav/geometry/layout.h"
+#include "uavnav/planning/grid_route.h"
+#include "uavnav/planning/layout_path_check.h"
 #include "uavnav/planning/planner_benchmark.h"
 #include "uavnav/planning/potential_field.h"
 #include "uavnav/planning/rrt_star_tracker.h"
@@ -165,7 +171,44 @@ void BM_RrtStarTrackerDecision(benchmark::State& state) {
       static_cast<double>(replans) / std::max(1LL, decisions);
 }
 
+// One iteration plans the missions of large_train's layouts 0-3 (a training stream: 0.5-1 km
+// maps, 500-5000 obstacles, 200 m - 1 km missions; layout generation outside the timing) as
+// route guidance does: GridRoutePlanner on the 2 m lattice, the default config, the layout
+// built once. Arg lattice: 1 the lattice-distance heuristic (the default), 0 the straight one.
+void BM_GridRouteLargeMap(benchmark::State& state) {
+  static const std::vector<std::shared_ptr<const Scenario>> layouts = [] {
+    const Scenario stream =
+        Scenario::LoadFile(UAVNAV_SOURCE_DIR "/configs/scenarios/large_train.yaml");
+    std::vector<std::shared_ptr<const Scenario>> out;
+    for (uint64_t i = 0; i < 4; ++i) {
+      out.push_back(uavnav::geometry::SampleLayout(stream, i, planning::MakeLayoutPathCheck()));
+    }
+    return out;
+  }();
+  planning::GridRouteConfig config;
+  config.resolution_m = 2.0;
+  config.straight_heuristic = state.range(0) == 0;
+  std::vector<planning::GridRoutePlanner> planners;
+  for (const auto& layout : layouts) planners.emplace_back(layout, config);
+  int64_t expansions = 0, found = 0, plans = 0;
+  double length = 0;
+  for (auto _ : state) {
+    for (const planning::GridRoutePlanner& planner : planners) {
+      const planning::GridRoute route =
+          planner.Plan(planner.scenario()->start(), planner.scenario()->goal());
+      expansions += route.expansions;
+      found += route.found();
+      length += planning::PathLength(route.waypoints);
+      ++plans;
+    }
+  }
+  state.counters["expansions_per_plan"] = static_cast<double>(expansions) / plans;
+  state.counters["found_fraction"] = static_cast<double>(found) / plans;
+  state.counters["mean_length_m"] = length / std::max<int64_t>(1, found);
+}
+
 BENCHMARK(BM_RrtStarFirstSolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridRouteLargeMap)->ArgName("lattice")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RrtStarTrackerDecision)
     ->ArgName("reuse")
     ->Arg(0)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -51,6 +51,60 @@ int64_t Key(const Eigen::Vector3i& c) {
   return ((c.x() + kOffset) << (2 * kBits)) | ((c.y() + kOffset) << kBits) | (c.z() + kOffset);
 }
 
+// Cell key -> node: open addressing with linear probing (keys are >= 0; -1 marks a free slot),
+// at most half full. One probe is usually one cache line, where std::unordered_map walks a
+// bucket's list: the search's hottest lookup (26 a cell expanded).
+class CellIndex {
+ public:
+  CellIndex() : keys_(kInitial, kFree), nodes_(kInitial) {}
+
+  // The node stored for key, or `next` stored for it (then *inserted).
+  int32_t FindOrInsert(int64_t key, int32_t next, bool* inserted) {
+    if (2 * (size_ + 1) > keys_.size()) Grow();
+    size_t slot = Slot(key);
+    while (keys_[slot] != kFree) {
+      if (keys_[slot] == key) {
+        *inserted = false;
+        return nodes_[slot];
+      }
+      slot = (slot + 1) & (keys_.size() - 1);
+    }
+    keys_[slot] = key;
+    nodes_[slot] = next;
+    ++size_;
+    *inserted = true;
+    return next;
+  }
+
+ private:
+  static constexpr size_t kInitial = size_t{1} << 12;
+  static constexpr int64_t kFree = -1;
+  size_t Slot(int64_t key) const {
+    // Fibonacci hashing: the product's high bits, as many as the table has slots.
+    const uint64_t h = static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull;
+    return static_cast<size_t>(h >> (64 - shift_));
+  }
+  void Grow() {
+    std::vector<int64_t> keys(keys_.size() * 2, kFree);
+    std::vector<int32_t> nodes(keys.size());
+    keys_.swap(keys);
+    nodes_.swap(nodes);
+    ++shift_;
+    for (size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i] == kFree) continue;
+      size_t slot = Slot(keys[i]);
+      while (keys_[slot] != kFree) slot = (slot + 1) & (keys_.size() - 1);
+      keys_[slot] = keys[i];
+      nodes_[slot] = nodes[i];
+    }
+  }
+
+  std::vector<int64_t> keys_;
+  std::vector<int32_t> nodes_;
+  size_t size_ = 0;
+  int shift_ = 12;
+};
+
 struct Node {
   Eigen::Vector3i cell;
   double g = std::numeric_limits<double>::infinity();
@@ -61,12 +115,15 @@ struct Node {
 };
 
 struct Open {
-  double f;
+  int64_t f;    // g + the heuristic, in micrometres: equal-cost orders of the same moves tie
+  double tie;   // g + the straight distance to the goal (the straight heuristic's order)
   double g;
   int32_t node;
-  // std::priority_queue pops the largest: the smallest f, then the largest g, then the oldest.
+  // std::priority_queue pops the largest: the smallest f, then the smallest tie, then the
+  // largest g, then the oldest.
   bool operator<(const Open& o) const {
     if (f != o.f) return f > o.f;
+    if (tie != o.tie) return tie > o.tie;
     if (g != o.g) return g < o.g;
     return node > o.node;
   }
@@ -115,7 +172,7 @@ class Search {
     nodes_[first].g = 0;
     nodes_[first].clearance = static_cast<float>(start_clearance_);
     nodes_[first].exact = true;
-    open_.push({Heuristic(start_), 0.0, first});
+    open_.push(Entry(0.0, start_, first));
     static const std::array<Move, 26> moves = Moves();
     int32_t last = -1;
     while (!open_.empty() && route.expansions < config_.max_expansions) {
@@ -154,7 +211,7 @@ class Search {
         if (g < nodes_[v].g) {
           nodes_[v].g = g;
           nodes_[v].parent = top.node;
-          open_.push({g + Heuristic(pv), g, v});
+          open_.push(Entry(g, pv, v));
         }
       }
     }
@@ -182,8 +239,21 @@ class Search {
   Eigen::Vector3d Position(const Eigen::Vector3i& cell) const {
     return start_ + config_.resolution_m * cell.cast<double>();
   }
+  // The lattice's own length to the goal (what 26-connected moves cost at the least: diagonal
+  // moves over the two smaller offsets, then straight), which the straight distance underrates
+  // by up to 8 % (offset (2, 1, 0): 2.41 against 2.24) — enough to flood a kilometre map
+  // ellipsoid-wide below the route's cost.
   double Heuristic(const Eigen::Vector3d& p) const {
-    return config_.heuristic_weight * (goal_ - p).norm();
+    if (config_.straight_heuristic) return config_.heuristic_weight * (goal_ - p).norm();
+    std::array<double, 3> d = {std::abs(goal_.x() - p.x()), std::abs(goal_.y() - p.y()),
+                               std::abs(goal_.z() - p.z())};
+    std::sort(d.begin(), d.end());  // d[0] <= d[1] <= d[2]
+    static const double kSqrt2 = std::sqrt(2.0), kSqrt3 = std::sqrt(3.0);
+    return config_.heuristic_weight *
+           (kSqrt3 * d[0] + kSqrt2 * (d[1] - d[0]) + (d[2] - d[1]));
+  }
+  Open Entry(double g, const Eigen::Vector3d& p, int32_t node) const {
+    return {std::llround(1e6 * (g + Heuristic(p))), g + (goal_ - p).norm(), g, node};
   }
   double Query(const Eigen::Vector3d& p) {
     ++queries_;
@@ -201,12 +271,14 @@ class Search {
     return config_.clearance_weight * x * x;
   }
   int32_t NodeAt(const Eigen::Vector3i& cell) {
-    const auto [it, inserted] = index_.try_emplace(Key(cell), static_cast<int32_t>(nodes_.size()));
+    bool inserted = false;
+    const int32_t node =
+        index_.FindOrInsert(Key(cell), static_cast<int32_t>(nodes_.size()), &inserted);
     if (inserted) {
       nodes_.emplace_back();
       nodes_.back().cell = cell;
     }
-    return it->second;
+    return node;
   }
   // A cell's clearance: the bound from a neighbour when it reaches the preferred clearance (then
   // nothing nearer matters to the cost), else the query.
@@ -234,7 +306,7 @@ class Search {
   const Eigen::Vector3d start_, goal_, low_, high_;
   double start_clearance_ = 0, goal_clearance_ = 0;
   std::vector<Node> nodes_;
-  std::unordered_map<int64_t, int32_t> index_;
+  CellIndex index_;
   std::priority_queue<Open> open_;
   int64_t queries_ = 0;
 };

@@ -65,9 +65,46 @@ static_obstacles:
   const double straight = (scene->goal() - scene->start()).norm();
   // A 26-connected lattice's path is a few per cent longer than the line it follows.
   CHECK(PathLength(route.waypoints) < 1.08 * straight);
-  // Far from the one obstacle every cell is cleared by a neighbour's bound: far fewer queries
-  // than cells on the way.
-  CHECK(route.clearance_queries < straight / 10);
+  // Far from the one obstacle every cell is cleared by a neighbour's bound: a query per
+  // thousands of cells expanded (every lattice path of the box between start and goal costs the
+  // same here, and the search opens much of it), fewer than one per 5 m of the way.
+  CHECK(route.clearance_queries < route.expansions / 1000);
+  CHECK(route.clearance_queries < straight / 5);
+}
+
+TEST_CASE("The lattice heuristic expands fewer cells than the straight distance",
+          "[planning][grid_route]") {
+  // A wall across the way with one gap off the line: both heuristics are admissible, both find
+  // the way through the gap; the straight distance underrates every lattice path and opens more.
+  const auto scene = SceneFromYaml(R"(
+name: gap
+bounds: {min: [0, 0, 0], max: [120, 80, 20]}
+start: [10, 20, 5]
+goal: [110, 60, 8]
+static_obstacles:
+  - {name: left, shape: box, size: [1, 50, 20], position: [60, 25, 10]}
+  - {name: right, shape: box, size: [1, 22, 20], position: [60, 69, 10]}
+)");
+  GridRouteConfig straight_config;
+  straight_config.straight_heuristic = true;
+  const GridRoute lattice =
+      GridRoutePlanner(scene, GridRouteConfig{}).Plan(scene->start(), scene->goal());
+  const GridRoute straight =
+      GridRoutePlanner(scene, straight_config).Plan(scene->start(), scene->goal());
+  CheckRoute(lattice, *scene, scene->start(), scene->goal(), 2.5);
+  CheckRoute(straight, *scene, scene->start(), scene->goal(), 2.5);
+  CHECK(lattice.expansions < straight.expansions / 2);
+  // Both through the gap (y 50-58 at x = 60).
+  for (const GridRoute* route : {&lattice, &straight}) {
+    const Path& w = route->waypoints;
+    for (size_t i = 1; i < w.size(); ++i) {
+      if ((w[i - 1].x() - 60) * (w[i].x() - 60) > 0) continue;
+      const double t = (60 - w[i - 1].x()) / (w[i].x() - w[i - 1].x());
+      const double y = w[i - 1].y() + t * (w[i].y() - w[i - 1].y());
+      CHECK(y > 50);
+      CHECK(y < 58);
+    }
+  }
 }
 
 TEST_CASE("A larger clearance weight keeps the route farther from the obstacles",

@@ -41,8 +41,16 @@ struct GridRouteConfig {
    * clearance below preferred_clearance_m over (preferred − safety) (≥ 0; 0: shortest route).
    */
   double clearance_weight = 4.0;
-  /** A* heuristic: this × the straight distance to the goal (≥ 1; > 1 trades length for speed). */
+  /**
+   * A* heuristic: this × the lattice distance to the goal (the least length of 26-connected
+   * moves; ≥ 1; > 1 trades length for speed).
+   */
   double heuristic_weight = 1.0;
+  /**
+   * The straight distance as the heuristic instead of the lattice distance: weaker, the search
+   * floods (up to the budget on kilometre maps); for comparisons (bench/planning_bench.cpp).
+   */
+  bool straight_heuristic = false;
   /** Radius of the UAV sphere in the clearance, metres (≥ 0). */
   double uav_radius_m = 0.3;
   /** Climbing only: no move descends, cells between the start's and the goal's altitude. */
@@ -79,7 +87,11 @@ struct GridRoute {
  * neighbour of a cell whose clearance c is known lies at least c − d from every obstacle (the
  * clearance is 1-Lipschitz), and when that bound already reaches preferred_clearance_m the
  * neighbour is valid and costs its length without a query — in open space the search walks
- * on bounds. Ties break towards the larger cost-so-far, so the search runs along the route.
+ * on bounds. The heuristic is the lattice distance (the least length of 26-connected moves);
+ * costs equal to the micrometre tie, and ties break towards the smaller cost-so-far plus
+ * straight distance to the goal (the order the straight-distance heuristic would give), then
+ * the larger cost-so-far. In open space every lattice path of the box between start and goal
+ * costs the same, and the search opens much of that box (the budget bounds it).
  * The route is the cells' path with straight runs merged. Thread-compatible: Plan is const.
  */
 class GridRoutePlanner {
