@@ -49,6 +49,8 @@ void GuidanceConfig::Validate(const std::string& source) const {
   check("extend_goal_m", extend_goal_m, false);
   check("extend_clearance_m", extend_clearance_m, false);
   check("stall_avoid_radius_m", stall_avoid_radius_m, false);
+  check("keep_clearance_m", keep_clearance_m, false);
+  check("keep_rate_per_s", keep_rate_per_s, true);
   if (lookahead_min_m > lookahead_m) {
     throw geometry::ConfigError(source, "lookahead_min_m",
                                 "must be <= lookahead_m, got " + std::to_string(lookahead_min_m));
@@ -216,7 +218,31 @@ policy::Action GuidedController::Act(const ControlInput& input) {
   if (inner.size() != 3 || !inner.allFinite()) return inner;  // the supervisor's to handle
   const Eigen::Vector3d velocity =
       builder_.frame().ActionToVelocityCommand(input.context.config, Eigen::Vector3f(inner));
-  return input.ToAction(velocity);
+  return input.ToAction(KeepClear(input.state, velocity));
+}
+
+Eigen::Vector3d GuidedController::KeepClear(const PerceivedState& s, Eigen::Vector3d v) const {
+  if (!(config_.keep_clearance_m > 0) || !s.map) return v;
+  const geometry::World& map = *s.map;
+  const double c = map.MinStaticClearance(s.position);
+  // Binds only where the allowed fall is below the fastest approach.
+  const double allowed = config_.keep_rate_per_s * (c - config_.keep_clearance_m);
+  if (!std::isfinite(c) || allowed > v.norm()) return v;
+  // The clearance's gradient by central differences (1 cm): a unit vector away from the
+  // nearest surface, except on a ridge between two.
+  constexpr double h = 0.01;
+  Eigen::Vector3d n;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    step[i] = h;
+    n[i] = (map.MinStaticClearance(s.position + step) -
+            map.MinStaticClearance(s.position - step)) / (2 * h);
+  }
+  const double norm2 = n.squaredNorm();
+  if (!(norm2 > 1e-6)) return v;
+  const double rate = n.dot(v);  // dc/dt under v
+  if (rate >= -allowed) return v;
+  return v + ((-allowed - rate) / norm2) * n;
 }
 
 }  // namespace uavnav::hybrid

@@ -37,9 +37,11 @@ policy::StepResult GuidedEnv::Step(const Eigen::Ref<const policy::Action>& actio
     throw std::invalid_argument("GuidedEnv::Step: action has a non-finite entry");
   }
   // What GuidedController hands on when it flies: the velocity of the action in the route's
-  // frame, as the env's action (clamped to the policy's box in the env's frame).
-  const Eigen::Vector3d velocity =
-      guidance_.frame().ActionToVelocityCommand(env_->config(), Eigen::Vector3f(action));
+  // frame through the clearance filter, as the env's action (clamped to the policy's box in the
+  // env's frame).
+  const Eigen::Vector3d velocity = guidance_.KeepClear(
+      env_->perception(),
+      guidance_.frame().ActionToVelocityCommand(env_->config(), Eigen::Vector3f(action)));
   policy::StepResult result = env_->Step(env_->VelocityCommandToAction(velocity));
   if (!result.terminated && !result.truncated) {
     guidance_.Guide(env_->perception());

@@ -330,6 +330,65 @@ TEST_CASE("A stalled flight's next grid route keeps clear of where it could not 
   CHECK(again.route().size() == 2);
 }
 
+namespace {
+// Flies one world velocity, whatever it sees.
+class Push : public Controller {
+ public:
+  explicit Push(const Eigen::Vector3d& velocity) : velocity_(velocity) {}
+  std::string name() const override { return "push"; }
+  policy::Action Act(const ControlInput& input) override { return input.ToAction(velocity_); }
+  std::unique_ptr<Controller> Clone() const override { return std::make_unique<Push>(velocity_); }
+
+ private:
+  Eigen::Vector3d velocity_;
+};
+}  // namespace
+
+TEST_CASE("The clearance filter stops the approach to a wall at keep_clearance_m",
+          "[flight_stack][guided]") {
+  // A wall across the whole map, faces at x = 29 and 31: the UAV sphere's clearance to it is
+  // 29 - x - 0.3 in closed form. The inner controller flies at it and along it.
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: wall\nbounds: {min: [0, 0, 0], max: [60, 200, 20]}\nstart: [10, 20, 5]\n"
+      "goal: [50, 20, 5]\nstatic_obstacles:\n"
+      "  - {name: wall, shape: box, size: [2, 200, 20], position: [30, 100, 10]}\n",
+      "wall"));
+  const EnvConfig config = NavigatorEnv();
+  const Eigen::Vector3d push(1.5, 0.5, 0.0);
+  const auto fly = [&](double keep, double* least, double* final_clearance, double* y_rate) {
+    GuidanceConfig guidance = GuidanceConfig::For(config);
+    guidance.keep_clearance_m = keep;
+    GuidedController guided(std::make_unique<Push>(push), guidance);
+    UavNavEnv env(scene, config);
+    env.Reset(0);
+    ResetIn(guided, env, 0);
+    *least = 1e9;
+    policy::Observation obs = env.CurrentObservation();
+    while (env.running() && env.time() < 60.0) {
+      obs = env.Step(ActIn(guided, env, obs)).observation;
+      const double clearance = 29.0 - env.position().x() - config.uav_radius_m;
+      REQUIRE(env.world().MinStaticClearance(env.position()) == Approx(clearance).margin(1e-9));
+      *least = std::min(*least, clearance);
+      *final_clearance = clearance;
+    }
+    *y_rate = (env.position().y() - 20.0) / env.time();
+    return env.episode_info().outcome;
+  };
+  double least = 0, last = 0, y_rate = 0;
+  // Unfiltered, into the wall.
+  CHECK(fly(0.0, &least, &last, &y_rate) == Outcome::kCollision);
+  for (const double keep : {2.2, 3.0}) {
+    CAPTURE(keep);
+    fly(keep, &least, &last, &y_rate);
+    // Stopped at the bound: below it only by what a 0.5 s decision at the acceleration limit
+    // overshoots, and settled on it.
+    CHECK(least > keep - 0.25);
+    CHECK(last == Approx(keep).margin(0.1));
+    // Along the wall the command is untouched: 0.5 m/s all the way.
+    CHECK(y_rate == Approx(0.5).epsilon(0.05));
+  }
+}
+
 TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
   const auto bad = [](auto edit, const char* message) {
     GuidanceConfig config = GuidanceConfig::For(NavigatorEnv());
@@ -344,6 +403,8 @@ TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
   bad([](GuidanceConfig& c) { c.stall_avoid_radius_m = -2; }, "stall_avoid_radius_m");
   bad([](GuidanceConfig& c) { c.coarse_resolution_m = 0; }, "coarse_resolution_m");
   bad([](GuidanceConfig& c) { c.grid.resolution_m = 0; }, "GuidanceConfig: grid: resolution_m");
+  bad([](GuidanceConfig& c) { c.keep_clearance_m = -1; }, "keep_clearance_m");
+  bad([](GuidanceConfig& c) { c.keep_rate_per_s = 0; }, "keep_rate_per_s: must be a finite number > 0");
 }
 
 TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided",

@@ -25,7 +25,8 @@ namespace uavnav::hybrid {
  * missions_train, generated_train, paper_train: 200 episodes each; large_train: 50; the shipped
  * navigator's seed 1, with the supervisor; the rule fixed before any test episode: the highest
  * success on the worst stream, then the fewest safety violations) against the RRT* routes with
- * a fixed 8 m look-ahead: docs/layouts.md, "Route guidance", has the table.
+ * a fixed 8 m look-ahead, then the clearance filter's bound and rate the same way:
+ * docs/layouts.md, "Route guidance", has the tables.
  */
 struct GuidanceConfig {
   /** Distance along the route from the UAV's projection to the inner controller's goal, m (> 0). */
@@ -56,6 +57,17 @@ struct GuidanceConfig {
    * would give the same route again), m (0: none).
    */
   double stall_avoid_radius_m = 4.0;
+  /**
+   * A clearance filter on the velocity the inner controller commands (a control barrier
+   * function on the static clearance c, UAV sphere to surface): the rate at which c falls is
+   * held to keep_rate_per_s · (c − keep_clearance_m), so the UAV slows its approach to a static
+   * obstacle and stops it at keep_clearance_m (below it, moves away); the velocity changes only
+   * along the clearance's gradient. m (0: no filter). Moving obstacles are left to the inner
+   * controller and the supervisor.
+   */
+  double keep_clearance_m = 3.0;
+  /** The filter's rate, 1/s (> 0): how fast the clearance may fall per metre above the bound. */
+  double keep_rate_per_s = 0.5;
   /** Plan routes with `grid` (A* on a lattice) rather than `planner` (OMPL RRT*). */
   bool grid_route = true;
   /** The lattice route planner (deterministic; a preferred clearance in one search). */
@@ -103,7 +115,8 @@ struct GuidanceConfig {
  *
  * The inner controller sees a copy of the perceived state with that point as its goal, and an
  * observation written for it (its own ObservationBuilder, frame and all); its action is turned
- * into the world velocity it flies and handed on in the caller's frame.
+ * into the world velocity it flies, passed through the clearance filter (keep_clearance_m: the
+ * approach to a static obstacle slowed and stopped 3 m off) and handed on in the caller's frame.
  */
 class GuidedController : public Controller {
  public:
@@ -136,6 +149,11 @@ class GuidedController : public Controller {
   /** The inner controller's observation of guided_state() (after Guide). */
   const policy::Observation& observation() const { return observation_; }
 
+  /**
+   * A velocity of the inner controller through the clearance filter (keep_clearance_m) at
+   * `state`: what Act flies; GuidedEnv flies a learner's actions through it too.
+   */
+  Eigen::Vector3d KeepClear(const PerceivedState& state, Eigen::Vector3d v) const;
   /** The route being followed (empty without a plan). */
   const planning::Path& route() const { return route_; }
   /** Route plans made since Reset (1 after a successful Reset, more after stalls). */
