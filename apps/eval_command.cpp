@@ -88,7 +88,8 @@ void AddEvalCommand(CLI::App& app) {
                       "How many episodes --record keeps (default: all, up to 20)");
   cmd->add_flag("--guided", o->guided,
                 "Route guidance: the controller flies to a point ahead on an A* lattice route "
-                "around the static obstacles, replanned when progress stalls "
+                "around the static obstacles, replanned when progress stalls, its velocity "
+                "kept 3 m off the static obstacles by a clearance filter "
                 "(docs/layouts.md; method navigator_guided/sac for the navigator)");
   cmd->add_flag("--json", a->json, "Print JSON instead of a table");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");

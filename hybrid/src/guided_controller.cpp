@@ -74,6 +74,7 @@ GuidedController::GuidedController(const GuidedController& other)
       route_(other.route_),
       route_length_m_(other.route_length_m_),
       goal_(other.goal_),
+      goal_clearance_m_(other.goal_clearance_m_),
       progress_m_(other.progress_m_),
       best_progress_m_(other.best_progress_m_),
       mark_progress_m_(other.mark_progress_m_),
@@ -141,6 +142,8 @@ void GuidedController::Reset(const PerceivedState& state, const FlightContext& c
   builder_.Reset(*state.map, context);
   observation_.resize(builder_.dim());
   goal_ = state.goal;
+  goal_clearance_m_ = state.map ? state.map->MinStaticClearance(goal_)
+                                : std::numeric_limits<double>::infinity();
   plans_ = 0;
   avoid_.clear();
   // The first route depends on the map, the start and the goal only (the planner's seed is
@@ -225,8 +228,13 @@ Eigen::Vector3d GuidedController::KeepClear(const PerceivedState& s, Eigen::Vect
   if (!(config_.keep_clearance_m > 0) || !s.map) return v;
   const geometry::World& map = *s.map;
   const double c = map.MinStaticClearance(s.position);
+  // The bound, lowered near a goal that lies nearer to an obstacle: half the way from the goal's
+  // clearance, below what the clearance can be on the way in (1-Lipschitz), so the goal stays
+  // reachable.
+  const double keep = std::min(config_.keep_clearance_m,
+                               goal_clearance_m_ + 0.5 * (s.position - goal_).norm());
   // Binds only where the allowed fall is below the fastest approach.
-  const double allowed = config_.keep_rate_per_s * (c - config_.keep_clearance_m);
+  const double allowed = config_.keep_rate_per_s * (c - keep);
   if (!std::isfinite(c) || allowed > v.norm()) return v;
   // The clearance's gradient by central differences (1 cm): a unit vector away from the
   // nearest surface, except on a ridge between two.

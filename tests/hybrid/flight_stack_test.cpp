@@ -387,6 +387,20 @@ TEST_CASE("The clearance filter stops the approach to a wall at keep_clearance_m
     // Along the wall the command is untouched: 0.5 m/s all the way.
     CHECK(y_rate == Approx(0.5).epsilon(0.05));
   }
+  // A goal 1.5 m from the wall stays reachable: the bound falls to the goal's clearance there.
+  const auto near_goal = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: wall\nbounds: {min: [0, 0, 0], max: [60, 200, 20]}\nstart: [10, 20, 5]\n"
+      "goal: [27.2, 20, 5]\nstatic_obstacles:\n"
+      "  - {name: wall, shape: box, size: [2, 200, 20], position: [30, 100, 10]}\n",
+      "near goal"));
+  UavNavEnv env(near_goal, config);
+  GuidedController seeker(std::make_unique<GoalSeeker>(), GuidanceConfig::For(config));
+  REQUIRE(GuidanceConfig::For(config).keep_clearance_m > 1.5 + config.success_radius_m);
+  env.Reset(0);
+  ResetIn(seeker, env, 0);
+  policy::Observation obs = env.CurrentObservation();
+  while (env.running()) obs = env.Step(ActIn(seeker, env, obs)).observation;
+  CHECK(env.episode_info().outcome == Outcome::kSuccess);
 }
 
 TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {

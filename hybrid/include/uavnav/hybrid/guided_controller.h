@@ -7,6 +7,7 @@
  */
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -62,8 +63,10 @@ struct GuidanceConfig {
    * function on the static clearance c, UAV sphere to surface): the rate at which c falls is
    * held to keep_rate_per_s · (c − keep_clearance_m), so the UAV slows its approach to a static
    * obstacle and stops it at keep_clearance_m (below it, moves away); the velocity changes only
-   * along the clearance's gradient. m (0: no filter). Moving obstacles are left to the inner
-   * controller and the supervisor.
+   * along the clearance's gradient. Near a goal closer than that to an obstacle the bound is
+   * lowered to the goal's clearance plus half the UAV's distance to the goal, so the goal stays
+   * reachable. m (0: no filter). Moving obstacles are left to the inner controller and the
+   * supervisor.
    */
   double keep_clearance_m = 3.0;
   /** The filter's rate, 1/s (> 0): how fast the clearance may fall per metre above the bound. */
@@ -176,6 +179,7 @@ class GuidedController : public Controller {
   planning::Path route_;
   double route_length_m_ = 0.0;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  double goal_clearance_m_ = std::numeric_limits<double>::infinity();  // the goal's, static
   double progress_m_ = 0.0;
   double best_progress_m_ = 0.0;  // largest progress since the last mark
   double mark_progress_m_ = 0.0;  // progress at the last stall check
