@@ -51,6 +51,7 @@ void GuidanceConfig::Validate(const std::string& source) const {
   check("stall_avoid_radius_m", stall_avoid_radius_m, false);
   check("keep_clearance_m", keep_clearance_m, false);
   check("keep_rate_per_s", keep_rate_per_s, true);
+  check("grid_fallback_clearance_m", grid_fallback_clearance_m, false);
   if (lookahead_min_m > lookahead_m) {
     throw geometry::ConfigError(source, "lookahead_min_m",
                                 "must be <= lookahead_m, got " + std::to_string(lookahead_min_m));
@@ -95,10 +96,22 @@ planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eig
       if (extent.head<2>().maxCoeff() > config_.coarse_above_m)
         grid.resolution_m = config_.coarse_resolution_m;
       grid_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), grid);
+      grid_fallback_.reset();
     }
     planning::Path route = grid_->Plan(p, goal_, avoid_).waypoints;
     // The marks of stalls can close the only way (or hold the start): then without them.
     if (route.empty() && !avoid_.empty()) route = grid_->Plan(p, goal_).waypoints;
+    const double fallback = config_.grid_fallback_clearance_m;
+    if (route.empty() && fallback > 0 && fallback < grid_->config().safety_distance_m) {
+      // No way at the route's clearance: one nearer the obstacles rather than none.
+      if (!grid_fallback_) {
+        planning::GridRouteConfig near = grid_->config();
+        near.safety_distance_m = fallback;
+        grid_fallback_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), near);
+      }
+      route = grid_fallback_->Plan(p, goal_, avoid_).waypoints;
+      if (route.empty() && !avoid_.empty()) route = grid_fallback_->Plan(p, goal_).waypoints;
+    }
     return route;
   }
   planning::PlannerConfig planner = config_.planner;
@@ -231,11 +244,18 @@ Eigen::Vector3d GuidedController::KeepClear(const PerceivedState& s, Eigen::Vect
   // The bound, lowered near a goal that lies nearer to an obstacle: half the way from the goal's
   // clearance, below what the clearance can be on the way in (1-Lipschitz), so the goal stays
   // reachable.
-  const double keep = std::min(config_.keep_clearance_m,
-                               goal_clearance_m_ + 0.5 * (s.position - goal_).norm());
-  // Binds only where the allowed fall is below the fastest approach.
+  double keep = std::min(config_.keep_clearance_m,
+                         goal_clearance_m_ + 0.5 * (s.position - goal_).norm());
+  // Binds only where the allowed fall is below the fastest approach (a lower bound only widens
+  // it).
+  if (!std::isfinite(c) || config_.keep_rate_per_s * (c - keep) > v.norm()) return v;
+  // Nor above the route's own clearance where the UAV is along it (a gap narrower than twice
+  // the bound, a route at the fallback clearance).
+  if (!route_.empty()) {
+    keep = std::min(keep, map.MinStaticClearance(planning::PathPointAt(route_, progress_m_)));
+  }
   const double allowed = config_.keep_rate_per_s * (c - keep);
-  if (!std::isfinite(c) || allowed > v.norm()) return v;
+  if (allowed > v.norm()) return v;
   // The clearance's gradient by central differences (1 cm): a unit vector away from the
   // nearest surface, except on a ridge between two.
   constexpr double h = 0.01;

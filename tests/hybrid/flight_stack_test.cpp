@@ -403,6 +403,48 @@ TEST_CASE("The clearance filter stops the approach to a wall at keep_clearance_m
   CHECK(env.episode_info().outcome == Outcome::kSuccess);
 }
 
+TEST_CASE("A start walled in nearer than the route's clearance gets the fallback route",
+          "[flight_stack][guided]") {
+  // A corridor 5.2 m wide (faces at y = 27.4 and 32.6; the UAV sphere's clearance 2.3 m at its
+  // middle) from the map's edge to x = 40, the goal in the open beyond it. (A lattice move's
+  // midpoint check needs a quarter of the 1 m spacing more than the route's clearance.)
+  const auto scene = std::make_shared<const geometry::Scenario>(geometry::Scenario::FromYaml(
+      "name: corridor\nbounds: {min: [0, 0, 0], max: [60, 60, 20]}\nstart: [10, 30, 5]\n"
+      "goal: [50, 30, 5]\nstatic_obstacles:\n"
+      "  - {name: south, shape: box, size: [40, 1, 20], position: [20, 26.9, 10]}\n"
+      "  - {name: north, shape: box, size: [40, 1, 20], position: [20, 33.1, 10]}\n",
+      "corridor"));
+  const EnvConfig config = NavigatorEnv();
+  const GuidanceConfig guidance = GuidanceConfig::For(config);
+  REQUIRE(guidance.grid.safety_distance_m > 2.3);
+  REQUIRE(guidance.grid_fallback_clearance_m + 0.25 < 2.3);
+  planning::GridRouteConfig grid = guidance.grid;
+  CHECK_FALSE(planning::GridRoutePlanner(scene, grid).Plan(scene->start(), scene->goal()).found());
+  UavNavEnv env(scene, config);
+  GuidedController guided(std::make_unique<GoalSeeker>(), guidance);
+  env.Reset(0);
+  ResetIn(guided, env, 0);
+  REQUIRE(guided.route().size() >= 2);
+  for (const Eigen::Vector3d& p : planning::SamplePath(guided.route(), 0.05)) {
+    CHECK(env.world().MinStaticClearance(p) >= guidance.grid_fallback_clearance_m - 1e-6);
+  }
+  policy::Observation obs = env.CurrentObservation();
+  double least = 1e9;
+  while (env.running()) {
+    obs = env.Step(ActIn(guided, env, obs)).observation;
+    least = std::min(least, env.world().MinStaticClearance(env.position()));
+  }
+  CHECK(env.episode_info().outcome == Outcome::kSuccess);
+  CHECK(least > 2.0);
+  // Without the fallback the flight is unguided (no route).
+  GuidanceConfig none = guidance;
+  none.grid_fallback_clearance_m = 0;
+  GuidedController unguided(std::make_unique<GoalSeeker>(), none);
+  env.Reset(0);
+  ResetIn(unguided, env, 0);
+  CHECK(unguided.route().empty());
+}
+
 TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
   const auto bad = [](auto edit, const char* message) {
     GuidanceConfig config = GuidanceConfig::For(NavigatorEnv());

@@ -63,14 +63,21 @@ struct GuidanceConfig {
    * function on the static clearance c, UAV sphere to surface): the rate at which c falls is
    * held to keep_rate_per_s · (c − keep_clearance_m), so the UAV slows its approach to a static
    * obstacle and stops it at keep_clearance_m (below it, moves away); the velocity changes only
-   * along the clearance's gradient. Near a goal closer than that to an obstacle the bound is
-   * lowered to the goal's clearance plus half the UAV's distance to the goal, so the goal stays
-   * reachable. m (0: no filter). Moving obstacles are left to the inner controller and the
+   * along the clearance's gradient. Where the route passes nearer than that (a narrow gap) the
+   * bound is the route's clearance at the UAV's projection on it, and near a goal closer than
+   * that to an obstacle the goal's clearance plus half the UAV's distance to the goal, so the
+   * route and the goal stay flyable. m (0: no filter). Moving obstacles are left to the inner controller and the
    * supervisor.
    */
   double keep_clearance_m = 3.0;
   /** The filter's rate, 1/s (> 0): how fast the clearance may fall per metre above the bound. */
   double keep_rate_per_s = 0.5;
+  /**
+   * Grid routes: when none keeps grid.safety_distance_m (a start enclosed by walls closer than
+   * that), one that keeps this, m (0 or ≥ grid.safety_distance_m: none; the flight is then
+   * unguided).
+   */
+  double grid_fallback_clearance_m = 2.0;
   /** Plan routes with `grid` (A* on a lattice) rather than `planner` (OMPL RRT*). */
   bool grid_route = true;
   /** The lattice route planner (deterministic; a preferred clearance in one search). */
@@ -193,6 +200,7 @@ class GuidedController : public Controller {
   std::vector<planning::SphereObstacle> avoid_;  // where the flight stalled (grid routes)
   // The lattice planner of the last map (its clearance index), built on first use; not copied.
   std::unique_ptr<planning::GridRoutePlanner> grid_;
+  std::unique_ptr<planning::GridRoutePlanner> grid_fallback_;  // at grid_fallback_clearance_m
 };
 
 }  // namespace uavnav::hybrid
