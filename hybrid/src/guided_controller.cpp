@@ -76,6 +76,7 @@ GuidedController::GuidedController(const GuidedController& other)
       route_length_m_(other.route_length_m_),
       goal_(other.goal_),
       goal_clearance_m_(other.goal_clearance_m_),
+      static_clearance_m_(other.static_clearance_m_),
       progress_m_(other.progress_m_),
       best_progress_m_(other.best_progress_m_),
       mark_progress_m_(other.mark_progress_m_),
@@ -98,9 +99,13 @@ planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eig
       grid_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), grid);
       grid_fallback_.reset();
     }
-    planning::Path route = grid_->Plan(p, goal_, avoid_).waypoints;
-    // The marks of stalls can close the only way (or hold the start): then without them.
-    if (route.empty() && !avoid_.empty()) route = grid_->Plan(p, goal_).waypoints;
+    const auto plan = [&](const planning::GridRoutePlanner& planner) {
+      planning::Path route = planner.Plan(p, goal_, avoid_).waypoints;
+      // The marks of stalls can close the only way (or hold the start): then without them.
+      if (route.empty() && !avoid_.empty()) route = planner.Plan(p, goal_).waypoints;
+      return route;
+    };
+    planning::Path route = plan(*grid_);
     const double fallback = config_.grid_fallback_clearance_m;
     if (route.empty() && fallback > 0 && fallback < grid_->config().safety_distance_m) {
       // No way at the route's clearance: one nearer the obstacles rather than none.
@@ -109,8 +114,7 @@ planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eig
         near.safety_distance_m = fallback;
         grid_fallback_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), near);
       }
-      route = grid_fallback_->Plan(p, goal_, avoid_).waypoints;
-      if (route.empty() && !avoid_.empty()) route = grid_fallback_->Plan(p, goal_).waypoints;
+      route = plan(*grid_fallback_);
     }
     return route;
   }
@@ -185,6 +189,10 @@ void GuidedController::Reset(const PerceivedState& state, const FlightContext& c
 
 void GuidedController::Guide(const PerceivedState& s) {
   guided_ = s;
+  // The UAV's static clearance, for the look-ahead and the clearance filter alike.
+  static_clearance_m_ = s.map && (config_.lookahead_min_m > 0 || config_.keep_clearance_m > 0)
+                            ? s.map->MinStaticClearance(s.position)
+                            : std::numeric_limits<double>::infinity();
   if (!route_.empty()) {
     progress_m_ = planning::ProjectOntoPath(route_, s.position, progress_m_ - 0.5,
                                             progress_m_ + config_.lookahead_m + 3.0);
@@ -210,7 +218,7 @@ void GuidedController::Guide(const PerceivedState& s) {
     double lookahead = config_.lookahead_m;
     double clearance = std::numeric_limits<double>::infinity();
     if (config_.lookahead_min_m > 0) {
-      clearance = s.map->MinStaticClearance(s.position);
+      clearance = static_clearance_m_;
       lookahead = std::clamp(clearance, config_.lookahead_min_m, config_.lookahead_m);
     }
     if (!route_.empty() && route_length_m_ - progress_m_ > lookahead) {
@@ -234,13 +242,14 @@ policy::Action GuidedController::Act(const ControlInput& input) {
   if (inner.size() != 3 || !inner.allFinite()) return inner;  // the supervisor's to handle
   const Eigen::Vector3d velocity =
       builder_.frame().ActionToVelocityCommand(input.context.config, Eigen::Vector3f(inner));
-  return input.ToAction(KeepClear(input.state, velocity));
+  return input.ToAction(KeepClear(velocity));
 }
 
-Eigen::Vector3d GuidedController::KeepClear(const PerceivedState& s, Eigen::Vector3d v) const {
+Eigen::Vector3d GuidedController::KeepClear(Eigen::Vector3d v) const {
+  const PerceivedState& s = guided_;  // the state of the last Guide
   if (!(config_.keep_clearance_m > 0) || !s.map) return v;
   const geometry::World& map = *s.map;
-  const double c = map.MinStaticClearance(s.position);
+  const double c = static_clearance_m_;
   // The bound, lowered near a goal that lies nearer to an obstacle: half the way from the goal's
   // clearance, below what the clearance can be on the way in (1-Lipschitz), so the goal stays
   // reachable.

@@ -39,8 +39,8 @@ policy::StepResult GuidedEnv::Step(const Eigen::Ref<const policy::Action>& actio
   // What GuidedController hands on when it flies: the velocity of the action in the route's
   // frame through the clearance filter, as the env's action (clamped to the policy's box in the
   // env's frame).
+  // (Guide last saw this very perception: at Reset or after the previous step.)
   const Eigen::Vector3d velocity = guidance_.KeepClear(
-      env_->perception(),
       guidance_.frame().ActionToVelocityCommand(env_->config(), Eigen::Vector3f(action)));
   policy::StepResult result = env_->Step(env_->VelocityCommandToAction(velocity));
   if (!result.terminated && !result.truncated) {

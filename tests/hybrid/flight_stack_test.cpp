@@ -461,6 +461,7 @@ TEST_CASE("GuidanceConfig errors name the field", "[flight_stack][guided]") {
   bad([](GuidanceConfig& c) { c.grid.resolution_m = 0; }, "GuidanceConfig: grid: resolution_m");
   bad([](GuidanceConfig& c) { c.keep_clearance_m = -1; }, "keep_clearance_m");
   bad([](GuidanceConfig& c) { c.keep_rate_per_s = 0; }, "keep_rate_per_s: must be a finite number > 0");
+  bad([](GuidanceConfig& c) { c.grid_fallback_clearance_m = NAN; }, "grid_fallback_clearance_m");
 }
 
 TEST_CASE("A policy trained in GuidedEnv sees what it sees when flown guided",

@@ -160,10 +160,11 @@ class GuidedController : public Controller {
   const policy::Observation& observation() const { return observation_; }
 
   /**
-   * A velocity of the inner controller through the clearance filter (keep_clearance_m) at
-   * `state`: what Act flies; GuidedEnv flies a learner's actions through it too.
+   * A velocity of the inner controller through the clearance filter (keep_clearance_m) at the
+   * state last given to Guide: what Act flies; GuidedEnv flies a learner's actions through it
+   * too.
    */
-  Eigen::Vector3d KeepClear(const PerceivedState& state, Eigen::Vector3d v) const;
+  Eigen::Vector3d KeepClear(Eigen::Vector3d v) const;
   /** The route being followed (empty without a plan). */
   const planning::Path& route() const { return route_; }
   /** Route plans made since Reset (1 after a successful Reset, more after stalls). */
@@ -187,6 +188,8 @@ class GuidedController : public Controller {
   double route_length_m_ = 0.0;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   double goal_clearance_m_ = std::numeric_limits<double>::infinity();  // the goal's, static
+  // The UAV's static clearance at guided_.position (Guide; +inf when nothing reads it).
+  double static_clearance_m_ = std::numeric_limits<double>::infinity();
   double progress_m_ = 0.0;
   double best_progress_m_ = 0.0;  // largest progress since the last mark
   double mark_progress_m_ = 0.0;  // progress at the last stall check
