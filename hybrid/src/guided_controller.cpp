@@ -112,7 +112,7 @@ planning::Path GuidedController::PlanRoute(const geometry::World& map, const Eig
       if (!grid_fallback_) {
         planning::GridRouteConfig near = grid_->config();
         near.safety_distance_m = fallback;
-        grid_fallback_ = std::make_unique<planning::GridRoutePlanner>(map.scenario_ptr(), near);
+        grid_fallback_ = std::make_unique<planning::GridRoutePlanner>(grid_->WithConfig(near));
       }
       route = plan(*grid_fallback_);
     }

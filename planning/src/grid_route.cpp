@@ -318,10 +318,19 @@ GridRoutePlanner::GridRoutePlanner(std::shared_ptr<const geometry::Scenario> sce
     : scenario_(std::move(scenario)), config_(std::move(config)) {
   if (!scenario_) throw geometry::ConfigError("GridRoutePlanner", "scenario", "must not be null");
   config_.Validate();
-  world_ = std::make_unique<geometry::World>(scenario_, config_.uav_radius_m);
+  world_ = std::make_shared<const geometry::World>(scenario_, config_.uav_radius_m);
+}
+
+GridRoutePlanner GridRoutePlanner::WithConfig(GridRouteConfig config) const {
+  if (config.uav_radius_m != config_.uav_radius_m) return GridRoutePlanner(scenario_, config);
+  config.Validate();
+  GridRoutePlanner planner(*this);
+  planner.config_ = std::move(config);
+  return planner;
 }
 
 GridRoutePlanner::~GridRoutePlanner() = default;
+GridRoutePlanner::GridRoutePlanner(const GridRoutePlanner&) = default;
 GridRoutePlanner::GridRoutePlanner(GridRoutePlanner&&) noexcept = default;
 GridRoutePlanner& GridRoutePlanner::operator=(GridRoutePlanner&&) noexcept = default;
 

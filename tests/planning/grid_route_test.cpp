@@ -178,6 +178,27 @@ TEST_CASE("A start nearer than the safety distance leaves at its own clearance",
   CheckRoute(route, *scene, start, scene->goal(), own - 1e-6);
 }
 
+TEST_CASE("WithConfig plans as a planner built with that config", "[planning][grid_route]") {
+  const auto scene = SceneFromYaml(test::kPillarScene);
+  const GridRoutePlanner planner(scene, GridRouteConfig{});
+  GridRouteConfig nearer;
+  nearer.safety_distance_m = 2.0;
+  for (GridRouteConfig config : {nearer, GridRouteConfig{}}) {
+    const GridRoute shared = planner.WithConfig(config).Plan(scene->start(), scene->goal());
+    const GridRoute fresh = GridRoutePlanner(scene, config).Plan(scene->start(), scene->goal());
+    REQUIRE(shared.waypoints.size() == fresh.waypoints.size());
+    for (size_t i = 0; i < fresh.waypoints.size(); ++i)
+      CHECK(shared.waypoints[i] == fresh.waypoints[i]);
+    CHECK(shared.expansions == fresh.expansions);
+  }
+  GridRouteConfig wider;
+  wider.uav_radius_m = 0.5;  // another World
+  CHECK(planner.WithConfig(wider).Plan(scene->start(), scene->goal()).found());
+  GridRouteConfig bad;
+  bad.resolution_m = 0;
+  CHECK_THROWS_WITH(planner.WithConfig(bad), Catch::Contains("resolution_m"));
+}
+
 TEST_CASE("GridRouteConfig errors name the field", "[planning][grid_route]") {
   const auto scene = SceneFromYaml(test::kPillarScene);
   const auto bad = [&](auto edit, const char* field) {

@@ -99,6 +99,7 @@ class GridRoutePlanner {
   /** @throws geometry::ConfigError for a bad config or a null scenario. */
   GridRoutePlanner(std::shared_ptr<const geometry::Scenario> scenario, GridRouteConfig config);
   ~GridRoutePlanner();
+  GridRoutePlanner(const GridRoutePlanner&);
   GridRoutePlanner(GridRoutePlanner&&) noexcept;
   GridRoutePlanner& operator=(GridRoutePlanner&&) noexcept;
 
@@ -110,13 +111,20 @@ class GridRoutePlanner {
   GridRoute Plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                  const std::vector<SphereObstacle>& avoid = {}) const;
 
+  /**
+   * A planner of the same scenario with another config (e.g. another safety distance), sharing
+   * this one's World (its shapes and index) when the UAV radius is the same.
+   * @throws geometry::ConfigError for a bad config.
+   */
+  GridRoutePlanner WithConfig(GridRouteConfig config) const;
+
   const GridRouteConfig& config() const { return config_; }
   const std::shared_ptr<const geometry::Scenario>& scenario() const { return scenario_; }
 
  private:
   std::shared_ptr<const geometry::Scenario> scenario_;
   GridRouteConfig config_;
-  std::unique_ptr<geometry::World> world_;  // the static obstacles' clearance
+  std::shared_ptr<const geometry::World> world_;  // the static obstacles' clearance (immutable)
 };
 
 }  // namespace uavnav::planning
